@@ -1,0 +1,69 @@
+"""What perception produces: marks (Set-of-Mark labels with 3D frames and attributes) and the scene.
+
+These types are the contract between perception and the routers: a router sees ``PerceivedScene``
+(facts table + SoM image), never the simulator.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from semkin.core.observation import Observation
+from semkin.core.se3 import SE3
+
+Shape = Literal["box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "hole"]
+SHAPES: tuple[str, ...] = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "hole")
+
+
+@dataclass(frozen=True, eq=False)
+class Mark:
+    """One Set-of-Mark label and what perception estimated about the region under it.
+
+    ``world_T_mark``: origin at the centre of the object's top surface, z up, x along its long axis.
+    ``extents_m``: (long side, short side, height) in metres. For holes, ``board`` is the board's
+    mark id, ``index`` the (row, col) on a grid board or (clock index,) on a circular one, and
+    ``filled`` whether a peg stands in it.
+    """
+
+    id: int
+    mask: NDArray[np.bool_] = field(repr=False)
+    box_xyxy: tuple[int, int, int, int]
+    label_xy: tuple[int, int]
+    world_T_mark: SE3
+    extents_m: tuple[float, float, float]
+    color: str
+    shape: str
+    board: int | None = None
+    index: tuple[int, ...] | None = None
+    filled: bool | None = None
+    #: For boards: {"type": "grid", "rows": R, "cols": C} or {"type": "circle", "holes": N}.
+    layout: dict[str, Any] | None = None
+
+    @property
+    def frame(self) -> str:
+        return f"mark_{self.id}"
+
+    @property
+    def position(self) -> NDArray[np.float64]:
+        return self.world_T_mark.t
+
+
+@dataclass(frozen=True, eq=False)
+class PerceivedScene:
+    """Marks of one observation, with the marked (SoM) image drawn over the observation's RGB."""
+
+    observation: Observation
+    marks: tuple[Mark, ...]
+    som_image: NDArray[np.uint8] = field(repr=False)
+
+    def mark(self, mark_id: int) -> Mark:
+        for m in self.marks:
+            if m.id == mark_id:
+                return m
+        from semkin.core.errors import SemkinError, choices
+
+        raise SemkinError(f"unknown mark {mark_id}; marks: {choices(m.id for m in self.marks)}")

@@ -1,0 +1,237 @@
+"""Scene spec -> MJCF of the whole workcell: table, robot description, objects, cameras, lights.
+
+Every object body has its origin at the centre of its bottom face (as scene poses and the
+world-state export use). Geom names are ``<object id>/<part>``; body names are the object ids.
+Geom group 0 = world and objects, 2 = robot.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from semkin.core.palette import HOLE_RGB, TABLE_RGB, resolve_color
+from semkin.robot.description import DEFAULT_ROBOT, RobotDescription
+from semkin.sim.scene_file import TABLE_X, TABLE_Y, GridLayout, SceneObject, SceneSpec, hole_centres
+
+#: kg/m^3 per kind (light wood/plastic); plates and containers are heavier so a push moves what is meant.
+DENSITY = {"box": 600.0, "cylinder": 600.0, "sphere": 600.0, "rod": 700.0, "peg": 700.0,
+           "plate": 1500.0, "bowl": 1200.0, "tray": 1200.0}
+BOARD_BASE_M = 0.004
+BUTTON_STROKE_M = 0.008
+BUTTON_CAP_H_M = 0.012
+BUTTON_SPRING_NPM = 600.0
+WALL_M = 0.006
+
+OVERVIEW = {"pos": (1.35, -0.95, 0.85), "target": (0.45, 0.0, 0.05), "fovy": 45.0}
+
+
+def _f(v) -> str:  # noqa: ANN001
+    return " ".join(f"{float(x):.6g}" for x in v)
+
+
+def _rgba(rgb, a: float = 1.0) -> str:  # noqa: ANN001
+    return _f((*rgb, a))
+
+
+def _lookat_xyaxes(pos, target) -> str:  # noqa: ANN001
+    f = np.asarray(target, float) - np.asarray(pos, float)
+    f /= np.linalg.norm(f)
+    x = np.cross(f, [0, 0, 1.0])
+    x /= np.linalg.norm(x)
+    y = np.cross(x, f)
+    return _f((*x, *y))
+
+
+def build_mjcf(spec: SceneSpec, robot: RobotDescription = DEFAULT_ROBOT, timestep: float = 0.002) -> str:
+    parts = robot.mjcf()
+    bodies = []
+    excludes = [parts.contact]
+    for o in spec.objects:
+        xml, exc = _object_xml(o, spec)
+        bodies.append(xml)
+        excludes.extend(exc)
+    tx, ty = (TABLE_X[1] - TABLE_X[0]) / 2, (TABLE_Y[1] - TABLE_Y[0]) / 2
+    cx, cy = (TABLE_X[1] + TABLE_X[0]) / 2, (TABLE_Y[1] + TABLE_Y[0]) / 2
+    ov = OVERVIEW
+    return f"""<mujoco model="semkin_{spec.name}">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="{timestep}" integrator="implicitfast" cone="elliptic" impratio="10"/>
+  <visual>
+    <global offwidth="1280" offheight="960"/>
+    <quality shadowsize="0"/>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05"/>
+    <map znear="0.01" zfar="50"/>
+  </visual>
+  <default>
+    <geom solref="0.004 1" solimp="0.95 0.99 0.001" friction="0.9 0.01 0.0005"/>
+    {parts.default}
+  </default>
+  <worldbody>
+    <light name="key" type="directional" pos="0.5 0.5 3" dir="-0.2 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
+    <geom name="floor" type="plane" pos="0 0 -0.75" size="4 4 0.1" rgba="0.18 0.18 0.2 1" contype="0" conaffinity="0"/>
+    <geom name="table" type="box" pos="{cx:.4f} {cy:.4f} -0.02" size="{tx:.4f} {ty:.4f} 0.02" rgba="{_rgba(TABLE_RGB)}"/>
+    <camera name="overview" pos="{_f(ov['pos'])}" xyaxes="{_lookat_xyaxes(ov['pos'], ov['target'])}" fovy="{ov['fovy']}"/>
+    {parts.worldbody}
+    {"".join(bodies)}
+  </worldbody>
+  <actuator>{parts.actuator}</actuator>
+  <contact>
+    <exclude body1="world" body2="shoulder_link"/>
+    {"".join(excludes)}
+  </contact>
+</mujoco>"""
+
+
+def _object_xml(o: SceneObject, spec: SceneSpec) -> tuple[str, list[str]]:
+    x, y, z, yaw = o.pose
+    quat = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+    ex, ey, ez = o.extents
+    rgba = _rgba(o.rgb)
+    name = o.id
+    head = f'<body name="{name}" pos="{_f((x, y, z))}" quat="{_f(quat)}">'
+    free = f'<freejoint name="{name}/free"/>'
+    g: list[str] = []
+    excludes: list[str] = []
+    dens = DENSITY.get(o.kind, 600.0)
+
+    def geom(part: str, typ: str, pos, size, color: str = rgba, extra: str = "") -> None:  # noqa: ANN001
+        g.append(f'<geom name="{name}/{part}" type="{typ}" pos="{_f(pos)}" size="{_f(size)}" rgba="{color}" density="{dens}" {extra}/>')
+
+    if o.kind == "box" or o.kind == "plate":
+        geom("body", "box", (0, 0, ez / 2), (ex / 2, ey / 2, ez / 2))
+    elif o.kind in ("cylinder", "peg"):
+        geom("body", "cylinder", (0, 0, ez / 2), (ex / 2, ez / 2))
+    elif o.kind == "sphere":
+        geom("body", "sphere", (0, 0, ez / 2), (ex / 2,), extra='condim="6" friction="0.9 0.01 0.002"')
+    elif o.kind == "rod":
+        g.append(
+            f'<geom name="{name}/body" type="cylinder" pos="0 0 {ey / 2:.5f}" size="{ey / 2:.5f} {ex / 2:.5f}" '
+            f'quat="0.7071068 0 0.7071068 0" rgba="{rgba}" density="{dens}"/>'
+        )
+    elif o.kind == "tray":
+        geom("base", "box", (0, 0, WALL_M / 2), (ex / 2, ey / 2, WALL_M / 2))
+        h = (ez - WALL_M) / 2
+        for part, pos, size in (
+            ("wall_px", (ex / 2 - WALL_M / 2, 0, WALL_M + h), (WALL_M / 2, ey / 2, h)),
+            ("wall_nx", (-ex / 2 + WALL_M / 2, 0, WALL_M + h), (WALL_M / 2, ey / 2, h)),
+            ("wall_py", (0, ey / 2 - WALL_M / 2, WALL_M + h), (ex / 2 - WALL_M, WALL_M / 2, h)),
+            ("wall_ny", (0, -ey / 2 + WALL_M / 2, WALL_M + h), (ex / 2 - WALL_M, WALL_M / 2, h)),
+        ):
+            geom(part, "box", pos, size)
+    elif o.kind == "bowl":
+        r = ex / 2
+        geom("base", "cylinder", (0, 0, WALL_M / 2), (r - WALL_M * 0.5, WALL_M / 2))
+        n = 16
+        h = (ez - WALL_M) / 2
+        seg = 2 * r * math.tan(math.pi / n) * 1.02
+        for k in range(n):
+            a = 2 * math.pi * k / n
+            rc = r - WALL_M / 2
+            g.append(
+                f'<geom name="{name}/wall{k}" type="box" pos="{_f((rc * math.cos(a), rc * math.sin(a), WALL_M + h))}" '
+                f'quat="{_f((math.cos(a / 2), 0, 0, math.sin(a / 2)))}" size="{_f((WALL_M / 2, seg / 2, h))}" '
+                f'rgba="{rgba}" density="{dens}"/>'
+            )
+    elif o.kind == "button":
+        base_rgba = _rgba((0.22, 0.22, 0.24))
+        geom("base", "box", (0, 0, ez / 2), (ex / 2, ey / 2, ez / 2), color=base_rgba)
+        cap_r = 0.3 * min(ex, ey)
+        # The cap rests against the top of its travel, pushed up by a preloaded spring.
+        g.append(
+            f'<body name="{name}/cap" pos="0 0 {ez:.5f}">'
+            f'<joint name="{name}/press" type="slide" axis="0 0 1" range="-{BUTTON_STROKE_M} 0" '
+            f'stiffness="{BUTTON_SPRING_NPM}" springref="0.006" damping="3" armature="0.01"/>'
+            f'<geom name="{name}/cap" type="cylinder" pos="0 0 {BUTTON_CAP_H_M / 2 - BUTTON_STROKE_M / 2:.5f}" '
+            f'size="{cap_r:.5f} {BUTTON_CAP_H_M / 2 + BUTTON_STROKE_M / 2:.5f}" rgba="{rgba}" mass="0.02"/>'
+            "</body>"
+        )
+        excludes.append(f'<exclude body1="{name}" body2="{name}/cap"/>')
+    elif o.kind == "pegboard":
+        _board_geoms(o, g, rgba)
+        # Seated pegs are separate free bodies next to the board, standing on its base plate.
+        holes = hole_world_xy(o)
+        pd, _, ph = o.peg.size
+        peg_rgba = _rgba(resolve_color(o.peg.color))
+        pegs = []
+        for idx in spec.filled_holes(o):
+            wx, wy = holes[idx]
+            pid = seated_peg_id(o.id, idx)
+            pegs.append(
+                f'<body name="{pid}" pos="{_f((wx, wy, z + BOARD_BASE_M))}"><freejoint name="{pid}/free"/>'
+                f'<geom name="{pid}/body" type="cylinder" pos="0 0 {ph / 2:.5f}" size="{pd / 2:.5f} {ph / 2:.5f}" '
+                f'rgba="{peg_rgba}" density="{DENSITY["peg"]}"/></body>'
+            )
+        return head + "".join(g) + "</body>" + "".join(pegs), excludes
+    body = head + ("" if o.is_fixture else free) + "".join(g) + "</body>"
+    return body, excludes
+
+
+def seated_peg_id(board_id: str, hole: tuple[int, ...]) -> str:
+    """Object id of a peg that a scene file seats in ``hole`` of ``board_id``."""
+    return f"{board_id}_peg_" + "_".join(str(i) for i in hole)
+
+
+def _board_geoms(o: SceneObject, g: list[str], rgba: str) -> None:
+    """A board with real square holes: the top layer is the board area minus the holes, cut into
+    as few boxes as the hole edges allow; a dark base plate closes the holes at the bottom."""
+    ex, ey, ez = o.extents
+    h = o.hole_size
+    holes = [(px, py) for _, px, py in hole_centres(o)]
+    xs = sorted({-ex / 2, ex / 2, *[px - h / 2 for px, _ in holes], *[px + h / 2 for px, _ in holes]})
+    ys = sorted({-ey / 2, ey / 2, *[py - h / 2 for _, py in holes], *[py + h / 2 for _, py in holes]})
+    xs = _dedupe(xs)
+    ys = _dedupe(ys)
+    solid = np.ones((len(xs) - 1, len(ys) - 1), dtype=bool)
+    for i in range(len(xs) - 1):
+        for j in range(len(ys) - 1):
+            cx, cy = (xs[i] + xs[i + 1]) / 2, (ys[j] + ys[j + 1]) / 2
+            if any(abs(cx - px) < h / 2 and abs(cy - py) < h / 2 for px, py in holes):
+                solid[i, j] = False
+    # Greedy rectangle merge: runs along y, then extend along x while the run is identical.
+    used = np.zeros_like(solid)
+    top_h = ez - BOARD_BASE_M
+    zc = BOARD_BASE_M + top_h / 2
+    k = 0
+    for i in range(solid.shape[0]):
+        j = 0
+        while j < solid.shape[1]:
+            if not solid[i, j] or used[i, j]:
+                j += 1
+                continue
+            j1 = j
+            while j1 + 1 < solid.shape[1] and solid[i, j1 + 1] and not used[i, j1 + 1]:
+                j1 += 1
+            i1 = i
+            while i1 + 1 < solid.shape[0] and solid[i1 + 1, j:j1 + 1].all() and not used[i1 + 1, j:j1 + 1].any():
+                i1 += 1
+            used[i:i1 + 1, j:j1 + 1] = True
+            x0, x1, y0, y1 = xs[i], xs[i1 + 1], ys[j], ys[j1 + 1]
+            g.append(
+                f'<geom name="{o.id}/top{k}" type="box" pos="{_f(((x0 + x1) / 2, (y0 + y1) / 2, zc))}" '
+                f'size="{_f(((x1 - x0) / 2, (y1 - y0) / 2, top_h / 2))}" rgba="{rgba}"/>'
+            )
+            k += 1
+            j = j1 + 1
+    g.append(
+        f'<geom name="{o.id}/base" type="box" pos="0 0 {BOARD_BASE_M / 2}" size="{_f((ex / 2, ey / 2, BOARD_BASE_M / 2))}" '
+        f'rgba="{_rgba(HOLE_RGB)}"/>'
+    )
+
+
+def _dedupe(v: list[float]) -> list[float]:
+    out = [v[0]]
+    for a in v[1:]:
+        if a - out[-1] > 1e-6:
+            out.append(a)
+    return out
+
+
+def hole_world_xy(o: SceneObject) -> dict[tuple[int, ...], tuple[float, float]]:
+    x, y, _, yaw = o.pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    return {i: (x + c * px - s * py, y + s * px + c * py) for i, px, py in hole_centres(o)}
+
+
+__all__ = ["build_mjcf", "hole_world_xy", "GridLayout"]
