@@ -1,0 +1,92 @@
+"""The template library: one YAML file per primitive (shipped in ``semkin/tasks/templates``).
+
+This module reads each template's slots (what a router fills). Stages (what the interpreter
+compiles into motion stages) are read and checked by the interpreter.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+
+from semkin.core.errors import ConfigError, choices
+from semkin.perception.types import SHAPES
+
+TEMPLATE_DIR = Path(__file__).parent / "templates"
+
+
+@dataclass(frozen=True)
+class Slot:
+    """A slot of a primitive: a mark id (restricted to ``shapes``), an enum or a number."""
+
+    name: str
+    type: Literal["mark", "enum", "number"]
+    doc: str = ""
+    shapes: tuple[str, ...] = ()
+    values: tuple[str, ...] = ()
+    min: float | None = None
+    max: float | None = None
+    unit: str = ""
+
+
+@dataclass(frozen=True)
+class Template:
+    primitive: str
+    description: str
+    slots: dict[str, Slot]
+    stages: list[dict[str, Any]] = field(default_factory=list)
+    source: str = ""
+
+
+def _slot(name: str, raw: Any, where: str) -> Slot:
+    if not isinstance(raw, dict):
+        raise ConfigError(f"{where}: slot {name!r} must be a mapping, got {raw!r}")
+    known = {"type", "doc", "shapes", "values", "min", "max", "unit"}
+    extra = set(raw) - known
+    if extra:
+        raise ConfigError(f"{where}: slot {name!r} has unknown keys {choices(sorted(extra))}; known: {choices(sorted(known))}")
+    typ = raw.get("type")
+    if typ not in ("mark", "enum", "number"):
+        raise ConfigError(f"{where}: slot {name!r} has type {typ!r}; types: 'mark', 'enum', 'number'")
+    shapes = tuple(raw.get("shapes", ()))
+    bad = [s for s in shapes if s not in SHAPES]
+    if bad:
+        raise ConfigError(f"{where}: slot {name!r} names unknown shapes {choices(bad)}; shapes: {choices(SHAPES)}")
+    if typ == "enum" and not raw.get("values"):
+        raise ConfigError(f"{where}: enum slot {name!r} needs 'values'")
+    return Slot(name=name, type=typ, doc=str(raw.get("doc", "")), shapes=shapes, values=tuple(raw.get("values", ())),
+                min=raw.get("min"), max=raw.get("max"), unit=str(raw.get("unit", "")))
+
+
+def load_template(path: Path) -> Template:
+    where = str(path)
+    try:
+        raw = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as e:
+        raise ConfigError(f"{where}: not valid YAML: {e}") from None
+    if not isinstance(raw, dict) or "primitive" not in raw:
+        raise ConfigError(f"{where}: a template is a mapping with 'primitive', 'description', 'slots', 'stages'")
+    extra = set(raw) - {"primitive", "description", "slots", "stages"}
+    if extra:
+        raise ConfigError(f"{where}: unknown keys {choices(sorted(extra))}")
+    slots = {n: _slot(n, s, where) for n, s in (raw.get("slots") or {}).items()}
+    return Template(primitive=str(raw["primitive"]), description=str(raw.get("description", "")).strip(), slots=slots,
+                    stages=list(raw.get("stages") or []), source=where)
+
+
+def load_library(directory: Path | None = None) -> dict[str, Template]:
+    """All templates in ``directory`` (default: the shipped library), by primitive name."""
+    d = TEMPLATE_DIR if directory is None else Path(directory)
+    files = sorted(d.glob("*.yaml"))
+    if not files:
+        raise ConfigError(f"no templates (*.yaml) in {str(d)!r}")
+    lib: dict[str, Template] = {}
+    for f in files:
+        t = load_template(f)
+        if t.primitive in lib:
+            raise ConfigError(f"{f}: primitive {t.primitive!r} is already defined in {lib[t.primitive].source}")
+        lib[t.primitive] = t
+    return lib

@@ -1,0 +1,3 @@
+primitive: home
+description: Move the arm to its named home configuration.
+slots: {}
