@@ -1,0 +1,167 @@
+"""The ``semkin`` command. The CLI owns the terminal (rich); the library only logs.
+
+Every command that measures or reports takes ``--json`` (machine-readable output on stdout).
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import sys
+from pathlib import Path
+from typing import Annotated, Any
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import typer  # noqa: E402
+from rich.console import Console  # noqa: E402
+from rich.table import Table  # noqa: E402
+
+from semkin.core.errors import SemkinError  # noqa: E402
+
+app = typer.Typer(help="semkin: language-guided manipulation with Set-of-Mark perception and MTC-style planning.",
+                  no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
+scene_app = typer.Typer(help="Scene files: validate and render.", no_args_is_help=True)
+robot_app = typer.Typer(help="The robot description: kinematics and named poses.", no_args_is_help=True)
+bench_app = typer.Typer(help="Benchmarks: each prints JSON with medians and the seed.", no_args_is_help=True)
+app.add_typer(scene_app, name="scene")
+app.add_typer(robot_app, name="robot")
+app.add_typer(bench_app, name="bench")
+
+console = Console(stderr=True)
+JsonOpt = Annotated[bool, typer.Option("--json", help="Print machine-readable JSON on stdout.")]
+
+
+def emit_json(obj: Any) -> None:
+    sys.stdout.write(json.dumps(obj, indent=None, default=_json_default) + "\n")
+
+
+def _json_default(o: Any) -> Any:
+    import numpy as np
+
+    if isinstance(o, np.generic):
+        return o.item()
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, tuple | set):
+        return list(o)
+    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
+
+
+@app.callback()
+def _main(verbose: Annotated[bool, typer.Option("--verbose", "-v", help="Log at INFO level.")] = False) -> None:
+    logging.basicConfig(level=logging.INFO if verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+
+
+# --- scene ------------------------------------------------------------------------------------
+@scene_app.command("check")
+def scene_check(file: Path, json_out: JsonOpt = False) -> None:
+    """Validate a scene file and print a summary of its objects."""
+    from semkin.sim.scene_file import load_scene
+
+    spec = load_scene(file)
+    rows = [{"id": o.id, "kind": o.kind, "color": o.color if isinstance(o.color, str) else list(o.color),
+             "size": [round(v, 4) for v in o.extents], "pose": list(o.pose),
+             **({"layout": o.layout.model_dump(), "filled": spec.filled_holes(o)} if o.kind == "pegboard" else {})}
+            for o in spec.objects]
+    if json_out:
+        emit_json({"scene": spec.name, "valid": True, "objects": rows})
+        return
+    t = Table(title=f"scene {spec.name!r}: valid, {len(rows)} objects")
+    for col in ("id", "kind", "color", "size (m)", "pose (x, y, z, yaw)", "board"):
+        t.add_column(col)
+    for r in rows:
+        board = f"{r['layout']} filled={r['filled']}" if "layout" in r else ""
+        t.add_row(r["id"], r["kind"], str(r["color"]), str(r["size"]), str(r["pose"]), board)
+    Console().print(t)
+
+
+@scene_app.command("render")
+def scene_render(
+    file: Path,
+    out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("out/render"),
+    camera: Annotated[str, typer.Option("--camera", help="wrist | overview")] = "wrist",
+    pose: Annotated[str, typer.Option("--pose", help="Named arm pose to render from.")] = "observe",
+    json_out: JsonOpt = False,
+) -> None:
+    """Render a scene: rgb.png, depth.png (colourised), depth.npy and state.json."""
+    from semkin.sim.render_files import render_scene_files
+
+    written = render_scene_files(file, out, camera=camera, pose=pose)
+    if json_out:
+        emit_json({"out": str(out), "files": [str(p) for p in written]})
+    else:
+        console.print(f"[green]wrote[/green] {', '.join(p.name for p in written)} to {out}")
+
+
+# --- robot ------------------------------------------------------------------------------------
+@robot_app.command("fk", context_settings={"allow_interspersed_args": True, "ignore_unknown_options": True})
+def robot_fk(
+    q: Annotated[list[float], typer.Argument(help="Six joint positions, rad (use -- before negative values).")],
+    json_out: JsonOpt = False,
+) -> None:
+    """Forward kinematics: base_T_tool0 (and base_T_tcp) for six joint positions."""
+    from semkin.robot import DEFAULT_ROBOT, fk
+
+    if len(q) != 6:
+        raise SemkinError(f"robot fk needs 6 joint positions, got {len(q)}")
+    T = fk(q)
+    tcp = T @ DEFAULT_ROBOT.tool0_T_tcp
+    res = {"q": q, "base_T_tool0": T.as_dict(), "base_T_tcp": tcp.as_dict()}
+    if json_out:
+        emit_json(res)
+    else:
+        console.print(f"base_T_tool0 position {res['base_T_tool0']['position']} quaternion (w,x,y,z) {res['base_T_tool0']['quaternion']}")
+        console.print(f"base_T_tcp   position {res['base_T_tcp']['position']} quaternion (w,x,y,z) {res['base_T_tcp']['quaternion']}")
+
+
+@robot_app.command("poses")
+def robot_poses(json_out: JsonOpt = False) -> None:
+    """The named joint configurations (home, observe)."""
+    from semkin.robot import DEFAULT_ROBOT
+
+    poses = {k: list(v) for k, v in DEFAULT_ROBOT.named_poses.items()}
+    if json_out:
+        emit_json(poses)
+    else:
+        for k, v in poses.items():
+            console.print(f"{k}: {v}")
+
+
+# --- bench ------------------------------------------------------------------------------------
+SeedOpt = Annotated[int, typer.Option("--seed", help="Seed of every random generator.")]
+
+
+@bench_app.command("sim")
+def bench_sim(json_out: JsonOpt = False, seed: SeedOpt = 0,
+              repeats: Annotated[int, typer.Option(help="Repetitions per measurement.")] = 20) -> None:
+    """Scene build time, wrist RGB+depth render time, physics real-time factor."""
+    from semkin.bench.sim_bench import run_sim_bench
+
+    res = run_sim_bench(seed=seed, repeats=repeats)
+    if json_out:
+        emit_json(res)
+    else:
+        _print_bench(res)
+
+
+def _print_bench(res: dict[str, Any]) -> None:
+    t = Table(title=res.get("bench", "bench"))
+    t.add_column("metric")
+    t.add_column("value")
+    for k, v in res.items():
+        t.add_row(k, json.dumps(v, default=_json_default) if not isinstance(v, str) else v)
+    Console().print(t)
+
+
+def main() -> None:
+    try:
+        app()
+    except SemkinError as e:
+        console.print(f"[red]error:[/red] {e}")
+        raise SystemExit(1) from None
+
+
+if __name__ == "__main__":
+    main()
