@@ -61,9 +61,9 @@ def scene_check(file: Path, json_out: JsonOpt = False) -> None:
     from semkin.sim.scene_file import load_scene
 
     spec = load_scene(file)
-    rows = [{"id": o.id, "kind": o.kind, "color": o.color if isinstance(o.color, str) else list(o.color),
+    rows: list[dict[str, Any]] = [{"id": o.id, "kind": o.kind, "color": o.color if isinstance(o.color, str) else list(o.color),
              "size": [round(v, 4) for v in o.extents], "pose": list(o.pose),
-             **({"layout": o.layout.model_dump(), "filled": spec.filled_holes(o)} if o.kind == "pegboard" else {})}
+             **({"layout": o.layout.model_dump() if o.layout else None, "filled": spec.filled_holes(o)} if o.kind == "pegboard" else {})}
             for o in spec.objects]
     if json_out:
         emit_json({"scene": spec.name, "valid": True, "objects": rows})
@@ -73,7 +73,7 @@ def scene_check(file: Path, json_out: JsonOpt = False) -> None:
         t.add_column(col)
     for r in rows:
         board = f"{r['layout']} filled={r['filled']}" if "layout" in r else ""
-        t.add_row(r["id"], r["kind"], str(r["color"]), str(r["size"]), str(r["pose"]), board)
+        t.add_row(str(r["id"]), str(r["kind"]), str(r["color"]), str(r["size"]), str(r["pose"]), board)
     Console().print(t)
 
 
@@ -98,7 +98,7 @@ def scene_render(
 # --- robot ------------------------------------------------------------------------------------
 @robot_app.command("fk", context_settings={"allow_interspersed_args": True, "ignore_unknown_options": True})
 def robot_fk(
-    q: Annotated[list[float], typer.Argument(help="Six joint positions, rad (use -- before negative values).")],
+    q: Annotated[list[float], typer.Argument(help="Six joint positions, rad (negative values are fine: fk 0 -1.57 1.57 ...).")],
     json_out: JsonOpt = False,
 ) -> None:
     """Forward kinematics: base_T_tool0 (and base_T_tcp) for six joint positions."""
@@ -108,12 +108,12 @@ def robot_fk(
         raise SemkinError(f"robot fk needs 6 joint positions, got {len(q)}")
     T = fk(q)
     tcp = T @ DEFAULT_ROBOT.tool0_T_tcp
-    res = {"q": q, "base_T_tool0": T.as_dict(), "base_T_tcp": tcp.as_dict()}
+    tool0_d, tcp_d = T.as_dict(), tcp.as_dict()
     if json_out:
-        emit_json(res)
+        emit_json({"q": q, "base_T_tool0": tool0_d, "base_T_tcp": tcp_d})
     else:
-        console.print(f"base_T_tool0 position {res['base_T_tool0']['position']} quaternion (w,x,y,z) {res['base_T_tool0']['quaternion']}")
-        console.print(f"base_T_tcp   position {res['base_T_tcp']['position']} quaternion (w,x,y,z) {res['base_T_tcp']['quaternion']}")
+        console.print(f"base_T_tool0 position {tool0_d['position']} quaternion (w,x,y,z) {tool0_d['quaternion']}")
+        console.print(f"base_T_tcp   position {tcp_d['position']} quaternion (w,x,y,z) {tcp_d['quaternion']}")
 
 
 @robot_app.command("poses")
@@ -127,6 +127,42 @@ def robot_poses(json_out: JsonOpt = False) -> None:
     else:
         for k, v in poses.items():
             console.print(f"{k}: {v}")
+
+
+# --- demo -------------------------------------------------------------------------------------
+@app.command("demo")
+def demo(
+    out: Annotated[Path, typer.Option("--out", help="Output directory for pictures and the report.")] = Path("out/demo"),
+    json_out: JsonOpt = False,
+) -> None:
+    """The main job: render every example scene from the wrist camera (observe pose) and the overview
+    camera, and write the pictures and a short report."""
+    from semkin.bench.sim_bench import example_scene_files
+    from semkin.sim.render_files import write_renders
+    from semkin.sim.scene_file import load_scene
+    from semkin.sim.world import SimWorld
+
+    report: dict[str, Any] = {"out": str(out), "scenes": {}}
+    for f in example_scene_files():
+        spec = load_scene(f)
+        world = SimWorld(spec)
+        world.reset(q=world.robot.named_pose("observe"))
+        world.run_for(0.3)
+        d = out / spec.name
+        files = write_renders(world, d, "wrist", prefix="wrist_") + write_renders(world, d, "overview", prefix="overview_")
+        report["scenes"][spec.name] = {"objects": len(spec.objects), "files": [str(p) for p in files if p.suffix == ".png"]}
+        world.close()
+    (out / "report.json").write_text(json.dumps(report, indent=2))
+    if json_out:
+        emit_json(report)
+        return
+    t = Table(title=f"semkin demo: pictures in {out}")
+    t.add_column("scene")
+    t.add_column("objects")
+    t.add_column("pictures")
+    for name, r in report["scenes"].items():
+        t.add_row(name, str(r["objects"]), "\n".join(r["files"]))
+    Console().print(t)
 
 
 # --- bench ------------------------------------------------------------------------------------

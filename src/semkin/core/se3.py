@@ -96,7 +96,7 @@ def log_so3(R: ArrayLike) -> Array:
 class SE3:
     """An immutable rigid transform: rotation matrix ``R`` (3x3) and translation ``t`` (3,), metres."""
 
-    R: Array
+    R: Array  # accepts anything array-like; stored as a read-only float array
     t: Array
 
     def __post_init__(self) -> None:
@@ -119,20 +119,20 @@ class SE3:
 
     @staticmethod
     def from_quat(position: ArrayLike, quat_wxyz: ArrayLike) -> SE3:
-        return SE3(quat_to_matrix(quat_wxyz), position)
+        return SE3(quat_to_matrix(quat_wxyz), np.asarray(position, dtype=float))
 
     @staticmethod
     def from_translation(position: ArrayLike) -> SE3:
-        return SE3(np.eye(3), position)
+        return SE3(np.eye(3), np.asarray(position, dtype=float))
 
     @staticmethod
     def from_rpy(position: ArrayLike, roll: float, pitch: float, yaw: float) -> SE3:
         """Fixed-axis roll (x), pitch (y), yaw (z): R = Rz(yaw) Ry(pitch) Rx(roll), as in ROS."""
-        return SE3(rot_z(yaw) @ rot_y(pitch) @ rot_x(roll), position)
+        return SE3(rot_z(yaw) @ rot_y(pitch) @ rot_x(roll), np.asarray(position, dtype=float))
 
     @staticmethod
     def from_xyz_yaw(x: float, y: float, z: float, yaw: float) -> SE3:
-        return SE3(rot_z(yaw), [x, y, z])
+        return SE3(rot_z(yaw), np.array([x, y, z], dtype=float))
 
     # --- algebra -----------------------------------------------------------------------------
     def __matmul__(self, other: SE3) -> SE3:
@@ -167,7 +167,7 @@ class SE3:
         return float(np.linalg.norm(self.t - other.t)), float(np.linalg.norm(log_so3(dR)))
 
     def as_dict(self) -> dict[str, list[float]]:
-        return {"position": [round(float(v), 6) for v in self.t], "quaternion": [round(float(v), 6) for v in self.quat]}
+        return {"position": [round(float(v), 6) + 0.0 for v in self.t], "quaternion": [round(float(v), 6) + 0.0 for v in self.quat]}
 
     def __repr__(self) -> str:
         p = ", ".join(f"{v:.4f}" for v in self.t)

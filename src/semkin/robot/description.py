@@ -155,7 +155,7 @@ class RobotDescription:
         body_xml = []
 
         def geoms(link: str, rgba: str) -> str:
-            out = []
+            out: list[str] = []
             for kind, v, r in _LINK_GEOMS[link]:
                 if kind == "capsule":
                     out.append(f'<geom name="{link}_c{len(out)}" type="capsule" fromto="{_f(v)}" size="{r}" rgba="{rgba}"/>')

@@ -191,16 +191,19 @@ def parse_scene(data: Any, source: str = "<scene>") -> SceneSpec:
 
 def _explain(e: ValidationError, data: dict[str, Any]) -> str:
     msgs = []
-    objs = data.get("objects") if isinstance(data.get("objects"), list) else []
+    raw_objs = data.get("objects")
+    objs: list[Any] = raw_objs if isinstance(raw_objs, list) else []
     for err in e.errors():
         loc = list(err["loc"])
         where = ".".join(str(x) for x in loc)
         if len(loc) >= 2 and loc[0] == "objects" and isinstance(loc[1], int):
             i = loc[1]
             oid = objs[i].get("id", "?") if i < len(objs) and isinstance(objs[i], dict) else "?"
-            rest = [str(x) for x in loc[2:] if not (isinstance(x, str) and x in ("grid", "circle"))]
-            field = ".".join(rest) or "(object)"
-            where = f"object {oid!r} (objects[{i}]), field {field!r}"
+            rest = [x for x in loc[2:] if not (isinstance(x, str) and x in ("grid", "circle"))]
+            names = [str(x) for x in rest if not isinstance(x, int)]
+            entries = [str(x) for x in rest if isinstance(x, int)]
+            field = ".".join(names) or "(object)"
+            where = f"object {oid!r} (objects[{i}]), field {field!r}" + (f" entry {entries[-1]}" if entries else "")
         msg = err["msg"]
         if err["type"] == "extra_forbidden":
             msg = "unknown key"

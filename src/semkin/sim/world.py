@@ -29,7 +29,7 @@ log = logging.getLogger(__name__)
 
 PRESS_THRESHOLD = 0.7  # of the stroke: a press counts past this ...
 RELEASE_THRESHOLD = 0.3  # ... and the button must come back above this before the next one
-CHECK_EVERY_STEPS = 5
+CHECK_EVERY_STEPS = 10  # 20 ms at the default timestep: far shorter than any press or grasp
 AT_HOME_TOL_RAD = 0.02
 
 
@@ -58,6 +58,10 @@ class _Board:
     spec: SceneObject
     holes: dict[tuple[int, ...], tuple[float, float]]
     filled: set[tuple[int, ...]] = field(default_factory=set)
+
+    def __post_init__(self) -> None:
+        self.hole_index = list(self.holes)
+        self.hole_xy = np.array([self.holes[i] for i in self.hole_index], dtype=float)
 
 
 class SimWorld:
@@ -114,11 +118,12 @@ class SimWorld:
                 self.boards[oid] = _Board(oid, spec, hole_world_xy(spec))
         self._geom_object: dict[int, str] = {}
         for gid in range(m.ngeom):
-            oid = body_root.get(int(m.geom_bodyid[gid]))
-            if oid is not None:
-                self._geom_object[gid] = oid
-                self.objects[oid].geoms.add(gid)
+            root = body_root.get(int(m.geom_bodyid[gid]))
+            if root is not None:
+                self._geom_object[gid] = root
+                self.objects[root].geoms.add(gid)
         self._table_geom = m.geom("table").id
+        self._peg_bodies = np.array([o.body for o in self.objects.values() if o.kind == "peg" and o.qpos_adr >= 0], dtype=int)
         self._object_ids = list(self.objects)
 
     def reset(self, q: NDArray[np.float64] | None = None, gripper_opening_m: float | None = None) -> None:
@@ -267,11 +272,17 @@ class SimWorld:
         return slice(d, d + 6)
 
     def _pos(self, oid: str) -> list[float]:
-        return [round(float(v), 4) for v in self.data.xpos[self.objects[oid].body]]
+        return [round(float(v), 4) + 0.0 for v in self.data.xpos[self.objects[oid].body]]
 
     def _contacts(self) -> list[tuple[int, int, NDArray[np.float64]]]:
-        d = self.data
-        return [(int(c.geom1), int(c.geom2), c.frame[:3].copy()) for c in d.contact[: d.ncon] if c.dist < 1e-3]
+        c = self.data.contact
+        n = self.data.ncon
+        if n == 0:
+            return []
+        keep = np.nonzero(c.dist[:n] < 1e-3)[0]
+        geom = c.geom[:n]
+        frame = c.frame[:n]
+        return [(int(geom[i, 0]), int(geom[i, 1]), frame[i, :3]) for i in keep]
 
     def _held_object(self) -> str | None:
         touching: dict[str, set[str]] = {}
@@ -303,24 +314,21 @@ class SimWorld:
     def _seated_holes(self, bd: _Board) -> set[tuple[int, ...]]:
         """Holes with a peg physically in them: the peg's axis inside the hole square, its bottom below
         half the board's depth."""
+        if len(self._peg_bodies) == 0:
+            return set()
         o = bd.spec
-        h = o.hole_size / 2
+        bottom = o.pose[2] + BOARD_BASE_M
         top = o.pose[2] + o.extents[2]
-        yaw = o.pose[3]
-        c, s = math.cos(yaw), math.sin(yaw)
-        filled = set()
-        for obj in self.objects.values():
-            if obj.kind != "peg" or obj.qpos_adr < 0:
-                continue
-            p = self.data.xpos[obj.body]
-            if p[2] > top - (top - o.pose[2] - BOARD_BASE_M) / 2:
-                continue
-            for idx, (hx, hy) in bd.holes.items():
-                dx, dy = p[0] - hx, p[1] - hy
-                lx, ly = c * dx + s * dy, -s * dx + c * dy
-                if abs(lx) < h and abs(ly) < h:
-                    filled.add(idx)
-        return filled
+        p = self.data.xpos[self._peg_bodies]
+        low = p[:, 2] < (top + bottom) / 2
+        if not low.any():
+            return set()
+        c, s = math.cos(o.pose[3]), math.sin(o.pose[3])
+        d = p[low, None, :2] - bd.hole_xy[None, :, :]  # (pegs, holes, 2)
+        lx = c * d[..., 0] + s * d[..., 1]
+        ly = -s * d[..., 0] + c * d[..., 1]
+        inside = (np.abs(lx) < o.hole_size / 2) & (np.abs(ly) < o.hole_size / 2)
+        return {bd.hole_index[j] for j in np.nonzero(inside.any(axis=0))[0]}
 
     def _peg_in(self, bd: _Board, idx: tuple[int, ...]) -> str | None:
         hx, hy = bd.holes[idx]
