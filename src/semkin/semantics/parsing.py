@@ -1,0 +1,60 @@
+"""Reading a model's answer: JSON or YAML, bare or inside a Markdown code fence."""
+
+from __future__ import annotations
+
+import json
+import re
+from typing import Any
+
+import yaml
+
+from semkin.core.errors import SemkinError
+
+_FENCE = re.compile(r"```[ \t]*([A-Za-z0-9_-]*)[ \t]*\n(.*?)(?:```|\Z)", re.S)
+_THINK = re.compile(r"<think>.*?</think>", re.S | re.I)
+
+
+class PayloadError(SemkinError):
+    """A model's output holds no JSON or YAML mapping."""
+
+
+def extract_payload(text: str) -> dict[str, Any]:
+    """The first mapping found in ``text``: a fenced block (```json / ```yaml / ```), the whole text as
+    JSON or YAML, or the outermost ``{...}`` span. Reasoning-model ``<think>`` blocks are skipped."""
+    if not isinstance(text, str):
+        raise PayloadError(f"expected text, got {type(text).__name__}")
+    body = _THINK.sub("", text).strip()
+    if not body:
+        raise PayloadError("the output is empty")
+    tried: list[str] = []
+    for m in _FENCE.finditer(body):
+        got = _load(m.group(2), tried)
+        if got is not None:
+            return got
+    got = _load(body, tried)
+    if got is not None:
+        return got
+    start, end = body.find("{"), body.rfind("}")
+    if 0 <= start < end:
+        got = _load(body[start:end + 1], tried)
+        if got is not None:
+            return got
+    detail = f" ({tried[-1]})" if tried else ""
+    raise PayloadError(f"no JSON or YAML mapping in the output{detail}; answer with one object, e.g. "
+                       '{"reasoning": "...", "status": "ok", "reason": "", "steps": [{"primitive": "home"}]}')
+
+
+def _load(text: str, tried: list[str]) -> dict[str, Any] | None:
+    text = text.strip()
+    if not text:
+        return None
+    try:
+        v = json.loads(text)
+    except json.JSONDecodeError as e:
+        tried.append(f"JSON: {e}")
+        try:
+            v = yaml.safe_load(text)
+        except yaml.YAMLError as e2:
+            tried.append(f"YAML: {str(e2).splitlines()[0]}")
+            return None
+    return v if isinstance(v, dict) else None

@@ -1,0 +1,477 @@
+"""Pegboard regions: which holes "the middle row", "the corners", "3 holes of the border clockwise" mean.
+
+Indices come from the hole marks (perception computed them: grid (row, col) from the image's
+top-left, circle (k,) clockwise from 12 o'clock); the words follow DESIGN.md:
+
+- rows: top / bottom / middle / first..last (counted from the top; "from the bottom" counts up),
+  ``row N`` is the index N as in the scene facts (row 0 = top); "the top two rows";
+- columns: left / right / middle / first..last (from the left), ``column N``;
+- halves: upper / lower / left / right half (an odd board's middle row or column is in neither);
+- diagonals: "the diagonal" is the main one (top-left to bottom-right), "the other / anti diagonal",
+  "both diagonals" (square boards only);
+- corners: "the corners", "the top left corner"; border / edge / perimeter; inner holes; the centre;
+- the holes adjacent to (4-neighbourhood; on a circle the two neighbours) the filled one / a region;
+- circles: "N o'clock", "every other hole", "top / bottom / left / right hole", halves by position;
+- "N holes" takes the first N in the order asked for: reading order (row by row from the top-left;
+  clockwise from 12 o'clock on a circle) unless "clockwise" / "counter-clockwise" (around the
+  board's centre, from 12 o'clock or "starting at N o'clock").
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from semkin.semantics.rules.lexicon import NUMBERS, ORDINALS
+from semkin.semantics.rules.refs import Refusal, describe_all
+from semkin.semantics.symbolic import SymbolicWorld, SymObject
+
+Atom = tuple  # ("row", k), ("col", k), ("half", side), ("diag", kind), ("corner", which), ...
+
+REGION_WORDS = re.compile(r"\b(rows?|columns?|cols?|half|halves|diagonals?|corners?|border|edges?|perimeter|rim|"
+                          r"outer|inner|interior|holes?|o'clock|clockwise|counterclockwise|centre hole|middle hole|"
+                          r"adjacent|neighbou?rs?|neighbou?ring|surrounding)\b")
+_ORD = "|".join(sorted(ORDINALS, key=len, reverse=True))
+_NUM = r"\d+|" + "|".join(k for k in NUMBERS if " " not in k)
+_FILLER = {"the", "of", "hole", "holes", "in", "on", "at", "all", "every", "each", "empty", "remaining", "free", "open",
+           "rest", "a", "an", "peg", "pegs", "with", "and", "board", "pegboard", "whole", "entire", "one", "ones",
+           "other", "that", "are", "is", "still", "spots", "positions", "places", "fill", "up", "into", "to", ","}
+
+
+@dataclass(frozen=True)
+class Region:
+    text: str
+    parts: tuple[tuple[Atom, ...], ...]  # a union of intersections
+    count: int | None = None
+    order: str = "reading"  # reading | clockwise | counterclockwise
+    start_clock: int | None = None  # o'clock the order starts from
+    indefinite: bool = False  # "a hole", "a corner": any one will do
+
+
+def is_region(text: str) -> bool:
+    return bool(REGION_WORDS.search(text))
+
+
+def _num(s: str) -> int:
+    return int(s) if s.isdigit() else NUMBERS[s]
+
+
+def parse_region(text: str) -> Region:
+    t = " " + " ".join(text.split()) + " "
+    count = None
+    m = re.search(rf"\b({_NUM})\s+(?:(?:more|empty|free|open|of the)\s+)?(?:holes?|pegs?|spots?)\b", t)
+    if m:
+        count = _num(m.group(1))
+        t = t[:m.start()] + " holes " + t[m.end():]
+    order = "reading"
+    if re.search(r"\bcounterclockwise\b", t):
+        order = "counterclockwise"
+    elif re.search(r"\bclockwise\b", t):
+        order = "clockwise"
+    t = re.sub(r"\b(?:in (?:a |the )?)?(?:counterclockwise|clockwise)(?: order| direction)?\b", " ", t)
+    start = None
+    m = re.search(r"\b(?:start(?:ing)?|beginning|going)\s+(?:at|from|with)\s+(?:the\s+)?(\d+) o'clock(?: hole)?", t) or \
+        re.search(r"\bfrom (\d+) o'clock\b", t)
+    if m:
+        start = int(m.group(1)) % 12
+        t = t[:m.start()] + t[m.end():]
+    elif re.search(r"\b(?:start(?:ing)?|beginning)\s+(?:at|from)\s+the top\b", t):
+        start = 0
+        t = re.sub(r"\b(?:start(?:ing)?|beginning)\s+(?:at|from)\s+the top( hole)?\b", " ", t)
+    indefinite = bool(re.match(r"\s*(?:a|an|any|one)\s", t))
+    parts = []
+    for p in re.split(r"\s*(?:,|\band\b|\bplus\b|\bas well as\b)\s*", t):
+        if p.strip():
+            parts.append(_atoms(p, text))
+    return Region(text=text.strip(), parts=tuple(parts), count=count, order=order, start_clock=start,
+                  indefinite=indefinite)
+
+
+_ATOMS: list[tuple[re.Pattern[str], object]] = []
+
+
+def _rx(pattern: str):  # noqa: ANN202
+    def deco(fn):  # noqa: ANN001, ANN202
+        _ATOMS.append((re.compile(pattern), fn))
+        return fn
+    return deco
+
+
+@_rx(rf"\b(top|bottom|first|last)\s+({_NUM})\s+rows\b")
+def _rows_n(m: re.Match[str]) -> Atom:
+    n = _num(m.group(2))
+    return ("rows", tuple(range(n)) if m.group(1) in ("top", "first") else tuple(-1 - i for i in range(n)))
+
+
+@_rx(rf"\b(left|right|first|last)\s+({_NUM})\s+columns\b")
+def _cols_n(m: re.Match[str]) -> Atom:
+    n = _num(m.group(2))
+    return ("cols", tuple(range(n)) if m.group(1) in ("left", "first") else tuple(-1 - i for i in range(n)))
+
+
+@_rx(rf"\b(top|bottom|middle|centre|central|{_ORD})\s+row(?:\s+from the (top|bottom))?\b")
+def _row(m: re.Match[str]) -> Atom:
+    return _line("row", m.group(1), m.group(2), ("top", "bottom"))
+
+
+@_rx(rf"\b(left|right|leftmost|rightmost|middle|centre|central|{_ORD})\s+col(?:umn)?(?:\s+from the (left|right))?\b")
+def _col(m: re.Match[str]) -> Atom:
+    return _line("col", m.group(1), m.group(2), ("left", "right"))
+
+
+def _line(kind: str, word: str, frm: str | None, ends: tuple[str, str]) -> Atom:
+    if word in ("middle", "centre", "central"):
+        return (kind, "mid")
+    if word in (ends[0], "leftmost") or word == ends[0]:
+        return (kind, 0)
+    if word in (ends[1], "rightmost"):
+        return (kind, -1)
+    k = ORDINALS[word]
+    if frm == ends[1]:
+        return (kind, -k if k > 0 else 0)
+    return (kind, k - 1 if k > 0 else -1)
+
+
+@_rx(r"\brow\s+(?:number\s+)?(\d+)\b")
+def _row_n(m: re.Match[str]) -> Atom:
+    return ("row_index", int(m.group(1)))
+
+
+@_rx(r"\bcol(?:umn)?\s+(?:number\s+)?(\d+)\b")
+def _col_n(m: re.Match[str]) -> Atom:
+    return ("col_index", int(m.group(1)))
+
+
+@_rx(r"\b(upper|top|lower|bottom|left|right)\s+half\b")
+def _half(m: re.Match[str]) -> Atom:
+    return ("half", {"upper": "top", "lower": "bottom"}.get(m.group(1), m.group(1)))
+
+
+@_rx(r"\b(?:both|the two|two|all)\s+diagonals\b|\bdiagonals\b")
+def _diags(m: re.Match[str]) -> Atom:
+    return ("diag", "both")
+
+
+@_rx(r"\b(?:anti|other|second|secondary|counter)[ -]?diagonal\b|\bdiagonal from (?:the )?top[ -]right(?: to (?:the )?bottom[ -]left)?"
+     r"|\bdiagonal from (?:the )?bottom[ -]left(?: to (?:the )?top[ -]right)?")
+def _anti(m: re.Match[str]) -> Atom:
+    return ("diag", "anti")
+
+
+@_rx(r"\b(?:main|leading|principal|first)\s+diagonal\b|\bdiagonal from (?:the )?top[ -]left(?: to (?:the )?bottom[ -]right)?"
+     r"|\bdiagonal from (?:the )?bottom[ -]right(?: to (?:the )?top[ -]left)?|\bdiagonal\b")
+def _main(m: re.Match[str]) -> Atom:
+    return ("diag", "main")
+
+
+@_rx(r"\b(top|upper|bottom|lower)[ -](left|right)(?:\s+corner)?\b|\b(left|right)[ -](top|bottom)(?:\s+corner)?\b")
+def _corner(m: re.Match[str]) -> Atom:
+    v = m.group(1) or m.group(4)
+    h = m.group(2) or m.group(3)
+    return ("corner", ("top" if v in ("top", "upper") else "bottom") + "_" + h)
+
+
+@_rx(r"\b(?:four\s+|all\s+|the\s+)?corners\b|\bcorner holes\b")
+def _corners(m: re.Match[str]) -> Atom:
+    return ("corner", "all")
+
+
+@_rx(r"\bcorner\b")
+def _corner_any(m: re.Match[str]) -> Atom:
+    return ("corner", "one")
+
+
+@_rx(r"\b(top|bottom|left|right)\s+edge\b")
+def _edge(m: re.Match[str]) -> Atom:
+    side = m.group(1)
+    return ("row", 0) if side == "top" else ("row", -1) if side == "bottom" else ("col", 0) if side == "left" else ("col", -1)
+
+
+@_rx(r"\b(?:border|perimeter|rim|frame|edges|edge|outer\s+(?:ring|holes|edge)|outside\s+holes|outer)\b")
+def _border(m: re.Match[str]) -> Atom:
+    return ("border",)
+
+
+@_rx(r"\b(?:inner|interior|inside)\b")
+def _inner(m: re.Match[str]) -> Atom:
+    return ("inner",)
+
+
+@_rx(r"\b(?:centre|middle|central)\s+hole\b|\bcentre of the (?:peg)?board\b|\bcentre\b")
+def _centre(m: re.Match[str]) -> Atom:
+    return ("centre",)
+
+
+@_rx(r"\b(\d+)\s+o'clock\b")
+def _clock(m: re.Match[str]) -> Atom:
+    return ("clock", int(m.group(1)) % 12)
+
+
+@_rx(r"\bevery\s+(?:other|second)(?:\s+hole)?\b|\balternate\b|\balternating\b")
+def _every_other(m: re.Match[str]) -> Atom:
+    return ("every_other",)
+
+
+@_rx(r"\b(top|bottom|leftmost|rightmost|left|right|topmost|bottommost)\s+hole\b")
+def _extreme(m: re.Match[str]) -> Atom:
+    return ("extreme", {"leftmost": "left", "rightmost": "right", "topmost": "top", "bottommost": "bottom"}.get(
+        m.group(1), m.group(1)))
+
+
+@_rx(r"\bhole\s+(?:number\s+|index\s+)?(\d+)\b")
+def _hole_index(m: re.Match[str]) -> Atom:
+    return ("index", int(m.group(1)))
+
+
+def _atoms(part: str, full: str) -> tuple[Atom, ...]:
+    p = " " + part + " "
+    m = re.search(r"\b(?:adjacent to|next to|around|neighbou?ring|surrounding|beside|bordering|touching|near)\s+(.*)$|"
+                  r"\bneighbou?rs of\s+(.*)$", p)
+    if m:
+        inner_text = m.group(1) or m.group(2)
+        p = p[:m.start()]
+        inner = _atoms_plain(inner_text, full, allow_filled=True)
+        return (*_atoms_plain(p, full), ("adjacent", inner, _plural_ref(inner_text)))
+    return _atoms_plain(p, full)
+
+
+def _plural_ref(text: str) -> bool:
+    return bool(re.search(r"\b(?:ones|holes|pegs|filled ones)\b", text)) and not re.search(r"\bone\b", text)
+
+
+def _atoms_plain(part: str, full: str, allow_filled: bool = False) -> tuple[Atom, ...]:
+    p = " " + part + " "
+    out: list[Atom] = []
+    for rx, fn in _ATOMS:
+        while True:
+            m = rx.search(p)
+            if not m:
+                break
+            out.append(fn(m))  # type: ignore[operator]
+            p = p[:m.start()] + " " + p[m.end():]
+    if allow_filled and re.search(r"\b(?:filled|occupied|full)\b|\bpegs?\b", p):
+        out.append(("filled",))
+        p = re.sub(r"\b(?:filled|occupied|full)\b", " ", p)
+    left = [w for w in p.split() if w not in _FILLER]
+    if left:
+        raise Refusal("infeasible", f"I do not understand {' '.join(left)!r} in the pegboard region {full.strip()!r}; "
+                      "regions: rows, columns, halves, diagonals, corners, border, centre, holes adjacent to ..., "
+                      "N o'clock, every other hole")
+    return tuple(out)
+
+
+# --- evaluation on one board --------------------------------------------------------------------------
+GRID_ONLY = {"row", "rows", "col", "cols", "row_index", "col_index", "diag", "corner", "inner", "centre"}
+CIRCLE_ONLY = {"clock", "every_other", "index"}
+
+
+def needs(region: Region) -> str | None:
+    """'grid' or 'circle' when the region only makes sense on that kind of board."""
+    kinds = {a[0] for part in region.parts for a in part}
+    kinds |= {b[0] for part in region.parts for a in part if a[0] == "adjacent" for b in a[1]}
+    if kinds & GRID_ONLY:
+        return "grid"
+    if kinds & CIRCLE_ONLY:
+        return "circle"
+    return None
+
+
+def board_kind(world: SymbolicWorld, board: SymObject) -> str:
+    lay = board.layout or {}
+    if lay.get("type") in ("grid", "circle"):
+        return str(lay["type"])
+    holes = holes_of(world, board)
+    return "circle" if holes and len(holes[0].index or ()) == 1 else "grid"
+
+
+def holes_of(world: SymbolicWorld, board: SymObject) -> list[SymObject]:
+    return sorted((o for o in world.objects.values() if o.shape == "hole" and o.board == board.id),
+                  key=lambda o: tuple(o.index or ()))
+
+
+def _dims(holes: Sequence[SymObject]) -> tuple[int, int]:
+    return max(h.index[0] for h in holes) + 1, max(h.index[1] for h in holes) + 1  # type: ignore[index]
+
+
+def select_holes(world: SymbolicWorld, board: SymObject, region: Region) -> list[SymObject]:
+    """The holes of ``board`` in ``region``, in the order asked for (filled ones included)."""
+    holes = holes_of(world, board)
+    if not holes:
+        raise Refusal("infeasible", f"board {board.id} has no hole marks")
+    kind = board_kind(world, board)
+    chosen: set[int] = set()
+    for part in region.parts:
+        s = {h.id for h in holes}
+        for atom in part:
+            s &= _eval(atom, world, board, holes, kind, region)
+        chosen |= s
+    if not region.parts:
+        chosen = {h.id for h in holes}
+    picked = [h for h in holes if h.id in chosen]
+    return _ordered(picked, board, holes, kind, region)
+
+
+def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObject], kind: str,
+          region: Region) -> set[int]:
+    k = atom[0]
+    where = f"board {board.id}"
+    if kind == "circle" and k in GRID_ONLY:
+        what = {"row": "rows", "rows": "rows", "row_index": "rows", "col": "columns", "cols": "columns",
+                "col_index": "columns", "diag": "diagonals", "corner": "corners", "inner": "inner holes",
+                "centre": "centre hole"}[k]
+        raise Refusal("infeasible", f"{where} is a circle of {len(holes)} holes: it has no {what}")
+    if kind == "grid" and k in CIRCLE_ONLY:
+        raise Refusal("infeasible", f"{where} is a grid: '{region.text}' needs a circular board")
+    if k == "adjacent":
+        base = set()
+        for a in atom[1] or (("filled",),):
+            base |= _eval(a, world, board, holes, kind, region) if a[0] != "filled" else set()
+        filled = [h for h in holes if h.filled]
+        if any(a[0] == "filled" for a in atom[1]) or not atom[1]:
+            if not filled:
+                raise Refusal("infeasible", f"{where} has no filled hole to be adjacent to")
+            if len(filled) > 1 and not atom[2]:
+                raise Refusal("clarify", f"{where} has {len(filled)} filled holes: adjacent to which? "
+                              f"{describe_all(filled)}", [h.id for h in filled])
+            base |= {h.id for h in filled}
+        return _neighbours(base, holes, kind) - base
+    if k == "filled":
+        return {h.id for h in holes if h.filled}
+    if kind == "circle":
+        return _eval_circle(atom, board, holes, where)
+    R, C = _dims(holes)
+    idx = {h.id: h.index for h in holes}
+
+    def where_rc(pred) -> set[int]:  # noqa: ANN001
+        return {i for i, (r, c) in idx.items() if pred(r, c)}  # type: ignore[misc]
+
+    if k in ("row", "col", "rows", "cols", "row_index", "col_index"):
+        n = R if k.startswith("row") else C
+        name = "rows" if k.startswith("row") else "columns"
+        if k in ("rows", "cols"):
+            if len(atom[1]) > n:
+                raise Refusal("infeasible", f"{where} has {n} {name}, not {len(atom[1])}")
+            ks = {v % n for v in atom[1]}
+        elif atom[1] == "mid":
+            if n % 2 == 0:
+                raise Refusal("clarify", f"{where} has {n} {name}: no single middle one (the middle two are "
+                              f"{name[:-1]}s {n // 2 - 1} and {n // 2}, counting from 0)")
+            ks = {n // 2}
+        else:
+            v = int(atom[1])
+            if k.endswith("index"):
+                if not 0 <= v < n:
+                    raise Refusal("infeasible", f"{name[:-1]} {v} does not exist: {where} has {n} {name} (0..{n - 1})")
+            elif not -n <= v < n:
+                raise Refusal("infeasible", f"{where} has only {n} {name}")
+            ks = {v % n}
+        j = 0 if k.startswith("row") else 1
+        return {i for i, rc in idx.items() if rc[j] in ks}  # type: ignore[index]
+    if k == "half":
+        side = atom[1]
+        if side == "top":
+            return where_rc(lambda r, c: r < R // 2)
+        if side == "bottom":
+            return where_rc(lambda r, c: r >= R - R // 2)
+        if side == "left":
+            return where_rc(lambda r, c: c < C // 2)
+        return where_rc(lambda r, c: c >= C - C // 2)
+    if k == "diag":
+        if R != C:
+            raise Refusal("infeasible", f"{where} is {R}x{C}, not square: it has no diagonal")
+        main = where_rc(lambda r, c: r == c)
+        anti = where_rc(lambda r, c: r + c == C - 1)
+        return main if atom[1] == "main" else anti if atom[1] == "anti" else main | anti
+    if k == "corner":
+        corners = {"top_left": (0, 0), "top_right": (0, C - 1), "bottom_left": (R - 1, 0), "bottom_right": (R - 1, C - 1)}
+        if atom[1] == "all":
+            return where_rc(lambda r, c: (r, c) in corners.values())
+        if atom[1] == "one":
+            if region.indefinite or region.count:
+                return where_rc(lambda r, c: (r, c) in corners.values())
+            ids = sorted(where_rc(lambda r, c: (r, c) in corners.values()))
+            raise Refusal("clarify", f"which corner of {where}? top left, top right, bottom left or bottom right", ids)
+        return where_rc(lambda r, c: (r, c) == corners[atom[1]])
+    if k == "border":
+        return where_rc(lambda r, c: r in (0, R - 1) or c in (0, C - 1))
+    if k == "inner":
+        return where_rc(lambda r, c: 0 < r < R - 1 and 0 < c < C - 1)
+    if k == "centre":
+        if R % 2 == 0 or C % 2 == 0:
+            mids = where_rc(lambda r, c: r in {(R - 1) // 2, R // 2} and c in {(C - 1) // 2, C // 2})
+            raise Refusal("clarify", f"{where} is {R}x{C}: no single centre hole; the central ones are "
+                          f"{describe_all([h for h in holes if h.id in mids])}", sorted(mids))
+        return where_rc(lambda r, c: (r, c) == (R // 2, C // 2))
+    if k == "extreme":
+        return _extreme_hole(atom[1], board, holes, where)
+    raise Refusal("infeasible", f"region {atom!r} is not known")  # pragma: no cover
+
+
+def _eval_circle(atom: Atom, board: SymObject, holes: list[SymObject], where: str) -> set[int]:
+    n = len(holes)
+    by_k = {h.index[0]: h.id for h in holes}  # type: ignore[index]
+    k = atom[0]
+    if k == "clock":
+        pos = atom[1] * n / 12
+        if abs(pos - round(pos)) > 1e-9:
+            raise Refusal("infeasible", f"{where} has {n} holes: none at {atom[1] or 12} o'clock")
+        return {by_k[int(round(pos)) % n]}
+    if k == "index":
+        if not 0 <= atom[1] < n:
+            raise Refusal("infeasible", f"hole {atom[1]} does not exist: {where} has holes 0..{n - 1}")
+        return {by_k[atom[1]]}
+    if k == "every_other":
+        return {by_k[i] for i in range(0, n, 2)}
+    if k == "border":
+        return set(by_k.values())
+    if k == "half":
+        axis, sign = {"top": (0, 1), "bottom": (0, -1), "left": (1, 1), "right": (1, -1)}[atom[1]]
+        return {h.id for h in holes if sign * (h.position[axis] - board.position[axis]) > 1e-4}
+    if k == "extreme":
+        return _extreme_hole(atom[1], board, holes, where)
+    raise Refusal("infeasible", f"region {atom!r} is not known")  # pragma: no cover
+
+
+def _extreme_hole(side: str, board: SymObject, holes: list[SymObject], where: str) -> set[int]:
+    axis, sign = {"top": (0, 1), "bottom": (0, -1), "left": (1, 1), "right": (1, -1)}[side]
+    vals = [sign * h.position[axis] for h in holes]
+    best = max(vals)
+    tied = [h for h, v in zip(holes, vals, strict=True) if best - v < 0.005]
+    if len(tied) > 1:
+        raise Refusal("clarify", f"{len(tied)} holes of {where} are at the {side}: {describe_all(tied)}",
+                      [h.id for h in tied])
+    return {tied[0].id}
+
+
+def _neighbours(base: set[int], holes: list[SymObject], kind: str) -> set[int]:
+    by_id = {h.id: h for h in holes}
+    if kind == "circle":
+        n = len(holes)
+        by_k = {h.index[0]: h.id for h in holes}  # type: ignore[index]
+        return {by_k[(by_id[i].index[0] + d) % n] for i in base for d in (-1, 1)}  # type: ignore[index]
+    cells = {tuple(by_id[i].index or ()) for i in base}
+    return {h.id for h in holes if any(abs(h.index[0] - r) + abs(h.index[1] - c) == 1 for r, c in cells)}  # type: ignore[index]
+
+
+def clockwise_angle(h: SymObject, board: SymObject, start_clock: int = 0) -> float:
+    """Angle of a hole around the board centre, clockwise (seen from above) from ``start_clock`` o'clock."""
+    dx, dy = h.position[0] - board.position[0], h.position[1] - board.position[1]
+    a = math.atan2(-dy, dx) - 2 * math.pi * start_clock / 12
+    return a % (2 * math.pi)
+
+
+def _ordered(picked: list[SymObject], board: SymObject, holes: list[SymObject], kind: str,
+             region: Region) -> list[SymObject]:
+    start = region.start_clock or 0
+    if region.order == "reading" and kind == "grid":
+        return sorted(picked, key=lambda h: tuple(h.index or ()))
+
+    def ang(h: SymObject) -> tuple[float, float]:
+        a = round(clockwise_angle(h, board, start), 6)
+        if region.order == "counterclockwise":
+            a = (2 * math.pi - a) % (2 * math.pi)
+        return (a, float((h.position[0] - board.position[0]) ** 2 + (h.position[1] - board.position[1]) ** 2))
+
+    return sorted(picked, key=ang)

@@ -1,0 +1,467 @@
+"""The built-in router: deterministic rules, no model.
+
+A command is split into clauses (";", ".", "then", "after that", "first ... finally", commas and
+"and" before a verb); each clause is one of
+
+- home: "start from home", "go (back) home", "return to the home position", "home";
+- press: press / hit / tap / push the X [twice | N times];
+- push: push / slide / shove / nudge / shift / move X left | right | forward | back [by] N cm|mm|m;
+- pick and place: pick / grab / take X, then put / place / drop / move / insert it on | onto | in |
+  into Y (or in one clause: put X on Y; "it" refers to the last object named);
+- pegboard: fill REGION [with PEGS], or put / insert PEGS in REGION; loose pegs are assigned to
+  the holes (the nearest overall), the holes taken in the order asked for.
+
+Noun phrases are resolved by :mod:`semkin.semantics.rules.refs`, pegboard regions by
+:mod:`semkin.semantics.rules.pegboard`. The router keeps a symbolic copy of the scene while it
+reads, so "then fill the top row" sees the pegs already used and the holes already filled.
+"""
+
+from __future__ import annotations
+
+import logging
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from semkin.perception.types import PerceivedScene
+from semkin.semantics.instance import Step, TaskInstance
+from semkin.semantics.rules.lexicon import DIRECTION_WORDS, VERBS
+from semkin.semantics.rules.pegboard import (
+    Region,
+    board_kind,
+    is_region,
+    needs,
+    parse_region,
+    select_holes,
+)
+from semkin.semantics.rules.refs import NounPhrase, Refusal, Resolver, describe, describe_all, parse_np
+from semkin.semantics.schema import InstanceSchema
+from semkin.semantics.symbolic import SymbolicWorld, SymObject
+from semkin.tasks.library import Template, load_library
+
+log = logging.getLogger(__name__)
+
+_NUMBER_WORDS = {"one": "1", "two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7", "eight": "8",
+                 "nine": "9", "ten": "10", "eleven": "11", "twelve": "12", "fifteen": "15", "twenty": "20",
+                 "twenty five": "25", "twenty-five": "25", "thirty": "30", "half a": "0.5"}
+_REWRITES: list[tuple[str, str]] = [
+    (r"[’‘`]", "'"), (r"[\"“”]", " "), (r"\bo ?'? ?clock\b", "o'clock"),
+    (r"\b(?:counter|anti)[- ]?clockwise\b", "counterclockwise"), (r"\bclock-wise\b", "clockwise"),
+    (r"\bcent(?:er|re)\b", "centre"), (r"\bcenter\b", "centre"), (r"\bpeg[- ]board\b", "pegboard"),
+    (r"\bpush[- ]button\b", "button"), (r"\bneighbor", "neighbour"),
+    (r"\b(pick|lift|scoop|grab) up\b", r"\1"), (r"\b(put|set|place|lay) (it |them )?down\b", r"\1 \2"),
+    (r"\bdrop off\b", "drop"), (r"\bon top of\b", "onto"), (r"\bin to\b", "into"), (r"\binside of\b", "into"),
+    (r"\bto the (left|right) of\b", r"\1 of"), (r"\bleft-?most\b", "leftmost"), (r"\bright-?most\b", "rightmost"),
+    (r"\bcentimet(?:er|re)s?\b|\bcms\b", "cm"), (r"\bmillimet(?:er|re)s?\b", "mm"), (r"\bmet(?:er|re)s?\b", "m"),
+    (r"(\d)\s*(cm|mm|m)\b", r"\1 \2"), (r"\b(\d+),(\d+)\b", r"\1.\2"),
+    (r"\b(please|kindly|carefully|gently|slowly|quickly)\b", " "), (r"\b(?:up|down) to\b", "to"),
+]
+_SEQ = re.compile(r"\s*(?:;|\.(?!\d)|!|\?|,?\s*\band then\b|,?\s*\bthen\b|,?\s*\bafter that\b|,?\s*\bafterwards\b|"
+                  r",?\s*\bnext,|,?\s*\bfinally\b|,?\s*\blastly\b|,?\s*\bat the end\b,?|^\s*first\b,?|,\s*first\b,?|"
+                  r"^\s*to (?:begin|start)(?: with)?\b,?|,?\s*\band finally\b)\s*")
+_LEAD = re.compile(r"^(?:and|also|now|then|next|first|finally|lastly|ok|okay|robot|can you|could you|would you|"
+                   r"will you|i want you to|i'd like you to|i would like you to|you should|go ahead and|try to|"
+                   r"make sure to|you need to|now,)\b[\s,]*")
+_HOME = re.compile(r"(?:(?:start|begin|go|return|move|come|head|get|finish|end|stay|be|drive|travel|go back|come back|"
+                   r"move back|get back|head back)\s+)?(?:(?:back|out)\s+)?(?:(?:from|at|to|in|into|towards?)\s+)?"
+                   r"(?:the\s+|your\s+|its\s+)?(?:home|homing|start|starting|initial|rest)"
+                   r"(?:\s+(?:position|pose|configuration|state))?(?:\s+again)?|home the (?:robot|arm)|go back|return")
+_DIST = re.compile(r"\s*\b(?:by|for|about|around|roughly|approximately|some|exactly)?\s*(\d+(?:\.\d+)?)\s*(cm|mm|m)\b")
+_DIR = re.compile(r"\s*\b(?:to(?:wards?)?\s+)?(?:the\s+)?(left|right|forwards?|ahead|backwards?|back|upwards?|up|downwards?|"
+                  r"down|away(?:\s+from\s+(?:the robot|me|you|the base))?|towards?\s+(?:the robot|me|you|the base))"
+                  r"(?:\s+(?:hand side|side|direction|way))?\b")
+_TIMES = re.compile(r"\s*\b(?:(once)|(twice)|(thrice)|(\d+)\s+times)\b")
+_PLACE_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over)\b")
+_PROTECT = re.compile(r"\b(?:on|at|in|to) the (?:far |very )?(?:left|right|top|bottom|middle|centre)(?: side)?\b(?! of)|"
+                      r"\b(?:closest|nearest|closer|nearer|next|close|near) to\b|\bfrom the\b|"
+                      r"\b(?:that is|which is|that's|sitting|lying|resting|standing) (?:on|in|inside)\b|\bleft of\b|\bright of\b|"
+                      r"\b(?:in|to) (?:the )?front of\b")
+_WITH = re.compile(r"\s+\bwith\s+(.+)$")
+
+
+@dataclass(frozen=True)
+class _Clause:
+    text: str
+    verb: str | None  # verb class
+    verb_word: str | None
+
+
+class RulesRouter:
+    """Deterministic command interpreter over the scene's marks. ``route`` never guesses: it answers
+    ``clarify`` (with candidate marks) or ``infeasible`` (with the reason) instead."""
+
+    name = "rules"
+
+    def __init__(self, library: Mapping[str, Template] | None = None) -> None:
+        self.library = dict(load_library() if library is None else library)
+
+    def route(self, command: str, scene: PerceivedScene) -> TaskInstance:
+        schema = InstanceSchema(scene, self.library)
+        run = _Run(SymbolicWorld.from_scene(scene), schema)
+        try:
+            steps = run.command(command)
+        except Refusal as r:
+            log.info("rules router: %s: %s", r.status, r.reason)
+            return TaskInstance(status=r.status, reason=r.reason, reasoning=run.reasoning(),  # type: ignore[arg-type]
+                                candidates=list(r.candidates))
+        inst = TaskInstance(status="ok", steps=steps, reasoning=run.reasoning())
+        # Held to the same schema as a model's answer.
+        return schema.validate(inst)
+
+
+def normalise(text: str) -> str:
+    t = " " + text.lower().strip() + " "
+    for a, b in _REWRITES:
+        t = re.sub(a, b, t)
+    for w, d in sorted(_NUMBER_WORDS.items(), key=lambda kv: -len(kv[0])):
+        t = re.sub(rf"\b{w}\s+(cm|mm|m)\b", rf"{d} \1", t)
+    return " ".join(t.split())
+
+
+def split_clauses(text: str) -> list[str]:
+    out: list[str] = []
+    verbs = "|".join(sorted(VERBS, key=len, reverse=True))
+    before_verb = re.compile(rf"\s*(?:,\s*(?:and\s+)?|\band\s+)(?=(?:{verbs}|go|return|come|head|finish|end|start|begin|home)\b)")
+    for chunk in _SEQ.split(text):
+        if not chunk or not chunk.strip(" ,"):
+            continue
+        for c in before_verb.split(chunk):
+            c = c.strip(" ,")
+            while True:
+                c2 = _LEAD.sub("", c).strip(" ,")
+                if c2 == c:
+                    break
+                c = c2
+            if c:
+                out.append(c)
+    return out
+
+
+class _Run:
+    def __init__(self, world: SymbolicWorld, schema: InstanceSchema) -> None:
+        self.world = world
+        self.schema = schema
+        self.lib = schema.library
+        self.ref = Resolver(world)
+        self.pending: list[SymObject] = []
+        self.steps: list[Step] = []
+
+    def reasoning(self) -> str:
+        lines = list(self.ref.notes)
+        if self.steps:
+            lines.append("steps: " + ", ".join(str(s) for s in self.steps))
+        return "; ".join(lines)
+
+    # --- the command --------------------------------------------------------------------------
+    def command(self, text: str) -> list[Step]:
+        norm = normalise(text)
+        clauses = split_clauses(norm)
+        if not clauses:
+            raise Refusal("clarify", "the command is empty: say what to do")
+        prev: _Clause | None = None
+        for c in clauses:
+            cl = self._classify(c, prev)
+            new = self._clause(cl)
+            self._commit(new)
+            prev = cl
+        if self.pending:
+            raise Refusal("clarify", f"where should {describe_all(self.pending)} go? The library picks and places in one "
+                          "primitive: say 'pick X and put it on Y'", [o.id for o in self.pending])
+        if not self.steps:
+            raise Refusal("clarify", f"{text!r} asks for nothing the robot can do")
+        return self.steps
+
+    def _commit(self, steps: list[Step]) -> None:
+        if not steps:
+            return
+        self.world = self.world.apply(steps)
+        # The resolver sees the world after the steps (filled holes, moved objects), same objects by id.
+        self.ref.world = self.world
+        self.ref.last = [self.world.objects[o.id] for o in self.ref.last if o.id in self.world.objects]
+        self.steps.extend(steps)
+
+    def _classify(self, c: str, prev: _Clause | None) -> _Clause:
+        if _HOME.fullmatch(c):
+            return _Clause(c, "home", None)
+        w = c.split()[0]
+        if w in VERBS:
+            return _Clause(c, VERBS[w], w)
+        if prev is not None and prev.verb not in (None, "home") and prev.verb_word:
+            # Ellipsis: "press the red button, the blue one" -> "press the blue one".
+            return _Clause(prev.verb_word + " " + c, prev.verb, prev.verb_word)
+        known = "go home, press X, pick X and put it on Y, push X left N cm, fill the top row (with pegs)"
+        raise Refusal("infeasible", f"no primitive does {c!r}; I can: {known}")
+
+    def _clause(self, cl: _Clause) -> list[Step]:
+        if cl.verb == "home":
+            self._need("home")
+            self.ref.notes.append(f"{cl.text!r} -> home")
+            return [Step(primitive="home")]
+        rest = cl.text[len(cl.verb_word or ""):].strip()
+        if self.pending and cl.verb not in ("place", "move"):
+            raise Refusal("clarify", f"where should {describe_all(self.pending)} go before {cl.text!r}?",
+                          [o.id for o in self.pending])
+        if cl.verb == "press":
+            return self._press(rest, cl.text)
+        if cl.verb in ("push", "move"):
+            got = self._motion(rest)
+            if got is not None:
+                return self._push(*got, cl.text)
+            if _split_place(rest, cl.verb_word or "")[2] is not None or (cl.verb == "move" and self.pending):
+                return self._place(rest, cl)
+            if cl.verb == "move":
+                raise Refusal("clarify", f"{cl.text!r}: move it where? (onto an object, or left/right/forward/back N cm)")
+            return self._push_without_direction(rest, cl.text)
+        if cl.verb == "pick":
+            if _split_place(rest, cl.verb_word or "")[2] is not None:
+                return self._place(rest, cl)
+            np_ = parse_np(rest)
+            objs = self._objects(np_, "pick_and_place", "pick_frame", "to pick")
+            self.pending = objs
+            self.ref.last = objs
+            return []
+        if cl.verb == "place":
+            return self._place(rest, cl)
+        if cl.verb == "fill":
+            m = _WITH.search(rest)
+            pegs = parse_np(m.group(1)) if m else None
+            region_text = rest[:m.start()] if m else rest
+            return self._fill(pegs, region_text)
+        raise Refusal("infeasible", f"no primitive does {cl.text!r}")  # pragma: no cover
+
+    def _need(self, primitive: str) -> Template:
+        if primitive not in self.lib:
+            raise Refusal("infeasible", f"the template library has no {primitive!r} primitive; primitives: "
+                          f"{', '.join(self.lib)}")
+        return self.lib[primitive]
+
+    def _objects(self, np_: NounPhrase, primitive: str, slot: str, role: str, prep: str | None = None,
+                 exclude: tuple[int, ...] = ()) -> list[SymObject]:
+        t = self._need(primitive)
+        return self.ref.resolve(np_, shapes=t.slots[slot].shapes, role=f"{primitive}.{slot} ({role})", prep=prep,
+                                exclude=exclude)
+
+    # --- press and push -----------------------------------------------------------------------
+    def _press(self, rest: str, text: str) -> list[Step]:
+        times = 1
+        m = _TIMES.search(rest)
+        if m:
+            times = 1 if m.group(1) else 2 if m.group(2) else 3 if m.group(3) else int(m.group(4))
+            rest = (rest[:m.start()] + rest[m.end():]).strip()
+        if times < 1:
+            raise Refusal("infeasible", f"{text!r}: cannot press {times} times")
+        buttons = self._objects(parse_np(rest), "button_press", "press", "to press")
+        self.ref.last = buttons
+        return [Step(primitive="button_press", slots={"press": b.id}) for b in buttons for _ in range(times)]
+
+    def _motion(self, rest: str) -> tuple[str, str | None, float | None] | None:
+        """(object text, direction, distance m) when ``rest`` names a direction."""
+        dist = None
+        m = _DIST.search(rest)
+        if m:
+            v = float(m.group(1))
+            dist = v / 100 if m.group(2) == "cm" else v / 1000 if m.group(2) == "mm" else v
+            rest = (rest[:m.start()] + " " + rest[m.end():]).strip()
+        found = list(_DIR.finditer(rest))
+        if not found:
+            if dist is not None:
+                raise Refusal("clarify", f"push {rest!r} {dist * 100:g} cm in which direction? (left, right, forward, back)")
+            return None
+        d = found[-1]
+        word = d.group(1).split()[0]
+        direction = "back" if word.startswith("toward") else DIRECTION_WORDS[word]
+        obj = (rest[:d.start()] + " " + rest[d.end():]).strip()
+        return obj, direction, dist
+
+    def _push(self, obj_text: str, direction: str | None, dist: float | None, text: str) -> list[Step]:
+        t = self._need("push")
+        np_ = parse_np(obj_text)
+        objs = self._objects(np_, "push", "object", "to push")
+        self.ref.last = objs
+        if dist is None:
+            raise Refusal("clarify", f"{text!r}: how far? (e.g. '{direction} 5 cm')", [o.id for o in objs])
+        s = t.slots["distance"]
+        if (s.min is not None and dist < s.min) or (s.max is not None and dist > s.max):
+            raise Refusal("infeasible", f"{text!r}: {dist:g} m is outside push's range [{s.min:g}, {s.max:g}] m")
+        return [Step(primitive="push", slots={"object": o.id, "direction": direction or "", "distance": dist}) for o in objs]
+
+    def _push_without_direction(self, rest: str, text: str) -> list[Step]:
+        np_ = parse_np(rest)
+        objs = self.ref.resolve(np_, shapes=None, role="to push")
+        if all(o.shape == "button" for o in objs):
+            self.ref.notes.append(f"{text!r}: push a button = press it")
+            self.ref.last = objs
+            return [Step(primitive="button_press", slots={"press": o.id}) for o in objs]
+        raise Refusal("clarify", f"{text!r}: push {describe_all(objs)} which way and how far? (e.g. 'left 5 cm')",
+                      [o.id for o in objs])
+
+    # --- pick and place -----------------------------------------------------------------------
+    def _place(self, rest: str, cl: _Clause) -> list[Step]:
+        obj_text, prep, target = _split_place(rest, cl.verb_word or "")
+        if target is None:
+            if not obj_text and self.pending:
+                raise Refusal("clarify", f"where should {describe_all(self.pending)} go?", [o.id for o in self.pending])
+            raise Refusal("clarify", f"{cl.text!r}: put it where? (on / in / into something)")
+        np_obj = parse_np(obj_text) if obj_text else None
+        if np_obj is None or np_obj.pronoun:
+            if self.pending:
+                objs = self.pending
+            elif np_obj is not None:
+                objs = self._objects(np_obj, "pick_and_place", "pick_frame", "to pick")
+            else:
+                raise Refusal("clarify", f"{cl.text!r}: put what? say which object")
+        else:
+            objs = None
+        if is_region(target) and not re.fullmatch(r"(?:the |a |an )?(?:\w+ )?(?:mark|#)\s*\d+", target):
+            if objs is not None:
+                pegs_np: NounPhrase | list[SymObject] | None = objs
+            else:
+                pegs_np = np_obj
+            self.pending = []
+            return self._fill(pegs_np, target)
+        if objs is None:
+            assert np_obj is not None
+            objs = self._objects(np_obj, "pick_and_place", "pick_frame", "to pick")
+        self.pending = []
+        np_t = parse_np(target)
+        if np_t.many:
+            raise Refusal("clarify", f"{target!r}: put {describe_all(objs)} on one place, not several")
+        (dest,) = self._objects(np_t, "pick_and_place", "place_frame", "the place to put it", prep=prep,
+                                exclude=tuple(o.id for o in objs))
+        self.ref.last = objs
+        steps = []
+        for o in objs:
+            if o.id == dest.id:
+                raise Refusal("infeasible", f"cannot put {describe(o)} on itself")
+            steps.append(Step(primitive="pick_and_place", slots={"pick_frame": o.id, "place_frame": dest.id}))
+        if dest.shape == "hole" and len(objs) > 1:
+            raise Refusal("infeasible", f"{describe(dest)} takes one peg, not {len(objs)}")
+        return steps
+
+    # --- pegboards ----------------------------------------------------------------------------
+    def _fill(self, pegs: NounPhrase | list[SymObject] | None, region_text: str) -> list[Step]:
+        self._need("pick_and_place")
+        region_text, board_np = _board_phrase(region_text)
+        region = parse_region(region_text)
+        board = self._board(region, board_np)
+        targets = select_holes(self.world, board, region)
+        where = f"{region.text or 'the board'} of board {board.id}"
+        if not targets:
+            raise Refusal("infeasible", f"{where} has no holes")
+        empty = [h for h in targets if not h.filled]
+        if not empty:
+            raise Refusal("infeasible", f"{where}: {'the hole is' if len(targets) == 1 else f'all {len(targets)} holes are'} "
+                          f"already filled ({describe_all(targets)})")
+        singular_definite = bool(re.search(r"\bthe\b(?:\s+\w+)*\s+hole\b(?!s)", " " + region_text + " ")) and \
+            not region.count
+        loose = [self.world.objects[i] for i in self.world.loose_pegs()]
+        explicit: list[SymObject] | None = None
+        want = None
+        if isinstance(pegs, list):
+            explicit = pegs
+        elif pegs is not None:
+            generic = not (pegs.ids or pegs.pronoun or pegs.parts or pegs.size or pegs.position or pegs.near
+                           or pegs.side_of or pegs.middle) and (pegs.plural or pegs.quant or pegs.count)
+            if generic and pegs.noun in (None, "peg", "pin", "dowel", "one", "thing", "object"):
+                pool = [p for p in loose if not pegs.colors or p.color in pegs.colors]
+                if pegs.colors and not pool:
+                    raise Refusal("infeasible", f"there are no loose {' or '.join(pegs.colors)} pegs; loose pegs: "
+                                  f"{describe_all(loose) or 'none'}")
+                loose = pool
+                want = pegs.count if pegs.count else (1 if pegs.quant == "any" else None)
+                if pegs.quant == "all" or (pegs.colors and pegs.plural and not pegs.count):
+                    want = len(pool)
+                self.ref.notes.append(f"{pegs.text!r} -> loose pegs {describe_all(pool)}")
+            else:
+                explicit = self.ref.resolve(pegs, shapes=("peg",), role="pegs for the holes")
+        if explicit is not None:
+            bad = [o for o in explicit if o.shape != "peg"]
+            if bad:
+                raise Refusal("infeasible", f"only pegs go into holes, not {describe_all(bad)}")
+            loose = explicit
+            want = len(explicit)
+        if region.count is not None:
+            if want is not None and want != region.count:
+                raise Refusal("clarify", f"{region.count} holes but {want} pegs: which?")
+            want = region.count
+        if want is None:
+            if singular_definite:
+                if len(empty) > 1:
+                    raise Refusal("clarify", f"{where}: which hole? {len(empty)} empty ones fit: {describe_all(empty)}",
+                                  [h.id for h in empty])
+                want = 1
+            elif region.indefinite:
+                want = 1
+            else:
+                want = len(empty)
+        if want > len(empty):
+            raise Refusal("infeasible", f"{where}: {want} pegs asked, but only {len(empty)} empty holes "
+                          f"({describe_all(empty)}); filled: {describe_all([h for h in targets if h.filled]) or 'none'}")
+        if want > len(loose):
+            raise Refusal("infeasible", f"{where}: needs {want} pegs, only {len(loose)} loose pegs"
+                          + (f" ({describe_all(loose)})" if loose else ""))
+        holes = empty[:want]
+        if want < len(empty):
+            self.ref.notes.append(f"{where}: {want} of {len(empty)} empty holes, taking the first in "
+                                  f"{region.order} order")
+        if len(targets) > len(empty):
+            self.ref.notes.append(f"{where}: already filled {describe_all([h for h in targets if h.filled])}")
+        assign = _assign(loose, holes)
+        self.ref.notes.append(f"{where} -> holes {describe_all(holes)}; pegs " +
+                              ", ".join(f"{p.id}->{h.id}" for p, h in assign))
+        self.ref.last = [p for p, _ in assign]
+        return [Step(primitive="pick_and_place", slots={"pick_frame": p.id, "place_frame": h.id}) for p, h in assign]
+
+    def _board(self, region: Region, board_np: NounPhrase | None) -> SymObject:
+        boards = [o for o in self.world.objects.values() if o.shape == "board"]
+        if board_np is not None:
+            (b,) = self.ref.resolve(board_np, shapes=("board",), role="the pegboard")
+            return b
+        if not boards:
+            raise Refusal("infeasible", "there is no pegboard in the scene")
+        need = needs(region)
+        fit = [b for b in boards if need is None or board_kind(self.world, b) == need]
+        if len(fit) == 1:
+            return fit[0]
+        if not fit:
+            if len(boards) == 1:
+                return boards[0]  # select_holes explains why the region does not exist there
+            raise Refusal("infeasible", f"no {need} board for {region.text!r}; boards: {describe_all(boards)}")
+        raise Refusal("clarify", f"which board? {describe_all(fit)}", [b.id for b in fit])
+
+
+def _split_place(rest: str, verb: str) -> tuple[str, str | None, str | None]:
+    """(object text, preposition, target text) at the first unprotected place preposition."""
+    protected = [m.span() for m in _PROTECT.finditer(rest)]
+    for m in _PLACE_PREP.finditer(rest):
+        if any(a <= m.start() < b for a, b in protected):
+            continue
+        if m.group(1) == "to" and verb not in ("move", "bring", "carry", "transfer", "take", "get", "fetch"):
+            continue
+        obj = rest[:m.start()].strip()
+        target = rest[m.end():].strip()
+        if target:
+            return obj, m.group(1), target
+    return rest.strip(), None, None
+
+
+def _board_phrase(text: str) -> tuple[str, NounPhrase | None]:
+    """Split "the top row of the blue board" into the region and the board's phrase."""
+    m = re.search(r"\s*\b(?:of|on|in|from)\s+((?:the\s+)?(?:\w+\s+)?(?:pegboard|board)|mark\s*\d+|#\d+)\s*$", text)
+    if m:
+        return text[:m.start()].strip(), parse_np(m.group(1).replace("pegboard", "board").replace("board", "pegboard"))
+    m = re.fullmatch(r"\s*(?:the\s+)?(?:(\w+)\s+)?(?:pegboard|board)\s*", text)
+    if m:
+        return "", parse_np(text.replace("pegboard", "board").replace("board", "pegboard")) if m.group(1) else None
+    return text, None
+
+
+def _assign(pegs: list[SymObject], holes: list[SymObject]) -> list[tuple[SymObject, SymObject]]:
+    """Pegs to holes, least total distance; returned in the holes' order."""
+    cost = np.array([[float(np.linalg.norm(p.position[:2] - h.position[:2])) for p in pegs] for h in holes])
+    rows, cols = linear_sum_assignment(cost)
+    by_hole = dict(zip(rows.tolist(), cols.tolist(), strict=True))
+    return [(pegs[by_hole[i]], holes[i]) for i in range(len(holes))]

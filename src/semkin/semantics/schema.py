@@ -1,0 +1,340 @@
+"""The task-instance schema of one live scene, generated from the template library.
+
+Primitive and slot names are enums; a mark-valued slot is the enum of the marks present whose
+shape the slot takes (a hole only where a template expects one, and only an empty hole as a
+place target); enum slots list their values; numbers carry their range. The schema is exported as
+JSON Schema (to decode under it) and enforced again by :meth:`InstanceSchema.validate`, whose
+error names the step, the slot, the bad value and the valid ones, so it can go back to a model.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from pydantic import ValidationError
+
+from semkin.core.errors import SemkinError, choices
+from semkin.perception.types import Mark, PerceivedScene
+from semkin.semantics.instance import STATUSES, TaskInstance
+from semkin.semantics.parsing import extract_payload
+from semkin.tasks.library import Slot, Template, load_library
+
+TOP_KEYS = ("reasoning", "status", "reason", "candidates", "steps")
+
+
+@dataclass(frozen=True)
+class Issue:
+    """One thing wrong with an instance: where (step, slot), what value, and what would be valid."""
+
+    message: str
+    step: int | None = None  # 1-based, as a person counts
+    primitive: str | None = None
+    slot: str | None = None
+    value: Any = None
+    valid: tuple[Any, ...] = ()
+
+    def __str__(self) -> str:
+        where = ""
+        if self.step is not None:
+            where = f"step {self.step}" + (f" ({self.primitive})" if self.primitive else "")
+            if self.slot:
+                where += f" slot {self.slot!r}"
+            where += ": "
+        elif self.slot:
+            where = f"{self.slot!r}: "
+        return where + self.message
+
+
+class InstanceValidationError(SemkinError):
+    """A task instance does not fit the live scene's schema. ``issues`` lists every problem."""
+
+    def __init__(self, issues: Sequence[Issue], payload: Any = None) -> None:
+        self.issues = tuple(issues)
+        self.payload = payload
+        super().__init__("invalid task instance:\n" + "\n".join(f"- {i}" for i in self.issues))
+
+
+class InstanceSchema:
+    """The schema of task instances for one scene and one template library."""
+
+    def __init__(self, scene: PerceivedScene | Sequence[Mark], library: Mapping[str, Template] | None = None) -> None:
+        self.marks: tuple[Mark, ...] = tuple(scene.marks if isinstance(scene, PerceivedScene) else scene)
+        self.library: dict[str, Template] = dict(load_library() if library is None else library)
+        self._by_id = {m.id: m for m in self.marks}
+        self._valid: dict[tuple[str, str], tuple[int, ...]] = {}
+        for t in self.library.values():
+            for s in t.slots.values():
+                if s.type == "mark":
+                    self._valid[(t.primitive, s.name)] = tuple(m.id for m in self.marks if _fits(m, s))
+
+    # --- what is valid ----------------------------------------------------------------------------
+    @property
+    def primitives(self) -> tuple[str, ...]:
+        return tuple(self.library)
+
+    @property
+    def mark_ids(self) -> tuple[int, ...]:
+        return tuple(self._by_id)
+
+    def valid_marks(self, primitive: str, slot: str) -> tuple[int, ...]:
+        """Mark ids that may fill ``slot`` of ``primitive`` in this scene."""
+        key = (primitive, slot)
+        if key not in self._valid:
+            raise SemkinError(f"{primitive}.{slot} is not a mark slot; mark slots: "
+                              f"{choices(f'{p}.{s}' for p, s in self._valid)}")
+        return self._valid[key]
+
+    def usable(self, primitive: str) -> bool:
+        """Whether every mark slot of ``primitive`` has at least one fitting mark in the scene."""
+        t = self.library[primitive]
+        return all(self._valid[(primitive, s.name)] for s in t.slots.values() if s.type == "mark")
+
+    # --- JSON Schema ------------------------------------------------------------------------------
+    def json_schema(self, mark_value: Mapping[str, Any] | None = None) -> dict[str, Any]:
+        """JSON Schema of an instance. ``mark_value`` replaces the enum of mark ids (the no-marks mode
+        asks for points instead); primitives whose mark slots no mark fits are left out."""
+        step_schemas = []
+        for t in self.library.values():
+            if mark_value is None and not self.usable(t.primitive):
+                continue
+            props: dict[str, Any] = {"primitive": {"type": "string", "enum": [t.primitive]}}
+            for s in t.slots.values():
+                props[s.name] = self._slot_schema(t.primitive, s, mark_value)
+            step_schemas.append({"type": "object", "title": t.primitive, "description": t.description,
+                                 "properties": props, "required": ["primitive", *t.slots],
+                                 "additionalProperties": False})
+        steps: dict[str, Any] = {"type": "array", "items": {"anyOf": step_schemas}} if step_schemas else \
+            {"type": "array", "maxItems": 0}
+        cand_items = dict(mark_value) if mark_value is not None else {"type": "integer", "enum": list(self.mark_ids)}
+        return {
+            "title": "TaskInstance",
+            "type": "object",
+            "properties": {
+                "reasoning": {"type": "string", "description": "which marks the command refers to and why; then the primitives"},
+                "status": {"type": "string", "enum": list(STATUSES)},
+                "reason": {"type": "string", "description": "required unless ok: what is ambiguous or impossible"},
+                "candidates": {"type": "array", "items": cand_items,
+                               "description": "for clarify: the marks the command could mean"},
+                "steps": steps,
+            },
+            "required": ["reasoning", "status", "reason", "steps"],
+            "additionalProperties": False,
+        }
+
+    def json_schema_text(self) -> str:
+        return json.dumps(self.json_schema(), indent=2)
+
+    def _slot_schema(self, primitive: str, s: Slot, mark_value: Mapping[str, Any] | None) -> dict[str, Any]:
+        if s.type == "mark":
+            if mark_value is not None:
+                return {**mark_value, "description": f"{s.doc} (a {' | '.join(s.shapes)})"}
+            return {"type": "integer", "enum": list(self._valid[(primitive, s.name)]), "description": s.doc}
+        if s.type == "enum":
+            return {"type": "string", "enum": list(s.values), "description": s.doc}
+        out: dict[str, Any] = {"type": "number", "description": s.doc + (f" ({s.unit})" if s.unit else "")}
+        if s.min is not None:
+            out["minimum"] = s.min
+        if s.max is not None:
+            out["maximum"] = s.max
+        return out
+
+    # --- validation -------------------------------------------------------------------------------
+    def validate(self, data: Any) -> TaskInstance:
+        """Check ``data`` (an instance, a dict, or JSON/YAML text, also in code fences) against the
+        scene; return the instance or raise :class:`InstanceValidationError` listing every issue."""
+        if isinstance(data, TaskInstance):
+            data = data.model_dump()
+        elif isinstance(data, str):
+            try:
+                data = extract_payload(data)
+            except SemkinError as e:
+                raise InstanceValidationError([Issue(str(e))], payload=data) from None
+        issues = self.issues(data)
+        if issues:
+            raise InstanceValidationError(issues, payload=data)
+        try:
+            return TaskInstance.model_validate(_normalised(data, self.library))
+        except ValidationError as e:  # cannot happen after issues() passed; kept as a guard
+            raise InstanceValidationError([Issue(err["msg"]) for err in e.errors()], payload=data) from None
+
+    def issues(self, data: Any) -> list[Issue]:
+        """Every problem of ``data`` against this schema (empty when valid)."""
+        if not isinstance(data, dict):
+            return [Issue(f"an instance is a mapping with keys {choices(TOP_KEYS)}, got {type(data).__name__} {_short(data)}")]
+        out: list[Issue] = []
+        for k in data:
+            if k not in TOP_KEYS:
+                out.append(Issue(f"unknown key {k!r}; keys: {choices(TOP_KEYS)}", slot=str(k), value=k, valid=TOP_KEYS))
+        status = data.get("status", "ok")
+        if status not in STATUSES:
+            out.append(Issue(f"status {status!r} is not one of {choices(STATUSES)}", slot="status", value=status,
+                             valid=STATUSES))
+        for k in ("reason", "reasoning"):
+            if k in data and not isinstance(data[k], str):
+                out.append(Issue(f"{k} must be a string, got {_short(data[k])}", slot=k, value=data[k]))
+        cands = data.get("candidates", []) or []
+        if not isinstance(cands, list):
+            out.append(Issue(f"candidates must be a list of mark ids, got {_short(cands)}", slot="candidates", value=cands))
+        else:
+            for c in cands:
+                if _as_int(c) not in self._by_id:
+                    out.append(Issue(f"candidate {c!r} is not a mark in the scene; marks: {choices(self.mark_ids)}",
+                                     slot="candidates", value=c, valid=self.mark_ids))
+        steps = data.get("steps", [])
+        if steps is None:
+            steps = []
+        if not isinstance(steps, list):
+            out.append(Issue(f"steps must be a list, got {_short(steps)}", slot="steps", value=steps))
+            steps = []
+        if status == "ok" and not steps:
+            out.append(Issue("status 'ok' needs at least one step", slot="steps"))
+        if status in ("clarify", "infeasible"):
+            if not str(data.get("reason", "") or "").strip():
+                out.append(Issue(f"status {status!r} needs a reason (what is ambiguous or impossible)", slot="reason"))
+            if steps:
+                out.append(Issue(f"status {status!r} must have no steps, got {len(steps)}", slot="steps"))
+        for i, step in enumerate(steps, start=1):
+            out.extend(self._step_issues(i, step))
+        return out
+
+    def _step_issues(self, i: int, step: Any) -> list[Issue]:
+        if not isinstance(step, dict):
+            return [Issue(f"a step is a mapping {{primitive: ..., <slot>: ...}}, got {_short(step)}", step=i)]
+        prim = step.get("primitive")
+        if prim is None:
+            return [Issue(f"missing 'primitive'; primitives: {choices(self.primitives)}", step=i, slot="primitive",
+                          valid=self.primitives)]
+        if prim not in self.library:
+            return [Issue(f"unknown primitive {prim!r}; primitives: {choices(self.primitives)}", step=i,
+                          slot="primitive", value=prim, valid=self.primitives)]
+        t = self.library[prim]
+        out: list[Issue] = []
+        given = _given_slots(step)
+        for k in given:
+            if k not in t.slots:
+                out.append(Issue(f"unknown slot {k!r}; slots of {prim}: {choices(t.slots) or 'none'}", step=i,
+                                 primitive=prim, slot=str(k), value=given[k], valid=tuple(t.slots)))
+        for s in t.slots.values():
+            if s.name not in given:
+                out.append(Issue(f"missing slot; valid values: {self._valid_text(prim, s)}", step=i, primitive=prim,
+                                 slot=s.name, valid=self._valid_values(prim, s)))
+                continue
+            out.extend(self._slot_issues(i, prim, s, given[s.name]))
+        return out
+
+    def _slot_issues(self, i: int, prim: str, s: Slot, v: Any) -> list[Issue]:
+        def issue(msg: str) -> list[Issue]:
+            return [Issue(msg, step=i, primitive=prim, slot=s.name, value=v, valid=self._valid_values(prim, s))]
+
+        if s.type == "mark":
+            mid = _as_int(v)
+            valid = self._valid[(prim, s.name)]
+            if mid is None:
+                return issue(f"{_short(v)} is not a mark id; valid: {self._valid_text(prim, s)}")
+            if mid in valid:
+                return []
+            if mid not in self._by_id:
+                return issue(f"mark {mid} is not in the scene; valid: {self._valid_text(prim, s)}")
+            m = self._by_id[mid]
+            what = "a filled hole" if m.shape == "hole" and m.filled else f"a {m.shape}"
+            return issue(f"mark {mid} is {what}; {s.name} takes {' | '.join(s.shapes)}"
+                         f"{' (empty holes only)' if 'hole' in s.shapes else ''}; valid: {self._valid_text(prim, s)}")
+        if s.type == "enum":
+            if v in s.values:
+                return []
+            return issue(f"{_short(v)} is not one of {choices(s.values)}")
+        x = _as_float(v)
+        if x is None:
+            return issue(f"{_short(v)} is not a number ({s.unit or 'SI units'})")
+        if (s.min is not None and x < s.min) or (s.max is not None and x > s.max):
+            return issue(f"{x:g} {s.unit} is out of range {_range(s)}")
+        return []
+
+    def _valid_values(self, prim: str, s: Slot) -> tuple[Any, ...]:
+        if s.type == "mark":
+            return self._valid[(prim, s.name)]
+        if s.type == "enum":
+            return s.values
+        return tuple(v for v in (s.min, s.max) if v is not None)
+
+    def _valid_text(self, prim: str, s: Slot) -> str:
+        if s.type == "mark":
+            ids = self._valid[(prim, s.name)]
+            if not ids:
+                return f"none (no {' | '.join(s.shapes)} in the scene)"
+            return ", ".join(f"{m} ({self._by_id[m].color} {self._by_id[m].shape})" for m in ids)
+        if s.type == "enum":
+            return choices(s.values)
+        return f"a number in {_range(s)}"
+
+    def describe(self, ids: Iterable[int]) -> str:
+        return ", ".join(f"{i} ({self._by_id[i].color} {self._by_id[i].shape})" for i in ids if i in self._by_id)
+
+
+def _range(s: Slot) -> str:
+    lo = "-inf" if s.min is None else f"{s.min:g}"
+    hi = "inf" if s.max is None else f"{s.max:g}"
+    return f"[{lo}, {hi}] {s.unit}".strip()
+
+
+def _fits(m: Mark, s: Slot) -> bool:
+    if m.shape not in s.shapes:
+        return False
+    # A hole is a place target only while it is empty.
+    return not (m.shape == "hole" and m.filled)
+
+
+def _given_slots(step: dict[str, Any]) -> dict[str, Any]:
+    """Slots of a step in the flat form ({primitive, <slot>: ...}) or nested ({primitive, slots: {...}})."""
+    nested = step.get("slots")
+    if isinstance(nested, dict) and set(step) <= {"primitive", "slots"}:
+        return nested
+    return {k: v for k, v in step.items() if k != "primitive"}
+
+
+def _as_int(v: Any) -> int | None:
+    if isinstance(v, bool):
+        return None
+    if isinstance(v, int):
+        return v
+    if isinstance(v, float) and v.is_integer():
+        return int(v)
+    if isinstance(v, str) and v.strip().lstrip("#").isdigit():
+        return int(v.strip().lstrip("#"))
+    return None
+
+
+def _as_float(v: Any) -> float | None:
+    if isinstance(v, bool):
+        return None
+    try:
+        x = float(v)
+    except (TypeError, ValueError):
+        return None
+    return x if math.isfinite(x) else None
+
+
+def _short(v: Any, n: int = 60) -> str:
+    r = repr(v)
+    return r if len(r) <= n else r[: n - 3] + "..."
+
+
+def _normalised(data: dict[str, Any], library: Mapping[str, Template]) -> dict[str, Any]:
+    """Coerce checked values to their slot types (mark ids to int, numbers to float)."""
+    out = {k: data[k] for k in TOP_KEYS if k in data and data[k] is not None}
+    out["candidates"] = [_as_int(c) for c in data.get("candidates", []) or []]
+    steps = []
+    for st in data.get("steps", []) or []:
+        t = library[st["primitive"]]
+        given = _given_slots(st)
+        slots: dict[str, Any] = {}
+        for s in t.slots.values():
+            v = given[s.name]
+            slots[s.name] = _as_int(v) if s.type == "mark" else (float(v) if s.type == "number" else v)
+        steps.append({"primitive": t.primitive, "slots": slots})
+    out["steps"] = steps
+    return out
