@@ -31,7 +31,7 @@ from semkin.semantics.symbolic import SymbolicWorld, SymObject
 Atom = tuple  # ("row", k), ("col", k), ("half", side), ("diag", kind), ("corner", which), ...
 
 REGION_WORDS = re.compile(r"\b(rows?|columns?|cols?|half|halves|diagonals?|corners?|border|edges?|perimeter|rim|"
-                          r"outer|inner|interior|holes?|o'clock|clockwise|counterclockwise|centre hole|middle hole|"
+                          r"outer|inner|interior|holes?|o'clock|clockwise|counterclockwise|centre|middle hole|"
                           r"adjacent|neighbou?rs?|neighbou?ring|surrounding)\b")
 _ORD = "|".join(sorted(ORDINALS, key=len, reverse=True))
 _NUM = r"\d+|" + "|".join(k for k in NUMBERS if " " not in k)

@@ -192,8 +192,9 @@ def _modifiers(text: str, t: str, kw: dict, ids: list[int], rank_side: tuple[str
         else:
             n, pl = _noun(w)
             if n is None or noun is not None:
-                known = "nouns: " + choices(sorted(k for k in NOUNS if k != "one"))
-                raise Refusal("infeasible", f"I do not know the word {w!r} in {text!r}; {known}")
+                raise Refusal("infeasible", f"I do not know the word {w!r} in {text!r}; nouns include pen, cube, "
+                              "ball, can, plate, board, bowl, tray, button, peg, hole (the lexicon: "
+                              "semkin.semantics.rules.lexicon)")
             noun, plural = n, pl
         i += 1
     if rank_side is not None:
@@ -224,8 +225,9 @@ def describe(o: SymObject) -> str:
     return f"{o.id} ({o.color} {o.shape})"
 
 
-def describe_all(objs: Sequence[SymObject]) -> str:
-    return ", ".join(describe(o) for o in objs)
+def describe_all(objs: Sequence[SymObject], limit: int = 8) -> str:
+    head = ", ".join(describe(o) for o in objs[:limit])
+    return head + (f" and {len(objs) - limit} more" if len(objs) > limit else "")
 
 
 @dataclass
@@ -332,7 +334,7 @@ class Resolver:
         ok = [o for o in cands if o.shape in shapes and not (o.shape == "hole" and o.filled)]
         if ok:
             return ok
-        if all(o.shape == "hole" for o in cands):
+        if "hole" in shapes and all(o.shape == "hole" for o in cands):
             raise Refusal("infeasible", f"{np_.text!r}: hole {describe_all(cands)} is already filled")
         raise Refusal("infeasible", f"{np_.text!r} is {describe_all(cands)}; {role} takes {' | '.join(shapes)}")
 

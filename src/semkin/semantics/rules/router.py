@@ -75,10 +75,14 @@ _DIR = re.compile(r"\s*\b(?:to(?:wards?)?\s+)?(?:the\s+)?(left|right|forwards?|a
                   r"(?:\s+(?:hand side|side|direction|way))?\b")
 _TIMES = re.compile(r"\s*\b(?:(once)|(twice)|(thrice)|(\d+)\s+times)\b")
 _PLACE_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over)\b")
-_PROTECT = re.compile(r"\b(?:on|at|in|to) the (?:far |very )?(?:left|right|top|bottom|middle|centre)(?: side)?\b(?! of)|"
+_PROTECT = re.compile(r"\b(?:on|at|in|to) the (?:far |very )?(?:left|right|top|bottom|middle|centre)(?: side)?\b"
+                      r"(?!\s*(?:of\b|-|rows?\b|columns?\b|cols?\b|half\b|corners?\b|edges?\b|holes?\b|left\b|right\b|"
+                      r"diagonal|two\b|three\b|\d))|"
                       r"\b(?:closest|nearest|closer|nearer|next|close|near) to\b|\bfrom the\b|"
                       r"\b(?:that is|which is|that's|sitting|lying|resting|standing) (?:on|in|inside)\b|\bleft of\b|\bright of\b|"
                       r"\b(?:in|to) (?:the )?front of\b")
+_REGION_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over|at|around|adjacent to|next to|beside|surrounding|"
+                          r"neighbou?ring)\b")
 _WITH = re.compile(r"\s+\bwith\s+(.+)$")
 
 
@@ -229,7 +233,7 @@ class _Run:
             m = _WITH.search(rest)
             pegs = parse_np(m.group(1)) if m else None
             region_text = rest[:m.start()] if m else rest
-            return self._fill(pegs, region_text)
+            return self._fill(pegs, region_text, pool=True)
         raise Refusal("infeasible", f"no primitive does {cl.text!r}")  # pragma: no cover
 
     def _need(self, primitive: str) -> Template:
@@ -342,7 +346,10 @@ class _Run:
         return steps
 
     # --- pegboards ----------------------------------------------------------------------------
-    def _fill(self, pegs: NounPhrase | list[SymObject] | None, region_text: str) -> list[Step]:
+    def _fill(self, pegs: NounPhrase | list[SymObject] | None, region_text: str, pool: bool = False) -> list[Step]:
+        """Pegs into the holes of a region. With ``pool`` ("fill X with the red pegs") the pegs named are
+        where pegs come from and the region says how many; otherwise ("put the red pegs in X") the
+        pegs named are the ones to insert."""
         self._need("pick_and_place")
         region_text, board_np = _board_phrase(region_text)
         region = parse_region(region_text)
@@ -355,8 +362,8 @@ class _Run:
         if not empty:
             raise Refusal("infeasible", f"{where}: {'the hole is' if len(targets) == 1 else f'all {len(targets)} holes are'} "
                           f"already filled ({describe_all(targets)})")
-        singular_definite = bool(re.search(r"\bthe\b(?:\s+\w+)*\s+hole\b(?!s)", " " + region_text + " ")) and \
-            not region.count
+        head = re.split(r"\b(?:adjacent|next to|around|neighbou|surrounding|beside|bordering|touching|near)", region_text)[0]
+        singular_definite = bool(re.search(r"\bthe\b(?:\s+\w+)*\s+hole\b(?!s)", " " + head + " ")) and not region.count
         loose = [self.world.objects[i] for i in self.world.loose_pegs()]
         explicit: list[SymObject] | None = None
         want = None
@@ -366,15 +373,15 @@ class _Run:
             generic = not (pegs.ids or pegs.pronoun or pegs.parts or pegs.size or pegs.position or pegs.near
                            or pegs.side_of or pegs.middle) and (pegs.plural or pegs.quant or pegs.count)
             if generic and pegs.noun in (None, "peg", "pin", "dowel", "one", "thing", "object"):
-                pool = [p for p in loose if not pegs.colors or p.color in pegs.colors]
-                if pegs.colors and not pool:
+                avail = [p for p in loose if not pegs.colors or p.color in pegs.colors]
+                if pegs.colors and not avail:
                     raise Refusal("infeasible", f"there are no loose {' or '.join(pegs.colors)} pegs; loose pegs: "
                                   f"{describe_all(loose) or 'none'}")
-                loose = pool
+                loose = avail
                 want = pegs.count if pegs.count else (1 if pegs.quant == "any" else None)
-                if pegs.quant == "all" or (pegs.colors and pegs.plural and not pegs.count):
-                    want = len(pool)
-                self.ref.notes.append(f"{pegs.text!r} -> loose pegs {describe_all(pool)}")
+                if not pool and (pegs.quant == "all" or (pegs.colors and pegs.plural and not pegs.count)):
+                    want = len(avail)
+                self.ref.notes.append(f"{pegs.text!r} -> loose pegs {describe_all(avail)}")
             else:
                 explicit = self.ref.resolve(pegs, shapes=("peg",), role="pegs for the holes")
         if explicit is not None:
@@ -382,7 +389,7 @@ class _Run:
             if bad:
                 raise Refusal("infeasible", f"only pegs go into holes, not {describe_all(bad)}")
             loose = explicit
-            want = len(explicit)
+            want = None if pool and len(explicit) > 1 else len(explicit)
         if region.count is not None:
             if want is not None and want != region.count:
                 raise Refusal("clarify", f"{region.count} holes but {want} pegs: which?")
@@ -434,7 +441,8 @@ class _Run:
 
 
 def _split_place(rest: str, verb: str) -> tuple[str, str | None, str | None]:
-    """(object text, preposition, target text) at the first unprotected place preposition."""
+    """(object text, preposition, target text) at the first unprotected place preposition; failing
+    that, at the first preposition (or "around", "next to", ...) whose target is a pegboard region."""
     protected = [m.span() for m in _PROTECT.finditer(rest)]
     for m in _PLACE_PREP.finditer(rest):
         if any(a <= m.start() < b for a, b in protected):
@@ -445,6 +453,11 @@ def _split_place(rest: str, verb: str) -> tuple[str, str | None, str | None]:
         target = rest[m.end():].strip()
         if target:
             return obj, m.group(1), target
+    for m in _REGION_PREP.finditer(rest):
+        keep = m.group(1) not in ("onto", "into", "on", "in", "inside", "to", "over", "at")
+        target = rest[m.start() if keep else m.end():].strip()
+        if is_region(target):
+            return rest[:m.start()].strip(), m.group(1), target
     return rest.strip(), None, None
 
 
