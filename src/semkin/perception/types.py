@@ -59,6 +59,18 @@ class PerceivedScene:
     observation: Observation
     marks: tuple[Mark, ...]
     som_image: NDArray[np.uint8] = field(repr=False)
+    #: Label box (x0, y0, x1, y1, end-exclusive pixels) of each mark id in ``som_image``.
+    label_boxes: dict[int, tuple[int, int, int, int]] = field(default_factory=dict)
+    #: "numbers" or "letters": how the labels in ``som_image`` are written (see ``label``).
+    label_style: str = "numbers"
+    #: Seconds per stage: geometry, segment, marks, som, total.
+    timings_s: dict[str, float] = field(default_factory=dict)
+
+    def label(self, mark_id: int) -> str:
+        """The text drawn for a mark: its id, or letters (1 -> A, 27 -> AA)."""
+        from semkin.perception.som import label_text
+
+        return label_text(mark_id, self.label_style)
 
     def mark(self, mark_id: int) -> Mark:
         for m in self.marks:

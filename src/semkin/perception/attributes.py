@@ -1,0 +1,205 @@
+"""Mark frames and attributes from a region's back-projected points.
+
+Every region is measured in the *table frame*: origin on the fitted plane under the camera, z along
+the plane normal, x along world x projected onto the plane. From the points:
+
+- footprint: minimum-area rectangle of the points' (x, y) -> centre, long axis, long and short side;
+- height: 99th percentile of height above the plane;
+- shape features on a small height grid over the footprint: ``flat`` (share of cells within 15% of
+  the top: boxes, cylinders ~1, rods ~0.7, spheres ~0.5), ``hollow`` (share of the central cells far
+  below the top: bowls, trays), ``corners`` (share of the rectangle's corners occupied: ~0 for round
+  footprints, ~1 for rectangles);
+- colour: the CIELAB-nearest palette name of the median up-facing pixel (the cap for a button).
+
+The frame (``world_T_mark``) is the centre of the top surface, z along the plane normal, x along
+the long axis (for round and square footprints, the axis nearest world +x, i.e. image-up).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from semkin.core.se3 import SE3
+from semkin.perception.colors import ColorModel
+from semkin.perception.config import PerceptionConfig
+from semkin.perception.geometry import SceneGeometry
+from semkin.perception.segment import Region
+
+F64 = NDArray[np.float64]
+MAX_POINTS = 6000
+
+
+def table_frame(geometry: SceneGeometry) -> SE3:
+    """world_T_table: on the plane under the camera, z = plane normal, x = world x projected."""
+    n = geometry.plane.normal
+    x = np.array([1.0, 0.0, 0.0]) - n[0] * n
+    x /= np.linalg.norm(x)
+    y = np.cross(n, x)
+    c = geometry.camera.world_T_camera.t
+    origin = c - (c @ n - geometry.plane.offset) * n
+    return SE3(np.column_stack([x, y, n]), origin)
+
+
+@dataclass
+class Measurement:
+    """What the points of one region say. Lengths in metres, in the table frame (see module doc)."""
+
+    centre_xy: F64  # footprint centre, table frame
+    yaw: float  # long axis angle in the table frame, rad
+    long: float
+    short: float
+    height: float
+    flat: float
+    hollow: float
+    corners: float
+    color: str
+    n_points: int
+    points: F64  # (N, 3) table-frame points (subsampled), for later refinements
+
+    @property
+    def elongation(self) -> float:
+        return self.long / max(self.short, 1e-6)
+
+
+def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, colors: ColorModel,
+            rgb: NDArray[np.uint8]) -> Measurement | None:
+    rows, cols = region.pixels()
+    if len(rows) > MAX_POINTS:
+        step = int(math.ceil(len(rows) / MAX_POINTS))
+        rows, cols = rows[::step], cols[::step]
+    world = geometry.points(rows, cols)
+    ok = np.isfinite(world).all(axis=1)
+    if ok.sum() < 8:
+        return None
+    pts = table_T_world.apply(world[ok])
+    centre, yaw, long, short = footprint(pts[:, :2])
+    height = float(np.percentile(pts[:, 2], 99))
+    flat, hollow, corners = _shape_features(pts, centre, yaw, long, short, height)
+    return Measurement(centre, yaw, long, short, height, flat, hollow, corners,
+                       region_color(region, geometry, colors, rgb), int(ok.sum()), pts)
+
+
+def footprint(xy: F64) -> tuple[F64, float, float, float]:
+    """Minimum-area rectangle of 2D points (m): centre, long-axis angle, long side, short side."""
+    (cx, cy), (w, h), ang = cv2.minAreaRect((xy * 1000.0).astype(np.float32))
+    a = math.radians(ang)
+    if w < h:
+        w, h = h, w
+        a += math.pi / 2
+    return np.array([cx, cy]) / 1000.0, _wrap_half(a), w / 1000.0, h / 1000.0
+
+
+def _wrap_half(a: float) -> float:
+    """An axis angle (direction-free) in (-pi/2, pi/2]."""
+    a = (a + math.pi / 2) % math.pi - math.pi / 2
+    return a if a > -math.pi / 2 + 1e-12 else a + math.pi
+
+
+def axis_nearest_x(yaw: float, square: bool) -> float:
+    """Of the rectangle's axis directions (two for a long axis, four for a square), the one nearest +x."""
+    step = math.pi / 2 if square else math.pi
+    return (yaw + step / 2) % step - step / 2
+
+
+def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float,
+                    height: float) -> tuple[float, float, float]:
+    c, s = math.cos(yaw), math.sin(yaw)
+    d = pts[:, :2] - centre
+    u = c * d[:, 0] + s * d[:, 1]
+    v = -s * d[:, 0] + c * d[:, 1]
+    cell = float(np.clip(min(long, short) / 12.0, 0.001, 0.01))
+    nu, nv = max(int(math.ceil(long / cell)), 1), max(int(math.ceil(short / cell)), 1)
+    iu = np.clip(((u + long / 2) / cell).astype(int), 0, nu - 1)
+    iv = np.clip(((v + short / 2) / cell).astype(int), 0, nv - 1)
+    hmax = np.full(nu * nv, -np.inf)
+    np.maximum.at(hmax, iu * nv + iv, pts[:, 2])
+    hmax = hmax.reshape(nu, nv)
+    occ = np.isfinite(hmax)
+    n_occ = max(int(occ.sum()), 1)
+    flat = float((hmax[occ] >= 0.85 * height).sum()) / n_occ
+    gu = ((np.arange(nu) + 0.5) * cell - long / 2) / (long / 2)
+    gv = ((np.arange(nv) + 0.5) * cell - short / 2) / (short / 2)
+    r2 = gu[:, None] ** 2 + gv[None, :] ** 2
+    corner = r2 > 1.25
+    corners = float(occ[corner].sum()) / max(int(corner.sum()), 1) if corner.any() else 1.0
+    central = (np.abs(gu)[:, None] < 0.5) & (np.abs(gv)[None, :] < 0.5) & occ
+    hollow = float((hmax[central] < 0.5 * height).sum()) / max(int(central.sum()), 1)
+    return flat, hollow, corners
+
+
+def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rgb: NDArray[np.uint8]) -> str:
+    """Palette name of the region's up-facing pixels (a button's cap, if it has one)."""
+    crop = region.cap if region.cap is not None else region.crop
+    inner = cv2.erode(crop.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
+    if inner.sum() >= 10:
+        crop = inner
+    r, c = np.nonzero(crop)
+    r, c = r + region.box[0], c + region.box[1]
+    if len(r) > 3000:
+        k = int(math.ceil(len(r) / 3000))
+        r, c = r[::k], c[::k]
+    up = geometry.up_facing(r, c)
+    px = rgb[r[up], c[up]] if up.sum() >= 5 else rgb[r, c]
+    if not up.sum() >= 5:
+        # No flat top seen: the brightest fifth is the best lit, closest to the top-face calibration.
+        lum = px.astype(np.float64).sum(axis=1)
+        px = px[lum >= np.percentile(lum, 80)]
+    return colors.name(np.median(px, axis=0))
+
+
+def classify_shape(m: Measurement, hint: str | None, config: PerceptionConfig) -> str:
+    """Shape class from geometry alone (no model). The thresholds are the documented conventions
+    above; a peg is a standing cylinder narrow enough for a board hole."""
+    if hint is not None:
+        return hint
+    round_ = m.corners < 0.4 and m.elongation < 1.3
+    if m.height <= config.plate_max_height_m and m.long >= 3 * m.height:
+        return "plate"
+    if m.hollow > 0.5 and m.height >= 0.015 and min(m.long, m.short) >= 0.03:
+        return "bowl" if round_ else "tray"
+    if m.elongation > 2.2 and m.flat < 0.85 and abs(m.height - m.short) < 0.4 * m.short:
+        return "rod"
+    if round_:
+        if m.flat < 0.75 and abs(m.height - m.long) < 0.3 * m.long:
+            return "sphere"
+        return "peg" if m.long <= config.peg_max_diameter_m else "cylinder"
+    return "box"
+
+
+ROUND = ("cylinder", "peg", "sphere", "bowl")
+
+
+def mark_pose(m: Measurement, shape: str, world_T_table: SE3, top_height: float | None = None) -> SE3:
+    """world_T_mark: top-surface centre, z = plane normal, x = long axis (nearest +x when ambiguous)."""
+    square = shape in ROUND or m.elongation < 1.1
+    yaw = 0.0 if shape in ROUND else axis_nearest_x(m.yaw, square)
+    centre = m.centre_xy
+    if shape == "sphere":
+        centre = _sphere_centre_xy(m.points, m.centre_xy)
+    h = m.height if top_height is None else top_height
+    table_T_mark = SE3.from_xyz_yaw(float(centre[0]), float(centre[1]), h, yaw)
+    return world_T_table @ table_T_mark
+
+
+def extents(m: Measurement, shape: str) -> tuple[float, float, float]:
+    """(long, short, height) in metres; round shapes report their diameter twice."""
+    if shape in ROUND:
+        d = (m.long + m.short) / 2
+        return (d, d, m.height)
+    return (m.long, m.short, m.height)
+
+
+def _sphere_centre_xy(pts: F64, fallback: F64) -> F64:
+    """Least-squares sphere through the visible points: its centre's (x, y)."""
+    if len(pts) < 10:
+        return fallback
+    A = np.column_stack([2 * pts, np.ones(len(pts))])
+    b = (pts**2).sum(axis=1)
+    sol, *_ = np.linalg.lstsq(A, b, rcond=None)
+    c = sol[:2]
+    return c if np.linalg.norm(c - fallback) < 0.02 else fallback

@@ -1,0 +1,98 @@
+"""Colour: per-pixel colour classes (to split touching objects) and colour names (CIELAB nearest
+palette entry).
+
+Both come from a calibration table shipped as data (``data/palette_calibration.json``): how each
+palette colour of ``semkin.core.palette`` looks under the workcell lights. Perception never asks the
+simulator; the bench script ``semkin.bench.palette_calibration`` regenerates the table.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from semkin.core.errors import ConfigError
+from semkin.core.palette import PALETTE
+
+CALIBRATION_FILE = Path(__file__).with_name("data") / "palette_calibration.json"
+
+#: Colour classes that shading alone cannot tell apart: they form one group when splitting regions.
+NEUTRAL = ("white", "gray", "black", "table", "hole", "button_base")
+#: Workcell (non-object) colour families in the calibration, besides the palette.
+WORKCELL = ("table", "hole", "button_base")
+
+
+def srgb_to_lab(rgb: ArrayLike) -> NDArray[np.float64]:
+    """CIELAB (D65) of sRGB colours in 0..255, shape (..., 3)."""
+    c = np.asarray(rgb, dtype=np.float64) / 255.0
+    lin = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+    M = np.array([[0.4124564, 0.3575761, 0.1804375], [0.2126729, 0.7151522, 0.0721750], [0.0193339, 0.1191920, 0.9503041]])
+    xyz = lin @ M.T / np.array([0.95047, 1.0, 1.08883])
+    f = np.where(xyz > (6 / 29) ** 3, np.cbrt(xyz), xyz / (3 * (6 / 29) ** 2) + 4 / 29)
+    L = 116 * f[..., 1] - 16
+    a = 500 * (f[..., 0] - f[..., 1])
+    b = 200 * (f[..., 1] - f[..., 2])
+    return np.stack([L, a, b], axis=-1)
+
+
+@dataclass(frozen=True, eq=False)
+class ColorModel:
+    """``classes``: palette names then workcell families; ``lut`` (32, 32, 32) -> class index of a
+    pixel (RGB >> 3); ``group`` class index -> split group (all neutral classes share one group);
+    ``top_lab`` (n_palette, 3) Lab of each palette colour's up-facing rendered surfaces."""
+
+    classes: tuple[str, ...]
+    lut: NDArray[np.uint8]
+    group: NDArray[np.uint8]
+    top_lab: NDArray[np.float64]
+
+    def classify(self, rgb: NDArray[np.uint8]) -> NDArray[np.uint8]:
+        """Colour class index per pixel of an (H, W, 3) uint8 image."""
+        r, g, b = (rgb[..., k].astype(np.uint16) >> 3 for k in range(3))
+        return self.lut.reshape(-1)[(r << 10) | (g << 5) | b]
+
+    def name(self, rgb: ArrayLike) -> str:
+        """The palette name nearest (CIELAB) to a rendered up-facing surface colour (0..255)."""
+        lab = srgb_to_lab(rgb)
+        d = np.linalg.norm(self.top_lab - lab, axis=1)
+        return list(PALETTE)[int(np.argmin(d))]
+
+    def is_neutral(self, cls: int) -> bool:
+        return self.classes[cls] in NEUTRAL
+
+
+@functools.lru_cache(maxsize=2)
+def color_model(path: str = str(CALIBRATION_FILE)) -> ColorModel:
+    """Load the calibration table and build the per-pixel lookup (about 0.1 s, cached)."""
+    from scipy.spatial import cKDTree
+
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError(f"colour calibration {p} is missing; regenerate it with python -m semkin.bench.palette_calibration")
+    data = json.loads(p.read_text())
+    colors = data["colors"]
+    names = [*PALETTE, *WORKCELL]
+    missing = [n for n in names if n not in colors]
+    if missing:
+        raise ConfigError(f"colour calibration {p} lacks {missing}; regenerate it")
+    binsz = int(data["bin"])
+    pts, lab_cls = [], []
+    for i, n in enumerate(names):
+        s = np.asarray(colors[n]["samples"], dtype=np.float64)
+        pts.append((s[:, :3] + 0.5) * binsz)
+        lab_cls.append(np.full(len(s), i))
+    tree = cKDTree(srgb_to_lab(np.concatenate(pts)))
+    cls_of_sample = np.concatenate(lab_cls)
+    q = (np.arange(32) + 0.5) * 8
+    grid = np.stack(np.meshgrid(q, q, q, indexing="ij"), axis=-1).reshape(-1, 3)
+    _, nn = tree.query(srgb_to_lab(grid))
+    lut = cls_of_sample[nn].astype(np.uint8).reshape(32, 32, 32)
+    neutral_group = len(names)
+    group = np.array([neutral_group if n in NEUTRAL else i for i, n in enumerate(names)], dtype=np.uint8)
+    top = np.array([colors[n]["top_rgb"] for n in PALETTE], dtype=np.float64)
+    return ColorModel(tuple(names), lut, group, srgb_to_lab(top))

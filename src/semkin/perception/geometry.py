@@ -1,0 +1,142 @@
+"""Per-frame geometry from depth: world points, the table plane (RANSAC), heights and normals."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from semkin.core.errors import SemkinError
+from semkin.core.observation import Observation
+from semkin.perception.camera import PinholeCamera, pixel_grid
+from semkin.perception.config import PerceptionConfig
+
+F64 = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class Plane:
+    """``normal . p = offset`` with a unit ``normal`` pointing up (towards the camera)."""
+
+    normal: F64
+    offset: float
+
+    def height(self, points: NDArray[np.floating]) -> NDArray[np.float64]:
+        return np.asarray(points @ self.normal - self.offset, dtype=np.float64)
+
+
+@dataclass(frozen=True, eq=False)
+class SceneGeometry:
+    """What every later step needs from one RGB-D frame, computed once.
+
+    ``xyz`` is three (H, W) float32 images of world x, y, z in metres (NaN where depth is invalid);
+    ``height`` (H, W) metres above the table plane (NaN invalid); ``roi`` (H, W) inside the region
+    of interest."""
+
+    camera: PinholeCamera
+    xyz: tuple[NDArray[np.float32], NDArray[np.float32], NDArray[np.float32]]
+    valid: NDArray[np.bool_]
+    plane: Plane
+    height: NDArray[np.float32]
+    roi: NDArray[np.bool_]
+
+    def points(self, rows: NDArray[np.intp], cols: NDArray[np.intp]) -> NDArray[np.float64]:
+        """World points (N, 3) of the given pixels."""
+        return np.stack([c[rows, cols] for c in self.xyz], axis=-1).astype(np.float64)
+
+    def up_facing(self, rows: NDArray[np.intp], cols: NDArray[np.intp], min_cos: float = 0.9) -> NDArray[np.bool_]:
+        """Whether the surface at each pixel faces up (normal within acos(min_cos) of the plane's)."""
+        h, w = self.height.shape
+        r0, r1 = np.clip(rows - 1, 0, h - 1), np.clip(rows + 1, 0, h - 1)
+        c0, c1 = np.clip(cols - 1, 0, w - 1), np.clip(cols + 1, 0, w - 1)
+        dx = np.stack([c[rows, c1] - c[rows, c0] for c in self.xyz], axis=-1)
+        dy = np.stack([c[r1, cols] - c[r0, cols] for c in self.xyz], axis=-1)
+        n = np.cross(dx, dy)
+        nn = np.linalg.norm(n, axis=-1)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            cos = np.abs(n @ self.plane.normal.astype(np.float32)) / nn
+        return np.nan_to_num(cos, nan=0.0) > min_cos
+
+
+def compute_geometry(obs: Observation, config: PerceptionConfig) -> SceneGeometry:
+    cam = PinholeCamera(obs.camera, obs.world_T_camera, config.pixel_offset_px)
+    h, w = obs.depth.shape
+    if (w, h) != (obs.camera.width, obs.camera.height):
+        raise SemkinError(f"depth image is {w}x{h} but the camera info says {obs.camera.width}x{obs.camera.height}")
+    depth = obs.depth.astype(np.float32, copy=False)
+    valid = np.isfinite(depth) & (depth > 0)
+    rx, ry = _unit_rays(obs.camera.K.tobytes(), w, h, config.pixel_offset_px)
+    R = obs.world_T_camera.R.astype(np.float32)
+    t = obs.world_T_camera.t.astype(np.float32)
+    d = np.where(valid, depth, np.float32(np.nan))
+    xyz = tuple((d * (R[i, 0] * rx + R[i, 1] * ry + R[i, 2]) + t[i]).astype(np.float32) for i in range(3))
+    plane = fit_table_plane(xyz, valid, config.plane_inlier_m)
+    n = plane.normal.astype(np.float32)
+    height = (n[0] * xyz[0] + n[1] * xyz[1] + n[2] * xyz[2] - np.float32(plane.offset)).astype(np.float32)
+    roi = _roi_mask(xyz, height, valid, config)
+    return SceneGeometry(cam, xyz, valid, plane, height, roi)  # type: ignore[arg-type]
+
+
+_RAYS: dict[tuple[bytes, int, int, float], tuple[NDArray[np.float32], NDArray[np.float32]]] = {}
+
+
+def _unit_rays(K_bytes: bytes, w: int, h: int, offset: float) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
+    """x/z and y/z of every pixel's ray in the camera frame (cached per intrinsics)."""
+    key = (K_bytes, w, h, offset)
+    if key not in _RAYS:
+        K = np.frombuffer(K_bytes, dtype=np.float64).reshape(3, 3)
+        u, v = pixel_grid(w, h)
+        rx = ((u + offset - K[0, 2]) / K[0, 0]).astype(np.float32)
+        ry = ((v + offset - K[1, 2]) / K[1, 1]).astype(np.float32)
+        if len(_RAYS) > 8:
+            _RAYS.clear()
+        _RAYS[key] = (rx, ry)
+    return _RAYS[key]
+
+
+def fit_table_plane(xyz: tuple[NDArray[np.float32], ...], valid: NDArray[np.bool_], inlier_m: float,
+                    iterations: int = 64, stride: int = 10, seed: int = 0) -> Plane:
+    """The dominant near-horizontal plane, by RANSAC on a pixel subsample, refined by least squares."""
+    vs = valid[::stride, ::stride]
+    sub = np.stack([c[::stride, ::stride][vs] for c in xyz], axis=-1).astype(np.float64)
+    if len(sub) < 50:
+        raise SemkinError(f"table plane fit: only {len(sub)} valid depth samples (need 50); is the depth image empty?")
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, len(sub), size=(iterations, 3))
+    a, b, c = sub[idx[:, 0]], sub[idx[:, 1]], sub[idx[:, 2]]
+    n = np.cross(b - a, c - a)
+    norm = np.linalg.norm(n, axis=1)
+    ok = norm > 1e-9
+    n[ok] /= norm[ok, None]
+    n[n[:, 2] < 0] *= -1
+    ok &= n[:, 2] > 0.8  # the table is roughly horizontal in the world
+    if not ok.any():
+        raise SemkinError("table plane fit: no near-horizontal plane among the depth samples")
+    d = np.einsum("ij,ij->i", n, a)
+    resid = np.abs(sub @ n[ok].T - d[ok])  # (N, k)
+    counts = (resid < inlier_m).sum(axis=0)
+    # Ties go to the lowest plane: the table, not the top of a large board lying on it.
+    best = int(np.lexsort((d[ok], -counts))[0])
+    nb, db = n[ok][best], d[ok][best]
+    inl = sub[np.abs(sub @ nb - db) < inlier_m]
+    centroid = inl.mean(axis=0)
+    _, _, vt = np.linalg.svd(inl - centroid, full_matrices=False)
+    normal = vt[2] if vt[2][2] > 0 else -vt[2]
+    return Plane(normal=normal, offset=float(normal @ centroid))
+
+
+def _roi_mask(xyz: tuple[NDArray[np.float32], ...], height: NDArray[np.float32], valid: NDArray[np.bool_],
+              config: PerceptionConfig) -> NDArray[np.bool_]:
+    r = config.roi
+    x, y = xyz[0], xyz[1]
+    with np.errstate(invalid="ignore"):
+        m = valid & (x >= r.x_m[0]) & (x <= r.x_m[1]) & (y >= r.y_m[0]) & (y <= r.y_m[1])
+        m &= (x * x + y * y) <= r.reach_m**2
+        m &= height <= r.max_height_m
+    if r.image_box_xyxy is not None:
+        x0, y0, x1, y1 = r.image_box_xyxy
+        box = np.zeros_like(m)
+        box[max(y0, 0):max(y1, 0), max(x0, 0):max(x1, 0)] = True
+        m &= box
+    return m

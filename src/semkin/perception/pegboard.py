@@ -1,0 +1,280 @@
+"""Pegboards: a board region, its holes with grid (row, col) or clock indices, and which are filled.
+
+A region is a board when its top is a flat plate (at least 8 mm above the table) with at least two
+similar square pits in it. Every index is computed geometrically, never guessed:
+
+1. the board frame: minimum-area rectangle of the top-surface points; of its axes the one nearest
+   world +x (image-up) is the board's x, so a board turned by more than 45 degrees is re-indexed in
+   the image frame (DESIGN.md, "Scene files");
+2. hole candidates: pits (pixels well below the top inside the board outline; centre = middle of
+   the rays through them meeting the top plane, which is the hole's opening) and pegs standing
+   inside the outline (filled holes);
+3. a complete lattice centred on the board (rows x cols at one pitch) or a circle of N equally
+   spaced holes explains the candidates; a least-squares fit of that model gives every hole's centre;
+4. grid indices: row 0 is the row of largest board-x (image-top), column 0 that of largest board-y
+   (image-left); circle indices run clockwise seen from above, 0 on the board's +x axis (12 o'clock).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from semkin.core.se3 import SE3
+from semkin.perception.attributes import Measurement, axis_nearest_x, footprint
+from semkin.perception.config import PerceptionConfig
+from semkin.perception.geometry import SceneGeometry
+from semkin.perception.segment import Region
+
+log = logging.getLogger(__name__)
+F64 = NDArray[np.float64]
+
+
+@dataclass
+class Hole:
+    index: tuple[int, ...]
+    centre_xy: F64  # table frame
+    filled: bool
+    peg: int | None = None  # region index of the peg standing in it
+
+
+@dataclass
+class Board:
+    region: int  # index into the region list
+    absorbed: list[int]  # regions that are part of the board (pits seen as their own colour)
+    centre_xy: F64  # table frame
+    yaw: float  # board +x axis in the table frame
+    long: float
+    short: float
+    top: float  # height of the top surface above the table plane, m
+    hole_size: float
+    hole_depth: float
+    layout: dict[str, Any]
+    holes: list[Hole] = field(default_factory=list)
+    mask: NDArray[np.bool_] | None = None  # full-image mask: board + pits, no pegs
+
+
+def find_boards(regions: list[Region], meas: list[Measurement | None], shapes: list[str],
+                geometry: SceneGeometry, world_T_table: SE3, config: PerceptionConfig) -> list[Board]:
+    boards: list[Board] = []
+    taken: set[int] = set()
+    order = sorted(range(len(regions)), key=lambda i: -regions[i].area)
+    for i in order:
+        m = meas[i]
+        if i in taken or m is None or regions[i].area < 800 or m.height < 0.008 or shapes[i] == "button":
+            continue
+        b = _board(i, regions, meas, shapes, geometry, world_T_table, config, taken)
+        if b is not None:
+            boards.append(b)
+            taken.add(i)
+            taken.update(b.absorbed)
+            taken.update(h.peg for h in b.holes if h.peg is not None)
+    return boards
+
+
+def _board(i: int, regions: list[Region], meas: list[Measurement | None], shapes: list[str],
+           geometry: SceneGeometry, world_T_table: SE3, config: PerceptionConfig, taken: set[int]) -> Board | None:
+    reg = regions[i]
+    m = meas[i]
+    assert m is not None
+    sl = reg.slices
+    h = geometry.height[sl]
+    rows, cols = reg.pixels()
+    hr = geometry.height[rows, cols]
+    up = geometry.up_facing(rows, cols)
+    tops = hr[up & (hr > 0.5 * m.height)]
+    if len(tops) < 100:
+        return None
+    top = float(np.median(tops))
+    # Outline: the region with its inner holes filled.
+    contours, _ = cv2.findContours(reg.crop.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+    filled = np.zeros(reg.crop.shape, np.uint8)
+    cv2.drawContours(filled, contours, -1, 1, thickness=-1)
+    outline = filled.astype(bool)
+    # Pegs and other objects rising above the board are not pits; regions lying low inside are.
+    above = np.zeros_like(outline)
+    absorbed: list[int] = []
+    for j, r in enumerate(regions):
+        if j == i or j in taken or not _overlap(r.box, reg.box):
+            continue
+        inside = r.in_box(reg.box)
+        if not inside.any():
+            continue
+        mj = meas[j]
+        if mj is not None and mj.height > top + 0.003:
+            above |= inside
+        elif float((inside & outline).sum()) >= 0.9 * r.area:
+            absorbed.append(j)
+    with np.errstate(invalid="ignore"):
+        pit = outline & ~above & (h < top - config.hole_min_depth_m) & geometry.valid[sl]
+    n, lab, stats, _ = cv2.connectedComponentsWithStats(pit.astype(np.uint8), connectivity=8)
+    plane_n, plane_d = geometry.plane.normal, geometry.plane.offset
+    table_T_world = world_T_table.inverse()
+    pits: list[tuple[F64, float, NDArray[np.bool_]]] = []
+    for k in range(1, n):
+        if stats[k, cv2.CC_STAT_AREA] < 15:
+            continue
+        pr, pc = np.nonzero(lab == k)
+        pr, pc = pr + reg.box[0], pc + reg.box[1]
+        # Rays through the pit meet the top plane inside the hole's opening.
+        opening = geometry.camera.intersect_plane(pc, pr, plane_n, plane_d + top)
+        xy = table_T_world.apply(opening)[:, :2]
+        pits.append((xy, 0.0, lab == k))
+    if len(pits) < 2:
+        return None
+    # Board frame from the top surface.
+    top_pts = table_T_world.apply(geometry.points(rows[up & (np.abs(hr - top) < 0.003)],
+                                                  cols[up & (np.abs(hr - top) < 0.003)]))
+    centre, yaw, long, short = footprint(top_pts[:, :2])
+    yaw = axis_nearest_x(yaw, square=True)
+    c, s = math.cos(yaw), math.sin(yaw)
+    Rb = np.array([[c, -s], [s, c]])
+
+    def to_board(p: F64) -> F64:
+        return (p - centre) @ Rb
+
+    centre_guess = centre
+    pit_uv, sizes = [], []
+    for xy, _, _ in pits:
+        uv = to_board(xy)
+        lo, hi = uv.min(axis=0), uv.max(axis=0)
+        pit_uv.append((lo + hi) / 2)
+        sizes.append(float((hi - lo).max()))
+    # Extents between pixel centres miss one pixel's footprint on the plate.
+    px_m = float(np.nanmedian(geometry.camera.world_T_camera.inverse().apply(
+        world_T_table.apply(np.array([[*centre_guess, top]])))[:, 2])) / geometry.camera.info.fx
+    size = float(np.median(sizes)) + px_m
+    ok = [k for k, sz in enumerate(sizes) if 0.5 * size < sz < 1.6 * size]
+    if len(ok) < 2 or not 0.006 < size < 0.08:
+        return None
+    if float(up.mean()) < 0.25:  # a board's top is mostly flat plate, unlike a tray's thin rim
+        return None
+    pit_uv = [pit_uv[k] for k in ok]
+    # Pegs standing inside the outline are filled holes.
+    peg_uv: list[tuple[int, F64]] = []
+    for j in range(len(regions)):
+        mj = meas[j]
+        if j == i or j in taken or mj is None or shapes[j] not in ("peg", "cylinder") or mj.long > 0.8 * long:
+            continue
+        uv = to_board(mj.centre_xy)
+        if abs(uv[0]) < long / 2 - 0.003 and abs(uv[1]) < short / 2 - 0.003:
+            peg_uv.append((j, uv))
+    # A filled hole shows as a pit ring around its peg, often in pieces, its centre biased: the peg
+    # stands for the hole (at lower weight: it has play in the hole) and the pieces are dropped.
+    near_peg = [any(np.linalg.norm(p - uv) < size for _, uv in peg_uv) for p in pit_uv]
+    cand = np.array([*[p for p, near in zip(pit_uv, near_peg, strict=True) if not near], *[uv for _, uv in peg_uv]])
+    w = np.array([1.0] * (len(near_peg) - sum(near_peg)) + [0.3] * len(peg_uv))
+    layout, holes = _fit_layout(cand, w)
+    if layout is None:
+        log.info("region %d has %d pits but no grid or circle explains them", i, len(pit_uv))
+        return None
+    # Filled: a peg within half a hole of the site.
+    peg_sites = {}
+    for j, uv in peg_uv:
+        d = [np.linalg.norm(uv - site) for _, site in holes]
+        k = int(np.argmin(d))
+        if d[k] < size / 2:
+            peg_sites[k] = j
+    hole_list = []
+    for k, (idx, site) in enumerate(holes):
+        hole_list.append(Hole(idx, centre + Rb @ site, k in peg_sites, peg_sites.get(k)))
+    hole_depth = float(top - np.percentile(h[pit], 10))
+    mask_crop = (reg.crop | outline) & ~above
+    full = np.zeros(reg.shape, bool)
+    full[sl] = mask_crop
+    for j in absorbed:
+        full[regions[j].slices] |= regions[j].crop
+    return Board(i, absorbed, centre, yaw, long, short, top, size, hole_depth, layout, hole_list, full)
+
+
+def _fit_layout(cand: F64, w: F64) -> tuple[dict[str, Any] | None, list[tuple[tuple[int, ...], F64]]]:
+    """A grid or circle explaining the candidate hole centres (board frame), weighted by ``w``."""
+    if len(cand) < 2:
+        return None, []
+    d = np.linalg.norm(cand[:, None] - cand[None], axis=-1)
+    np.fill_diagonal(d, np.inf)
+    pitch = float(np.median(d.min(axis=1)))
+    grid = _fit_grid(cand, w, pitch)
+    circle = _fit_circle(cand, w, pitch)
+    if grid is not None and (circle is None or grid[2] <= circle[2]):
+        return grid[0], grid[1]
+    if circle is not None:
+        return circle[0], circle[1]
+    return None, []
+
+
+def _fit_grid(cand: F64, w: F64, pitch: float) -> tuple[dict[str, Any], list, float] | None:
+    R = int(round(2 * np.abs(cand[:, 0]).max() / pitch)) + 1
+    C = int(round(2 * np.abs(cand[:, 1]).max() / pitch)) + 1
+    if R * C > 400:
+        return None
+    r = np.rint((R - 1) / 2 - cand[:, 0] / pitch).astype(int)
+    c = np.rint((C - 1) / 2 - cand[:, 1] / pitch).astype(int)
+    if r.min() < 0 or c.min() < 0 or r.max() >= R or c.max() >= C:
+        return None
+    U0, V0 = (R - 1) / 2 - r, (C - 1) / 2 - c
+    # u = du + a U0 - b V0 ; v = dv + b U0 + a V0   (a, b) = pitch (cos, sin) of a small rotation
+    A = np.zeros((2 * len(cand), 4))
+    A[0::2] = np.column_stack([np.ones_like(U0), np.zeros_like(U0), U0, -V0])
+    A[1::2] = np.column_stack([np.zeros_like(U0), np.ones_like(U0), V0, U0])
+    y = cand.reshape(-1)
+    W = np.repeat(w, 2)
+    sol, *_ = np.linalg.lstsq(A * W[:, None], y * W, rcond=None)
+    resid = np.abs(A @ sol - y).reshape(-1, 2).max(axis=1)
+    sites = {(int(a), int(b)) for a, b in zip(r, c, strict=True)}
+    if resid.max() > pitch / 4 or len(sites) < len(cand) or len(sites) < 0.75 * R * C:
+        return None
+    du, dv, a, b = sol
+    holes = []
+    for rr in range(R):
+        for cc in range(C):
+            u0, v0 = (R - 1) / 2 - rr, (C - 1) / 2 - cc
+            holes.append(((rr, cc), np.array([du + a * u0 - b * v0, dv + b * u0 + a * v0])))
+    score = float(np.mean(resid)) + (R * C - len(sites)) * pitch
+    return {"type": "grid", "rows": R, "cols": C, "pitch_m": round(float(math.hypot(a, b)), 4)}, holes, score
+
+
+def _fit_circle(cand: F64, w0: F64, pitch: float) -> tuple[dict[str, Any], list, float] | None:
+    if len(cand) < 3:
+        return None
+    rho = np.linalg.norm(cand, axis=1)
+    if rho.mean() < pitch / 2 or rho.std() > 0.1 * rho.mean():
+        return None
+    ang = np.sort(np.arctan2(cand[:, 1], cand[:, 0]))
+    gaps = np.diff(np.concatenate([ang, ang[:1] + 2 * math.pi]))
+    # The commonest gap is one step (filled holes missing from the candidates make a few gaps wider).
+    step = float(np.median(gaps))
+    N = int(round(2 * math.pi / step))
+    if N < 2 or N > 48:
+        return None
+    dth = 2 * math.pi / N
+    th = np.arctan2(cand[:, 1], cand[:, 0])
+    idx = np.rint(-th / dth).astype(int) % N
+    # u = du + A cos(i dth) + B sin(i dth) ; v = dv + B cos(i dth) - A sin(i dth)
+    ci, si = np.cos(idx * dth), np.sin(idx * dth)
+    M = np.zeros((2 * len(cand), 4))
+    M[0::2] = np.column_stack([np.ones_like(ci), np.zeros_like(ci), ci, si])
+    M[1::2] = np.column_stack([np.zeros_like(ci), np.ones_like(ci), -si, ci])
+    w = np.repeat(w0, 2)
+    y = cand.reshape(-1)
+    sol, *_ = np.linalg.lstsq(M * w[:, None], y * w, rcond=None)
+    resid = np.abs(M @ sol - y).reshape(-1, 2).max(axis=1)
+    if resid.max() > pitch / 4 or len(set(idx.tolist())) < len(cand):
+        return None
+    du, dv, A, B = sol
+    holes = []
+    for k in range(N):
+        ck, sk = math.cos(k * dth), math.sin(k * dth)
+        holes.append(((k,), np.array([du + A * ck + B * sk, dv + B * ck - A * sk])))
+    score = float(np.mean(resid)) + (N - len(cand)) * pitch
+    return {"type": "circle", "holes": N, "radius_m": round(float(math.hypot(A, B)), 4)}, holes, score
+
+
+def _overlap(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> bool:
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]

@@ -1,0 +1,219 @@
+"""``perceive(observation, config) -> PerceivedScene``: segment, measure, recognise boards, number
+the marks, place and draw the Set-of-Mark labels. Also ``publish_marks`` into a frame tree.
+
+Mark ids: objects in reading order of the image (rows of 48 px from the top, left to right), each
+board followed at once by its holes in index order. Ids are stable for one observation only.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from semkin.core.errors import ConfigError, FrameError
+from semkin.core.frames import FrameTree
+from semkin.core.observation import Observation
+from semkin.core.se3 import SE3
+from semkin.perception.attributes import (
+    Measurement,
+    classify_shape,
+    extents,
+    mark_pose,
+    measure,
+    region_color,
+    table_frame,
+)
+from semkin.perception.colors import color_model
+from semkin.perception.config import PerceptionConfig
+from semkin.perception.geometry import SceneGeometry, compute_geometry
+from semkin.perception.pegboard import Board, find_boards
+from semkin.perception.segment import Region, RGBDSegmenter, Segmenter
+from semkin.perception.som import draw_som, label_size, label_text, mark_color, place_labels
+from semkin.perception.types import Mark, PerceivedScene
+
+log = logging.getLogger(__name__)
+ROW_BAND_PX = 48
+
+
+def make_segmenter(config: PerceptionConfig) -> Segmenter:
+    """The segmenter ``config.segmenter`` names ('rgbd' or 'fastsam')."""
+    if config.segmenter == "rgbd":
+        return RGBDSegmenter(config)
+    if config.segmenter == "fastsam":
+        from semkin.perception.fastsam import FastSAMSegmenter
+
+        return FastSAMSegmenter(config)
+    raise ConfigError(f"unknown segmenter {config.segmenter!r}; segmenters: 'rgbd', 'fastsam'")
+
+
+@dataclass
+class _Draft:
+    """A mark before its id: full mask crop, pose, attributes."""
+
+    crop: NDArray[np.bool_]
+    origin: tuple[int, int]  # (row0, col0) of the crop
+    world_T_mark: SE3
+    extents_m: tuple[float, float, float]
+    color: str
+    shape: str
+    board: int | None = None  # draft index of the board (holes)
+    index: tuple[int, ...] | None = None
+    filled: bool | None = None
+    layout: dict[str, Any] | None = None
+    holes: list[int] = field(default_factory=list)  # draft indices (boards)
+
+    def centroid(self) -> tuple[float, float]:
+        r, c = np.nonzero(self.crop)
+        return float(r.mean() + self.origin[0]), float(c.mean() + self.origin[1])
+
+
+def perceive(observation: Observation, config: PerceptionConfig | None = None,
+             segmenter: Segmenter | None = None) -> PerceivedScene:
+    """Marks (frames, attributes, board holes) and the SoM image of one observation."""
+    cfg = config or PerceptionConfig()
+    t0 = time.perf_counter()
+    geom = compute_geometry(observation, cfg)
+    t1 = time.perf_counter()
+    seg = segmenter if segmenter is not None else make_segmenter(cfg)
+    regions = seg.segment(observation, geom)
+    t2 = time.perf_counter()
+    drafts = _drafts(regions, observation, geom, cfg)
+    t3 = time.perf_counter()
+    marks, boxes = _number_and_place(drafts, observation, cfg)
+    t4 = time.perf_counter()
+    som = _draw(observation.rgb, marks, boxes, cfg)
+    t5 = time.perf_counter()
+    timings = {"geometry": t1 - t0, "segment": t2 - t1, "marks": t3 - t2, "labels": t4 - t3, "draw": t5 - t4,
+               "total": t5 - t0}
+    log.info("perceived %d marks in %.1f ms", len(marks), 1000 * (t5 - t0))
+    return PerceivedScene(observation, tuple(marks), som, boxes, cfg.labels, timings)
+
+
+def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: PerceptionConfig) -> list[_Draft]:
+    colors = color_model()
+    world_T_table = table_frame(geom)
+    table_T_world = world_T_table.inverse()
+    meas = [measure(r, geom, table_T_world, colors, obs.rgb) for r in regions]
+    shapes = [classify_shape(m, r.hint, cfg) if m is not None else "box" for r, m in zip(regions, meas, strict=True)]
+    boards = find_boards(regions, meas, shapes, geom, world_T_table, cfg)
+    in_board: set[int] = set()
+    seated: dict[int, Board] = {}
+    for b in boards:
+        in_board.add(b.region)
+        in_board.update(b.absorbed)
+        for hole in b.holes:
+            if hole.peg is not None:
+                seated[hole.peg] = b
+    drafts: list[_Draft] = []
+    for i, (r, m) in enumerate(zip(regions, meas, strict=True)):
+        if i in in_board or m is None:
+            continue
+        shape = shapes[i]
+        ext = extents(m, shape)
+        if i in seated:
+            # A seated peg stands on the hole's bottom, not on the table.
+            b = seated[i]
+            ext = (ext[0], ext[1], max(m.height - (b.top - b.hole_depth), 0.0))
+        drafts.append(_Draft(r.crop, (r.box[0], r.box[1]), mark_pose(m, shape, world_T_table), ext, m.color, shape))
+    for b in boards:
+        drafts.extend(_board_drafts(b, regions, meas, geom, world_T_table, obs, len(drafts)))
+    return drafts
+
+
+def _board_drafts(b: Board, regions: list[Region], meas: list[Measurement | None], geom: SceneGeometry,
+                  world_T_table: SE3, obs: Observation, offset: int) -> list[_Draft]:
+    colors = color_model()
+    assert b.mask is not None
+    reg = Region.from_mask(b.mask)
+    board_region = regions[b.region]
+    color = region_color(board_region, geom, colors, obs.rgb)
+    pose = world_T_table @ SE3.from_xyz_yaw(float(b.centre_xy[0]), float(b.centre_xy[1]), b.top, b.yaw)
+    out = [_Draft(reg.crop, (reg.box[0], reg.box[1]), pose, (b.long, b.short, b.top), color, "board",
+                  layout=dict(b.layout))]
+    board_idx = offset
+    s = b.hole_size / 2
+    corners = np.array([[s, s], [s, -s], [-s, -s], [-s, s]])
+    c, sn = np.cos(b.yaw), np.sin(b.yaw)
+    Rb = np.array([[c, -sn], [sn, c]])
+    H, W = obs.rgb.shape[:2]
+    for hole in b.holes:
+        xy = hole.centre_xy + corners @ Rb.T
+        world = world_T_table.apply(np.column_stack([xy, np.full(4, b.top)]))
+        uv, _ = geom.camera.project(world)
+        poly = np.rint(uv).astype(np.int32)
+        c0, r0 = max(int(poly[:, 0].min()), 0), max(int(poly[:, 1].min()), 0)
+        c1, r1 = min(int(poly[:, 0].max()) + 1, W), min(int(poly[:, 1].max()) + 1, H)
+        if c1 <= c0 or r1 <= r0:
+            continue
+        crop = np.zeros((r1 - r0, c1 - c0), np.uint8)
+        cv2.fillConvexPoly(crop, poly - np.array([c0, r0]), 1)
+        hole_pose = world_T_table @ SE3.from_xyz_yaw(float(hole.centre_xy[0]), float(hole.centre_xy[1]), b.top, b.yaw)
+        out.append(_Draft(crop.astype(bool), (r0, c0), hole_pose, (b.hole_size, b.hole_size, b.hole_depth),
+                          "black", "hole", board=board_idx, index=hole.index, filled=hole.filled))
+        out[0].holes.append(offset + len(out) - 1)
+    return out
+
+
+def _number_and_place(drafts: list[_Draft], obs: Observation, cfg: PerceptionConfig
+                      ) -> tuple[list[Mark], dict[int, tuple[int, int, int, int]]]:
+    tops = [i for i, d in enumerate(drafts) if d.shape != "hole"]
+    cents = {i: drafts[i].centroid() for i in tops}
+    tops.sort(key=lambda i: (int(cents[i][0] // ROW_BAND_PX), cents[i][1]))
+    order: list[int] = []
+    for i in tops:
+        order.append(i)
+        order.extend(drafts[i].holes)
+    ids = {draft: k + 1 for k, draft in enumerate(order)}
+    texts = [label_text(ids[i], cfg.labels) for i in order]
+    sizes = [label_size(t, cfg.label_font_scale, cfg.label_pad_px) for t in texts]
+    H, W = obs.rgb.shape[:2]
+    placements = place_labels([(drafts[i].crop, drafts[i].origin) for i in order], sizes, (W, H))
+    marks: list[Mark] = []
+    boxes: dict[int, tuple[int, int, int, int]] = {}
+    for i, pl in zip(order, placements, strict=True):
+        d = drafts[i]
+        full = np.zeros((H, W), dtype=bool)
+        r0, c0 = d.origin
+        full[r0:r0 + d.crop.shape[0], c0:c0 + d.crop.shape[1]] = d.crop
+        rows, cols = np.nonzero(d.crop)
+        box = (int(cols.min()) + c0, int(rows.min()) + r0, int(cols.max()) + c0 + 1, int(rows.max()) + r0 + 1)
+        mid = ids[i]
+        marks.append(Mark(
+            id=mid, mask=full, box_xyxy=box, label_xy=pl.point, world_T_mark=d.world_T_mark,
+            extents_m=tuple(float(v) for v in d.extents_m),  # type: ignore[arg-type]
+            color=d.color, shape=d.shape, board=ids[d.board] if d.board is not None else None,
+            index=d.index, filled=d.filled, layout=d.layout,
+        ))
+        boxes[mid] = pl.box
+    return marks, boxes
+
+
+def _draw(rgb: NDArray[np.uint8], marks: list[Mark], boxes: dict[int, tuple[int, int, int, int]],
+          cfg: PerceptionConfig) -> NDArray[np.uint8]:
+    from semkin.perception.som import Placement
+
+    outlines, labels = [], []
+    for k, m in enumerate(marks):
+        x0, y0, x1, y1 = m.box_xyxy
+        outlines.append((m.mask[y0:y1, x0:x1], (y0, x0), 1 if m.shape == "hole" else cfg.outline_px))
+        labels.append((label_text(m.id, cfg.labels), Placement(m.label_xy, boxes[m.id]), mark_color(k)))
+    return draw_som(rgb, outlines, labels, cfg.label_font_scale, cfg.label_pad_px)
+
+
+def publish_marks(tree: FrameTree, scene: PerceivedScene, parent: str = "world") -> list[str]:
+    """Set every mark as frame ``mark_<id>`` under ``parent`` (replacing the marks of an earlier
+    observation); returns the frame names."""
+    if parent not in tree:
+        raise FrameError(f"unknown parent frame {parent!r} for the marks; known frames: {', '.join(tree.frames())}")
+    for f in [f for f in tree.frames() if f.startswith("mark_")]:
+        tree.remove(f)
+    parent_T_world = tree.root_T(parent).inverse()
+    for m in scene.marks:
+        tree.set(m.frame, parent, parent_T_world @ m.world_T_mark)
+    return [m.frame for m in scene.marks]

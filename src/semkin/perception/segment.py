@@ -1,0 +1,298 @@
+"""Segmenters: one small protocol and the embedded RGB-D default.
+
+A segmenter turns an observation (plus the frame geometry computed once from depth) into object
+regions. The embedded one needs no learned weights:
+
+1. foreground = pixels in the region of interest standing more than ``min_height_m`` above the
+   fitted table plane;
+2. every foreground pixel gets a colour class from the shipped palette calibration (white, grey and
+   black share one *neutral* group: shading alone cannot tell them apart);
+3. the one- or two-pixel seams where the colour group changes are cut, the rest is split into
+   connected components, and the seam pixels go back to their nearest component: touching objects
+   of different colours become separate regions, while a thin rod stays whole;
+4. colour fragments too small to be objects merge into the neighbour they share most border with
+   (anti-aliasing, highlights);
+5. a button (a raised round cap centred on a neutral base) is re-joined into one region.
+
+Pegboards (board, holes, pegs) are recognised afterwards, from geometry, by ``semkin.perception.pegboard``.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+from typing import Protocol, runtime_checkable
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from semkin.core.observation import Observation
+from semkin.perception.colors import color_model
+from semkin.perception.config import PerceptionConfig
+from semkin.perception.geometry import SceneGeometry
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(eq=False)
+class Region:
+    """One segmented region: ``crop`` is its mask inside the image box ``box`` = (row0, col0, row1,
+    col1) (end-exclusive); ``mask`` gives it over the full ``shape`` image.
+
+    ``hint`` is a shape the segmenter is sure of (``"button"``), else None. ``color_class`` is the
+    dominant colour-class index of ``semkin.perception.colors.ColorModel`` (None when unknown);
+    ``cap`` is, for a button, the crop mask of its cap (same box)."""
+
+    box: tuple[int, int, int, int]
+    crop: NDArray[np.bool_]
+    shape: tuple[int, int]
+    hint: str | None = None
+    color_class: int | None = None
+    cap: NDArray[np.bool_] | None = field(default=None, repr=False)
+
+    @staticmethod
+    def from_mask(mask: NDArray[np.bool_], **kw) -> Region:  # noqa: ANN003
+        rows, cols = np.nonzero(mask)
+        if len(rows) == 0:
+            return Region((0, 0, 0, 0), np.zeros((0, 0), bool), mask.shape, **kw)  # type: ignore[arg-type]
+        r0, r1, c0, c1 = int(rows.min()), int(rows.max()) + 1, int(cols.min()), int(cols.max()) + 1
+        return Region((r0, c0, r1, c1), mask[r0:r1, c0:c1].copy(), mask.shape, **kw)  # type: ignore[arg-type]
+
+    @property
+    def area(self) -> int:
+        return int(self.crop.sum())
+
+    @property
+    def slices(self) -> tuple[slice, slice]:
+        r0, c0, r1, c1 = self.box
+        return slice(r0, r1), slice(c0, c1)
+
+    @property
+    def mask(self) -> NDArray[np.bool_]:
+        m = np.zeros(self.shape, dtype=bool)
+        m[self.slices] = self.crop
+        return m
+
+    def pixels(self) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+        """(rows, cols) of the region's pixels in full-image coordinates."""
+        r, c = np.nonzero(self.crop)
+        return r + self.box[0], c + self.box[1]
+
+    def union(self, other: Region, **kw) -> Region:  # noqa: ANN003
+        r0, c0 = min(self.box[0], other.box[0]), min(self.box[1], other.box[1])
+        r1, c1 = max(self.box[2], other.box[2]), max(self.box[3], other.box[3])
+        crop = np.zeros((r1 - r0, c1 - c0), dtype=bool)
+        for reg in (self, other):
+            crop[reg.box[0] - r0:reg.box[2] - r0, reg.box[1] - c0:reg.box[3] - c0] |= reg.crop
+        return Region((r0, c0, r1, c1), crop, self.shape, **kw)
+
+    def in_box(self, box: tuple[int, int, int, int]) -> NDArray[np.bool_]:
+        """This region's mask re-cut to another image box."""
+        out = np.zeros((box[2] - box[0], box[3] - box[1]), dtype=bool)
+        r0, c0 = max(box[0], self.box[0]), max(box[1], self.box[1])
+        r1, c1 = min(box[2], self.box[2]), min(box[3], self.box[3])
+        if r1 > r0 and c1 > c0:
+            out[r0 - box[0]:r1 - box[0], c0 - box[1]:c1 - box[1]] = \
+                self.crop[r0 - self.box[0]:r1 - self.box[0], c0 - self.box[1]:c1 - self.box[1]]
+        return out
+
+
+@runtime_checkable
+class Segmenter(Protocol):
+    """Observation (+ its geometry) -> object regions. Two implementations: ``RGBDSegmenter``
+    (embedded, default) and ``semkin.perception.fastsam.FastSAMSegmenter`` (optional extra)."""
+
+    def segment(self, observation: Observation, geometry: SceneGeometry) -> list[Region]: ...
+
+
+class RGBDSegmenter:
+    """The embedded default: table plane, height, colour classes, seams, fragments, buttons."""
+
+    def __init__(self, config: PerceptionConfig | None = None) -> None:
+        self.config = config or PerceptionConfig()
+        self.colors = color_model()
+
+    def segment(self, observation: Observation, geometry: SceneGeometry) -> list[Region]:
+        cfg = self.config
+        with np.errstate(invalid="ignore"):
+            fg = geometry.roi & (geometry.height > cfg.min_height_m)
+        cls = self.colors.classify(observation.rgb)
+        grp = self.colors.group[cls]
+        labels, n = _split_by_group(fg, grp, geometry.height)
+        if n == 0:
+            return []
+        labels, n = _merge_fragments(labels, n, cfg.fragment_px)
+        regions = _regions(labels, n, cls, cfg.min_object_px)
+        regions = _join_buttons(regions, geometry, self.colors.is_neutral)
+        log.debug("rgbd segmenter: %d regions", len(regions))
+        return regions
+
+
+# --- steps ------------------------------------------------------------------------------------
+
+
+def _split_by_group(fg: NDArray[np.bool_], grp: NDArray[np.uint8],
+                    height: NDArray[np.float32]) -> tuple[NDArray[np.int32], int]:
+    """Connected components of ``fg`` that never cross a change of colour group."""
+    g = np.where(fg, grp.astype(np.int16), -1)
+    seam = np.zeros_like(fg)
+    dh = (g[:, 1:] != g[:, :-1]) & (g[:, 1:] >= 0) & (g[:, :-1] >= 0)
+    dv = (g[1:, :] != g[:-1, :]) & (g[1:, :] >= 0) & (g[:-1, :] >= 0)
+    seam[:, 1:] |= dh
+    seam[:, :-1] |= dh
+    seam[1:, :] |= dv
+    seam[:-1, :] |= dv
+    core = fg & ~seam
+    n, lab = cv2.connectedComponents(core.astype(np.uint8), connectivity=4)
+    lab = lab.astype(np.int32)
+    _assign_seams(lab, seam & fg, height)
+    return lab, n - 1
+
+
+_OFFSETS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))
+
+
+def _assign_seams(lab: NDArray[np.int32], seam: NDArray[np.bool_], height: NDArray[np.float32], rounds: int = 3) -> None:
+    """Give each seam pixel the label of the labelled neighbour closest to it in height, so a seam
+    pixel on a hole's wall joins the board, not the peg standing in the hole (in place)."""
+    rows, cols = np.nonzero(seam)
+    if len(rows) == 0:
+        return
+    H, W = lab.shape
+    hs = height[rows, cols]
+    for _ in range(rounds):
+        best_cost = np.full(len(rows), np.inf, dtype=np.float32)
+        best_lab = np.zeros(len(rows), dtype=np.int32)
+        for dr, dc in _OFFSETS:
+            nr, nc = np.clip(rows + dr, 0, H - 1), np.clip(cols + dc, 0, W - 1)
+            nl = lab[nr, nc]
+            cost = np.where(nl > 0, np.abs(height[nr, nc] - hs), np.inf).astype(np.float32)
+            better = cost < best_cost
+            best_cost[better] = cost[better]
+            best_lab[better] = nl[better]
+        got = best_lab > 0
+        lab[rows[got], cols[got]] = best_lab[got]
+        rows, cols, hs = rows[~got], cols[~got], hs[~got]
+        if len(rows) == 0:
+            return
+
+
+def _adjacency(labels: NDArray[np.int32], n: int) -> dict[tuple[int, int], int]:
+    """Shared border length (pixel pairs) between every two touching labels."""
+    out: dict[tuple[int, int], int] = {}
+    for a, b in ((labels[:, 1:], labels[:, :-1]), (labels[1:, :], labels[:-1, :])):
+        m = (a != b) & (a > 0) & (b > 0)
+        if not m.any():
+            continue
+        x, y = a[m].astype(np.int64), b[m].astype(np.int64)
+        lo, hi = np.minimum(x, y), np.maximum(x, y)
+        keys, counts = np.unique(lo * (n + 1) + hi, return_counts=True)
+        for k, c in zip(keys.tolist(), counts.tolist(), strict=True):
+            key = (k // (n + 1), k % (n + 1))
+            out[key] = out.get(key, 0) + c
+    return out
+
+
+def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int) -> tuple[NDArray[np.int32], int]:
+    """Merge regions smaller than ``fragment_px`` into the neighbour sharing the most border."""
+    area = np.bincount(labels.ravel(), minlength=n + 1)
+    small = [i for i in range(1, n + 1) if 0 < area[i] < fragment_px]
+    if not small:
+        return labels, n
+    adj = _adjacency(labels, n)
+    nbrs: dict[int, dict[int, int]] = {}
+    for (a, b), c in adj.items():
+        nbrs.setdefault(a, {})[b] = c
+        nbrs.setdefault(b, {})[a] = c
+    parent = np.arange(n + 1)
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = int(parent[i])
+        return i
+
+    for i in sorted(small, key=lambda k: area[k]):
+        r = find(i)
+        if area[r] >= fragment_px:
+            continue
+        cand: dict[int, int] = {}
+        for j, c in nbrs.get(i, {}).items():
+            rj = find(j)
+            if rj != r:
+                cand[rj] = cand.get(rj, 0) + c
+        if not cand:
+            continue
+        best = max(cand, key=lambda k: (cand[k], area[k]))
+        parent[r] = best
+        area[best] += area[r]
+        area[r] = 0
+    roots = np.array([find(i) for i in range(n + 1)])
+    uniq, inv = np.unique(roots, return_inverse=True)
+    # label 0 stays 0 (roots[0] == 0 is the smallest value)
+    return inv[labels].astype(np.int32), len(uniq) - 1
+
+
+def _regions(labels: NDArray[np.int32], n: int, cls: NDArray[np.uint8], min_px: int) -> list[Region]:
+    from scipy.ndimage import find_objects
+
+    out = []
+    n_cls = int(cls.max()) + 1
+    for i, sl in enumerate(find_objects(labels, max_label=n), start=1):
+        if sl is None:
+            continue
+        crop = labels[sl] == i
+        if int(crop.sum()) < min_px:
+            continue
+        counts = np.bincount(cls[sl][crop], minlength=n_cls)
+        box = (sl[0].start, sl[1].start, sl[0].stop, sl[1].stop)
+        out.append(Region(box, crop, labels.shape, color_class=int(np.argmax(counts))))  # type: ignore[arg-type]
+    return out
+
+
+def _join_buttons(regions: list[Region], geometry: SceneGeometry, is_neutral) -> list[Region]:  # noqa: ANN001
+    """A coloured cap standing 4-30 mm above the neutral region enclosing it, near its centre and
+    a tenth to two thirds of its area, is a button: one region, the cap kept as its part."""
+    if len(regions) < 2:
+        return regions
+    h = geometry.height
+    kernel = np.ones((5, 5), np.uint8)
+    used: set[int] = set()
+    joined: list[Region] = []
+    neutral = [j for j, r in enumerate(regions) if r.color_class is not None and is_neutral(r.color_class)]
+    for i, cap in enumerate(regions):
+        if cap.color_class is None or is_neutral(cap.color_class) or i in used:
+            continue
+        r0, c0, r1, c1 = cap.box
+        box = (max(r0 - 3, 0), max(c0 - 3, 0), r1 + 3, c1 + 3)
+        capm = cap.in_box(box)
+        ring = cv2.dilate(capm.astype(np.uint8), kernel).astype(bool) & ~capm
+        n_ring = max(int(ring.sum()), 1)
+        best, best_frac = -1, 0.0
+        for j in neutral:
+            if j in used or not _overlaps(regions[j].box, box):
+                continue
+            frac = float((ring & regions[j].in_box(box)).sum()) / n_ring
+            if frac > best_frac:
+                best, best_frac = j, frac
+        if best < 0 or best_frac < 0.6:
+            continue
+        base = regions[best]
+        cap_top = float(np.nanpercentile(h[cap.slices][cap.crop], 95))
+        base_top = float(np.nanpercentile(h[base.slices][base.crop], 90))
+        if not 0.004 < cap_top - base_top < 0.03 or not 1.5 * cap.area < base.area < 10 * cap.area:
+            continue
+        cr, cc = cap.pixels()
+        both = cap.union(base)
+        br, bc = both.pixels()
+        if np.hypot(cr.mean() - br.mean(), cc.mean() - bc.mean()) > 0.2 * np.sqrt(base.area):
+            continue
+        used.update((i, best))
+        both.hint, both.color_class, both.cap = "button", cap.color_class, cap.in_box(both.box)
+        joined.append(both)
+    return [r for k, r in enumerate(regions) if k not in used] + joined
+
+
+def _overlaps(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> bool:
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
