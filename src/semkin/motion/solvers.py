@@ -172,7 +172,7 @@ def seed_ompl(seed: int) -> bool:
     if _seeded[0]:
         return False
     _, _, ou = _ompl()
-    ou.RNG.setSeed(int(seed))  # type: ignore[attr-defined]
+    ou.RNG.setSeed(int(seed) + 1)  # type: ignore[attr-defined]  # OMPL refuses seed 0
     _seeded[0] = True
     return True
 
