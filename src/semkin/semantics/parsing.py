@@ -31,20 +31,21 @@ def extract_payload(text: str) -> dict[str, Any]:
         got = _load(m.group(2), tried)
         if got is not None:
             return got
-    got = _load(body, tried)
+    # Whole text as JSON, then the outermost {...} as JSON (prose around it), then the whole as YAML.
+    got = _load(body, tried, yaml_too=False)
+    start, end = body.find("{"), body.rfind("}")
+    if got is None and 0 <= start < end:
+        got = _load(body[start:end + 1], tried, yaml_too=False)
+    if got is None:
+        got = _load(body, tried)
     if got is not None:
         return got
-    start, end = body.find("{"), body.rfind("}")
-    if 0 <= start < end:
-        got = _load(body[start:end + 1], tried)
-        if got is not None:
-            return got
     detail = f" ({tried[-1]})" if tried else ""
     raise PayloadError(f"no JSON or YAML mapping in the output{detail}; answer with one object, e.g. "
                        '{"reasoning": "...", "status": "ok", "reason": "", "steps": [{"primitive": "home"}]}')
 
 
-def _load(text: str, tried: list[str]) -> dict[str, Any] | None:
+def _load(text: str, tried: list[str], yaml_too: bool = True) -> dict[str, Any] | None:
     text = text.strip()
     if not text:
         return None
@@ -52,6 +53,8 @@ def _load(text: str, tried: list[str]) -> dict[str, Any] | None:
         v = json.loads(text)
     except json.JSONDecodeError as e:
         tried.append(f"JSON: {e}")
+        if not yaml_too:
+            return None
         try:
             v = yaml.safe_load(text)
         except yaml.YAMLError as e2:

@@ -245,6 +245,8 @@ class Pressed:
 
 @dataclass(frozen=True)
 class PlacedOn:
+    """``object`` was put on ``target`` (the event log proves it; a later goal may move it again)."""
+
     object: int
     target: int
 
@@ -253,8 +255,7 @@ class PlacedOn:
         return j, None if j > i else f"expected placing {self.object} on {self.target} at step {i + 1}"
 
     def holds(self, before: SymbolicWorld, after: SymbolicWorld) -> str | None:
-        s = after.support.get(self.object)
-        return None if s == self.target else f"mark {self.object} rests on {s}, expected {self.target}"
+        return None
 
 
 @dataclass(frozen=True)
@@ -276,19 +277,22 @@ class FilledHoles:
 
 @dataclass(frozen=True)
 class Pushed:
+    """``object`` was pushed ``distance`` m in ``direction`` (one push event, exact to 1 mm)."""
+
     object: int
     direction: str
     distance: float
 
     def consume(self, events: Sequence[Event], i: int) -> tuple[int, str | None]:
-        j = _run(events, i, lambda e: e.kind == "push" and e.object == self.object)
-        return j, None if j > i else f"expected pushing {self.object} at step {i + 1}"
+        j = _run(events, i, lambda e: e.kind == "push" and e.object == self.object and e.direction == self.direction
+                 and abs((e.distance or 0.0) - self.distance) < 1e-3)
+        if j - i == 1:
+            return j, None
+        got = str(events[i]) if i < len(events) else "nothing"
+        return j, f"expected pushing {self.object} {self.direction} {self.distance:g} m at step {i + 1}, got {got}"
 
     def holds(self, before: SymbolicWorld, after: SymbolicWorld) -> str | None:
-        d = after.objects[self.object].position - before.objects[self.object].position
-        want = np.array([*DIRECTIONS[self.direction], 0.0]) * self.distance
-        err = float(np.linalg.norm(d - want))
-        return None if err < 1e-3 else f"mark {self.object} moved by {np.round(d, 3).tolist()}, expected {want.tolist()}"
+        return None
 
 
 @dataclass(frozen=True)

@@ -79,10 +79,11 @@ _NEAR = re.compile(r"\s*\b(?:that is |which is |that's )?(?:the one )?(closest t
 _SIDE_OF = re.compile(r"\s*\b(?:that is |which is |that's )?(?:to the |on the )?(left|right) of\s+" + _LANDMARK + "$")
 _ABOVE = re.compile(r"\s*\b(?:that is |which is |that's )?(above|below|beyond)\s+" + _LANDMARK + "$")
 _SUPPORT = re.compile(r"\s*\b(?:(?:that is|which is|that's|sitting|lying|resting|standing)\s+)?(?:on top of|on|in|inside)\s+"
-                      r"((?:the|mark|#)\s*(?!(?:far )?(?:left|right|top|bottom|middle|centre)\b).+)$")
+                      r"((?:the\s+(?!(?:far |very )?(?:left|right|top|bottom|middle|centre)\b)|mark\s*|#\s*).+)$")
 _POS_TAIL = re.compile(r"\s*\b(?:that is |which is |the one )?(?:on|at|to|in) the (?:far |very )?(left|right|top|bottom)(?: side)?$")
 _MID_TAIL = re.compile(r"\s*\b(?:that is |which is |the one )?(?:in|at) the (?:middle|centre)$")
 _FROM_TAIL = re.compile(r"\s*\b(?:counting )?from the (left|right|top|bottom)$")
+_FROM_MID = re.compile(r"\s*\b(?:counting )?from the (left|right|top|bottom)\b")
 
 
 def parse_np(text: str) -> NounPhrase:
@@ -135,10 +136,10 @@ def parse_np(text: str) -> NounPhrase:
         kw["middle"] = True
         t = _MID_TAIL.sub("", t).strip()
     else:
-        m = _FROM_TAIL.search(t)
+        m = _FROM_TAIL.search(t) or _FROM_MID.search(t)
         if m:
             rank_side = SIDES[m.group(1)]
-            t = t[:m.start()].strip()
+            t = (t[:m.start()] + " " + t[m.end():]).strip()
     return _modifiers(text, t, kw, ids, rank_side)
 
 

@@ -83,6 +83,7 @@ _PROTECT = re.compile(r"\b(?:on|at|in|to) the (?:far |very )?(?:left|right|top|b
                       r"\b(?:in|to) (?:the )?front of\b")
 _REGION_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over|at|around|adjacent to|next to|beside|surrounding|"
                           r"neighbou?ring)\b")
+_TWO_PLACES = re.compile(r"(.+?\b(?:on|onto|in|into|inside)\b.+?)\s*,?\s+and\s+(.+?\b(?:on|onto|in|into|inside)\b.+)$")
 _WITH = re.compile(r"\s+\bwith\s+(.+)$")
 
 
@@ -228,6 +229,12 @@ class _Run:
             self.ref.last = objs
             return []
         if cl.verb == "place":
+            m = _TWO_PLACES.match(rest)
+            if m:
+                # "put X in Y and Z on W": two placements with one verb.
+                first = self._place(m.group(1), cl)
+                self._commit(first)
+                return self._clause(_Clause(f"{cl.verb_word} {m.group(2)}", cl.verb, cl.verb_word))
             return self._place(rest, cl)
         if cl.verb == "fill":
             m = _WITH.search(rest)
