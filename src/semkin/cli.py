@@ -182,6 +182,22 @@ def bench_sim(json_out: JsonOpt = False, seed: SeedOpt = 0,
         _print_bench(res)
 
 
+@bench_app.command("motion")
+def bench_motion(json_out: JsonOpt = False, seed: SeedOpt = 0,
+                 queries: Annotated[int, typer.Option(help="Random joint-space queries in a cluttered scene.")] = 200,
+                 trials: Annotated[int, typer.Option(help="Random pick-and-place tasks (planned and executed).")] = 50,
+                 execute: Annotated[bool, typer.Option("--execute/--no-execute",
+                                                       help="Execute pick-and-place plans in physics.")] = True) -> None:
+    """Joint-space planning in clutter; pick-and-place planned as one task and executed in physics."""
+    from semkin.bench.motion_bench import run_motion_bench
+
+    res = run_motion_bench(seed=seed, queries=queries, trials=trials, execute=execute)
+    if json_out:
+        emit_json(res)
+    else:
+        _print_bench(res)
+
+
 def _print_bench(res: dict[str, Any]) -> None:
     t = Table(title=res.get("bench", "bench"))
     t.add_column("metric")

@@ -1,7 +1,9 @@
 """Collision checking on a MuJoCo model of the planning scene.
 
-One model per set of object geometries (ids, shapes, sizes): every object is a mocap body, so
-moving, attaching or detaching an object only writes poses and contact bits, no recompile.
+One model per set of object geometries (ids, shapes, sizes): every object is a body on a free
+joint whose pose is written into ``qpos`` (not a mocap body: MuJoCo never collides two bodies
+welded to the world, which would hide an attached object hitting the table), so moving,
+attaching or detaching an object only writes poses and contact bits, no recompile.
 A check is ``mj_kinematics`` + ``mj_collision`` (tens of microseconds).
 
 Contact bits: robot geoms 1/1 (from the robot description), world objects 2/1 (they touch the
@@ -49,7 +51,7 @@ def _model_xml(robot: RobotDescription, geometry: tuple[tuple[object, ...], ...]
     parts = robot.mjcf(with_actuators=False, with_camera=True)
     bodies = []
     for oid, shape, size in geometry:
-        sx, sy, sz = size  # type: ignore[misc]
+        sx, sy, sz = (float(v) for v in size)  # type: ignore[attr-defined]
         if shape == "box":
             g = f'type="box" size="{sx / 2:.6f} {sy / 2:.6f} {sz / 2:.6f}"'
         elif shape == "cylinder":
@@ -57,7 +59,7 @@ def _model_xml(robot: RobotDescription, geometry: tuple[tuple[object, ...], ...]
         else:
             g = f'type="sphere" size="{sx / 2:.6f}"'
         # The geom is offset so the body frame is the bottom centre, as in scene poses.
-        bodies.append(f'<body name="obj:{oid}" mocap="true"><geom name="obj:{oid}" {g} pos="0 0 {sz / 2:.6f}" '
+        bodies.append(f'<body name="obj:{oid}"><freejoint name="obj:{oid}"/><geom name="obj:{oid}" {g} pos="0 0 {sz / 2:.6f}" '
                       f'contype="2" conaffinity="1" margin="{padding_m:.6f}" group="0"/></body>')
     return f"""<mujoco model="planning_scene">
   <compiler angle="radian" autolimits="true"/>
@@ -87,10 +89,10 @@ class CollisionChecker:
             self.body_names.append(n[4:] if n.startswith("obj:") else n)
         self._geom_name = [self.body_names[int(m.geom_bodyid[g])] for g in range(m.ngeom)]
         self._obj_geom: dict[str, int] = {}
-        self._obj_mocap: dict[str, int] = {}
+        self._obj_qpos: dict[str, int] = {}
         for oid, *_ in geometry_key:
             self._obj_geom[str(oid)] = m.geom(f"obj:{oid}").id
-            self._obj_mocap[str(oid)] = int(m.body_mocapid[m.body(f"obj:{oid}").id])
+            self._obj_qpos[str(oid)] = int(m.jnt_qposadr[m.joint(f"obj:{oid}").id])
         self._robot_geoms = {n: [g for g in range(m.ngeom) if self._geom_name[g] == n] for n in ROBOT_BODIES}
         self._scene_key: object = None
         self._ignore = np.zeros((m.ngeom, m.ngeom), dtype=bool)
@@ -113,11 +115,11 @@ class CollisionChecker:
         m, d = self.model, self.data
         ign = np.zeros((m.ngeom, m.ngeom), dtype=bool)
         for oid, g in self._obj_geom.items():
-            mid = self._obj_mocap[oid]
+            adr = self._obj_qpos[oid]
             if oid in scene.objects:
                 T = scene.objects[oid].world_T_object
-                d.mocap_pos[mid] = T.t
-                d.mocap_quat[mid] = T.quat
+                d.qpos[adr:adr + 3] = T.t
+                d.qpos[adr + 3:adr + 7] = T.quat
                 m.geom_contype[g], m.geom_conaffinity[g] = 2, 1
                 for n in WORLD_WELDED:
                     ign[g, self._robot_geoms[n]] = True
@@ -128,7 +130,7 @@ class CollisionChecker:
                     ign[g, self._robot_geoms[n]] = True
             else:
                 m.geom_contype[g], m.geom_conaffinity[g] = 0, 0
-                d.mocap_pos[mid] = (0.0, 0.0, -100.0)
+                d.qpos[adr:adr + 7] = (0.0, 0.0, -100.0, 1.0, 0.0, 0.0, 0.0)
         for pair in scene.allowed:
             names = list(pair)
             a, b = (names[0], names[0]) if len(names) == 1 else names
@@ -136,7 +138,11 @@ class CollisionChecker:
             for g in ga:
                 ign[g, gb] = True
         self._ignore = ign | ign.T
-        self._attached = [(self._obj_mocap[k], a.tcp_T_object) for k, a in scene.attached.items()]
+        # The broadphase filters body pairs by the bodies' own (compiled) bits: keep them in step.
+        for g in self._obj_geom.values():
+            b = int(m.geom_bodyid[g])
+            m.body_contype[b], m.body_conaffinity[b] = m.geom_contype[g], m.geom_conaffinity[g]
+        self._attached = [(self._obj_qpos[k], a.tcp_T_object) for k, a in scene.attached.items()]
         self._scene_key = key
         self._scene = scene  # keep it alive so its id() is not reused
 
@@ -147,11 +153,12 @@ class CollisionChecker:
         d.qpos[self._finger_qpos] = gripper_m / 2
         mujoco.mj_kinematics(m, d)
         if self._attached:
+            # Attached objects follow the tcp: place them from this pass's tcp pose, then redo kinematics.
             world_T_tcp = SE3(d.site_xmat[self._tcp_site].reshape(3, 3), d.site_xpos[self._tcp_site])
-            for mid, tcp_T_obj in self._attached:
+            for adr, tcp_T_obj in self._attached:
                 T = world_T_tcp @ tcp_T_obj
-                d.mocap_pos[mid] = T.t
-                d.mocap_quat[mid] = T.quat
+                d.qpos[adr:adr + 3] = T.t
+                d.qpos[adr + 3:adr + 7] = T.quat
             mujoco.mj_kinematics(m, d)
         mujoco.mj_collision(m, d)
         self.checks += 1

@@ -11,7 +11,7 @@ Scenes before a generator come from a forward pass over the stages that change o
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from typing import Any
 
 from semkin.core.errors import ConfigError
@@ -46,7 +46,7 @@ class _Lazy:
 class Container(Stage):
     type_name = "Container"
 
-    def __init__(self, name: str | None = None, children: Sequence[Stage] = (), properties: dict[str, Any] | None = None
+    def __init__(self, name: str | None = None, children: Sequence[Stage] = (), properties: Mapping[str, Any] | None = None
                  ) -> None:
         super().__init__(name, properties)
         self._children: list[Stage] = []

@@ -13,6 +13,7 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -177,7 +178,7 @@ def seed_ompl(seed: int) -> bool:
     return True
 
 
-def _ompl() -> tuple[object, object, object]:
+def _ompl() -> tuple[Any, Any, Any]:
     from ompl import base as ob
     from ompl import geometric as og
     from ompl import util as ou

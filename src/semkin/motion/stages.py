@@ -365,7 +365,7 @@ class MoveTo(Stage):
             if g not in robot.named_poses:
                 return Failure(f"{self.label}: unknown named pose {g!r}; named poses: {choices(robot.named_poses)}")
             return [robot.named_pose(g)]
-        if isinstance(g, Mapping) and not ("position" in g):
+        if isinstance(g, Mapping) and "position" not in g:
             q = np.array(state.q, dtype=float)
             for k, v in g.items():
                 if k not in robot.joint_names:

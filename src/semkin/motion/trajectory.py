@@ -65,6 +65,9 @@ class JointTrajectory:
     @staticmethod
     def hold(q: ArrayLike, duration_s: float) -> JointTrajectory:
         qa = np.asarray(q, dtype=float)
+        if duration_s <= 0:
+            z1 = np.zeros((1, qa.size))
+            return JointTrajectory(np.zeros(1), qa[None].copy(), z1, z1.copy())
         z = np.zeros((2, qa.size))
         return JointTrajectory(np.array([0.0, duration_s]), np.stack([qa, qa]), z, z.copy())
 
