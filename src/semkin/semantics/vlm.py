@@ -1,0 +1,369 @@
+"""The VLM router (``--router openai``): any OpenAI-compatible chat-completions server.
+
+vLLM (Molmo, Qwen-VL), llama.cpp's server and Ollama's ``/v1`` all speak ``POST {base_url}/chat/completions``;
+``api="ollama"`` uses Ollama's native ``POST {base_url}/api/chat`` instead (its ``format`` field takes
+the JSON schema). The Set-of-Mark image goes as a PNG data URL with the prompt and the scene facts;
+the answer is decoded under the scene's JSON schema where the server supports it, then parsed
+(JSON or YAML, also in code fences) and validated again. A validation error goes back to the model
+(at most ``max_reasks`` times); 429, 5xx, timeouts and connection errors are retried with
+exponential backoff (at most ``max_retries`` per request); a total ``deadline_s`` bounds the whole
+call, so it never hangs. When it gives up, :class:`VLMRouterError` carries every attempt and its raw
+output, as instructor does.
+
+``marks=False`` is the ablation without Set-of-Mark: the plain image is sent, the model answers with
+points ``[x, y]`` instead of mark ids, and each point is mapped to the mark under it.
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import logging
+import os
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import cv2
+import httpx
+import numpy as np
+from numpy.typing import NDArray
+from pydantic import BaseModel, ConfigDict, Field
+
+from semkin.core.errors import ConfigError
+from semkin.perception.facts import facts_markdown
+from semkin.perception.types import Mark, PerceivedScene
+from semkin.semantics.instance import TaskInstance
+from semkin.semantics.parsing import PayloadError, extract_payload
+from semkin.semantics.prompts import library_text, load_prompt
+from semkin.semantics.router import RouterError
+from semkin.semantics.schema import InstanceSchema, InstanceValidationError, Issue, _given_slots
+
+log = logging.getLogger(__name__)
+
+RETRY_STATUS = frozenset({408, 425, 429, 500, 502, 503, 504})
+REASK = ("Your answer is not a valid task instance for this scene:\n{error}\n"
+         "Answer again with only the corrected JSON object.")
+POINT_SCHEMA: dict[str, Any] = {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2}
+
+
+class VLMConfig(BaseModel):
+    """Where the model is and how patient to be. Times in seconds."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    base_url: str = Field(default="http://127.0.0.1:8000/v1", description="server root: '.../v1' for the OpenAI API; "
+                          "Ollama's root (http://127.0.0.1:11434) for api='ollama'")
+    model: str = Field(default="Qwen/Qwen2.5-VL-7B-Instruct", description="model name as the server knows it")
+    api: Literal["openai", "ollama"] = "openai"
+    api_key_env: str | None = Field(default="SEMKIN_VLM_API_KEY", description="environment variable holding the API key "
+                                    "(sent as a Bearer token when set)")
+    structured: Literal["json_schema", "json_object", "none"] = Field(default=
+        "json_schema", description="response_format sent: the scene's JSON schema, plain JSON mode, or nothing")
+    marks: bool = Field(default=True, description="False: no Set-of-Mark; send the plain image and ask for points")
+    point_units: Literal["px", "permille"] = Field(default="px", description="units of points in marks=False mode")
+    prompt: str | None = Field(default=None, description="prompt file path (default: the shipped grounding prompt)")
+    connect_timeout_s: float = Field(default=5.0, gt=0)
+    read_timeout_s: float = Field(default=60.0, gt=0, description="longest wait for the next bytes of an answer")
+    deadline_s: float = Field(default=180.0, gt=0, description="longest a whole route() may take, retries included")
+    max_reasks: int = Field(default=2, ge=0, description="times a validation error is sent back to the model")
+    max_retries: int = Field(default=3, ge=0, description="retries of one request on 429, 5xx, timeouts, connection errors")
+    backoff_s: float = Field(default=0.5, ge=0, description="first retry delay, doubled each retry")
+    backoff_max_s: float = Field(default=8.0, ge=0)
+    temperature: float = 0.0
+    max_tokens: int = Field(default=1024, gt=0)
+    point_snap_px: float = Field(default=12.0, ge=0, description="marks=False: a point this close to a mark counts as on it")
+
+
+@dataclass(frozen=True)
+class Attempt:
+    """One request or one answer: ``kind`` ok | invalid | http | timeout | transport | deadline."""
+
+    ask: int
+    kind: str
+    seconds: float
+    raw: str = ""
+    error: str = ""
+    status_code: int | None = None
+
+    def __str__(self) -> str:
+        code = f" HTTP {self.status_code}" if self.status_code else ""
+        raw = self.raw if len(self.raw) <= 400 else self.raw[:400] + f"... ({len(self.raw)} chars)"
+        return (f"ask {self.ask} {self.kind}{code} after {self.seconds:.2f}s: {self.error}"
+                + (f"\n    raw output: {raw!r}" if raw else ""))
+
+
+class VLMRouterError(RouterError):
+    """The model never gave a valid instance (or the server never answered). ``attempts`` has them all."""
+
+    def __init__(self, message: str, attempts: Sequence[Attempt]) -> None:
+        self.attempts = tuple(attempts)
+        lines = "\n".join(f"  {i + 1}. {a}" for i, a in enumerate(self.attempts))
+        super().__init__(f"{message}; {len(self.attempts)} attempts:\n{lines}")
+
+
+class VLMRouter:
+    """A :class:`~semkin.semantics.router.Router` backed by a vision-language model server."""
+
+    name = "openai"
+
+    def __init__(self, config: VLMConfig | None = None, transport: httpx.BaseTransport | None = None) -> None:
+        self.config = config or VLMConfig()
+        c = self.config
+        self.prompt = load_prompt(c.prompt or ("grounding" if c.marks else "grounding_points"))
+        self._client = httpx.Client(transport=transport, follow_redirects=False)
+        self.last_attempts: tuple[Attempt, ...] = ()
+
+    def close(self) -> None:
+        self._client.close()
+
+    def __enter__(self) -> VLMRouter:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # --- the seam -----------------------------------------------------------------------------
+    def route(self, command: str, scene: PerceivedScene) -> TaskInstance:
+        c = self.config
+        schema = InstanceSchema(scene)
+        json_schema = schema.json_schema(None if c.marks else POINT_SCHEMA)
+        messages = self.messages(command, scene, schema)
+        attempts: list[Attempt] = []
+        deadline = time.monotonic() + c.deadline_s
+        try:
+            for ask in range(1, c.max_reasks + 2):
+                t0 = time.monotonic()
+                raw = self._complete(messages, json_schema, attempts, ask, deadline)
+                try:
+                    data = extract_payload(raw)
+                    if not c.marks:
+                        data = points_to_marks(data, scene, schema, self._point_scale(scene), c.point_snap_px)
+                    inst = schema.validate(data)
+                except (PayloadError, InstanceValidationError) as e:
+                    attempts.append(Attempt(ask, "invalid", time.monotonic() - t0, raw=raw, error=str(e)))
+                    log.info("VLM answer %d invalid: %s", ask, e)
+                    messages = [*messages, {"role": "assistant", "content": raw},
+                                {"role": "user", "content": REASK.format(error=str(e))}]
+                    continue
+                attempts.append(Attempt(ask, "ok", time.monotonic() - t0, raw=raw))
+                return inst
+            raise VLMRouterError(f"no valid task instance after {c.max_reasks + 1} answers from {c.model!r}", attempts)
+        finally:
+            self.last_attempts = tuple(attempts)
+
+    # --- messages -----------------------------------------------------------------------------
+    def messages(self, command: str, scene: PerceivedScene, schema: InstanceSchema) -> list[dict[str, Any]]:
+        c = self.config
+        h, w = scene.som_image.shape[:2]
+        system, user = self.prompt.render(
+            library=library_text(schema.library), facts=facts_markdown(scene), command=command.strip(), width=w, height=h,
+            units="pixels" if c.point_units == "px" else "thousandths of the image width and height (0..1000)")
+        png = png_base64(scene.som_image if c.marks else scene.observation.rgb)
+        if c.api == "ollama":
+            return [{"role": "system", "content": system}, {"role": "user", "content": user, "images": [png]}]
+        return [{"role": "system", "content": system},
+                {"role": "user", "content": [{"type": "text", "text": user},
+                                             {"type": "image_url", "image_url": {"url": f"data:image/png;base64,{png}"}}]}]
+
+    def _body(self, messages: list[dict[str, Any]], json_schema: dict[str, Any]) -> tuple[str, dict[str, Any]]:
+        c = self.config
+        base = c.base_url.rstrip("/")
+        if c.api == "ollama":
+            body: dict[str, Any] = {"model": c.model, "messages": messages, "stream": False,
+                                    "options": {"temperature": c.temperature, "num_predict": c.max_tokens}}
+            if c.structured == "json_schema":
+                body["format"] = json_schema
+            elif c.structured == "json_object":
+                body["format"] = "json"
+            return base + "/api/chat", body
+        body = {"model": c.model, "messages": messages, "temperature": c.temperature, "max_tokens": c.max_tokens}
+        if c.structured == "json_schema":
+            body["response_format"] = {"type": "json_schema",
+                                       "json_schema": {"name": "task_instance", "schema": json_schema, "strict": True}}
+        elif c.structured == "json_object":
+            body["response_format"] = {"type": "json_object"}
+        return base + "/chat/completions", body
+
+    def _headers(self) -> dict[str, str]:
+        h = {"Content-Type": "application/json", "Accept": "application/json"}
+        key = os.environ.get(self.config.api_key_env) if self.config.api_key_env else None
+        if key:
+            h["Authorization"] = f"Bearer {key}"
+        return h
+
+    # --- transport ----------------------------------------------------------------------------
+    def _complete(self, messages: list[dict[str, Any]], json_schema: dict[str, Any], attempts: list[Attempt], ask: int,
+                  deadline: float) -> str:
+        """The model's text for ``messages``, retrying what is worth retrying. Raises VLMRouterError."""
+        c = self.config
+        url, body = self._body(messages, json_schema)
+        payload = json.dumps(body).encode()
+        for retry in range(c.max_retries + 1):
+            left = deadline - time.monotonic()
+            if left <= 0:
+                attempts.append(Attempt(ask, "deadline", 0.0, error=f"deadline of {c.deadline_s:g}s passed"))
+                raise VLMRouterError(f"{url}: no answer within the deadline of {c.deadline_s:g}s", attempts)
+            t0 = time.monotonic()
+            timeout = httpx.Timeout(connect=min(c.connect_timeout_s, left), read=min(c.read_timeout_s, left),
+                                    write=min(c.read_timeout_s, left), pool=min(c.connect_timeout_s, left))
+            retry_after: float | None = None
+            try:
+                status, text, retry_after = self._post(url, payload, timeout, deadline)
+            except httpx.TimeoutException as e:
+                attempts.append(Attempt(ask, "timeout", time.monotonic() - t0, error=f"{type(e).__name__}: {e}"))
+            except httpx.TransportError as e:
+                attempts.append(Attempt(ask, "transport", time.monotonic() - t0, error=f"{type(e).__name__}: {e}"))
+            else:
+                if status < 400:
+                    return self._content(text, url, attempts, ask, time.monotonic() - t0)
+                attempts.append(Attempt(ask, "http", time.monotonic() - t0, raw=text, status_code=status,
+                                        error=f"{url} answered {status}"))
+                if status not in RETRY_STATUS:
+                    raise VLMRouterError(f"{url} answered HTTP {status} (not retried)", attempts)
+            # Exponential backoff; a server's Retry-After is honoured up to backoff_max_s.
+            delay = min(max(c.backoff_s * 2 ** retry, retry_after or 0.0), c.backoff_max_s)
+            if retry < c.max_retries:
+                log.info("VLM request failed (%s); retrying in %.2fs", attempts[-1].kind, delay)
+                time.sleep(max(0.0, min(delay, deadline - time.monotonic())))
+        raise VLMRouterError(f"{url}: no answer after {c.max_retries + 1} tries", attempts)
+
+    def _post(self, url: str, payload: bytes, timeout: httpx.Timeout, deadline: float) -> tuple[int, str, float | None]:
+        # Streamed so that a server trickling bytes cannot outlast the deadline.
+        with self._client.stream("POST", url, content=payload, headers=self._headers(), timeout=timeout) as r:
+            chunks = []
+            for chunk in r.iter_bytes():
+                chunks.append(chunk)
+                if time.monotonic() > deadline:
+                    raise httpx.ReadTimeout("deadline passed while reading the answer")
+            ra = r.headers.get("retry-after")
+            try:
+                retry_after = float(ra) if ra is not None else None
+            except ValueError:
+                retry_after = None
+            return r.status_code, b"".join(chunks).decode("utf-8", "replace"), retry_after
+
+    def _content(self, text: str, url: str, attempts: list[Attempt], ask: int, seconds: float) -> str:
+        """The assistant's text from a chat response (OpenAI or Ollama shape); an odd response is
+        returned whole, so that it fails validation and is re-asked."""
+        try:
+            resp = json.loads(text)
+        except json.JSONDecodeError:
+            return text
+        if not isinstance(resp, dict):
+            return text
+        if self.config.api == "ollama":
+            msg = resp.get("message") or {}
+        else:
+            choices = resp.get("choices") or [{}]
+            msg = (choices[0] or {}).get("message") or {}
+        content = msg.get("content")
+        if isinstance(content, list):  # content parts
+            content = "".join(p.get("text", "") for p in content if isinstance(p, dict))
+        if not content:
+            # Some servers put structured output in tool calls or reasoning fields.
+            content = msg.get("reasoning_content") or ""
+            calls = msg.get("tool_calls") or []
+            if calls and isinstance(calls[0], dict):
+                content = (calls[0].get("function") or {}).get("arguments") or content
+        return content if isinstance(content, str) and content else text
+
+    def _point_scale(self, scene: PerceivedScene) -> tuple[float, float]:
+        if self.config.point_units == "px":
+            return (1.0, 1.0)
+        h, w = scene.som_image.shape[:2]
+        return (w / 1000.0, h / 1000.0)
+
+
+def png_base64(image: NDArray[np.uint8]) -> str:
+    """An RGB image as base64 PNG."""
+    if image.ndim != 3 or image.shape[2] != 3:
+        raise ConfigError(f"expected an RGB image (H, W, 3), got shape {image.shape}")
+    ok, buf = cv2.imencode(".png", cv2.cvtColor(image, cv2.COLOR_RGB2BGR))
+    if not ok:  # pragma: no cover
+        raise ConfigError("PNG encoding failed")
+    return base64.b64encode(buf.tobytes()).decode("ascii")
+
+
+# --- the no-marks ablation: points -> marks --------------------------------------------------------
+def mark_at(scene: PerceivedScene, xy_px: tuple[float, float], ids: Sequence[int] | None = None,
+            snap_px: float = 12.0) -> Mark | None:
+    """The mark under pixel ``xy_px`` (the smallest if several: a hole over its board), among ``ids``;
+    failing that, the nearest one within ``snap_px``."""
+    x, y = int(round(xy_px[0])), int(round(xy_px[1]))
+    cands = [m for m in scene.marks if ids is None or m.id in ids]
+    h, w = scene.som_image.shape[:2]
+    if 0 <= x < w and 0 <= y < h:
+        under = [m for m in cands if m.mask[y, x]]
+        if under:
+            return min(under, key=lambda m: int(m.mask.sum()))
+    best, best_d = None, snap_px
+    for m in cands:
+        x0, y0, x1, y1 = m.box_xyxy
+        if x < x0 - snap_px or x > x1 + snap_px or y < y0 - snap_px or y > y1 + snap_px:
+            continue
+        ys, xs = np.nonzero(m.mask[max(0, y0):y1 + 1, max(0, x0):x1 + 1])
+        if len(xs) == 0:
+            continue
+        d = float(np.sqrt(((xs + max(0, x0) - x) ** 2 + (ys + max(0, y0) - y) ** 2).min()))
+        if d <= best_d:
+            best, best_d = m, d
+    return best
+
+
+def _point(v: Any) -> tuple[float, float] | None:
+    if isinstance(v, dict) and "x" in v and "y" in v:
+        v = [v["x"], v["y"]]
+    if isinstance(v, list | tuple) and len(v) == 2:
+        try:
+            return float(v[0]), float(v[1])
+        except (TypeError, ValueError):
+            return None
+    return None
+
+
+def points_to_marks(data: dict[str, Any], scene: PerceivedScene, schema: InstanceSchema,
+                    scale: tuple[float, float] = (1.0, 1.0), snap_px: float = 12.0) -> dict[str, Any]:
+    """Replace every point in mark slots (and candidates) by the id of the mark under it that fits
+    the slot. Raises InstanceValidationError, naming the step, slot and point, when none is there."""
+    issues: list[Issue] = []
+    out = dict(data)
+    steps = []
+    for i, st in enumerate(data.get("steps") or [], start=1):
+        if not isinstance(st, dict) or st.get("primitive") not in schema.library:
+            steps.append(st)
+            continue
+        t = schema.library[st["primitive"]]
+        given = dict(_given_slots(st))
+        for s in t.slots.values():
+            if s.type != "mark" or s.name not in given:
+                continue
+            p = _point(given[s.name])
+            if p is None:
+                issues.append(Issue(f"{given[s.name]!r} is not a point [x, y]", step=i, primitive=t.primitive,
+                                    slot=s.name, value=given[s.name]))
+                continue
+            px = (p[0] * scale[0], p[1] * scale[1])
+            m = mark_at(scene, px, schema.valid_marks(t.primitive, s.name), snap_px)
+            if m is None:
+                other = mark_at(scene, px, None, snap_px)
+                what = f"on {other.color} {other.shape}, which {s.name} cannot take" if other else "on no object"
+                issues.append(Issue(f"point {list(p)} is {what}; {s.name} takes a {' | '.join(s.shapes)}",
+                                    step=i, primitive=t.primitive, slot=s.name, value=list(p)))
+                continue
+            given[s.name] = m.id
+        steps.append({"primitive": t.primitive, **given})
+    out["steps"] = steps
+    cands = []
+    for c in data.get("candidates") or []:
+        p = _point(c)
+        m = mark_at(scene, (p[0] * scale[0], p[1] * scale[1]), None, snap_px) if p else None
+        if m is None:
+            issues.append(Issue(f"candidate {c!r} is not a point on an object", slot="candidates", value=c))
+        else:
+            cands.append(m.id)
+    out["candidates"] = cands
+    if issues:
+        raise InstanceValidationError(issues, payload=data)
+    return out
