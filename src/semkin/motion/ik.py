@@ -52,9 +52,9 @@ def ur_ik(base_T_tool0: SE3, q6_default: float = 0.0) -> list[Array]:
         if abs(c5) > 1 + 1e-9:
             continue
         a5 = float(np.arccos(np.clip(c5, -1.0, 1.0)))
-        for q5 in ((a5, -a5) if a5 > 1e-12 else (0.0,)):
+        for q5 in ((a5, -a5) if a5 > 1e-6 else (0.0,)):
             s5 = np.sin(q5)
-            if abs(s5) < 1e-9:
+            if abs(s5) < 1e-6:
                 q6 = q6_default
             else:
                 q6 = np.arctan2((-R[0, 1] * s1 + R[1, 1] * c1) / s5, (R[0, 0] * s1 - R[1, 0] * c1) / s5)

@@ -27,7 +27,7 @@ PROPERTY_DEFAULTS: dict[str, Any] = {
     "ik_frame": "tcp",
     "timeout_s": 1.0,
     "speed_scaling": 1.0,
-    "acceleration_scaling": 1.0,
+    "acceleration_scaling": None,  # None: follows speed_scaling
 }
 
 

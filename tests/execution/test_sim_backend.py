@@ -1,0 +1,67 @@
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from semkin.core.se3 import SE3
+from semkin.execution import Backend, ExecutionError, SimBackend
+from semkin.motion import CollisionObject, PlanningScene, State, pick_and_place_task
+from semkin.robot import DEFAULT_ROBOT
+from semkin.sim import SimWorld, parse_scene
+
+HOME = DEFAULT_ROBOT.named_pose("home")
+OPEN = DEFAULT_ROBOT.gripper.max_opening_m
+
+OBJECTS = [
+    {"id": "cube", "kind": "box", "color": "red", "size": [0.04, 0.04, 0.04], "pose": [0.5, 0.05, 0.0, 0.4]},
+    {"id": "can", "kind": "cylinder", "color": "blue", "size": [0.035, 0.035, 0.07], "pose": [0.42, -0.25, 0.0, 0.0]},
+    {"id": "crate", "kind": "box", "color": "green", "size": [0.08, 0.06, 0.10], "pose": [0.55, -0.1, 0.0, 0.2]},
+]
+
+
+def _planning_scene() -> PlanningScene:
+    objs = [CollisionObject.table()]
+    for o in OBJECTS:
+        shape = "box" if o["kind"] == "box" else "cylinder"
+        objs.append(CollisionObject(o["id"], shape, tuple(o["size"]), SE3.from_xyz_yaw(*o["pose"])))
+    return PlanningScene.from_objects(objs)
+
+
+@pytest.fixture(scope="module")
+def world() -> SimWorld:
+    return SimWorld(parse_scene({"name": "exec_test", "objects": OBJECTS}))
+
+
+@pytest.mark.parametrize(("obj", "target"), [("cube", (0.38, 0.22)), ("can", (0.62, 0.15))])
+def test_planned_pick_and_place_ends_at_the_target(world: SimWorld, obj: str, target: tuple[float, float]) -> None:
+    world.reset()
+    task = pick_and_place_task(obj, SE3.from_xyz_yaw(target[0], target[1], 0.0, 0.0), home=True)
+    sol = task.plan(State(world.arm_q(), OPEN, _planning_scene()), timeout_s=10.0)[0]
+    with SimBackend(world) as robot:
+        assert isinstance(robot, Backend)
+        report = robot.execute(sol)
+    assert report.success, report.message
+    assert report.max_tracking_error_rad < 0.05
+    pose = world.object_pose(obj)
+    assert np.hypot(pose.t[0] - target[0], pose.t[1] - target[1]) < 0.01
+    assert abs(pose.t[2]) < 0.005 and pose.R[2, 2] > math.cos(math.radians(10))
+    kinds = [(e["type"], e["object"]) for e in report.events]
+    assert ("grasp", obj) in kinds and ("release", obj) in kinds
+    notes = {s.stage: s.note for s in report.segments}
+    assert notes["close"] == f"grasped {obj}" and notes["release"] == f"released {obj}"
+    assert np.abs(world.arm_q() - HOME).max() < 0.02
+    assert report.as_dict()["segments"]
+
+
+def test_guards(world: SimWorld) -> None:
+    world.reset()
+    task = pick_and_place_task("cube", SE3.from_xyz_yaw(0.38, 0.22, 0.0, 0.0))
+    sol = task.plan(State(HOME, OPEN, _planning_scene()))[0]
+    backend = SimBackend(world)
+    with pytest.raises(ExecutionError, match="call connect\\(\\) first"):
+        backend.execute(sol)
+    world.reset(q=HOME + 0.2)
+    with backend, pytest.raises(ExecutionError, match="rad from the solution's start"):
+        backend.execute(sol)
