@@ -9,6 +9,7 @@ the plane normal, x along world x projected onto the plane. From the points:
   the top: boxes, cylinders ~1, rods ~0.7, spheres ~0.5), ``hollow`` (share of the central cells far
   below the top: bowls, trays), ``corners`` (share of the rectangle's corners occupied: ~0 for round
   footprints, ~1 for rectangles);
+- ``cap_step``: how far the middle stands above a flat ring near the edges (a button's cap: 12 mm);
 - colour: the CIELAB-nearest palette name of the median up-facing pixel (the cap for a button).
 
 The frame (``world_T_mark``) is the centre of the top surface, z along the plane normal, x along
@@ -31,7 +32,7 @@ from semkin.perception.geometry import SceneGeometry
 from semkin.perception.segment import Region
 
 F64 = NDArray[np.float64]
-MAX_POINTS = 6000
+MAX_POINTS = 2500
 
 
 def table_frame(geometry: SceneGeometry) -> SE3:
@@ -57,7 +58,8 @@ class Measurement:
     flat: float
     hollow: float
     corners: float
-    color: str
+    cap_step: float  # median height of the central cells minus that of a ring near the edges, m
+    ring_iqr: float  # spread of that ring's heights, m
     n_points: int
     points: F64  # (N, 3) table-frame points (subsampled), for later refinements
 
@@ -66,12 +68,11 @@ class Measurement:
         return self.long / max(self.short, 1e-6)
 
 
-def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, colors: ColorModel,
-            rgb: NDArray[np.uint8]) -> Measurement | None:
+def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3) -> Measurement | None:
     rows, cols = region.pixels()
     if len(rows) > MAX_POINTS:
-        step = int(math.ceil(len(rows) / MAX_POINTS))
-        rows, cols = rows[::step], cols[::step]
+        stride = int(math.ceil(len(rows) / MAX_POINTS))
+        rows, cols = rows[::stride], cols[::stride]
     world = geometry.points(rows, cols)
     ok = np.isfinite(world).all(axis=1)
     if ok.sum() < 8:
@@ -79,9 +80,8 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, colors:
     pts = table_T_world.apply(world[ok])
     centre, yaw, long, short = footprint(pts[:, :2])
     height = float(np.percentile(pts[:, 2], 99))
-    flat, hollow, corners = _shape_features(pts, centre, yaw, long, short, height)
-    return Measurement(centre, yaw, long, short, height, flat, hollow, corners,
-                       region_color(region, geometry, colors, rgb), int(ok.sum()), pts)
+    flat, hollow, corners, step, iqr = _shape_features(pts, centre, yaw, long, short, height)
+    return Measurement(centre, yaw, long, short, height, flat, hollow, corners, step, iqr, int(ok.sum()), pts)
 
 
 def footprint(xy: F64) -> tuple[F64, float, float, float]:
@@ -107,7 +107,7 @@ def axis_nearest_x(yaw: float, square: bool) -> float:
 
 
 def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float,
-                    height: float) -> tuple[float, float, float]:
+                    height: float) -> tuple[float, float, float, float, float]:
     c, s = math.cos(yaw), math.sin(yaw)
     d = pts[:, :2] - centre
     u = c * d[:, 0] + s * d[:, 1]
@@ -116,9 +116,9 @@ def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float
     nu, nv = max(int(math.ceil(long / cell)), 1), max(int(math.ceil(short / cell)), 1)
     iu = np.clip(((u + long / 2) / cell).astype(int), 0, nu - 1)
     iv = np.clip(((v + short / 2) / cell).astype(int), 0, nv - 1)
-    hmax = np.full(nu * nv, -np.inf)
-    np.maximum.at(hmax, iu * nv + iv, pts[:, 2])
-    hmax = hmax.reshape(nu, nv)
+    flat_max = np.full(nu * nv, -np.inf)
+    np.maximum.at(flat_max, iu * nv + iv, pts[:, 2])
+    hmax = flat_max.reshape(nu, nv)
     occ = np.isfinite(hmax)
     n_occ = max(int(occ.sum()), 1)
     flat = float((hmax[occ] >= 0.85 * height).sum()) / n_occ
@@ -129,19 +129,35 @@ def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float
     corners = float(occ[corner].sum()) / max(int(corner.sum()), 1) if corner.any() else 1.0
     central = (np.abs(gu)[:, None] < 0.5) & (np.abs(gv)[None, :] < 0.5) & occ
     hollow = float((hmax[central] < 0.5 * height).sum()) / max(int(central.sum()), 1)
-    return flat, hollow, corners
+    inner = (r2 < 0.16) & occ
+    edge = np.maximum(np.abs(gu)[:, None], np.abs(gv)[None, :])
+    ring = (edge > 0.7) & (edge < 0.95) & occ
+    if inner.sum() >= 3 and ring.sum() >= 8:
+        rq = np.percentile(hmax[ring], [25, 50, 75])
+        step, iqr = float(np.median(hmax[inner]) - rq[1]), float(rq[2] - rq[0])
+    else:
+        step, iqr = 0.0, float("inf")
+    return flat, hollow, corners, step, iqr
 
 
-def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rgb: NDArray[np.uint8]) -> str:
-    """Palette name of the region's up-facing pixels (a button's cap, if it has one)."""
-    crop = region.cap if region.cap is not None else region.crop
+def button_cap(region: Region, geometry: SceneGeometry, m: Measurement) -> NDArray[np.bool_]:
+    """The cap of a button found from geometry: the region's pixels well above its base's top."""
+    with np.errstate(invalid="ignore"):
+        return region.crop & (geometry.height[region.slices] > m.height - max(m.cap_step, 0.004) / 2)
+
+
+def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rgb: NDArray[np.uint8],
+                 part: NDArray[np.bool_] | None = None) -> str:
+    """Palette name of the up-facing pixels of ``part`` (a crop-sized mask; default: a button's
+    cap if the segmenter found one, else the whole region)."""
+    crop = part if part is not None else (region.cap if region.cap is not None else region.crop)
     inner = cv2.erode(crop.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
     if inner.sum() >= 10:
         crop = inner
     r, c = np.nonzero(crop)
     r, c = r + region.box[0], c + region.box[1]
-    if len(r) > 3000:
-        k = int(math.ceil(len(r) / 3000))
+    if len(r) > 1200:
+        k = int(math.ceil(len(r) / 1200))
         r, c = r[::k], c[::k]
     up = geometry.up_facing(r, c)
     px = rgb[r[up], c[up]] if up.sum() >= 5 else rgb[r, c]
@@ -158,12 +174,14 @@ def classify_shape(m: Measurement, hint: str | None, config: PerceptionConfig) -
     if hint is not None:
         return hint
     round_ = m.corners < 0.4 and m.elongation < 1.3
+    if m.elongation > 2.2 and m.flat < 0.85 and m.hollow < 0.3 and abs(m.height - m.short) < 0.4 * m.short:
+        return "rod"
     if m.height <= config.plate_max_height_m and m.long >= 3 * m.height:
         return "plate"
     if m.hollow > 0.5 and m.height >= 0.015 and min(m.long, m.short) >= 0.03:
         return "bowl" if round_ else "tray"
-    if m.elongation > 2.2 and m.flat < 0.85 and abs(m.height - m.short) < 0.4 * m.short:
-        return "rod"
+    if not round_ and 0.006 < m.cap_step < 0.025 and m.ring_iqr < 0.003 and m.elongation < 1.5:
+        return "button"  # a flat square base with a raised round cap in the middle
     if round_:
         if m.flat < 0.75 and abs(m.height - m.long) < 0.3 * m.long:
             return "sphere"

@@ -96,7 +96,7 @@ def _unit_rays(K_bytes: bytes, w: int, h: int, offset: float) -> tuple[NDArray[n
 
 
 def fit_table_plane(xyz: tuple[NDArray[np.float32], ...], valid: NDArray[np.bool_], inlier_m: float,
-                    iterations: int = 64, stride: int = 10, seed: int = 0) -> Plane:
+                    iterations: int = 48, stride: int = 12, seed: int = 0) -> Plane:
     """The dominant near-horizontal plane, by RANSAC on a pixel subsample, refined by least squares."""
     vs = valid[::stride, ::stride]
     sub = np.stack([c[::stride, ::stride][vs] for c in xyz], axis=-1).astype(np.float64)
@@ -114,7 +114,7 @@ def fit_table_plane(xyz: tuple[NDArray[np.float32], ...], valid: NDArray[np.bool
     if not ok.any():
         raise SemkinError("table plane fit: no near-horizontal plane among the depth samples")
     d = np.einsum("ij,ij->i", n, a)
-    resid = np.abs(sub @ n[ok].T - d[ok])  # (N, k)
+    resid = np.abs(sub.astype(np.float32) @ n[ok].T.astype(np.float32) - d[ok].astype(np.float32))  # (N, k)
     counts = (resid < inlier_m).sum(axis=0)
     # Ties go to the lowest plane: the table, not the top of a large board lying on it.
     best = int(np.lexsort((d[ok], -counts))[0])

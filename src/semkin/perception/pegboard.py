@@ -58,6 +58,9 @@ class Board:
     layout: dict[str, Any]
     holes: list[Hole] = field(default_factory=list)
     mask: NDArray[np.bool_] | None = None  # full-image mask: board + pits, no pegs
+    #: Seated pegs: region index -> (axis centre (x, y) in the table frame, diameter), from the part
+    #: of the peg above the board.
+    seated: dict[int, tuple[F64, float]] = field(default_factory=dict)
 
 
 def find_boards(regions: list[Region], meas: list[Measurement | None], shapes: list[str],
@@ -85,18 +88,25 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None], shapes
     assert m is not None
     sl = reg.slices
     h = geometry.height[sl]
-    rows, cols = reg.pixels()
-    hr = geometry.height[rows, cols]
-    up = geometry.up_facing(rows, cols)
-    tops = hr[up & (hr > 0.5 * m.height)]
-    if len(tops) < 100:
-        return None
-    top = float(np.median(tops))
-    # Outline: the region with its inner holes filled.
+    # Cheap test first: at least two pits (pixels well below the top) inside the outline.
     contours, _ = cv2.findContours(reg.crop.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
     filled = np.zeros(reg.crop.shape, np.uint8)
     cv2.drawContours(filled, contours, -1, 1, thickness=-1)
     outline = filled.astype(bool)
+    with np.errstate(invalid="ignore"):
+        low = outline & (h < m.height - config.hole_min_depth_m) & geometry.valid[sl]
+    n_low, _, st_low, _ = cv2.connectedComponentsWithStats(low.astype(np.uint8), connectivity=8)
+    if int((st_low[1:, cv2.CC_STAT_AREA] >= 15).sum()) < 2:
+        return None
+    rows, cols = reg.pixels()
+    step = max(len(rows) // 4000, 1)
+    rows_s, cols_s = rows[::step], cols[::step]
+    hr = geometry.height[rows_s, cols_s]
+    up = geometry.up_facing(rows_s, cols_s)
+    tops = hr[up & (hr > 0.5 * m.height)]
+    if len(tops) < 50 or float(up.mean()) < 0.25:  # a board's top is mostly flat plate, unlike a tray's rim
+        return None
+    top = float(np.median(tops))
     # Pegs and other objects rising above the board are not pits; regions lying low inside are.
     above = np.zeros_like(outline)
     absorbed: list[int] = []
@@ -111,6 +121,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None], shapes
             above |= inside
         elif float((inside & outline).sum()) >= 0.9 * r.area:
             absorbed.append(j)
+    absorbed_set = set(absorbed)
     with np.errstate(invalid="ignore"):
         pit = outline & ~above & (h < top - config.hole_min_depth_m) & geometry.valid[sl]
     n, lab, stats, _ = cv2.connectedComponentsWithStats(pit.astype(np.uint8), connectivity=8)
@@ -120,18 +131,18 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None], shapes
     for k in range(1, n):
         if stats[k, cv2.CC_STAT_AREA] < 15:
             continue
-        pr, pc = np.nonzero(lab == k)
-        pr, pc = pr + reg.box[0], pc + reg.box[1]
+        x0, y0 = stats[k, cv2.CC_STAT_LEFT], stats[k, cv2.CC_STAT_TOP]
+        sub = lab[y0:y0 + stats[k, cv2.CC_STAT_HEIGHT], x0:x0 + stats[k, cv2.CC_STAT_WIDTH]] == k
+        pr, pc = np.nonzero(sub)
+        pr, pc = pr + y0 + reg.box[0], pc + x0 + reg.box[1]
         # Rays through the pit meet the top plane inside the hole's opening.
         opening = geometry.camera.intersect_plane(pc, pr, plane_n, plane_d + top)
         xy = table_T_world.apply(opening)[:, :2]
-        pits.append((xy, 0.0, lab == k))
+        pits.append((xy, 0.0, sub))
     if len(pits) < 2:
         return None
-    # Board frame from the top surface.
-    top_pts = table_T_world.apply(geometry.points(rows[up & (np.abs(hr - top) < 0.003)],
-                                                  cols[up & (np.abs(hr - top) < 0.003)]))
-    centre, yaw, long, short = footprint(top_pts[:, :2])
+    # Board frame: the footprint of the whole region (its outer walls included).
+    centre, yaw, long, short = m.centre_xy, m.yaw, m.long, m.short
     yaw = axis_nearest_x(yaw, square=True)
     c, s = math.cos(yaw), math.sin(yaw)
     Rb = np.array([[c, -s], [s, c]])
@@ -153,23 +164,41 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None], shapes
     ok = [k for k, sz in enumerate(sizes) if 0.5 * size < sz < 1.6 * size]
     if len(ok) < 2 or not 0.006 < size < 0.08:
         return None
-    if float(up.mean()) < 0.25:  # a board's top is mostly flat plate, unlike a tray's thin rim
-        return None
     pit_uv = [pit_uv[k] for k in ok]
-    # Pegs standing inside the outline are filled holes.
+    sizes = [sizes[k] for k in ok]
+    # Pieces of one hole (a filled hole's ring, cut by its peg) merge: centres closer than a hole.
+    merged: list[tuple[F64, int]] = []
+    for p in pit_uv:
+        for g_i, (q, cnt) in enumerate(merged):
+            if np.linalg.norm(p - q) < 0.6 * size:
+                merged[g_i] = ((q * cnt + p) / (cnt + 1), cnt + 1)
+                break
+        else:
+            merged.append((p, 1))
+    # Pegs standing in the outline, rising above the top: their part above the board gives the
+    # peg's axis (whatever the colour seam around it in the hole).
     peg_uv: list[tuple[int, F64]] = []
+    pegs: dict[int, tuple[F64, float]] = {}
     for j in range(len(regions)):
         mj = meas[j]
-        if j == i or j in taken or mj is None or shapes[j] not in ("peg", "cylinder") or mj.long > 0.8 * long:
+        if j == i or j in taken or j in absorbed_set or mj is None or mj.height < top + 0.005:
             continue
-        uv = to_board(mj.centre_xy)
-        if abs(uv[0]) < long / 2 - 0.003 and abs(uv[1]) < short / 2 - 0.003:
+        above_pts = mj.points[mj.points[:, 2] > top + 0.002]
+        if len(above_pts) < 8:
+            continue
+        peg_c, _, pl, ps = footprint(above_pts[:, :2])
+        uv = to_board(peg_c)
+        if pl < 2 * size and abs(uv[0]) < long / 2 - 0.003 and abs(uv[1]) < short / 2 - 0.003:
             peg_uv.append((j, uv))
-    # A filled hole shows as a pit ring around its peg, often in pieces, its centre biased: the peg
-    # stands for the hole (at lower weight: it has play in the hole) and the pieces are dropped.
-    near_peg = [any(np.linalg.norm(p - uv) < size for _, uv in peg_uv) for p in pit_uv]
-    cand = np.array([*[p for p, near in zip(pit_uv, near_peg, strict=True) if not near], *[uv for _, uv in peg_uv]])
-    w = np.array([1.0] * (len(near_peg) - sum(near_peg)) + [0.3] * len(peg_uv))
+            pegs[j] = (peg_c, (pl + ps) / 2)
+    # A filled hole's pit is biased (the peg hides part of it): the peg stands for the hole instead
+    # (at lower weight: it has play in the hole).
+    free_pits = [(p, 1.0 if cnt == 1 else 0.3) for p, cnt in merged
+                 if not any(np.linalg.norm(p - uv) < size for _, uv in peg_uv)]
+    cand = np.array([*[p for p, _ in free_pits], *[uv for _, uv in peg_uv]])
+    w = np.array([wt for _, wt in free_pits] + [0.3] * len(peg_uv))
+    if len(cand) < 2:
+        return None
     layout, holes = _fit_layout(cand, w)
     if layout is None:
         log.info("region %d has %d pits but no grid or circle explains them", i, len(pit_uv))
@@ -190,7 +219,8 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None], shapes
     full[sl] = mask_crop
     for j in absorbed:
         full[regions[j].slices] |= regions[j].crop
-    return Board(i, absorbed, centre, yaw, long, short, top, size, hole_depth, layout, hole_list, full)
+    seated = {j: pegs[j] for j in peg_sites.values()}
+    return Board(i, absorbed, centre, yaw, long, short, top, size, hole_depth, layout, hole_list, full, seated)
 
 
 def _fit_layout(cand: F64, w: F64) -> tuple[dict[str, Any] | None, list[tuple[tuple[int, ...], F64]]]:

@@ -22,6 +22,7 @@ from semkin.core.observation import Observation
 from semkin.core.se3 import SE3
 from semkin.perception.attributes import (
     Measurement,
+    button_cap,
     classify_shape,
     extents,
     mark_pose,
@@ -67,10 +68,13 @@ class _Draft:
     filled: bool | None = None
     layout: dict[str, Any] | None = None
     holes: list[int] = field(default_factory=list)  # draft indices (boards)
+    label_crop: NDArray[np.bool_] | None = None  # where the label may go, if not the whole mask
 
     def centroid(self) -> tuple[float, float]:
-        r, c = np.nonzero(self.crop)
-        return float(r.mean() + self.origin[0]), float(c.mean() + self.origin[1])
+        mo = cv2.moments(self.crop.astype(np.uint8), binaryImage=True)
+        if mo["m00"] == 0:
+            return float(self.origin[0]), float(self.origin[1])
+        return float(mo["m01"] / mo["m00"] + self.origin[0]), float(mo["m10"] / mo["m00"] + self.origin[1])
 
 
 def perceive(observation: Observation, config: PerceptionConfig | None = None,
@@ -99,7 +103,7 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
     colors = color_model()
     world_T_table = table_frame(geom)
     table_T_world = world_T_table.inverse()
-    meas = [measure(r, geom, table_T_world, colors, obs.rgb) for r in regions]
+    meas = [measure(r, geom, table_T_world) for r in regions]
     shapes = [classify_shape(m, r.hint, cfg) if m is not None else "box" for r, m in zip(regions, meas, strict=True)]
     boards = find_boards(regions, meas, shapes, geom, world_T_table, cfg)
     in_board: set[int] = set()
@@ -107,20 +111,26 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
     for b in boards:
         in_board.add(b.region)
         in_board.update(b.absorbed)
-        for hole in b.holes:
-            if hole.peg is not None:
-                seated[hole.peg] = b
+        for j in b.seated:
+            seated[j] = b
     drafts: list[_Draft] = []
     for i, (r, m) in enumerate(zip(regions, meas, strict=True)):
         if i in in_board or m is None:
             continue
         shape = shapes[i]
         ext = extents(m, shape)
+        pose = mark_pose(m, shape, world_T_table)
         if i in seated:
-            # A seated peg stands on the hole's bottom, not on the table.
+            # A peg seated in a hole: its axis and diameter from the part above the board, its
+            # height from the hole's bottom, not the table.
             b = seated[i]
-            ext = (ext[0], ext[1], max(m.height - (b.top - b.hole_depth), 0.0))
-        drafts.append(_Draft(r.crop, (r.box[0], r.box[1]), mark_pose(m, shape, world_T_table), ext, m.color, shape))
+            (cx, cy), d = b.seated[i]
+            shape = "peg"
+            ext = (d, d, max(m.height - (b.top - b.hole_depth), 0.0))
+            pose = world_T_table @ SE3.from_xyz_yaw(float(cx), float(cy), m.height, 0.0)
+        part = button_cap(r, geom, m) if shape == "button" and r.cap is None else None
+        color = region_color(r, geom, colors, obs.rgb, part)
+        drafts.append(_Draft(r.crop, (r.box[0], r.box[1]), pose, ext, color, shape))
     for b in boards:
         drafts.extend(_board_drafts(b, regions, meas, geom, world_T_table, obs, len(drafts)))
     return drafts
@@ -157,6 +167,19 @@ def _board_drafts(b: Board, regions: list[Region], meas: list[Measurement | None
         out.append(_Draft(crop.astype(bool), (r0, c0), hole_pose, (b.hole_size, b.hole_size, b.hole_depth),
                           "black", "hole", board=board_idx, index=hole.index, filled=hole.filled))
         out[0].holes.append(offset + len(out) - 1)
+    # The board's own label goes on the board's surface, not into a hole.
+    label = out[0].crop.copy()
+    br0, bc0 = out[0].origin
+    for hd in out[1:]:
+        r0, c0 = hd.origin[0] - br0, hd.origin[1] - bc0
+        pit = np.zeros_like(label)
+        rr0, cc0 = max(r0, 0), max(c0, 0)
+        rr1, cc1 = min(r0 + hd.crop.shape[0], label.shape[0]), min(c0 + hd.crop.shape[1], label.shape[1])
+        if rr1 > rr0 and cc1 > cc0:
+            pit[rr0:rr1, cc0:cc1] = hd.crop[rr0 - r0:rr1 - r0, cc0 - c0:cc1 - c0]
+        label &= ~cv2.dilate(pit.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
+    if label.sum() > 50:
+        out[0].label_crop = label
     return out
 
 
@@ -173,7 +196,11 @@ def _number_and_place(drafts: list[_Draft], obs: Observation, cfg: PerceptionCon
     texts = [label_text(ids[i], cfg.labels) for i in order]
     sizes = [label_size(t, cfg.label_font_scale, cfg.label_pad_px) for t in texts]
     H, W = obs.rgb.shape[:2]
-    placements = place_labels([(drafts[i].crop, drafts[i].origin) for i in order], sizes, (W, H))
+    crops: list[tuple[NDArray[np.bool_], tuple[int, int]]] = []
+    for i in order:
+        lc = drafts[i].label_crop
+        crops.append((lc if lc is not None else drafts[i].crop, drafts[i].origin))
+    placements = place_labels(crops, sizes, (W, H))
     marks: list[Mark] = []
     boxes: dict[int, tuple[int, int, int, int]] = {}
     for i, pl in zip(order, placements, strict=True):
@@ -181,8 +208,8 @@ def _number_and_place(drafts: list[_Draft], obs: Observation, cfg: PerceptionCon
         full = np.zeros((H, W), dtype=bool)
         r0, c0 = d.origin
         full[r0:r0 + d.crop.shape[0], c0:c0 + d.crop.shape[1]] = d.crop
-        rows, cols = np.nonzero(d.crop)
-        box = (int(cols.min()) + c0, int(rows.min()) + r0, int(cols.max()) + c0 + 1, int(rows.max()) + r0 + 1)
+        bx, by, bw, bh = cv2.boundingRect(d.crop.astype(np.uint8))
+        box = (bx + c0, by + r0, bx + bw + c0, by + bh + r0)
         mid = ids[i]
         marks.append(Mark(
             id=mid, mask=full, box_xyxy=box, label_xy=pl.point, world_T_mark=d.world_T_mark,

@@ -144,10 +144,10 @@ def _split_by_group(fg: NDArray[np.bool_], grp: NDArray[np.uint8],
     seam[1:, :] |= dv
     seam[:-1, :] |= dv
     core = fg & ~seam
-    n, lab = cv2.connectedComponents(core.astype(np.uint8), connectivity=4)
-    lab = lab.astype(np.int32)
+    n, lab_any = cv2.connectedComponents(core.astype(np.uint8), connectivity=4)
+    lab: NDArray[np.int32] = np.asarray(lab_any, dtype=np.int32)
     _assign_seams(lab, seam & fg, height)
-    return lab, n - 1
+    return lab, int(n) - 1
 
 
 _OFFSETS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))

@@ -63,51 +63,70 @@ def place_labels(crops: list[tuple[NDArray[np.bool_], tuple[int, int]]], sizes: 
     for i in order:
         crop, (r0, c0) = crops[i]
         bw, bh = sizes[i]
-        pts = _candidates(crop, max_candidates)
-        if len(pts) == 0:
-            out[i] = Placement((c0, r0), _clamp(c0 - bw // 2, r0 - bh // 2, bw, bh, W, H), True)
-            continue
-        xs, ys = pts[:, 1] + c0, pts[:, 0] + r0
         choice = None
-        for dx, dy in _anchors(bw, bh):
-            boxes = _clamp_many(xs - bw // 2 + dx, ys - bh // 2 + dy, bw, bh, W, H)
-            free = ~_any_overlap(boxes, placed)
-            # the point must stay on its box (clamping at the image border may move the box)
-            on = (boxes[:, 0] <= xs) & (xs < boxes[:, 2]) & (boxes[:, 1] <= ys) & (ys < boxes[:, 3])
-            ok = np.nonzero(free & on)[0]
-            if len(ok):
-                k = int(ok[0])
-                choice = Placement((int(xs[k]), int(ys[k])), tuple(int(v) for v in boxes[k]))  # type: ignore[arg-type]
-                break
-        if choice is None:
-            boxes = _clamp_many(xs - bw // 2, ys - bh // 2, bw, bh, W, H)
-            area = _overlap_area(boxes, placed)
-            k = int(np.argmin(area))
-            log.warning("label of mask %d overlaps another: no free place for a %dx%d box", i, bw, bh)
-            choice = Placement((int(xs[k]), int(ys[k])), tuple(int(v) for v in boxes[k]), True)  # type: ignore[arg-type]
+        dt, score = _depth_score(crop)
+        if dt is not None:
+            # The deepest point usually has room: try it alone before ranking the whole mask.
+            k = int(np.argmax(score))
+            y, x = divmod(k, crop.shape[1])
+            choice = _try(np.array([x + c0]), np.array([y + r0]), bw, bh, W, H, placed, anchors=[(0, 0)])
+            if choice is None:
+                pts = _candidates(crop, score, max_candidates)
+                choice = _try(pts[:, 1] + c0, pts[:, 0] + r0, bw, bh, W, H, placed, _anchors(bw, bh))
+                if choice is None:
+                    xs, ys = pts[:, 1] + c0, pts[:, 0] + r0
+                    boxes = _clamp_many(xs - bw // 2, ys - bh // 2, bw, bh, W, H)
+                    area = _overlap_area(boxes, placed)
+                    k = int(np.argmin(area))
+                    log.warning("label of mask %d overlaps another: no free place for a %dx%d box", i, bw, bh)
+                    choice = Placement((int(xs[k]), int(ys[k])), tuple(int(v) for v in boxes[k]), True)  # type: ignore[arg-type]
+        else:
+            choice = Placement((c0, r0), _clamp(c0 - bw // 2, r0 - bh // 2, bw, bh, W, H), True)
         out[i] = choice
         placed = np.vstack([placed, np.array(choice.box, dtype=np.int64)[None]])
     return [out[i] for i in range(len(crops))]
 
 
-def _candidates(crop: NDArray[np.bool_], k: int) -> NDArray[np.intp]:
-    """Mask pixels (row, col) by decreasing distance to the mask border; ties broken towards the
-    mask centroid, so a symmetric mask gets its label in the middle."""
+def _depth_score(crop: NDArray[np.bool_]) -> tuple[NDArray[np.float32] | None, NDArray[np.float32]]:
+    """Distance to the mask border, ties broken towards the mask centroid (a symmetric mask gets its
+    label in the middle); -inf outside the mask."""
+    if not crop.any():
+        return None, np.zeros(0, np.float32)
     m = np.pad(crop.astype(np.uint8), 1)
     dt = cv2.distanceTransform(m, cv2.DIST_L2, 5)[1:-1, 1:-1]
-    rows, cols = np.nonzero(crop)
-    if len(rows) == 0:
-        return np.zeros((0, 2), dtype=np.intp)
-    d = dt[rows, cols]
-    cr, cc = rows.mean(), cols.mean()
-    tie = -np.hypot(rows - cr, cols - cc) * 1e-3
-    score = d + tie
-    if len(score) > k:
-        top = np.argpartition(-score, k)[:k]
+    mo = cv2.moments(crop.astype(np.uint8), binaryImage=True)
+    cy, cx = mo["m01"] / mo["m00"], mo["m10"] / mo["m00"]
+    yy, xx = np.ogrid[: crop.shape[0], : crop.shape[1]]
+    score = dt - 1e-3 * np.sqrt((yy - cy) ** 2 + (xx - cx) ** 2).astype(np.float32)
+    score[~crop] = -np.inf
+    return np.asarray(dt, np.float32), np.asarray(score, np.float32).ravel()
+
+
+def _candidates(crop: NDArray[np.bool_], score: NDArray[np.float32], k: int) -> NDArray[np.intp]:
+    """Mask pixels (row, col), best score first (at most ``k``)."""
+    flat = np.nonzero(np.isfinite(score))[0]
+    sc = score[flat]
+    if len(sc) > k:
+        top = np.argpartition(-sc, k)[:k]
     else:
-        top = np.arange(len(score))
-    top = top[np.argsort(-score[top])]
-    return np.column_stack([rows[top], cols[top]])
+        top = np.arange(len(sc))
+    top = top[np.argsort(-sc[top])]
+    rows, cols = np.divmod(flat[top], crop.shape[1])
+    return np.column_stack([rows, cols])
+
+
+def _try(xs: NDArray[np.intp], ys: NDArray[np.intp], bw: int, bh: int, W: int, H: int, placed: NDArray[np.int64],
+         anchors: list[tuple[int, int]]) -> Placement | None:
+    """The first (anchor, point) whose box is free and still holds its point."""
+    for dx, dy in anchors:
+        boxes = _clamp_many(xs - bw // 2 + dx, ys - bh // 2 + dy, bw, bh, W, H)
+        free = ~_any_overlap(boxes, placed)
+        on = (boxes[:, 0] <= xs) & (xs < boxes[:, 2]) & (boxes[:, 1] <= ys) & (ys < boxes[:, 3])
+        ok = np.nonzero(free & on)[0]
+        if len(ok):
+            k = int(ok[0])
+            return Placement((int(xs[k]), int(ys[k])), tuple(int(v) for v in boxes[k]))  # type: ignore[arg-type]
+    return None
 
 
 def _anchors(bw: int, bh: int) -> list[tuple[int, int]]:
@@ -133,7 +152,7 @@ def _any_overlap(boxes: NDArray[np.int64], placed: NDArray[np.int64], gap: int =
         return np.zeros(len(boxes), dtype=bool)
     b, p = boxes[:, None, :], placed[None, :, :]
     sep = (b[..., 2] + gap <= p[..., 0]) | (p[..., 2] + gap <= b[..., 0]) | (b[..., 3] + gap <= p[..., 1]) | (p[..., 3] + gap <= b[..., 1])
-    return ~sep.all(axis=1)
+    return np.asarray(~sep.all(axis=1), dtype=bool)
 
 
 def _overlap_area(boxes: NDArray[np.int64], placed: NDArray[np.int64]) -> NDArray[np.int64]:

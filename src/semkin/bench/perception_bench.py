@@ -1,0 +1,276 @@
+"""`semkin bench perception`: perception against the simulator's ground truth.
+
+Scenes: the example scenes plus ``n_random`` seeded random scenes (``semkin.bench.random_scenes``).
+For each, the wrist camera renders the observe view after a short settle; ``perceive`` sees only
+that observation. Ground truth (``SimWorld.segmentation()``, ``world_state()``, the scene spec,
+``hole_world_xy``) is read here and nowhere in the pipeline.
+
+Metrics (gates in ``GATES``):
+- detection: a visible object (>= ``MIN_VISIBLE_PX`` pixels) is found when some non-hole mark has
+  mask IoU >= 0.5 with it; ``mean_iou`` is the mean over visible objects of the best IoU (0 if none);
+- for found objects: position error = distance from the mark origin to the true centre of the
+  object's top surface (bottom centre + height; a button's top is its cap); size error = the largest
+  of |long - L|, |short - W|, |height - H| with the true extents sorted the same way; colour and
+  shape-class accuracy (pegboard -> board, seated pegs are pegs);
+- holes: every hole of every board gets a hole mark of that board at the right grid (row, col) or
+  clock index (nearest hole mark within half a hole of the true centre), with the right ``filled``;
+- time per frame: ``perceive`` wall time with the process pinned to one core (segmentation + marks +
+  frames; label placement and drawing are reported inside ``timings_ms`` as well).
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import statistics
+import time
+from collections import defaultdict
+from pathlib import Path
+from typing import Any
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import numpy as np  # noqa: E402
+
+from semkin.bench.random_scenes import random_scenes  # noqa: E402
+from semkin.perception import PerceptionConfig, perceive  # noqa: E402
+from semkin.perception.types import PerceivedScene  # noqa: E402
+from semkin.sim.builder import BOARD_BASE_M, BUTTON_CAP_H_M, hole_world_xy  # noqa: E402
+from semkin.sim.scene_file import CircleLayout, GridLayout, SceneSpec, load_scene  # noqa: E402
+from semkin.sim.world import SimWorld  # noqa: E402
+
+log = logging.getLogger(__name__)
+
+EXAMPLES = Path(__file__).resolve().parents[3] / "examples" / "scenes"
+MIN_VISIBLE_PX = 30
+SETTLE_S = 0.2
+GATES = {
+    "detected_frac": (">=", 0.98),
+    "mean_iou": (">=", 0.85),
+    "position_error_median_mm": ("<=", 5.0),
+    "size_error_median_mm": ("<=", 5.0),
+    "color_accuracy": (">=", 0.98),
+    "shape_accuracy": (">=", 0.95),
+    "hole_index_accuracy": (">=", 1.0),
+    "time_per_frame_median_ms": ("<=", 80.0),
+}
+
+
+def gt_extents(kind: str, ext: tuple[float, float, float]) -> tuple[float, float, float]:
+    """True (long, short, height) as perception reports them."""
+    ex, ey, ez = ext
+    if kind == "rod":
+        return (ex, ey, ey)
+    if kind == "button":
+        return (max(ex, ey), min(ex, ey), ez + BUTTON_CAP_H_M)
+    return (max(ex, ey), min(ex, ey), ez)
+
+
+def _shape_of(kind: str) -> str:
+    return "board" if kind == "pegboard" else kind
+
+
+def _scene_truth(spec: SceneSpec, world: SimWorld) -> dict[str, dict[str, Any]]:
+    """Per object id: kind, colour name (None for [r, g, b]), true extents, true top centre, yaw."""
+    state = world.world_state()["objects"]
+    truth: dict[str, dict[str, Any]] = {}
+    for o in spec.objects:
+        st = state.get(o.id)
+        pos = np.array(st["position"]) if st else np.array(o.pose[:3])
+        q = st["quaternion"] if st else [1, 0, 0, 0]
+        yaw = 2 * np.arctan2(q[3], q[0])
+        ext = gt_extents(o.kind, o.extents)
+        truth[o.id] = {"kind": o.kind, "color": o.color if isinstance(o.color, str) else None, "extents": ext,
+                       "top": pos + np.array([0, 0, ext[2]]), "yaw": float(yaw), "raw": o.extents}
+        if o.kind == "pegboard":
+            pd, _, ph = o.peg.size
+            for idx in spec.filled_holes(o):
+                pid = f"{o.id}_peg_" + "_".join(str(i) for i in idx)
+                pst = state.get(pid)
+                ppos = np.array(pst["position"]) if pst else np.array([*hole_world_xy(o)[idx], o.pose[2] + BOARD_BASE_M])
+                truth[pid] = {"kind": "peg", "color": o.peg.color if isinstance(o.peg.color, str) else None,
+                              "extents": (pd, pd, ph), "top": ppos + np.array([0, 0, ph]), "yaw": 0.0, "raw": (pd, pd, ph)}
+    return truth
+
+
+def _layout_name(o: Any) -> str:
+    lay = o.layout
+    if isinstance(lay, GridLayout):
+        return f"grid_{lay.rows}x{lay.cols}"
+    assert isinstance(lay, CircleLayout)
+    return f"circle_{lay.holes}"
+
+
+def evaluate_scene(spec: SceneSpec, config: PerceptionConfig | None = None, pin_core: bool = True
+                   ) -> tuple[dict[str, Any], PerceivedScene]:
+    """Render the observe view of ``spec``, perceive it and score it against the ground truth."""
+    world = SimWorld(spec)
+    try:
+        world.reset(q=world.robot.named_pose("observe"))
+        world.run_for(SETTLE_S)
+        obs = world.observation()
+        seg, ids = world.segmentation()
+        truth = _scene_truth(spec, world)
+        board_state = world.world_state().get("pegboards", {})
+    finally:
+        world.close()
+    affinity = os.sched_getaffinity(0) if pin_core and hasattr(os, "sched_setaffinity") else None
+    if affinity:
+        os.sched_setaffinity(0, {min(affinity)})
+    try:
+        t0 = time.perf_counter()
+        scene = perceive(obs, config)
+        dt = time.perf_counter() - t0
+    finally:
+        if affinity:
+            os.sched_setaffinity(0, affinity)
+    objects = [m for m in scene.marks if m.shape != "hole"]
+    n_ids = len(ids) + 1
+    gt_area = np.bincount(seg.ravel(), minlength=n_ids)
+    # inter[k, j]: pixels of mark k on object j
+    inter = np.stack([np.bincount(seg[m.mask], minlength=n_ids) for m in objects]) if objects else np.zeros((0, n_ids))
+    mark_area = np.array([int(m.mask.sum()) for m in objects])
+    rows = []
+    matched_marks: dict[int, str] = {}
+    for j, oid in enumerate(ids, start=1):
+        if gt_area[j] < MIN_VISIBLE_PX or oid not in truth:
+            continue
+        t = truth[oid]
+        row: dict[str, Any] = {"scene": spec.name, "object": oid, "kind": t["kind"], "iou": 0.0, "found": False}
+        if len(objects):
+            iou = inter[:, j] / (mark_area + gt_area[j] - inter[:, j])
+            k = int(np.argmax(iou))
+            row["iou"] = float(iou[k])
+            if iou[k] >= 0.5:
+                m = objects[k]
+                matched_marks[m.id] = oid
+                ext_err = np.abs(np.array(m.extents_m) - np.array(t["extents"]))
+                row.update(found=True, mark=m.id, position_error_m=float(np.linalg.norm(m.world_T_mark.t - t["top"])),
+                           size_error_m=float(ext_err.max()), shape=m.shape, shape_ok=m.shape == _shape_of(t["kind"]),
+                           color=m.color, color_ok=None if t["color"] is None else m.color == t["color"])
+                ex, ey, _ = t["extents"]
+                if ex > 1.25 * ey and t["kind"] not in ("pegboard",):
+                    x = m.world_T_mark.R[:, 0]
+                    d = abs((np.arctan2(x[1], x[0]) - t["yaw"] - (0 if t["raw"][0] >= t["raw"][1] else np.pi / 2)
+                             + np.pi / 2) % np.pi - np.pi / 2)
+                    row["yaw_error_rad"] = float(d)
+        rows.append(row)
+    holes = _score_holes(spec, scene, matched_marks, board_state)
+    extra = [m.id for m in objects if m.id not in matched_marks]
+    return {"scene": spec.name, "objects": rows, "holes": holes, "extra_marks": len(extra), "time_s": dt,
+            "timings_s": dict(scene.timings_s), "n_marks": len(scene.marks)}, scene
+
+
+def _score_holes(spec: SceneSpec, scene: PerceivedScene, matched: dict[int, str], board_state: dict[str, Any]) -> list[dict[str, Any]]:
+    out = []
+    hole_marks = [m for m in scene.marks if m.shape == "hole"]
+    for o in spec.objects:
+        if o.kind != "pegboard":
+            continue
+        board_mark = next((mid for mid, oid in matched.items() if oid == o.id), None)
+        filled = {tuple(f) if isinstance(f, list) else (f,) for f in board_state.get(o.id, {}).get("filled", [])}
+        top = o.pose[2] + o.extents[2]
+        for idx, (hx, hy) in hole_world_xy(o).items():
+            row: dict[str, Any] = {"scene": spec.name, "board": o.id, "layout": _layout_name(o), "index": list(idx),
+                                   "ok": False, "filled_ok": False}
+            cands = [m for m in hole_marks if board_mark is not None and m.board == board_mark]
+            if cands:
+                d = [float(np.linalg.norm(m.world_T_mark.t[:2] - [hx, hy])) for m in cands]
+                k = int(np.argmin(d))
+                m = cands[k]
+                if d[k] < o.hole_size / 2:
+                    row["ok"] = tuple(m.index or ()) == tuple(idx)
+                    row["filled_ok"] = bool(m.filled) == (tuple(idx) in filled)
+                    row["position_error_m"] = float(np.linalg.norm(m.world_T_mark.t - [hx, hy, top]))
+                row["got_index"] = list(m.index or ())
+            out.append(row)
+    return out
+
+
+def _median(v: list[float]) -> float | None:
+    return float(statistics.median(v)) if v else None
+
+
+def _summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
+    found = [r for r in rows if r["found"]]
+    colored = [r for r in found if r["color_ok"] is not None]
+    yaw = [r["yaw_error_rad"] for r in found if "yaw_error_rad" in r]
+    pe = [r["position_error_m"] * 1000 for r in found]
+    se = [r["size_error_m"] * 1000 for r in found]
+    return {
+        "objects": len(rows),
+        "detected_frac": round(len(found) / len(rows), 4) if rows else None,
+        "mean_iou": round(float(np.mean([r["iou"] for r in rows])), 4) if rows else None,
+        "position_error_median_mm": _round(_median(pe)),
+        "position_error_p90_mm": _round(float(np.percentile(pe, 90))) if pe else None,
+        "size_error_median_mm": _round(_median(se)),
+        "size_error_p90_mm": _round(float(np.percentile(se, 90))) if se else None,
+        "color_accuracy": round(sum(r["color_ok"] for r in colored) / len(colored), 4) if colored else None,
+        "shape_accuracy": round(sum(r["shape_ok"] for r in found) / len(found), 4) if found else None,
+        "yaw_error_median_deg": _round(float(np.degrees(statistics.median(yaw)))) if yaw else None,
+    }
+
+
+def _round(v: float | None, nd: int = 2) -> float | None:
+    return None if v is None else round(v, nd)
+
+
+def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionConfig | None = None,
+                         include_examples: bool = True) -> dict[str, Any]:
+    t_start = time.perf_counter()
+    specs: list[SceneSpec] = [load_scene(f) for f in sorted(EXAMPLES.glob("*.yaml"))] if include_examples else []
+    specs += random_scenes(seed, n_random)
+    results = []
+    for spec in specs:
+        res, _ = evaluate_scene(spec, config)
+        results.append(res)
+        log.info("%s: %d objects, %d marks, %.1f ms", spec.name, len(res["objects"]), res["n_marks"], 1000 * res["time_s"])
+    rows = [r for res in results for r in res["objects"]]
+    holes = [h for res in results for h in res["holes"]]
+    times = [1000 * res["time_s"] for res in results]
+    by_kind: dict[str, list[dict[str, Any]]] = defaultdict(list)
+    for r in rows:
+        by_kind[r["kind"]].append(r)
+    hole_by_layout: dict[str, list[dict[str, Any]]] = defaultdict(list)
+    for h in holes:
+        hole_by_layout[h["layout"]].append(h)
+    overall = _summary(rows)
+    stage = {k: round(1000 * statistics.median(res["timings_s"][k] for res in results), 2)
+             for k in results[0]["timings_s"]} if results else {}
+    out: dict[str, Any] = {
+        "bench": "perception",
+        "seed": seed,
+        "scenes": len(specs),
+        "random_scenes": n_random,
+        **overall,
+        "hole_index_accuracy": round(sum(h["ok"] for h in holes) / len(holes), 4) if holes else None,
+        "hole_filled_accuracy": round(sum(h["filled_ok"] for h in holes) / len(holes), 4) if holes else None,
+        "holes": len(holes),
+        "extra_marks": sum(res["extra_marks"] for res in results),
+        "time_per_frame_median_ms": round(statistics.median(times), 2) if times else None,
+        "time_per_frame_p90_ms": round(float(np.percentile(times, 90)), 2) if times else None,
+        "timings_ms_median": stage,
+        "per_kind": {k: _summary(v) for k, v in sorted(by_kind.items())},
+        "holes_per_layout": {k: {"holes": len(v), "index_accuracy": round(sum(h["ok"] for h in v) / len(v), 4),
+                                 "filled_accuracy": round(sum(h["filled_ok"] for h in v) / len(v), 4),
+                                 "position_error_median_mm": _round(_median(
+                                     [1000 * h["position_error_m"] for h in v if "position_error_m" in h]))}
+                             for k, v in sorted(hole_by_layout.items())},
+        "failures": {
+            "missed": [f"{r['scene']}:{r['object']} ({r['kind']}, iou {r['iou']:.2f})" for r in rows if not r["found"]][:30],
+            "shape": [f"{r['scene']}:{r['object']} {r['kind']} -> {r['shape']}" for r in rows if r["found"] and not r["shape_ok"]][:30],
+            "color": [f"{r['scene']}:{r['object']} -> {r['color']}" for r in rows if r["found"] and r["color_ok"] is False][:30],
+            "holes": [f"{h['scene']}:{h['board']} {h['index']} -> {h.get('got_index')}" for h in holes if not h["ok"]][:30],
+        },
+    }
+    gates = {}
+    for k, (op, lim) in GATES.items():
+        v = out.get(k)
+        gates[k] = v is not None and (v >= lim if op == ">=" else v <= lim)
+    if hole_by_layout:
+        for k, v in out["holes_per_layout"].items():
+            gates[f"hole_index_accuracy_{k}"] = v["index_accuracy"] >= 1.0
+    out["gates"] = gates
+    out["pass"] = all(gates.values())
+    out["bench_wall_s"] = round(time.perf_counter() - t_start, 1)
+    return out

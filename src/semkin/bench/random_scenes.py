@@ -1,0 +1,272 @@
+"""Seeded random scenes for benchmarks: open-world tables and pegboards, always valid scene files.
+
+Reuse it from any benchmark::
+
+    from semkin.bench.random_scenes import random_scene, random_scenes
+
+    specs = random_scenes(seed=0, n=50)                 # a fixed mix of the four families below
+    spec = random_scene(np.random.default_rng(7), "pegboard_5x5", name="b0")
+
+Every scene goes through ``semkin.sim.scene_file.parse_scene``, so it obeys every rule a scene file
+does (reach, table, no interpenetration); a draw that breaks one is re-drawn. Families:
+
+- ``open_world``: 4-9 objects drawn from every kind (box, cylinder, sphere, rod, plate, bowl, tray,
+  button, peg, and now and then a small 3x3 pegboard), any palette colour, random sizes and yaws; in
+  about half the scenes one pair of boxes *touch* side by side, in two colours from different
+  colour groups (not both of white/grey/black, which shading cannot tell apart).
+- ``pegboard_3x3``, ``pegboard_5x5``, ``pegboard_circle12``: one board (random pitch or radius,
+  yaw within +-20 deg so its own indices are the image's, any colour but black, which would hide its
+  holes), each hole filled with a random probability, 0-5 loose pegs, sometimes one more object.
+  Pegs are chromatic and never the board's colour.
+
+Everything lies inside the wrist camera's view from the ``observe`` pose (x 0.29-0.67 m,
+|y| <= 0.26 m), on the table (z = 0), at least ``CLEARANCE_M`` apart unless touching on purpose.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from typing import Any
+
+import numpy as np
+
+from semkin.core.errors import SceneError
+from semkin.core.palette import PALETTE
+from semkin.sim.scene_file import SceneSpec, parse_scene
+
+FAMILIES = ("open_world", "pegboard_3x3", "pegboard_5x5", "pegboard_circle12")
+#: Footprints stay inside this box (world metres): the observe view with a margin for perspective.
+VIEW_X = (0.29, 0.67)
+VIEW_Y = (-0.26, 0.26)
+CLEARANCE_M = 0.012
+COLORS = tuple(PALETTE)
+NEUTRAL = ("white", "gray", "black")
+CHROMATIC = tuple(c for c in COLORS if c not in NEUTRAL)
+OBJECT_KINDS = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg")
+
+
+def random_scenes(seed: int, n: int, families: tuple[str, ...] = FAMILIES,
+                  weights: tuple[float, ...] = (0.55, 0.15, 0.15, 0.15)) -> list[SceneSpec]:
+    """``n`` scenes from one seed; scene ``k`` is named ``<family>_<seed>_<k>``."""
+    rng = np.random.default_rng(seed)
+    p = np.asarray(weights, float) / np.sum(weights)
+    out = []
+    for k in range(n):
+        fam = str(rng.choice(families, p=p))
+        out.append(random_scene(rng, fam, name=f"{fam}_{seed}_{k}"))
+    return out
+
+
+def random_scene(rng: np.random.Generator, family: str, name: str = "random", max_tries: int = 50) -> SceneSpec:
+    """One valid scene of ``family`` (see the module doc)."""
+    if family not in FAMILIES:
+        raise SceneError(f"unknown random scene family {family!r}; families: {', '.join(FAMILIES)}")
+    last: Exception | None = None
+    for _ in range(max_tries):
+        objs = _open_world(rng) if family == "open_world" else _pegboard(rng, family)
+        try:
+            return parse_scene({"name": name, "description": f"random {family}", "objects": objs}, source=name)
+        except SceneError as e:  # rare: a draw broke a rule the sampler does not model
+            last = e
+    raise SceneError(f"could not draw a valid {family} scene in {max_tries} tries: {last}")
+
+
+# --- samplers ---------------------------------------------------------------------------------
+
+
+def _size(rng: np.random.Generator, kind: str) -> list[float]:
+    u = rng.uniform
+    if kind == "box":
+        return [u(0.02, 0.06), u(0.02, 0.06), u(0.02, 0.06)]
+    if kind == "cylinder":
+        d = u(0.03, 0.065)
+        return [d, d, u(0.03, 0.08)]
+    if kind == "sphere":
+        d = u(0.03, 0.06)
+        return [d, d, d]
+    if kind == "rod":
+        d = u(0.01, 0.02)
+        return [u(0.08, 0.18), d, d]
+    if kind == "plate":
+        return [u(0.08, 0.17), u(0.06, 0.13), u(0.004, 0.01)]
+    if kind == "bowl":
+        d = u(0.08, 0.14)
+        return [d, d, u(0.03, 0.06)]
+    if kind == "tray":
+        return [u(0.08, 0.16), u(0.06, 0.12), u(0.03, 0.05)]
+    if kind == "button":
+        s = u(0.045, 0.07)
+        return [s, s * u(0.9, 1.1), u(0.02, 0.035)]
+    if kind == "peg":
+        d = u(0.016, 0.022)
+        return [d, d, u(0.035, 0.06)]
+    raise AssertionError(kind)
+
+
+def _corners(x: float, y: float, yaw: float, ex: float, ey: float, pad: float = 0.0) -> np.ndarray:
+    c, s = math.cos(yaw), math.sin(yaw)
+    loc = np.array([[1, 1], [-1, 1], [-1, -1], [1, -1]]) * np.array([ex / 2 + pad, ey / 2 + pad])
+    return loc @ np.array([[c, s], [-s, c]]) + np.array([x, y])
+
+
+def _separated(a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether two convex polygons are disjoint (separating axis)."""
+    for poly in (a, b):
+        for i in range(len(poly)):
+            e = poly[(i + 1) % len(poly)] - poly[i]
+            n = np.array([-e[1], e[0]])
+            pa, pb = a @ n, b @ n
+            if pa.max() <= pb.min() or pb.max() <= pa.min():
+                return True
+    return False
+
+
+def _in_view(poly: np.ndarray) -> bool:
+    return bool(VIEW_X[0] <= poly[:, 0].min() and poly[:, 0].max() <= VIEW_X[1]
+                and VIEW_Y[0] <= poly[:, 1].min() and poly[:, 1].max() <= VIEW_Y[1])
+
+
+class _Placer:
+    """Rejection sampling of footprints inside the view, CLEARANCE_M apart."""
+
+    def __init__(self, rng: np.random.Generator) -> None:
+        self.rng = rng
+        self.polys: list[np.ndarray] = []
+
+    def free(self, poly: np.ndarray, ignore: int | None = None) -> bool:
+        return _in_view(poly) and all(_separated(poly, p) for k, p in enumerate(self.polys) if k != ignore)
+
+    def place(self, ex: float, ey: float, yaw: float | None = None, tries: int = 200) -> tuple[float, float, float] | None:
+        for _ in range(tries):
+            x, y = self.rng.uniform(*VIEW_X), self.rng.uniform(*VIEW_Y)
+            a = self.rng.uniform(-math.pi / 2, math.pi / 2) if yaw is None else yaw
+            if self.free(_corners(x, y, a, ex, ey, CLEARANCE_M / 2)):
+                self.polys.append(_corners(x, y, a, ex, ey, CLEARANCE_M / 2))
+                return x, y, a
+        return None
+
+
+def _ids(prefix: str) -> Iterator[str]:
+    k = 0
+    while True:
+        k += 1
+        yield f"{prefix}_{k}"
+
+
+def _open_world(rng: np.random.Generator) -> list[dict[str, Any]]:
+    placer = _Placer(rng)
+    objs: list[dict[str, Any]] = []
+    names = _ids("obj")
+    if rng.random() < 0.15:
+        objs.extend(_board_objects(rng, placer, "pegboard_3x3", small=True))
+    n = int(rng.integers(4, 10))
+    for _ in range(n * 3):
+        if len(objs) >= n:
+            break
+        kind = str(rng.choice(OBJECT_KINDS))
+        size = _size(rng, kind)
+        pose = placer.place(size[0], size[1])
+        if pose is None:
+            continue
+        x, y, yaw = pose
+        objs.append({"id": next(names), "kind": kind, "color": str(rng.choice(COLORS)), "size": _r(size),
+                     "pose": _r([x, y, 0.0, yaw])})
+    if rng.random() < 0.5:
+        pair = _touching_pair(rng, placer, names)
+        if pair:
+            objs.extend(pair)
+    return objs
+
+
+def _touching_pair(rng: np.random.Generator, placer: _Placer, names: Iterator[str]) -> list[dict[str, Any]]:
+    """Two boxes side by side, touching along a face, in colours from different colour groups."""
+    for _ in range(50):
+        a_size = _size(rng, "box")
+        b_size = _size(rng, "box")
+        b_size[1] = a_size[1] * rng.uniform(0.7, 1.0)
+        x, y, yaw = rng.uniform(*VIEW_X), rng.uniform(*VIEW_Y), rng.uniform(-math.pi / 2, math.pi / 2)
+        c, s = math.cos(yaw), math.sin(yaw)
+        d = (a_size[0] + b_size[0]) / 2
+        bx, by = x + c * d, y + s * d
+        pa = _corners(x, y, yaw, a_size[0], a_size[1], CLEARANCE_M / 2)
+        pb = _corners(bx, by, yaw, b_size[0], b_size[1], CLEARANCE_M / 2)
+        if not (placer.free(pa) and placer.free(pb)):
+            continue
+        placer.polys.extend([pa, pb])
+        ca = str(rng.choice(COLORS))
+        cb = str(rng.choice([k for k in COLORS if k != ca and not (k in NEUTRAL and ca in NEUTRAL)]))
+        return [
+            {"id": next(names), "kind": "box", "color": ca, "size": _r(a_size), "pose": _r([x, y, 0.0, yaw])},
+            {"id": next(names), "kind": "box", "color": cb, "size": _r(b_size), "pose": _r([bx, by, 0.0, yaw])},
+        ]
+    return []
+
+
+def _pegboard(rng: np.random.Generator, family: str) -> list[dict[str, Any]]:
+    placer = _Placer(rng)
+    objs = _board_objects(rng, placer, family)
+    names = _ids("obj")
+    if rng.random() < 0.3:
+        kind = str(rng.choice([k for k in OBJECT_KINDS if k != "peg"]))
+        size = _size(rng, kind)
+        pose = placer.place(size[0], size[1])
+        if pose is not None:
+            objs.append({"id": next(names), "kind": kind, "color": str(rng.choice(COLORS)), "size": _r(size),
+                         "pose": _r([pose[0], pose[1], 0.0, pose[2]])})
+    return objs
+
+
+def _board_objects(rng: np.random.Generator, placer: _Placer, family: str, small: bool = False) -> list[dict[str, Any]]:
+    hole = float(rng.uniform(0.026, 0.03))
+    if family == "pegboard_3x3":
+        layout: dict[str, Any] = {"type": "grid", "rows": 3, "cols": 3, "pitch": round(float(rng.uniform(0.038, 0.05)), 4)}
+        n_holes = 9
+    elif family == "pegboard_5x5":
+        layout = {"type": "grid", "rows": 5, "cols": 5, "pitch": round(float(rng.uniform(0.036, 0.042)), 4)}
+        n_holes = 25
+    else:
+        layout = {"type": "circle", "holes": 12, "radius": round(float(rng.uniform(0.075, 0.09)), 4)}
+        n_holes = 12
+    margin = hole / 2 + 0.02
+    if layout["type"] == "grid":
+        side = (layout["rows"] - 1) * layout["pitch"] + 2 * margin
+    else:
+        side = 2 * (layout["radius"] + margin)
+    board_color = str(rng.choice([c for c in COLORS if c != "black"]))
+    peg_color = str(rng.choice([c for c in CHROMATIC if c != board_color]))
+    peg_d = round(float(rng.uniform(0.018, min(0.022, hole - 0.004))), 4)
+    peg_h = round(float(rng.uniform(0.04, 0.06)), 4)
+    yaw = float(rng.uniform(-0.35, 0.35))
+    if small:
+        pose = placer.place(side, side, yaw=yaw)
+    else:
+        pose = None
+        for _ in range(100):
+            x, y = rng.uniform(0.42, 0.54), rng.uniform(-0.1, 0.1)
+            poly = _corners(x, y, yaw, side, side, CLEARANCE_M / 2)
+            if placer.free(poly):
+                placer.polys.append(poly)
+                pose = (x, y, yaw)
+                break
+    if pose is None:
+        return []
+    p_fill = float(rng.uniform(0.0, 0.4))
+    holes = ([[r, c] for r in range(layout["rows"]) for c in range(layout["cols"])]
+             if layout["type"] == "grid" else list(range(n_holes)))
+    filled = [h for h in holes if rng.random() < p_fill]
+    board = {"id": "board", "kind": "pegboard", "color": board_color, "layout": layout, "filled": filled,
+             "hole_size": round(hole, 4), "peg": {"size": [peg_d, peg_d, peg_h], "color": peg_color},
+             "pose": _r([pose[0], pose[1], 0.0, pose[2]])}
+    objs: list[dict[str, Any]] = [board]
+    names = _ids("peg")
+    for _ in range(int(rng.integers(0, 6)) if not small else int(rng.integers(0, 3))):
+        p = placer.place(peg_d, peg_d, yaw=0.0)
+        if p is not None:
+            objs.append({"id": next(names), "kind": "peg", "color": peg_color, "size": [peg_d, peg_d, peg_h],
+                         "pose": _r([p[0], p[1], 0.0, 0.0])})
+    return objs
+
+
+def _r(v: list[float]) -> list[float]:
+    return [round(float(x), 4) for x in v]
