@@ -182,6 +182,29 @@ def bench_sim(json_out: JsonOpt = False, seed: SeedOpt = 0,
         _print_bench(res)
 
 
+@bench_app.command("router")
+def bench_router(json_out: JsonOpt = False, seed: SeedOpt = 0,
+                 per_family: Annotated[int, typer.Option(help="Generated commands per family.")] = 30,
+                 router: Annotated[str, typer.Option(help="rules | openai")] = "rules",
+                 base_url: Annotated[str | None, typer.Option(help="openai: server root, e.g. http://127.0.0.1:8000/v1")] = None,
+                 model: Annotated[str | None, typer.Option(help="openai: model name")] = None,
+                 api: Annotated[str, typer.Option(help="openai: openai | ollama")] = "openai",
+                 marks: Annotated[bool, typer.Option("--marks/--no-marks", help="openai: Set-of-Mark ids, or points")] = True,
+                 ) -> None:
+    """Routers on generated commands per family: translation accuracy (symbolic goal reached), refusals, latency."""
+    from semkin.bench.router_bench import run_router_bench
+    from semkin.semantics import make_router
+
+    opts: dict[str, Any] = {}
+    if router == "openai":
+        opts = {"api": api, "marks": marks, **({"base_url": base_url} if base_url else {}), **({"model": model} if model else {})}
+    res = run_router_bench(seed=seed, per_family=per_family, router=make_router(router, **opts))
+    if json_out:
+        emit_json(res)
+    else:
+        _print_bench(res)
+
+
 @bench_app.command("motion")
 def bench_motion(json_out: JsonOpt = False, seed: SeedOpt = 0,
                  queries: Annotated[int, typer.Option(help="Random joint-space queries in a cluttered scene.")] = 200,

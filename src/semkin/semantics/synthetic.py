@@ -74,7 +74,7 @@ class ObjectSpec:
     shape: str
     color: str
     position_m: tuple[float, float]
-    size_m: tuple[float, float, float]
+    size_m: tuple[float, ...]  # () for a board: derived from its layout
     yaw: float = 0.0
     z_m: float = 0.0
     layout: dict[str, Any] | None = None
@@ -85,6 +85,8 @@ class ObjectSpec:
             raise ConfigError(f"object shape {self.shape!r}; shapes: {choices(s for s in SHAPES if s != 'hole')}")
         if (self.shape == "board") != (self.layout is not None):
             raise ConfigError(f"{self.shape} {self.color}: a board needs a layout and only a board has one")
+        if len(self.size_m) != 3 and not (self.shape == "board" and not self.size_m):
+            raise ConfigError(f"{self.shape} {self.color}: size_m is (long side, short side, height), got {self.size_m}")
 
 
 def hole_positions(spec: ObjectSpec) -> list[tuple[tuple[int, ...], NDArray[np.float64]]]:
@@ -149,7 +151,7 @@ def build_scene(objects: Sequence[ObjectSpec], camera: TopDownCamera | None = No
         xy = np.asarray(o.position_m, float)
         round_ = o.shape in ("cylinder", "sphere", "bowl", "peg", "button") or (
             o.shape == "board" and o.layout is not None and o.layout["type"] == "circle")
-        size = o.size_m if o.shape != "board" or o.size_m else board_size(o.layout or {})
+        size = (o.size_m[0], o.size_m[1], o.size_m[2]) if o.size_m else board_size(o.layout or {})
         add(o.shape, o.color, xy, size, o.yaw, o.z_m, resolve_color(o.color), round_,
             layout=dict(o.layout) if o.layout else None)
         if o.shape != "board":
