@@ -4,7 +4,15 @@ import numpy as np
 import pytest
 
 from semkin.core.se3 import SE3
-from semkin.motion import CartesianPath, CollisionObject, IKSolver, PlanningError, PlanningScene, SamplingPlanner, State
+from semkin.motion import (
+    CartesianPath,
+    CollisionObject,
+    IKSolver,
+    PlanningError,
+    PlanningScene,
+    SamplingPlanner,
+    State,
+)
 from semkin.motion.solvers import first_collision, limits_for
 from semkin.motion.stages import top_down
 from semkin.robot import fk

@@ -144,3 +144,31 @@ def _scene():  # noqa: ANN202
     from semkin.motion import CollisionObject, PlanningScene
 
     return PlanningScene.from_objects([CollisionObject.table()])
+
+
+def test_alternatives_of_generators_inside_a_task(home_state: State) -> None:
+    left = ComputeIK("left", GeneratePose("left pose", pose=SE3(top_down(0.0), [0.45, 0.2, 0.2])))
+    right = ComputeIK("right", GeneratePose("right pose", pose=SE3(top_down(0.0), [0.45, -0.2, 0.2])))
+    task = Task("either side", [CurrentState(), Connect("go"), Alternatives("sides", [left, right])])
+    sols = task.plan(home_state, max_solutions=10)
+    ends = {round(float(s.end.world_T_tcp.t[1]), 3) for s in sols}
+    assert ends == {0.2, -0.2}
+
+
+def test_close_on_an_object_plans_the_fingers_at_its_width(home_state: State) -> None:
+    task = pick_and_place_task("cube", SE3.from_xyz_yaw(0.45, -0.2, 0.0, 0.0))
+    sol = task.plan(home_state)[0]
+    close = next(p for p in sol.parts if p.stage == "close")
+    assert close.gripper is not None and close.gripper.width_m == 0.0
+    assert abs(close.end.gripper_m - 0.04) < 1e-6
+
+
+def test_readme_snippet_runs() -> None:
+    import semkin.motion as motion
+
+    doc = motion.__doc__ or ""
+    code = "\n".join(line[4:] for line in doc.split("::", 1)[1].splitlines() if line.startswith("    "))
+    code = code.replace("print(task.describe())", "text = task.describe()")
+    env: dict[str, object] = {}
+    exec(compile(code, "semkin.motion docstring", "exec"), env)
+    assert "✓" in str(env["text"])

@@ -140,9 +140,9 @@ class CollisionChecker:
         self._ignore = ign | ign.T
         # The broadphase filters body pairs by the bodies' own (compiled) bits: keep them in step.
         for g in self._obj_geom.values():
-            b = int(m.geom_bodyid[g])
-            m.body_contype[b], m.body_conaffinity[b] = m.geom_contype[g], m.geom_conaffinity[g]
-        self._attached = [(self._obj_qpos[k], a.tcp_T_object) for k, a in scene.attached.items()]
+            bid = int(m.geom_bodyid[g])
+            m.body_contype[bid], m.body_conaffinity[bid] = m.geom_contype[g], m.geom_conaffinity[g]
+        self._attached = [(self._obj_qpos[k], att.tcp_T_object) for k, att in scene.attached.items()]
         self._scene_key = key
         self._scene = scene  # keep it alive so its id() is not reused
 

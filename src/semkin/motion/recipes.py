@@ -30,7 +30,7 @@ def pick(object: str, support: str = "table", approach_m: tuple[float, float] = 
         MoveRelative("approach", direction=(0, 0, -1), min_distance_m=approach_m[0], max_distance_m=approach_m[1],
                      tcp_speed_mps=tcp_speed_mps),
         ComputeIK("grasp pose IK", GenerateGraspPose("grasp poses", object=object, angle_delta_rad=angle_delta_rad)),
-        Gripper("close", action="close", force_n=force_n),
+        Gripper("close", action="close", force_n=force_n, object=object),
         ModifyPlanningScene("attach", attach=[object], allow=[(object, support)]),
         MoveRelative("lift", direction=(0, 0, 1), min_distance_m=lift_m[0], max_distance_m=lift_m[1],
                      tcp_speed_mps=tcp_speed_mps),

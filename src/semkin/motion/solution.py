@@ -9,7 +9,7 @@ A ``Solution`` is a complete sequence of them, from the task's first state to it
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -107,7 +107,6 @@ class Solution:
 
     parts: tuple[SubSolution, ...]
     comment: str = ""
-    _cost: float | None = field(default=None, repr=False)
 
     @staticmethod
     def of(parts: Sequence[SubSolution], comment: str = "") -> Solution:

@@ -486,14 +486,20 @@ class MoveRelative(Stage):
 
 
 class Gripper(Stage):
-    """Open or close the gripper: to ``width_m`` (or 'open'/'close'), pushing with at most ``force_n``."""
+    """Open or close the gripper: to ``width_m`` (or 'open'/'close'), pushing with at most ``force_n``.
+
+    Closing on ``object`` plans the fingers at the object's width across them (they stop there),
+    while the command still asks for ``width_m`` (0 for 'close') so the grasp squeezes.
+    """
 
     kind = PROPAGATOR
     type_name = "Gripper"
 
     def __init__(self, name: str | None = None, action: str | None = None, width_m: float | None = None,
-                 force_n: float | None = None, properties: Mapping[str, Any] | None = None) -> None:
+                 force_n: float | None = None, object: str | None = None,
+                 properties: Mapping[str, Any] | None = None) -> None:
         super().__init__(name or action, properties)
+        self.object = object
         if (action is None) == (width_m is None):
             raise ConfigError(f"{self.label}: give exactly one of action ('open' | 'close') and width_m")
         if action is not None and action not in ("open", "close"):
@@ -512,12 +518,27 @@ class Gripper(Stage):
     def static(self, scene: PlanningScene, gripper_m: float) -> tuple[PlanningScene, float]:
         return scene, self.width(scene)
 
+    def _planned_width(self, state: State) -> float:
+        """The opening the fingers stop at: the commanded width, or the held object's width across them."""
+        w = self.width(state.scene)
+        if self.object is None:
+            return w
+        obj = state.scene.object(self.object)
+        tool_y = state.world_T_tcp.R[:, 1]
+        d = np.abs(obj.world_T_object.R.T @ tool_y)
+        across = float(d @ np.asarray(obj.size)) if obj.shape == "box" else obj.size[0]
+        return float(np.clip(max(w, across), 0.0, state.scene.robot.gripper.max_opening_m))
+
     def _part(self, start: State, end: State) -> SubSolution:
         g = start.scene.robot.gripper
         force = g.max_force_n if self.force_n is None else float(self.force_n)
-        dur = abs(end.gripper_m - start.gripper_m) / g.speed_mps + GRIPPER_SETTLE_S
-        cmd = GripperCommand(end.gripper_m, force, dur)
-        return SubSolution(self.name, "gripper", start, end, None, cmd, dur, f"gripper to {end.gripper_m * 1000:.0f} mm")
+        commanded = self.width(start.scene)
+        dur = abs(commanded - start.gripper_m) / g.speed_mps + GRIPPER_SETTLE_S
+        cmd = GripperCommand(commanded, force, dur)
+        note = f"gripper to {commanded * 1000:.0f} mm"
+        if abs(commanded - end.gripper_m) > 1e-6:
+            note += f" (stops at {end.gripper_m * 1000:.0f} mm on {self.object})"
+        return SubSolution(self.name, "gripper", start, end, None, cmd, dur, note)
 
     def _check(self, s: State) -> Failure | None:
         chk = checker_for(s.scene)
@@ -526,7 +547,11 @@ class Gripper(Stage):
         return None
 
     def _forward(self, state: State, ctx: Context) -> Iterator[Outcome]:
-        end = state.with_gripper(self.width(state.scene))
+        try:
+            end = state.with_gripper(self._planned_width(state))
+        except PlanningError as e:
+            yield Failure(f"{self.label}: {e}")
+            return
         bad = self._check(end)
         if bad:
             yield bad
@@ -542,7 +567,7 @@ class Gripper(Stage):
         yield Chain.single(self._part(start, state))
 
     def params(self) -> dict[str, Any]:
-        return {"action": self.action, "width_m": self._width, "force_n": self.force_n}
+        return {"action": self.action, "width_m": self._width, "force_n": self.force_n, "object": self.object}
 
 
 class ModifyPlanningScene(Stage):
