@@ -1,0 +1,40 @@
+"""Shared renders: each scene is built and rendered once per test session (the simulator is used
+here, in tests, as the stand-in for a real camera; perception itself never imports it)."""
+
+from __future__ import annotations
+
+import functools
+import os
+from pathlib import Path
+from typing import Any
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import pytest  # noqa: E402
+
+from semkin.core.observation import Observation  # noqa: E402
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "scenes"
+
+
+@functools.lru_cache(maxsize=16)
+def _render(key: str) -> tuple[Observation, Any]:
+    import yaml
+
+    from semkin.sim.scene_file import load_scene, parse_scene
+    from semkin.sim.world import SimWorld
+
+    spec = load_scene(EXAMPLES / f"{key}.yaml") if (EXAMPLES / f"{key}.yaml").is_file() else parse_scene(yaml.safe_load(key))
+    world = SimWorld(spec)
+    try:
+        world.reset(q=world.robot.named_pose("observe"))
+        world.run_for(0.1)
+        return world.observation(), spec
+    finally:
+        world.close()
+
+
+@pytest.fixture(scope="session")
+def render():
+    """render(example_name_or_scene_yaml) -> (Observation, SceneSpec), cached."""
+    return _render
