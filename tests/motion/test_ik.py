@@ -46,7 +46,8 @@ def test_solver_prefers_the_seed_and_respects_limits(q: np.ndarray) -> None:
     assert res.solutions
     best = res.solutions[0]
     assert np.all(best >= DEFAULT_ROBOT.lower - 1e-9) and np.all(best <= DEFAULT_ROBOT.upper + 1e-9)
-    assert np.allclose((fk(best) @ DEFAULT_ROBOT.tool0_T_tcp).matrix(), world_T_tcp.matrix(), atol=1e-7)
+    # 1e-5: at double singularities the numeric fallback answers (its residual tolerance is 1e-6).
+    assert np.allclose((fk(best) @ DEFAULT_ROBOT.tool0_T_tcp).matrix(), world_T_tcp.matrix(), atol=1e-5)
     if abs(np.sin(q[4])) > 1e-3:
         assert np.abs(best - q).max() < 1e-4
 

@@ -104,6 +104,7 @@ def run_queries(rng: np.random.Generator, n: int) -> dict[str, Any]:
     scene = cluttered_scene(rng)
     planner = SamplingPlanner(timeout_s=2.0)
     times, lengths, direct = [], [], 0
+    sampled: list[float] = []
     ok = dense_fail = speed_fail = 0
     failures: list[str] = []
     for _ in range(n):
@@ -119,6 +120,8 @@ def run_queries(rng: np.random.Generator, n: int) -> dict[str, Any]:
             continue
         ok += 1
         direct += comment.startswith("direct")
+        if not comment.startswith("direct"):
+            sampled.append(dt * 1000)
         lengths.append(traj.path_length())
         from semkin.motion.solution import SubSolution
 
@@ -129,6 +132,7 @@ def run_queries(rng: np.random.Generator, n: int) -> dict[str, Any]:
     return {
         "queries": n, "success_rate": round(ok / max(n, 1), 4), "plan_ms": _stats(times, 2),
         "path_length_rad": _stats(lengths, 3), "direct_fraction": round(direct / max(ok, 1), 3),
+        "plan_ms_sampling_only": _stats(sampled, 2),
         "dense_check_failures": dense_fail, "speed_limit_violations": speed_fail,
         "objects": len(scene.objects), "failures": failures[:5],
         "budget": {"success_rate_min": 0.99, "median_ms_max": 50.0},

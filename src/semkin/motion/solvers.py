@@ -192,8 +192,10 @@ class SamplingPlanner:
     """Sampling-based planning through OMPL in the arm's joint space.
 
     ``planner``: one of ``PLANNERS`` (RRTConnect by default); ``timeout_s`` per attempt;
-    ``simplify_s``: time for OMPL's path simplifier; ``attempts``: replans when the dense
-    re-check of the simplified path fails; ``try_direct``: first try the straight joint line.
+    ``simplify_s``: time for OMPL's path simplifier (0 turns it off); ``attempts``: replans (at half
+    the resolution each time) when the dense re-check of the simplified path fails; ``try_direct``:
+    first try the straight joint line; ``resolution_rad``: the planner's motion-check step (the
+    final path is re-checked at ``check_step_rad``); ``range_rad``: RRT step (0: OMPL's default).
     """
 
     planner: str = "RRTConnect"
@@ -201,7 +203,7 @@ class SamplingPlanner:
     simplify_s: float = 0.05
     attempts: int = 3
     try_direct: bool = True
-    resolution_rad: float = 0.02
+    resolution_rad: float = 0.03
     check_step_rad: float = CHECK_STEP_RAD
     range_rad: float = 0.0
 
