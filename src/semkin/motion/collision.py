@@ -82,6 +82,9 @@ class CollisionChecker:
         m = self.model
         self._arm_qpos = np.array([m.jnt_qposadr[m.joint(j).id] for j in robot.joint_names])
         self._finger_qpos = np.array([m.jnt_qposadr[m.joint(f"finger_{s}_joint").id] for s in ("left", "right")])
+        # Contiguous slices write qpos faster than index arrays (this runs once per check).
+        self._arm_sl = _as_slice(self._arm_qpos)
+        self._finger_sl = _as_slice(self._finger_qpos)
         self._tcp_site = m.site("tcp").id
         self.body_names: list[str] = []
         for b in range(m.nbody):
@@ -149,8 +152,8 @@ class CollisionChecker:
     # --- checks -------------------------------------------------------------------------------
     def _update(self, q: NDArray[np.float64], gripper_m: float) -> None:
         m, d = self.model, self.data
-        d.qpos[self._arm_qpos] = q
-        d.qpos[self._finger_qpos] = gripper_m / 2
+        d.qpos[self._arm_sl] = q
+        d.qpos[self._finger_sl] = gripper_m / 2
         mujoco.mj_kinematics(m, d)
         if self._attached:
             # Attached objects follow the tcp: place them from this pass's tcp pose, then redo kinematics.
@@ -186,6 +189,12 @@ class CollisionChecker:
         self.data.qpos[self._arm_qpos] = q
         mujoco.mj_kinematics(self.model, self.data)
         return SE3(self.data.site_xmat[self._tcp_site].reshape(3, 3), self.data.site_xpos[self._tcp_site])
+
+
+def _as_slice(idx: NDArray[np.int64]) -> slice | NDArray[np.int64]:
+    if len(idx) and np.all(np.diff(idx) == 1):
+        return slice(int(idx[0]), int(idx[-1]) + 1)
+    return idx
 
 
 _checkers: OrderedDict[tuple[object, ...], CollisionChecker] = OrderedDict()

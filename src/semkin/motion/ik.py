@@ -9,7 +9,7 @@ the orientation, then a planar 2R problem for shoulder lift and elbow, and wrist
 from __future__ import annotations
 
 import logging
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -143,8 +143,8 @@ class IKSolver:
     def tool0(self, world_T_frame: SE3) -> SE3:
         return world_T_frame @ self.frame_T_tool0
 
-    def solve(self, world_T_frame: SE3, seed: Array, is_free: object = None, numeric_fallback: bool = True,
-              contacts: object = None) -> IKResult:
+    def solve(self, world_T_frame: SE3, seed: Array, is_free: Callable[[Array], bool] | None = None,
+              numeric_fallback: bool = True, contacts: Callable[[Array], Sequence[object]] | None = None) -> IKResult:
         """All solutions within limits (and collision free, if ``is_free`` is given), nearest to ``seed`` first.
 
         ``is_free(q) -> bool``; ``contacts(q) -> list`` names the collisions for the report.
@@ -170,15 +170,15 @@ class IKSolver:
         n_col = 0
         names: list[str] = []
         for q in in_lim:
-            if is_free is None or is_free(q):  # type: ignore[operator]
+            if is_free is None or is_free(q):
                 free.append(q)
             else:
                 n_col += 1
                 if contacts is not None and len(names) < 3:
-                    names.extend(str(c) for c in contacts(q)[:1])  # type: ignore[operator]
+                    names.extend(str(c) for c in contacts(q)[:1])
         return IKResult(free, len(raw), n_lim, n_col, tuple(dict.fromkeys(names)))
 
-    def nearest(self, world_T_frame: SE3, seed: Array, is_free: object = None) -> Array | None:
+    def nearest(self, world_T_frame: SE3, seed: Array, is_free: Callable[[Array], bool] | None = None) -> Array | None:
         res = self.solve(world_T_frame, seed, is_free)
         return res.solutions[0] if res.solutions else None
 

@@ -8,6 +8,7 @@ interpreter can build them from YAML. Poses may be an ``SE3``, ``[x, y, z, yaw]`
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Iterator, Mapping, Sequence
 from typing import Any
 
@@ -678,7 +679,7 @@ class Connect(Stage):
         if self.solver_name == "joint":
             res = JointInterpolation().plan(a, b.q, limits)
         else:
-            timeout = min(float(self.prop("timeout_s")), max(0.01, ctx.deadline - _now()))
+            timeout = min(float(self.prop("timeout_s")), max(0.01, ctx.deadline - time.perf_counter()))
             res = SamplingPlanner(planner=self.planner).plan(a, b.q, limits, timeout)
         if not res.ok:
             yield Failure(f"{self.label}: {res.comment}")
@@ -691,12 +692,6 @@ class Connect(Stage):
         return {"solver": self.solver_name, "planner": self.planner}
 
 
-def _now() -> float:
-    import time
-
-    return time.perf_counter()
-
-
 __all__ = ["CurrentState", "FixedState", "GeneratePose", "GenerateGraspPose", "GeneratePlacePose", "ComputeIK",
            "MoveTo", "MoveRelative", "Gripper", "ModifyPlanningScene", "Connect", "PoseGenerator", "PoseTarget",
-           "as_pose", "top_down", "PROPAGATOR"]
+           "as_pose", "top_down"]
