@@ -96,7 +96,7 @@ class TaskInstance(BaseModel):
         # Steps in flow style, one per line, as in DESIGN.md.
         d = self.to_dict()
         steps = d.pop("steps")
-        head = yaml.safe_dump(d, sort_keys=False, allow_unicode=True, width=1000)
+        head = yaml.safe_dump(d, sort_keys=False, width=1000)  # non-ASCII escaped: NEL, LS, PS survive
         if not steps:
             return head + "steps: []\n"
         body = "".join("  - " + yaml.safe_dump(s, default_flow_style=True, sort_keys=False, width=1000).strip() + "\n"

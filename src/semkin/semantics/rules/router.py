@@ -276,7 +276,13 @@ class _Run:
             v = float(m.group(1))
             dist = v / 100 if m.group(2) == "cm" else v / 1000 if m.group(2) == "mm" else v
             rest = (rest[:m.start()] + " " + rest[m.end():]).strip()
-        found = list(_DIR.finditer(rest))
+        # "from the right", "on the left" and the like are references, not directions.
+        found = [d for d in _DIR.finditer(rest)
+                 if not re.search(r"\b(?:from|of|at|on|in)\s+(?:the\s+)?(?:far\s+|very\s+)?$", rest[:d.start(1)])
+                 and not re.match(r"\s*(?:side\s+|hand side\s+)?of\b|\s+(?:one|cube|block|ball|pen|rod|can)\b",
+                                  rest[d.end(1):])]
+        if dist is None and found and _split_place(rest, "move")[2] is not None:
+            return None  # "move X to the left of Y"-like phrases are placements
         if not found:
             if dist is not None:
                 raise Refusal("clarify", f"push {rest!r} {dist * 100:g} cm in which direction? (left, right, forward, back)")
