@@ -245,3 +245,15 @@ def test_mark_at_prefers_the_hole_over_its_board():
     hole = next(m for m in SCENE.marks if m.shape == "hole" and not m.filled)
     assert mark_at(SCENE, hole.label_xy).id == hole.id
     assert mark_at(SCENE, (hole.label_xy[0], hole.label_xy[1]), ids=[4]).id == 4
+
+
+def test_letter_labels_are_mapped_to_mark_ids():
+    import dataclasses
+
+    lettered = dataclasses.replace(SCENE, label_style="letters")
+    answer = json.dumps({"reasoning": "", "status": "ok", "reason": "",
+                         "steps": [{"primitive": "pick_and_place", "pick_frame": "B", "place_frame": "c"}]})
+    with ChatServer([("answer", answer)]) as srv:
+        inst = router(srv.url).route("put the pen on the plate", lettered)
+    assert inst.steps[0].slots == {"pick_frame": 2, "place_frame": 3}
+    assert "A = mark 1, B = mark 2" in srv.requests[0]["body"]["messages"][1]["content"][0]["text"]

@@ -138,6 +138,8 @@ class VLMRouter:
                 raw = self._complete(messages, json_schema, attempts, ask, deadline)
                 try:
                     data = extract_payload(raw)
+                    if c.marks and scene.label_style != "numbers":
+                        data = labels_to_ids(data, scene, schema)
                     if not c.marks:
                         data = points_to_marks(data, scene, schema, self._point_scale(scene), c.point_snap_px)
                     inst = schema.validate(data)
@@ -160,6 +162,10 @@ class VLMRouter:
         system, user = self.prompt.render(
             library=library_text(schema.library), facts=facts_markdown(scene), command=command.strip(), width=w, height=h,
             units="pixels" if c.point_units == "px" else "thousandths of the image width and height (0..1000)")
+        if c.marks and scene.label_style != "numbers":
+            user += ("The image labels marks with letters: "
+                     + ", ".join(f"{scene.label(m.id)} = mark {m.id}" for m in scene.marks)
+                     + ". Answer with mark numbers (labels are accepted too).\n")
         png = png_base64(scene.som_image if c.marks else scene.observation.rgb)
         if c.api == "ollama":
             return [{"role": "system", "content": system}, {"role": "user", "content": user, "images": [png]}]
@@ -284,6 +290,31 @@ def png_base64(image: NDArray[np.uint8]) -> str:
     if not ok:  # pragma: no cover
         raise ConfigError("PNG encoding failed")
     return base64.b64encode(buf.tobytes()).decode("ascii")
+
+
+def labels_to_ids(data: dict[str, Any], scene: PerceivedScene, schema: InstanceSchema) -> dict[str, Any]:
+    """Letter labels ("C", "AA") in mark slots and candidates -> mark ids (numbers pass through)."""
+    by_label = {scene.label(m.id).upper(): m.id for m in scene.marks}
+
+    def conv(v: Any) -> Any:
+        return by_label.get(v.strip().upper(), v) if isinstance(v, str) else v
+
+    out = dict(data)
+    steps = []
+    for st in data.get("steps") or []:
+        if isinstance(st, dict) and st.get("primitive") in schema.library:
+            t = schema.library[st["primitive"]]
+            given = dict(_given_slots(st))
+            for sl in t.slots.values():
+                if sl.type == "mark" and sl.name in given:
+                    given[sl.name] = conv(given[sl.name])
+            st = {"primitive": t.primitive, **given}
+        steps.append(st)
+    if "steps" in data:
+        out["steps"] = steps
+    if isinstance(data.get("candidates"), list):
+        out["candidates"] = [conv(c) for c in data["candidates"]]
+    return out
 
 
 # --- the no-marks ablation: points -> marks --------------------------------------------------------
