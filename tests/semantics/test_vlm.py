@@ -257,3 +257,14 @@ def test_letter_labels_are_mapped_to_mark_ids():
         inst = router(srv.url).route("put the pen on the plate", lettered)
     assert inst.steps[0].slots == {"pick_frame": 2, "place_frame": 3}
     assert "A = mark 1, B = mark 2" in srv.requests[0]["body"]["messages"][1]["content"][0]["text"]
+
+
+def test_make_router_names_bad_options():
+    from semkin.core.errors import ConfigError
+    from semkin.semantics import make_router
+
+    with pytest.raises(ConfigError, match="unknown router 'gpt'; routers: 'rules', 'openai'"):
+        make_router("gpt")
+    with pytest.raises(ConfigError, match="bogus: Extra inputs are not permitted; options: .*'base_url'"):
+        make_router("openai", bogus=1)
+    assert make_router("openai", base_url="http://127.0.0.1:9/v1").config.base_url.endswith(":9/v1")

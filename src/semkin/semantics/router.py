@@ -39,7 +39,14 @@ def make_router(name: str = "rules", **config: Any) -> Router:
             raise ConfigError(f"router 'rules' takes no options, got {choices(sorted(config))}")
         return RulesRouter()
     if name == "openai":
+        from pydantic import ValidationError
+
         from semkin.semantics.vlm import VLMConfig, VLMRouter
 
-        return VLMRouter(VLMConfig(**config))
+        try:
+            cfg = VLMConfig(**config)
+        except ValidationError as e:
+            bad = "; ".join(f"{'.'.join(map(str, err['loc']))}: {err['msg']}" for err in e.errors())
+            raise ConfigError(f"router 'openai': {bad}; options: {choices(sorted(VLMConfig.model_fields))}") from None
+        return VLMRouter(cfg)
     raise ConfigError(f"unknown router {name!r}; routers: {choices(ROUTERS)}")
