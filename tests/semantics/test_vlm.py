@@ -268,3 +268,21 @@ def test_make_router_names_bad_options():
     with pytest.raises(ConfigError, match="bogus: Extra inputs are not permitted; options: .*'base_url'"):
         make_router("openai", bogus=1)
     assert make_router("openai", base_url="http://127.0.0.1:9/v1").config.base_url.endswith(":9/v1")
+
+
+def test_prompt_file_is_user_editable(tmp_path):
+    from semkin.core.errors import ConfigError
+    from semkin.semantics.prompts import load_prompt
+
+    p = tmp_path / "mine.txt"
+    p.write_text("Be brief. Primitives:\n$library\n=== user ===\n$facts\nDo: $command\n")
+    with ChatServer([("answer", GOOD)]) as srv:
+        router(srv.url, prompt=str(p)).route("press the red button", SCENE)
+    system, user = srv.requests[0]["body"]["messages"]
+    assert system["content"].startswith("Be brief.") and "- home [no slots]" in system["content"]
+    assert "Do: press the red button" in user["content"][0]["text"]
+    p.write_text("$nonsense\n=== user ===\n$command\n")
+    with pytest.raises(ConfigError, match=r"unknown placeholder \$nonsense"):
+        load_prompt(p).render(command="x")
+    with pytest.raises(ConfigError, match="shipped prompts: 'grounding', 'grounding_points'"):
+        load_prompt("nope")
