@@ -80,6 +80,10 @@ def _scene_truth(spec: SceneSpec, world: SimWorld) -> dict[str, dict[str, Any]]:
         q = st["quaternion"] if st else [1, 0, 0, 0]
         yaw = 2 * np.arctan2(q[3], q[0])
         ext = gt_extents(o.kind, o.extents)
+        if o.kind == "button" and o.id in world.buttons:
+            # The cap's true height: the spring holds it against (slightly past) the top of its travel.
+            travel = float(world.data.qpos[world.buttons[o.id].qpos_adr])
+            ext = (ext[0], ext[1], ext[2] + travel)
         truth[o.id] = {"kind": o.kind, "color": o.color if isinstance(o.color, str) else None, "extents": ext,
                        "top": pos + np.array([0, 0, ext[2]]), "yaw": float(yaw), "raw": o.extents}
         if o.kind == "pegboard":

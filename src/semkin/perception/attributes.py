@@ -28,7 +28,7 @@ from numpy.typing import NDArray
 from semkin.core.se3 import SE3
 from semkin.perception.colors import ColorModel
 from semkin.perception.config import PerceptionConfig
-from semkin.perception.geometry import SceneGeometry
+from semkin.perception.geometry import SceneGeometry, quantile
 from semkin.perception.segment import Region
 
 F64 = NDArray[np.float64]
@@ -55,17 +55,43 @@ class Measurement:
     long: float
     short: float
     height: float
-    flat: float
-    hollow: float
-    corners: float
-    cap_step: float  # median height of the central cells minus that of a ring near the edges, m
-    ring_iqr: float  # spread of that ring's heights, m
     n_points: int
     points: F64  # (N, 3) table-frame points (subsampled), for later refinements
+    _features: tuple[float, float, float, float, float] | None = None
 
     @property
     def elongation(self) -> float:
         return self.long / max(self.short, 1e-6)
+
+    def _f(self) -> tuple[float, float, float, float, float]:
+        # Shape features are computed on first use: regions that turn out to be parts of a board
+        # never need them.
+        if self._features is None:
+            sub = self.points[:: max(len(self.points) // 1500, 1)]
+            self._features = _shape_features(sub, self.centre_xy, self.yaw, self.long, self.short, self.height)
+        return self._features
+
+    @property
+    def flat(self) -> float:
+        return self._f()[0]
+
+    @property
+    def hollow(self) -> float:
+        return self._f()[1]
+
+    @property
+    def corners(self) -> float:
+        return self._f()[2]
+
+    @property
+    def cap_step(self) -> float:
+        """Median height of the central cells minus that of a ring near the edges, m."""
+        return self._f()[3]
+
+    @property
+    def ring_iqr(self) -> float:
+        """Spread of that ring's heights, m."""
+        return self._f()[4]
 
 
 def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3) -> Measurement | None:
@@ -79,9 +105,8 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3) -> Meas
         return None
     pts = table_T_world.apply(world[ok])
     centre, yaw, long, short = footprint(pts[:, :2])
-    height = float(np.percentile(pts[:, 2], 99))
-    flat, hollow, corners, step, iqr = _shape_features(pts, centre, yaw, long, short, height)
-    return Measurement(centre, yaw, long, short, height, flat, hollow, corners, step, iqr, int(ok.sum()), pts)
+    height = quantile(pts[:, 2], 0.99)
+    return Measurement(centre, yaw, long, short, height, int(ok.sum()), pts)
 
 
 def footprint(xy: F64) -> tuple[F64, float, float, float]:
@@ -116,8 +141,13 @@ def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float
     nu, nv = max(int(math.ceil(long / cell)), 1), max(int(math.ceil(short / cell)), 1)
     iu = np.clip(((u + long / 2) / cell).astype(int), 0, nu - 1)
     iv = np.clip(((v + short / 2) / cell).astype(int), 0, nv - 1)
+    # Highest point per cell: sort by (cell, -height), keep each cell's first.
+    cell_id = iu * nv + iv
+    order = np.lexsort((-pts[:, 2], cell_id))
+    first = np.ones(len(order), dtype=bool)
+    first[1:] = cell_id[order][1:] != cell_id[order][:-1]
     flat_max = np.full(nu * nv, -np.inf)
-    np.maximum.at(flat_max, iu * nv + iv, pts[:, 2])
+    flat_max[cell_id[order][first]] = pts[order[first], 2]
     hmax = flat_max.reshape(nu, nv)
     occ = np.isfinite(hmax)
     n_occ = max(int(occ.sum()), 1)
@@ -133,8 +163,9 @@ def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float
     edge = np.maximum(np.abs(gu)[:, None], np.abs(gv)[None, :])
     ring = (edge > 0.7) & (edge < 0.95) & occ
     if inner.sum() >= 3 and ring.sum() >= 8:
-        rq = np.percentile(hmax[ring], [25, 50, 75])
-        step, iqr = float(np.median(hmax[inner]) - rq[1]), float(rq[2] - rq[0])
+        rv = hmax[ring]
+        step = quantile(hmax[inner], 0.5) - quantile(rv, 0.5)
+        iqr = quantile(rv, 0.75) - quantile(rv, 0.25)
     else:
         step, iqr = 0.0, float("inf")
     return flat, hollow, corners, step, iqr
@@ -164,7 +195,7 @@ def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rg
     if not up.sum() >= 5:
         # No flat top seen: the brightest fifth is the best lit, closest to the top-face calibration.
         lum = px.astype(np.float64).sum(axis=1)
-        px = px[lum >= np.percentile(lum, 80)]
+        px = px[lum >= quantile(lum, 0.8)]
     return colors.name(np.median(px, axis=0))
 
 
@@ -206,18 +237,31 @@ def mark_pose(m: Measurement, shape: str, world_T_table: SE3, top_height: float 
 
 def extents(m: Measurement, shape: str) -> tuple[float, float, float]:
     """(long, short, height) in metres; round shapes report their diameter twice."""
+    if shape == "sphere":
+        fit = _sphere_fit(m.points)
+        if fit is not None and abs(2 * fit[1] - m.long) < 0.01:
+            return (2 * fit[1], 2 * fit[1], m.height)
     if shape in ROUND:
         d = (m.long + m.short) / 2
         return (d, d, m.height)
     return (m.long, m.short, m.height)
 
 
-def _sphere_centre_xy(pts: F64, fallback: F64) -> F64:
-    """Least-squares sphere through the visible points: its centre's (x, y)."""
-    if len(pts) < 10:
-        return fallback
-    A = np.column_stack([2 * pts, np.ones(len(pts))])
-    b = (pts**2).sum(axis=1)
+def _sphere_fit(pts: F64) -> tuple[F64, float] | None:
+    """Least-squares sphere through the visible points (points on the table excluded): centre, radius."""
+    p = pts[pts[:, 2] > 0.004]
+    if len(p) < 10:
+        return None
+    A = np.column_stack([2 * p, np.ones(len(p))])
+    b = (p**2).sum(axis=1)
     sol, *_ = np.linalg.lstsq(A, b, rcond=None)
-    c = sol[:2]
-    return c if np.linalg.norm(c - fallback) < 0.02 else fallback
+    c = sol[:3]
+    r2 = float(sol[3] + c @ c)
+    return (c, math.sqrt(r2)) if r2 > 0 else None
+
+
+def _sphere_centre_xy(pts: F64, fallback: F64) -> F64:
+    fit = _sphere_fit(pts)
+    if fit is None or np.linalg.norm(fit[0][:2] - fallback) > 0.02:
+        return fallback
+    return fit[0][:2]

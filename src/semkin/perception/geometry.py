@@ -15,6 +15,17 @@ from semkin.perception.config import PerceptionConfig
 F64 = NDArray[np.float64]
 
 
+def quantile(a: NDArray[np.floating], q: float) -> float:
+    """The q-quantile (0..1) of the finite values of ``a`` by partial sort (nearest rank): much
+    cheaper than ``np.percentile`` on the small arrays perception uses it on. NaN if none."""
+    v = np.asarray(a).ravel()
+    v = v[np.isfinite(v)]
+    if len(v) == 0:
+        return float("nan")
+    k = min(max(int(round(q * (len(v) - 1))), 0), len(v) - 1)
+    return float(np.partition(v, k)[k])
+
+
 @dataclass(frozen=True)
 class Plane:
     """``normal . p = offset`` with a unit ``normal`` pointing up (towards the camera)."""
@@ -50,13 +61,15 @@ class SceneGeometry:
         h, w = self.height.shape
         r0, r1 = np.clip(rows - 1, 0, h - 1), np.clip(rows + 1, 0, h - 1)
         c0, c1 = np.clip(cols - 1, 0, w - 1), np.clip(cols + 1, 0, w - 1)
-        dx = np.stack([c[rows, c1] - c[rows, c0] for c in self.xyz], axis=-1)
-        dy = np.stack([c[r1, cols] - c[r0, cols] for c in self.xyz], axis=-1)
-        n = np.cross(dx, dy)
-        nn = np.linalg.norm(n, axis=-1)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            cos = np.abs(n @ self.plane.normal.astype(np.float32)) / nn
-        return np.nan_to_num(cos, nan=0.0) > min_cos
+        X, Y, Z = self.xyz
+        ax, ay, az = X[rows, c1] - X[rows, c0], Y[rows, c1] - Y[rows, c0], Z[rows, c1] - Z[rows, c0]
+        bx, by, bz = X[r1, cols] - X[r0, cols], Y[r1, cols] - Y[r0, cols], Z[r1, cols] - Z[r0, cols]
+        nx, ny, nz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+        u = self.plane.normal
+        with np.errstate(invalid="ignore"):
+            dot = nx * u[0] + ny * u[1] + nz * u[2]
+            ok = dot * dot > (min_cos * min_cos) * (nx * nx + ny * ny + nz * nz)
+        return np.asarray(ok & np.isfinite(dot), dtype=bool)
 
 
 def compute_geometry(obs: Observation, config: PerceptionConfig) -> SceneGeometry:
@@ -66,11 +79,10 @@ def compute_geometry(obs: Observation, config: PerceptionConfig) -> SceneGeometr
         raise SemkinError(f"depth image is {w}x{h} but the camera info says {obs.camera.width}x{obs.camera.height}")
     depth = obs.depth.astype(np.float32, copy=False)
     valid = np.isfinite(depth) & (depth > 0)
-    rx, ry = _unit_rays(obs.camera.K.tobytes(), w, h, config.pixel_offset_px)
-    R = obs.world_T_camera.R.astype(np.float32)
+    dirs = _world_rays(obs.camera.K.tobytes(), obs.world_T_camera.R.tobytes(), w, h, config.pixel_offset_px)
     t = obs.world_T_camera.t.astype(np.float32)
     d = np.where(valid, depth, np.float32(np.nan))
-    xyz = tuple((d * (R[i, 0] * rx + R[i, 1] * ry + R[i, 2]) + t[i]).astype(np.float32) for i in range(3))
+    xyz = tuple(d * dirs[i] + t[i] for i in range(3))
     plane = fit_table_plane(xyz, valid, config.plane_inlier_m)
     n = plane.normal.astype(np.float32)
     height = (n[0] * xyz[0] + n[1] * xyz[1] + n[2] * xyz[2] - np.float32(plane.offset)).astype(np.float32)
@@ -78,20 +90,23 @@ def compute_geometry(obs: Observation, config: PerceptionConfig) -> SceneGeometr
     return SceneGeometry(cam, xyz, valid, plane, height, roi)  # type: ignore[arg-type]
 
 
-_RAYS: dict[tuple[bytes, int, int, float], tuple[NDArray[np.float32], NDArray[np.float32]]] = {}
+_RAYS: dict[tuple[bytes, bytes, int, int, float], tuple[NDArray[np.float32], ...]] = {}
 
 
-def _unit_rays(K_bytes: bytes, w: int, h: int, offset: float) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
-    """x/z and y/z of every pixel's ray in the camera frame (cached per intrinsics)."""
-    key = (K_bytes, w, h, offset)
+def _world_rays(K_bytes: bytes, R_bytes: bytes, w: int, h: int, offset: float) -> tuple[NDArray[np.float32], ...]:
+    """World x, y, z of every pixel's ray (camera z = 1), cached per intrinsics and orientation:
+    a camera observing from a fixed pose pays for them once."""
+    key = (K_bytes, R_bytes, w, h, offset)
     if key not in _RAYS:
         K = np.frombuffer(K_bytes, dtype=np.float64).reshape(3, 3)
+        R = np.frombuffer(R_bytes, dtype=np.float64).reshape(3, 3)
         u, v = pixel_grid(w, h)
         rx = ((u + offset - K[0, 2]) / K[0, 0]).astype(np.float32)
         ry = ((v + offset - K[1, 2]) / K[1, 1]).astype(np.float32)
-        if len(_RAYS) > 8:
+        if len(_RAYS) > 4:
             _RAYS.clear()
-        _RAYS[key] = (rx, ry)
+        _RAYS[key] = tuple((np.float32(R[i, 0]) * rx + np.float32(R[i, 1]) * ry + np.float32(R[i, 2])).astype(np.float32)
+                           for i in range(3))
     return _RAYS[key]
 
 

@@ -29,7 +29,7 @@ from numpy.typing import NDArray
 from semkin.core.se3 import SE3
 from semkin.perception.attributes import Measurement, axis_nearest_x, footprint
 from semkin.perception.config import PerceptionConfig
-from semkin.perception.geometry import SceneGeometry
+from semkin.perception.geometry import SceneGeometry, quantile
 from semkin.perception.segment import Region
 
 log = logging.getLogger(__name__)
@@ -63,16 +63,16 @@ class Board:
     seated: dict[int, tuple[F64, float]] = field(default_factory=dict)
 
 
-def find_boards(regions: list[Region], meas: list[Measurement | None], shapes: list[str],
+def find_boards(regions: list[Region], meas: list[Measurement | None],
                 geometry: SceneGeometry, world_T_table: SE3, config: PerceptionConfig) -> list[Board]:
     boards: list[Board] = []
     taken: set[int] = set()
     order = sorted(range(len(regions)), key=lambda i: -regions[i].area)
     for i in order:
         m = meas[i]
-        if i in taken or m is None or regions[i].area < 800 or m.height < 0.008 or shapes[i] == "button":
+        if i in taken or m is None or regions[i].area < 800 or m.height < 0.008 or regions[i].hint == "button":
             continue
-        b = _board(i, regions, meas, shapes, geometry, world_T_table, config, taken)
+        b = _board(i, regions, meas, geometry, world_T_table, config, taken)
         if b is not None:
             boards.append(b)
             taken.add(i)
@@ -81,7 +81,7 @@ def find_boards(regions: list[Region], meas: list[Measurement | None], shapes: l
     return boards
 
 
-def _board(i: int, regions: list[Region], meas: list[Measurement | None], shapes: list[str],
+def _board(i: int, regions: list[Region], meas: list[Measurement | None],
            geometry: SceneGeometry, world_T_table: SE3, config: PerceptionConfig, taken: set[int]) -> Board | None:
     reg = regions[i]
     m = meas[i]
@@ -106,7 +106,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None], shapes
     tops = hr[up & (hr > 0.5 * m.height)]
     if len(tops) < 50 or float(up.mean()) < 0.25:  # a board's top is mostly flat plate, unlike a tray's rim
         return None
-    top = float(np.median(tops))
+    top = quantile(tops, 0.5)
     # Pegs and other objects rising above the board are not pits; regions lying low inside are.
     above = np.zeros_like(outline)
     absorbed: list[int] = []
@@ -213,7 +213,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None], shapes
     hole_list = []
     for k, (idx, site) in enumerate(holes):
         hole_list.append(Hole(idx, centre + Rb @ site, k in peg_sites, peg_sites.get(k)))
-    hole_depth = float(top - np.percentile(h[pit], 10))
+    hole_depth = top - quantile(h[pit], 0.1)
     mask_crop = (reg.crop | outline) & ~above
     full = np.zeros(reg.shape, bool)
     full[sl] = mask_crop

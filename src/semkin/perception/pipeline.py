@@ -81,6 +81,7 @@ def perceive(observation: Observation, config: PerceptionConfig | None = None,
              segmenter: Segmenter | None = None) -> PerceivedScene:
     """Marks (frames, attributes, board holes) and the SoM image of one observation."""
     cfg = config or PerceptionConfig()
+    c0 = time.thread_time()
     t0 = time.perf_counter()
     geom = compute_geometry(observation, cfg)
     t1 = time.perf_counter()
@@ -93,8 +94,10 @@ def perceive(observation: Observation, config: PerceptionConfig | None = None,
     t4 = time.perf_counter()
     som = _draw(observation.rgb, marks, boxes, cfg)
     t5 = time.perf_counter()
+    # Wall time per stage, and the CPU time of this thread for the whole call (what one core spent,
+    # whatever else the machine runs).
     timings = {"geometry": t1 - t0, "segment": t2 - t1, "marks": t3 - t2, "labels": t4 - t3, "draw": t5 - t4,
-               "total": t5 - t0}
+               "total": t5 - t0, "cpu_total": time.thread_time() - c0}
     log.info("perceived %d marks in %.1f ms", len(marks), 1000 * (t5 - t0))
     return PerceivedScene(observation, tuple(marks), som, boxes, cfg.labels, timings)
 
@@ -104,8 +107,7 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
     world_T_table = table_frame(geom)
     table_T_world = world_T_table.inverse()
     meas = [measure(r, geom, table_T_world) for r in regions]
-    shapes = [classify_shape(m, r.hint, cfg) if m is not None else "box" for r, m in zip(regions, meas, strict=True)]
-    boards = find_boards(regions, meas, shapes, geom, world_T_table, cfg)
+    boards = find_boards(regions, meas, geom, world_T_table, cfg)
     in_board: set[int] = set()
     seated: dict[int, Board] = {}
     for b in boards:
@@ -117,7 +119,7 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
     for i, (r, m) in enumerate(zip(regions, meas, strict=True)):
         if i in in_board or m is None:
             continue
-        shape = shapes[i]
+        shape = classify_shape(m, r.hint, cfg)
         ext = extents(m, shape)
         pose = mark_pose(m, shape, world_T_table)
         if i in seated:
@@ -170,14 +172,14 @@ def _board_drafts(b: Board, regions: list[Region], meas: list[Measurement | None
     # The board's own label goes on the board's surface, not into a hole.
     label = out[0].crop.copy()
     br0, bc0 = out[0].origin
+    pits = np.zeros_like(label)
     for hd in out[1:]:
         r0, c0 = hd.origin[0] - br0, hd.origin[1] - bc0
-        pit = np.zeros_like(label)
         rr0, cc0 = max(r0, 0), max(c0, 0)
         rr1, cc1 = min(r0 + hd.crop.shape[0], label.shape[0]), min(c0 + hd.crop.shape[1], label.shape[1])
         if rr1 > rr0 and cc1 > cc0:
-            pit[rr0:rr1, cc0:cc1] = hd.crop[rr0 - r0:rr1 - r0, cc0 - c0:cc1 - c0]
-        label &= ~cv2.dilate(pit.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
+            pits[rr0:rr1, cc0:cc1] |= hd.crop[rr0 - r0:rr1 - r0, cc0 - c0:cc1 - c0]
+    label &= ~cv2.dilate(pits.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
     if label.sum() > 50:
         out[0].label_crop = label
     return out

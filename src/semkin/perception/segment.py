@@ -12,7 +12,10 @@ regions. The embedded one needs no learned weights:
    of different colours become separate regions, while a thin rod stays whole;
 4. colour fragments too small to be objects merge into the neighbour they share most border with
    (anti-aliasing, highlights);
-5. a button (a raised round cap centred on a neutral base) is re-joined into one region.
+5. a button (a raised round cap centred on a neutral base) is re-joined into one region;
+6. a region whose points fall into separate footprints on the table (two pegs of one colour that
+   overlap in the image, one behind the other) is split: one object's visible surface projects onto
+   one connected footprint.
 
 Pegboards (board, holes, pegs) are recognised afterwards, from geometry, by ``semkin.perception.pegboard``.
 """
@@ -30,7 +33,7 @@ from numpy.typing import NDArray
 from semkin.core.observation import Observation
 from semkin.perception.colors import color_model
 from semkin.perception.config import PerceptionConfig
-from semkin.perception.geometry import SceneGeometry
+from semkin.perception.geometry import SceneGeometry, quantile
 
 log = logging.getLogger(__name__)
 
@@ -125,6 +128,7 @@ class RGBDSegmenter:
         labels, n = _merge_fragments(labels, n, cfg.fragment_px)
         regions = _regions(labels, n, cls, cfg.min_object_px)
         regions = _join_buttons(regions, geometry, self.colors.is_neutral)
+        regions = split_by_footprint(regions, geometry, cfg.min_object_px)
         log.debug("rgbd segmenter: %d regions", len(regions))
         return regions
 
@@ -279,8 +283,8 @@ def _join_buttons(regions: list[Region], geometry: SceneGeometry, is_neutral) ->
         if best < 0 or best_frac < 0.6:
             continue
         base = regions[best]
-        cap_top = float(np.nanpercentile(h[cap.slices][cap.crop], 95))
-        base_top = float(np.nanpercentile(h[base.slices][base.crop], 90))
+        cap_top = quantile(h[cap.slices][cap.crop], 0.95)
+        base_top = quantile(h[base.slices][base.crop], 0.9)
         if not 0.004 < cap_top - base_top < 0.03 or not 1.5 * cap.area < base.area < 10 * cap.area:
             continue
         cr, cc = cap.pixels()
@@ -292,6 +296,51 @@ def _join_buttons(regions: list[Region], geometry: SceneGeometry, is_neutral) ->
         both.hint, both.color_class, both.cap = "button", cap.color_class, cap.in_box(both.box)
         joined.append(both)
     return [r for k, r in enumerate(regions) if k not in used] + joined
+
+
+def split_by_footprint(regions: list[Region], geometry: SceneGeometry, min_px: int, cell_m: float = 0.002) -> list[Region]:
+    """Split regions whose points project onto disconnected table footprints (2 mm cells, gaps of
+    one cell closed); pieces smaller than ``min_px`` pixels are dropped (stray seam pixels)."""
+    out: list[Region] = []
+    kernel = np.ones((3, 3), np.uint8)
+    for reg in regions:
+        rows, cols = reg.pixels()
+        x, y = geometry.xyz[0][rows, cols], geometry.xyz[1][rows, cols]
+        ok = np.isfinite(x) & np.isfinite(y)
+        if ok.sum() < min_px:
+            out.append(reg)
+            continue
+        ix = np.floor((x[ok] - x[ok].min()) / cell_m).astype(np.int32)
+        iy = np.floor((y[ok] - y[ok].min()) / cell_m).astype(np.int32)
+        grid = np.zeros((int(ix.max()) + 1, int(iy.max()) + 1), np.uint8)
+        grid[ix, iy] = 1
+        n, lab = cv2.connectedComponents(cv2.dilate(grid, kernel), connectivity=8)
+        if n <= 2:
+            out.append(reg)
+            continue
+        piece = lab[ix, iy]
+        sizes = np.bincount(piece, minlength=n)
+        big = [k for k in range(1, n) if sizes[k] >= min_px]
+        if len(big) <= 1 and sizes.max() >= ok.sum() - min_px:
+            # one object plus a few stray pixels: drop the strays
+            keep = piece == int(np.argmax(sizes))
+            crop = np.zeros_like(reg.crop)
+            crop[rows[ok][keep] - reg.box[0], cols[ok][keep] - reg.box[1]] = True
+            crop |= reg.crop & ~_ok_crop(reg, rows, cols, ok)
+            out.append(Region(reg.box, crop, reg.shape, reg.hint, reg.color_class, reg.cap))
+            continue
+        for k in big:
+            sel = piece == k
+            m = np.zeros(reg.shape, dtype=bool)
+            m[rows[ok][sel], cols[ok][sel]] = True
+            out.append(Region.from_mask(m, hint=reg.hint, color_class=reg.color_class))
+    return out
+
+
+def _ok_crop(reg: Region, rows: NDArray[np.intp], cols: NDArray[np.intp], ok: NDArray[np.bool_]) -> NDArray[np.bool_]:
+    m = np.zeros_like(reg.crop)
+    m[rows[ok] - reg.box[0], cols[ok] - reg.box[1]] = True
+    return m
 
 
 def _overlaps(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> bool:

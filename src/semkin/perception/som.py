@@ -64,13 +64,13 @@ def place_labels(crops: list[tuple[NDArray[np.bool_], tuple[int, int]]], sizes: 
         crop, (r0, c0) = crops[i]
         bw, bh = sizes[i]
         choice = None
-        dt, score = _depth_score(crop)
+        dt = _dt(crop)
         if dt is not None:
             # The deepest point usually has room: try it alone before ranking the whole mask.
-            k = int(np.argmax(score))
-            y, x = divmod(k, crop.shape[1])
+            y, x = _deepest(crop, dt)
             choice = _try(np.array([x + c0]), np.array([y + r0]), bw, bh, W, H, placed, anchors=[(0, 0)])
             if choice is None:
+                score = _score(crop, dt)
                 pts = _candidates(crop, score, max_candidates)
                 choice = _try(pts[:, 1] + c0, pts[:, 0] + r0, bw, bh, W, H, placed, _anchors(bw, bh))
                 if choice is None:
@@ -87,19 +87,35 @@ def place_labels(crops: list[tuple[NDArray[np.bool_], tuple[int, int]]], sizes: 
     return [out[i] for i in range(len(crops))]
 
 
-def _depth_score(crop: NDArray[np.bool_]) -> tuple[NDArray[np.float32] | None, NDArray[np.float32]]:
-    """Distance to the mask border, ties broken towards the mask centroid (a symmetric mask gets its
-    label in the middle); -inf outside the mask."""
-    if not crop.any():
-        return None, np.zeros(0, np.float32)
+def _dt(crop: NDArray[np.bool_]) -> NDArray[np.float32] | None:
+    """Distance of each mask pixel to the mask border (the crop's edge counts as border)."""
+    if crop.size == 0 or not crop.any():
+        return None
     m = np.pad(crop.astype(np.uint8), 1)
-    dt = cv2.distanceTransform(m, cv2.DIST_L2, 5)[1:-1, 1:-1]
+    return np.asarray(cv2.distanceTransform(m, cv2.DIST_L2, 5)[1:-1, 1:-1], dtype=np.float32)
+
+
+def _deepest(crop: NDArray[np.bool_], dt: NDArray[np.float32]) -> tuple[int, int]:
+    """(row, col) of the deepest pixel; among (nearly) equally deep ones, the one nearest the centroid."""
+    top = float(dt.max())
+    rows, cols = np.nonzero(dt >= top - 0.25)
+    if len(rows) == 1:
+        return int(rows[0]), int(cols[0])
+    mo = cv2.moments(crop.astype(np.uint8), binaryImage=True)
+    cy, cx = mo["m01"] / mo["m00"], mo["m10"] / mo["m00"]
+    k = int(np.argmin((rows - cy) ** 2 + (cols - cx) ** 2))
+    return int(rows[k]), int(cols[k])
+
+
+def _score(crop: NDArray[np.bool_], dt: NDArray[np.float32]) -> NDArray[np.float32]:
+    """Distance to the mask border, ties broken towards the mask centroid (a symmetric mask gets its
+    label in the middle); -inf outside the mask; flattened."""
     mo = cv2.moments(crop.astype(np.uint8), binaryImage=True)
     cy, cx = mo["m01"] / mo["m00"], mo["m10"] / mo["m00"]
     yy, xx = np.ogrid[: crop.shape[0], : crop.shape[1]]
     score = dt - 1e-3 * np.sqrt((yy - cy) ** 2 + (xx - cx) ** 2).astype(np.float32)
     score[~crop] = -np.inf
-    return np.asarray(dt, np.float32), np.asarray(score, np.float32).ravel()
+    return np.asarray(score, np.float32).ravel()
 
 
 def _candidates(crop: NDArray[np.bool_], score: NDArray[np.float32], k: int) -> NDArray[np.intp]:

@@ -63,7 +63,8 @@ class PerceivedScene:
     label_boxes: dict[int, tuple[int, int, int, int]] = field(default_factory=dict)
     #: "numbers" or "letters": how the labels in ``som_image`` are written (see ``label``).
     label_style: str = "numbers"
-    #: Seconds per stage: geometry, segment, marks, som, total.
+    #: Seconds: wall time per stage (geometry, segment, marks, labels, draw), ``total``, and
+    #: ``cpu_total`` (CPU time of the calling thread).
     timings_s: dict[str, float] = field(default_factory=dict)
 
     def label(self, mark_id: int) -> str:
