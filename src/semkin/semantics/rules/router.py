@@ -39,7 +39,7 @@ from semkin.semantics.rules.pegboard import (
 )
 from semkin.semantics.rules.refs import NounPhrase, Refusal, Resolver, describe, describe_all, parse_np
 from semkin.semantics.schema import InstanceSchema
-from semkin.semantics.symbolic import SymbolicWorld, SymObject
+from semkin.semantics.symbolic import SymbolicError, SymbolicWorld, SymObject
 from semkin.tasks.library import Template, load_library
 
 log = logging.getLogger(__name__)
@@ -182,7 +182,10 @@ class _Run:
     def _commit(self, steps: list[Step]) -> None:
         if not steps:
             return
-        self.world = self.world.apply(steps)
+        try:
+            self.world = self.world.apply(steps)
+        except SymbolicError as e:  # e.g. a pen into a hole: the slot allows holes, only pegs fit
+            raise Refusal("infeasible", str(e).split("): ", 1)[-1]) from None
         # The resolver sees the world after the steps (filled holes, moved objects), same objects by id.
         self.ref.world = self.world
         self.ref.last = [self.world.objects[o.id] for o in self.ref.last if o.id in self.world.objects]
