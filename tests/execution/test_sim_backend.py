@@ -47,10 +47,12 @@ def test_planned_pick_and_place_ends_at_the_target(world: SimWorld, obj: str, ta
     pose = world.object_pose(obj)
     assert np.hypot(pose.t[0] - target[0], pose.t[1] - target[1]) < 0.01
     assert abs(pose.t[2]) < 0.005 and pose.R[2, 2] > math.cos(math.radians(10))
-    kinds = [(e["type"], e["object"]) for e in report.events]
+    world.flush_events()
+    kinds = [(e["type"], e["object"]) for e in world.events]  # the simulator's log (ground truth)
     assert ("grasp", obj) in kinds and ("release", obj) in kinds
-    notes = {s.stage: s.note for s in report.segments}
-    assert notes["close"] == f"grasped {obj}" and notes["release"] == f"released {obj}"
+    segs = {s.stage: s for s in report.segments}
+    assert "stopped on an object" in segs["close"].note and segs["close"].gripper_opening_m > 0.02
+    assert segs["release"].gripper_opening_m > 0.045
     assert np.abs(world.arm_q() - HOME).max() < 0.02
     assert report.as_dict()["segments"]
 

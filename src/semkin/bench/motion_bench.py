@@ -235,7 +235,7 @@ def run_pick_place(rng: np.random.Generator, trials: int, execute: bool = True) 
         executed_ok += ok
         if not ok:
             exec_failures.append(f"trial {trial}: error {err * 1000:.1f} mm, upright {upright}, "
-                                 f"{report.message}, events {[e['type'] for e in report.events]}")
+                                 f"{report.message}, events {[e['type'] for e in world.events]}")
         world.close()
     n_exec = planned if execute else 0
     return {

@@ -11,9 +11,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from semkin.execution.base import Backend, ExecutionError, ExecutionReport, RobotState, SegmentReport
+from semkin.execution.base import Backend, Camera, ExecutionError, ExecutionReport, RobotState, SegmentReport
 
-__all__ = ["Backend", "ExecutionError", "ExecutionReport", "RobotState", "SegmentReport", "SimBackend"]
+__all__ = ["Backend", "Camera", "ExecutionError", "ExecutionReport", "RobotState", "SegmentReport", "SimBackend"]
 
 
 def __getattr__(name: str) -> Any:

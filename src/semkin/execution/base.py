@@ -9,6 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from semkin.core.errors import SemkinError
+from semkin.core.observation import Observation
 from semkin.motion.solution import Solution
 
 
@@ -34,15 +35,21 @@ class SegmentReport:
     duration_s: float
     max_tracking_error_rad: float = 0.0
     note: str = ""
+    #: Backend time when the segment ended (s) and the gripper opening then (m): what a real robot
+    #: reports (a Hand-E reports its finger position; an opening left after closing means an object).
+    end_time_s: float = 0.0
+    gripper_opening_m: float = 0.0
 
 
 @dataclass
 class ExecutionReport:
-    """What happened: per segment reports, backend events (grasp, release, ...), the final state."""
+    """What happened, as the robot reports it: per-segment tracking and gripper state, the final state.
+
+    Nothing here comes from simulator ground truth: a real robot's backend can fill every field.
+    """
 
     success: bool
     segments: list[SegmentReport] = field(default_factory=list)
-    events: list[dict[str, Any]] = field(default_factory=list)
     final: RobotState | None = None
     message: str = ""
 
@@ -55,9 +62,9 @@ class ExecutionReport:
             "success": self.success, "message": self.message,
             "max_tracking_error_rad": round(self.max_tracking_error_rad, 5),
             "segments": [{"stage": s.stage, "kind": s.kind, "duration_s": round(s.duration_s, 4),
-                          "max_tracking_error_rad": round(s.max_tracking_error_rad, 5), "note": s.note}
+                          "max_tracking_error_rad": round(s.max_tracking_error_rad, 5), "note": s.note,
+                          "end_time_s": round(s.end_time_s, 4), "gripper_opening_m": round(s.gripper_opening_m, 5)}
                          for s in self.segments],
-            "events": self.events,
             "final": None if self.final is None else {"q": [round(float(v), 5) for v in self.final.q],
                                                       "gripper_m": round(self.final.gripper_m, 5),
                                                       "time_s": round(self.final.time_s, 4)},
@@ -73,3 +80,10 @@ class Backend(Protocol):
     def execute(self, solution: Solution) -> ExecutionReport: ...
 
     def disconnect(self) -> None: ...
+
+
+@runtime_checkable
+class Camera(Protocol):
+    """The wrist camera with the robot state at the moment of the frame."""
+
+    def observe(self) -> Observation: ...

@@ -2,7 +2,9 @@
 
 The arm's position actuators track each timed trajectory (position + velocity feed-forward);
 gripper stages command the physical fingers and wait; attach/detach are planning-only (a grasp
-holds by friction). The report gives tracking errors and the simulator's grasp/release events.
+holds by friction). The report gives what a real robot would report: tracking errors and the
+gripper opening after each gripper command. The simulator's own event log (ground truth) stays
+in the SimWorld, for evaluation only.
 """
 
 from __future__ import annotations
@@ -12,11 +14,15 @@ from types import TracebackType
 
 import numpy as np
 
+from semkin.core.observation import Observation
 from semkin.execution.base import ExecutionError, ExecutionReport, RobotState, SegmentReport
 from semkin.motion.solution import Solution
 from semkin.sim.world import SimWorld
 
 log = logging.getLogger(__name__)
+
+#: A gripper that stops this much wider than commanded is holding something.
+OBJECT_DETECT_M = 0.002
 
 
 class SimBackend:
@@ -62,7 +68,6 @@ class SimBackend:
         if dev > self.start_tolerance_rad:
             raise ExecutionError(f"sim backend: the arm is {dev:.3f} rad from the solution's start "
                                  f"(tolerance {self.start_tolerance_rad} rad); plan from the current state")
-        n_events = len(w.events)
         segments: list[SegmentReport] = []
         ok = True
         message = ""
@@ -70,26 +75,29 @@ class SimBackend:
             if part.trajectory is not None and part.trajectory.duration > 0:
                 tr = part.trajectory
                 err = w.follow(tr.times, tr.q, tr.qd, settle_s=0.0)
-                segments.append(SegmentReport(part.stage, part.kind, tr.duration, err))
+                segments.append(SegmentReport(part.stage, part.kind, tr.duration, err, end_time_s=w.time,
+                                              gripper_opening_m=w.gripper_opening()))
                 if err > self.tracking_tolerance_rad and ok:
                     ok = False
                     message = f"{part.stage}: tracking error {err:.3f} rad > {self.tracking_tolerance_rad} rad"
             elif part.gripper is not None:
                 g = part.gripper
-                before = w.holding
                 w.set_arm_target(part.end.q)
                 w.set_gripper(g.width_m, g.force_n)
                 w.run_for(g.duration_s)
-                after = w.holding
-                note = ""
-                if after != before:
-                    note = f"grasped {after}" if after is not None else f"released {before}"
-                segments.append(SegmentReport(part.stage, part.kind, g.duration_s, 0.0,
-                                              note or f"opening {w.gripper_opening() * 1000:.1f} mm"))
+                opening = w.gripper_opening()
+                note = f"opening {opening * 1000:.1f} mm"
+                if g.width_m < opening - OBJECT_DETECT_M:
+                    note += " (stopped on an object)"
+                segments.append(SegmentReport(part.stage, part.kind, g.duration_s, 0.0, note, end_time_s=w.time,
+                                              gripper_opening_m=opening))
         w.set_arm_target(solution.end.q)
         w.run_for(self.settle_s)
-        w.flush_events()
-        events = list(w.events[n_events:])
         log.info("executed %d parts, max tracking error %.4f rad", len(solution.parts),
                  max((s.max_tracking_error_rad for s in segments), default=0.0))
-        return ExecutionReport(ok, segments, events, self.state(), message or "ok")
+        return ExecutionReport(ok, segments, self.state(), message or "ok")
+
+    def observe(self) -> Observation:
+        """The wrist camera's RGB-D frame with the robot state (the Camera seam)."""
+        self._require()
+        return self.world.observation("wrist")

@@ -172,7 +172,9 @@ class CollisionChecker:
         if n == 0:
             return True
         g = self.data.contact.geom[:n]
-        return bool(self._ignore[g[:, 0], g[:, 1]].all())
+        # MuJoCo detects a pair within the sum of both geoms' margins; padding counts once.
+        near = self.data.contact.dist[:n] < self.padding_m
+        return bool((self._ignore[g[:, 0], g[:, 1]] | ~near).all())
 
     def contacts(self, q: NDArray[np.float64], gripper_m: float) -> list[Contact]:
         """The disallowed contacts at ``q``, deepest first."""
@@ -181,7 +183,7 @@ class CollisionChecker:
         out = []
         for c in d.contact[: d.ncon]:
             g1, g2 = int(c.geom[0]), int(c.geom[1])
-            if not self._ignore[g1, g2]:
+            if not self._ignore[g1, g2] and c.dist < self.padding_m:
                 out.append(Contact(self._geom_name[g1], self._geom_name[g2], float(c.dist)))
         return sorted(out, key=lambda c: c.dist_m)
 

@@ -179,7 +179,8 @@ class GenerateGraspPose(PoseGenerator):
     """Top-down grasps of a scene object, sampled by rotation about the (vertical) approach axis.
 
     The tcp sits on the object's axis at ``grasp_depth_m`` below its top (default: half its height,
-    at most 3 cm, fingertips at least 8 mm above its bottom). Boxes are grasped across a face whose
+    at most 3 cm, fingertips at least ``fingertip_clearance_m`` above its bottom, so that a low lying
+rod is held below its axis). Boxes are grasped across a face whose
     width fits the gripper (four rotations); cylinders and spheres at every ``angle_delta_rad``.
     """
 
@@ -188,6 +189,7 @@ class GenerateGraspPose(PoseGenerator):
 
     def __init__(self, name: str | None = None, object: str = "", angle_delta_rad: float = math.pi / 4,
                  grasp_depth_m: float | None = None, width_margin_m: float = 0.006,
+                 fingertip_clearance_m: float = 0.004,
                  properties: Mapping[str, Any] | None = None) -> None:
         super().__init__(name, properties)
         if not object:
@@ -195,6 +197,7 @@ class GenerateGraspPose(PoseGenerator):
         self.object = object
         self.angle_delta_rad = angle_delta_rad
         self.grasp_depth_m = grasp_depth_m
+        self.fingertip_clearance_m = fingertip_clearance_m
         self.width_margin_m = width_margin_m
 
     def subject(self) -> str:
@@ -210,7 +213,8 @@ class GenerateGraspPose(PoseGenerator):
         grip = scene.robot.gripper
         h = obj.height
         depth = self.grasp_depth_m if self.grasp_depth_m is not None else min(h / 2, 0.03)
-        tcp_z = max(h - depth, 0.018)
+        tip_below_tcp = grip.palm_length_m + grip.finger_length_m - grip.tcp_offset_m
+        tcp_z = max(h - depth, tip_below_tcp + self.fingertip_clearance_m)
         R_obj = obj.world_T_object.R
         obj_yaw = math.atan2(R_obj[1, 0], R_obj[0, 0])
         centre = obj.world_T_object.apply([0.0, 0.0, tcp_z])

@@ -9,6 +9,7 @@ from __future__ import annotations
 import logging
 import math
 import os
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -147,6 +148,11 @@ class SimWorld:
             bd.filled = self._seated_holes(bd)
         self._step_count = 0
         self._t0 = float(self.data.time)
+        self.step_hooks: list[tuple[int, Callable[[SimWorld], None]]] = []
+
+    def add_step_hook(self, fn: Callable[[SimWorld], None], every_s: float) -> None:
+        """Call ``fn(world)`` every ``every_s`` simulated seconds (e.g. to record video frames)."""
+        self.step_hooks.append((max(1, round(every_s / self.model.opt.timestep)), fn))
 
     # --- control -----------------------------------------------------------------------------
     @property
@@ -198,6 +204,9 @@ class SimWorld:
             self._step_count += 1
             if self._step_count % CHECK_EVERY_STEPS == 0:
                 self._update_bookkeeping()
+            for every, fn in self.step_hooks:
+                if self._step_count % every == 0:
+                    fn(self)
 
     def run_for(self, seconds: float) -> None:
         self.step(max(1, round(seconds / self.model.opt.timestep)))
@@ -406,9 +415,10 @@ class SimWorld:
         r.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
         r.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
 
-    def render_rgb(self, camera: str = "wrist") -> NDArray[np.uint8]:
+    def render_rgb(self, camera: str = "wrist", size: tuple[int, int] | None = None) -> NDArray[np.uint8]:
+        """RGB of ``camera`` at its own resolution, or at ``size`` = (width, height)."""
         info = self.camera_info(camera)
-        r = self._renderer(info.width, info.height)
+        r = self._renderer(*(size or (info.width, info.height)))
         self._update(camera, r)
         return r.render().copy()
 

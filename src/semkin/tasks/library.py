@@ -84,8 +84,11 @@ def load_library(directory: Path | None = None) -> dict[str, Template]:
     if not files:
         raise ConfigError(f"no templates (*.yaml) in {str(d)!r}")
     lib: dict[str, Template] = {}
+    from semkin.tasks.interpreter import check_template
+
     for f in files:
         t = load_template(f)
+        check_template(t)
         if t.primitive in lib:
             raise ConfigError(f"{f}: primitive {t.primitive!r} is already defined in {lib[t.primitive].source}")
         lib[t.primitive] = t

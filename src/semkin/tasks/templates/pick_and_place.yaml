@@ -5,3 +5,49 @@ description: >
 slots:
   pick_frame: {type: mark, shapes: [box, cylinder, sphere, rod, peg], doc: the object to pick}
   place_frame: {type: mark, shapes: [plate, bowl, tray, hole, box, cylinder], doc: where to put it}
+# `{place_on: $place_frame}` is the object's bottom-centre pose at the target: on top of a surface
+# at its perceived height, dropped 1 cm above a container's rim at its centre, or 2 mm above a
+# hole's board top (the peg drops in). `when` keeps a stage only for the listed target shapes.
+stages:
+  - {type: Gripper, name: open hand, action: open}
+  - {type: Connect, name: move to pick}
+  - type: SerialContainer
+    name: pick
+    stages:
+      # The fingertips go down to 4 mm above the table to hold low objects below their middle.
+      - {type: ModifyPlanningScene, name: allow gripper-object, allow: [[gripper, $pick_frame], [fingers, table]]}
+      - {type: MoveRelative, name: approach, direction: [0, 0, -1], min_distance_m: 0.05, max_distance_m: 0.10, tcp_speed_mps: 0.15}
+      - type: ComputeIK
+        name: grasp pose IK
+        generator: {type: GenerateGraspPose, name: grasp poses, object: $pick_frame, angle_delta_rad: 0.7854}
+      - {type: Gripper, name: close, action: close, force_n: 60, object: $pick_frame}
+      - {type: ModifyPlanningScene, name: attach object, attach: [$pick_frame], allow: [[$pick_frame, table]]}
+      - {type: MoveRelative, name: lift, direction: [0, 0, 1], min_distance_m: 0.05, max_distance_m: 0.10, tcp_speed_mps: 0.15}
+      - {type: ModifyPlanningScene, name: forbid object-table, forbid: [[$pick_frame, table], [fingers, table]]}
+  - {type: Connect, name: move to place}
+  - type: SerialContainer
+    name: place
+    when: {slot: place_frame, shapes: [plate, bowl, tray, box, cylinder]}
+    stages:
+      - {type: ModifyPlanningScene, name: allow object-target, allow: [[$pick_frame, $place_frame]]}
+      - {type: MoveRelative, name: lower, direction: [0, 0, -1], min_distance_m: 0.04, max_distance_m: 0.10, tcp_speed_mps: 0.10}
+      - type: ComputeIK
+        name: place pose IK
+        generator: {type: GeneratePlacePose, name: place poses, object: $pick_frame, pose: {place_on: $place_frame}, angle_delta_rad: 1.5708}
+      - {type: Gripper, name: release, action: open}
+      - {type: ModifyPlanningScene, name: detach object, detach: [$pick_frame]}
+      - {type: MoveRelative, name: retreat, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.10}
+      - {type: ModifyPlanningScene, name: forbid gripper-object, forbid: [[gripper, $pick_frame], [$pick_frame, $place_frame]]}
+  - type: SerialContainer
+    name: insert
+    when: {slot: place_frame, shapes: [hole]}
+    stages:
+      - {type: ModifyPlanningScene, name: allow peg-board, allow: [[$pick_frame, {board_of: $place_frame}]]}
+      - {type: MoveRelative, name: straight insertion, direction: [0, 0, -1], min_distance_m: 0.04, max_distance_m: 0.08, tcp_speed_mps: 0.04}
+      - type: ComputeIK
+        name: insertion pose IK
+        generator: {type: GeneratePlacePose, name: insertion poses, object: $pick_frame, pose: {place_on: $place_frame}, angle_delta_rad: 1.5708}
+      - {type: Gripper, name: release, action: open}
+      - {type: ModifyPlanningScene, name: detach peg, detach: [$pick_frame]}
+      - {type: MoveRelative, name: retreat, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.08}
+      - {type: ModifyPlanningScene, name: forbid gripper-peg, forbid: [[gripper, $pick_frame], [$pick_frame, {board_of: $place_frame}]]}

@@ -1,0 +1,209 @@
+"""The orchestrator: observe -> perceive -> route -> validate -> bind -> interpret -> plan the whole
+task -> execute step by step -> verify each step. Nothing moves unless the whole task planned.
+
+It talks to the world only through the backend and camera seams (what a real robot offers), so
+the same code drives the simulator and, later, a UR. Every decision lands in the ``RunReport``.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from functools import partial
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from semkin.core.errors import SemkinError
+from semkin.execution.base import Backend, Camera, ExecutionReport
+from semkin.motion import CollisionObject, MoveTo, PlanningFailure, PlanningScene, Solution, State, Task
+from semkin.motion.solution import SubSolution
+from semkin.perception import PerceptionConfig, perceive, scene_facts
+from semkin.perception.types import PerceivedScene
+from semkin.robot.description import DEFAULT_ROBOT, RobotDescription
+from semkin.semantics import InstanceSchema, InstanceValidationError, Router, RouterError, TaskInstance
+from semkin.tasks.binding import BindingError, planning_scene
+from semkin.tasks.interpreter import BoundStep, interpret, split_by_step
+from semkin.tasks.library import Template, load_library
+from semkin.tasks.report import RunReport, StepRecord
+from semkin.tasks.verify import verify_step
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class RunOptions:
+    """``plan_timeout_s``: for the whole task; ``verify``: re-perceive after each step."""
+
+    plan_timeout_s: float = 30.0
+    verify: bool = True
+    perception: PerceptionConfig = field(default_factory=PerceptionConfig)
+
+
+@dataclass
+class RunArtifacts:
+    """What the run produced besides the report, for pictures (kept in memory)."""
+
+    first: PerceivedScene | None = None
+    last: PerceivedScene | None = None
+    task: Task | None = None
+    solution: Solution | None = None
+    executed: list[SubSolution] = field(default_factory=list)
+    step_spans: list[tuple[float, float, str]] = field(default_factory=list)
+
+
+class Orchestrator:
+    def __init__(self, backend: Backend, camera: Camera, router: Router, robot: RobotDescription = DEFAULT_ROBOT,
+                 library: Mapping[str, Template] | None = None, options: RunOptions | None = None,
+                 on_phase: Callable[[str], None] | None = None) -> None:
+        self.backend = backend
+        self.camera = camera
+        self.router = router
+        self.robot = robot
+        self.library = dict(library) if library is not None else load_library()
+        self.options = options or RunOptions()
+        self.on_phase = on_phase or (lambda _p: None)
+        self.artifacts = RunArtifacts()
+
+    # --- helpers ------------------------------------------------------------------------------
+    def _timed(self, report: RunReport, phase: str, fn: Callable[[], Any]) -> Any:
+        self.on_phase(phase)
+        t = time.perf_counter()
+        try:
+            return fn()
+        finally:
+            report.timings_ms[phase] = round(report.timings_ms.get(phase, 0.0) + 1000 * (time.perf_counter() - t), 2)
+
+    def _perceive(self) -> PerceivedScene:
+        return perceive(self.camera.observe(), self.options.perception)
+
+    def _move_to_observe(self) -> ExecutionReport | None:
+        """Go to the observe pose first, planned against the table only: before the first
+        observation nothing else is known, and the observe pose is high above the workspace."""
+        s = self.backend.state()
+        if float(np.abs(s.q - self.robot.named_pose("observe")).max()) < 0.01:
+            return None
+        scene = PlanningScene.from_objects([CollisionObject.table()], robot=self.robot)
+        task = Task("go to observe", [])
+        from semkin.motion import CurrentState
+
+        task.add(CurrentState("current"), MoveTo("observe", goal="observe"))
+        sol = task.plan(State(s.q, s.gripper_m, scene), timeout_s=5.0)[0]
+        return self.backend.execute(sol)
+
+    # --- the run ------------------------------------------------------------------------------
+    def run(self, command: str) -> RunReport:
+        report = RunReport(command=command, router=getattr(self.router, "name", type(self.router).__name__))
+        try:
+            self._run(command, report)
+        except SemkinError as e:
+            log.exception("run failed")
+            if report.failure is None:
+                report.fail("execution", f"{type(e).__name__}: {e}")
+        return report
+
+    def _run(self, command: str, report: RunReport) -> None:
+        # observe + perceive
+        self._timed(report, "observe", self._move_to_observe)
+        scene = self._timed(report, "perceive", self._perceive)
+        self.artifacts.first = scene
+        report.marks = {str(f["id"]): f for f in scene_facts(scene)}
+        if not scene.marks:
+            report.fail("perception", "perception found no objects in the workspace")
+            return
+        # route + validate
+        try:
+            instance: TaskInstance = self._timed(report, "route", lambda: self.router.route(command, scene))
+        except RouterError as e:
+            report.fail("translation", f"router failed: {e}")
+            return
+        report.plan = instance.to_dict()
+        try:
+            instance = InstanceSchema(scene, self.library).validate(instance.to_dict())
+        except InstanceValidationError as e:
+            report.fail("translation", f"the router's plan is invalid for this scene: {e}")
+            return
+        if instance.status != "ok":
+            report.status = "refused"
+            report.failure = None
+            report.steps = []
+            return
+        steps = [BoundStep(i + 1, s.primitive, dict(s.slots)) for i, s in enumerate(instance.steps)]
+        report.steps = [StepRecord(primitive=s.primitive, slots=dict(s.slots)) for s in steps]
+        # bind + interpret + plan the whole task
+        try:
+            task = self._timed(report, "bind", lambda: interpret(steps, scene, self.library, name=command[:60]))
+        except BindingError as e:
+            report.fail("translation", str(e))
+            return
+        self.artifacts.task = task
+        s0 = self.backend.state()
+        start = State(s0.q, s0.gripper_m, planning_scene(scene, self.robot))
+        try:
+            solutions = self._timed(report, "plan", lambda: task.plan(start, max_solutions=1,
+                                                                     timeout_s=self.options.plan_timeout_s))
+        except PlanningFailure as e:
+            report.planning = {"solutions": 0, "stage_tree": task.describe(), "message": str(e)}
+            report.fail("planning", str(e))
+            return
+        sol = solutions[0]
+        self.artifacts.solution = sol
+        report.planning = {"solutions": len(solutions), "cost": round(sol.cost, 4), "duration_s": round(sol.duration, 3),
+                           "plan_time_s": round(task.plan_time_s, 4), "stage_tree": task.describe()}
+        # execute and verify, step by step
+        per_step = split_by_step(sol, len(steps))
+        before = scene
+        for step, parts, rec, inst_step in zip(steps, per_step, report.steps, instance.steps, strict=True):
+            t0 = self.backend.state().time_s
+            ex: ExecutionReport = self._timed(report, "execute", partial(self.backend.execute, Solution.of(parts)))
+            self.artifacts.executed += [p for p in parts if p.trajectory is not None]
+            self.artifacts.step_spans.append((t0, self.backend.state().time_s, f"{step.index}: {step.primitive}"))
+            rec.executed = ex.success
+            report.events += _pipeline_events(step, ex, before)
+            if not ex.success:
+                rec.message = ex.message
+                report.fail("execution", f"step {step.index} ({step.primitive}): {ex.message}")
+                return
+            if not self.options.verify:
+                continue
+            after = None
+            if step.primitive not in ("home", "button_press"):
+                after = self._timed(report, "verify", self._perceive)
+                self.artifacts.last = after
+            verdict = verify_step(inst_step, before, after, self.backend.state(), self.robot, ex.success)
+            rec.verified = verdict.ok
+            rec.message = verdict.message
+            if not verdict.ok:
+                report.fail("verification", f"step {step.index} ({step.primitive}): {verdict.message}")
+                return
+        report.status = "succeeded"
+
+
+def _pipeline_events(step: BoundStep, ex: ExecutionReport, scene: PerceivedScene) -> list[dict[str, Any]]:
+    """grasp / release / press / insert / home, from the pipeline's own commands and the robot's state."""
+    out: list[dict[str, Any]] = []
+    s = step.slots
+    for seg in ex.segments:
+        t = round(seg.end_time_s, 3)
+        if step.primitive == "pick_and_place" and seg.stage == "close":
+            if seg.gripper_opening_m > 0.002:
+                out.append({"t": t, "type": "grasp", "mark": s["pick_frame"], "opening_m": round(seg.gripper_opening_m, 4)})
+            else:
+                out.append({"t": t, "type": "grasp_missed", "mark": s["pick_frame"]})
+        elif step.primitive == "pick_and_place" and seg.stage == "release":
+            target = scene.mark(int(s["place_frame"]))
+            ev = {"t": t, "type": "insert" if target.shape == "hole" else "release", "mark": s["pick_frame"],
+                  "on": s["place_frame"]}
+            if target.shape == "hole":
+                ev["hole"] = list(target.index or ())
+            out.append(ev)
+        elif step.primitive == "button_press" and seg.stage == "push down":
+            out.append({"t": t, "type": "press", "mark": s["press"]})
+        elif step.primitive == "push" and seg.stage == "push":
+            out.append({"t": t, "type": "push", "mark": s["object"], "direction": s["direction"],
+                        "distance_m": s["distance"]})
+        elif step.primitive == "home" and seg.stage == "move home":
+            out.append({"t": t, "type": "home"})
+    return out
