@@ -14,8 +14,10 @@ Metrics (gates in ``GATES``):
   shape-class accuracy (pegboard -> board, seated pegs are pegs);
 - holes: every hole of every board gets a hole mark of that board at the right grid (row, col) or
   clock index (nearest hole mark within half a hole of the true centre), with the right ``filled``;
-- time per frame: ``perceive`` wall time with the process pinned to one core (segmentation + marks +
-  frames; label placement and drawing are reported inside ``timings_ms`` as well).
+- time per frame: CPU time of the one thread running ``perceive`` (pinned to one core; OpenCV and
+  BLAS limited to one thread by the CLI), i.e. what one core spends on segmentation, marks, frames,
+  label placement and drawing; the wall time is reported next to it (on a shared machine it also
+  counts other processes' turns). ``timings_ms_median`` splits the wall time by stage.
 """
 
 from __future__ import annotations
@@ -122,9 +124,9 @@ def evaluate_scene(spec: SceneSpec, config: PerceptionConfig | None = None, pin_
     if affinity:
         os.sched_setaffinity(0, {min(affinity)})
     try:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         scene = perceive(obs, config)
-        dt = time.perf_counter() - t0
+        dt, cpu = time.perf_counter() - t0, time.thread_time() - c0
     finally:
         if affinity:
             os.sched_setaffinity(0, affinity)
@@ -161,7 +163,7 @@ def evaluate_scene(spec: SceneSpec, config: PerceptionConfig | None = None, pin_
         rows.append(row)
     holes = _score_holes(spec, scene, matched_marks, board_state)
     extra = [m.id for m in objects if m.id not in matched_marks]
-    return {"scene": spec.name, "objects": rows, "holes": holes, "extra_marks": len(extra), "time_s": dt,
+    return {"scene": spec.name, "objects": rows, "holes": holes, "extra_marks": len(extra), "time_s": dt, "cpu_s": cpu,
             "timings_s": dict(scene.timings_s), "n_marks": len(scene.marks)}, scene
 
 
@@ -189,6 +191,15 @@ def _score_holes(spec: SceneSpec, scene: PerceivedScene, matched: dict[int, str]
                 row["got_index"] = list(m.index or ())
             out.append(row)
     return out
+
+
+def _time_by_family(results: list[dict[str, Any]]) -> dict[str, float]:
+    fam: dict[str, list[float]] = defaultdict(list)
+    for res in results:
+        name = res["scene"]
+        key = next((f for f in ("open_world", "pegboard_3x3", "pegboard_5x5", "pegboard_circle12") if name.startswith(f)), "other")
+        fam[key].append(1000 * res["cpu_s"])
+    return {k: round(statistics.median(v), 2) for k, v in sorted(fam.items())}
 
 
 def _median(v: list[float]) -> float | None:
@@ -231,7 +242,8 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
         log.info("%s: %d objects, %d marks, %.1f ms", spec.name, len(res["objects"]), res["n_marks"], 1000 * res["time_s"])
     rows = [r for res in results for r in res["objects"]]
     holes = [h for res in results for h in res["holes"]]
-    times = [1000 * res["time_s"] for res in results]
+    times = [1000 * res["cpu_s"] for res in results]
+    walls = [1000 * res["time_s"] for res in results]
     by_kind: dict[str, list[dict[str, Any]]] = defaultdict(list)
     for r in rows:
         by_kind[r["kind"]].append(r)
@@ -253,6 +265,8 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
         "extra_marks": sum(res["extra_marks"] for res in results),
         "time_per_frame_median_ms": round(statistics.median(times), 2) if times else None,
         "time_per_frame_p90_ms": round(float(np.percentile(times, 90)), 2) if times else None,
+        "wall_time_per_frame_median_ms": round(statistics.median(walls), 2) if walls else None,
+        "time_per_frame_kind_median_ms": _time_by_family(results),
         "timings_ms_median": stage,
         "per_kind": {k: _summary(v) for k, v in sorted(by_kind.items())},
         "holes_per_layout": {k: {"holes": len(v), "index_accuracy": round(sum(h["ok"] for h in v) / len(v), 4),

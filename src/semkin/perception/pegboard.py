@@ -72,6 +72,8 @@ def find_boards(regions: list[Region], meas: list[Measurement | None],
         m = meas[i]
         if i in taken or m is None or regions[i].area < 800 or m.height < 0.008 or regions[i].hint == "button":
             continue
+        if not _may_have_pits(i, regions, meas, geometry, config):
+            continue
         b = _board(i, regions, meas, geometry, world_T_table, config, taken)
         if b is not None:
             boards.append(b)
@@ -79,6 +81,31 @@ def find_boards(regions: list[Region], meas: list[Measurement | None],
             taken.update(b.absorbed)
             taken.update(h.peg for h in b.holes if h.peg is not None)
     return boards
+
+
+def _may_have_pits(i: int, regions: list[Region], meas: list[Measurement | None], geometry: SceneGeometry,
+                   config: PerceptionConfig) -> bool:
+    """Cheap necessary condition for a board: low pixels inside the region (a neutral board's pits
+    belong to it) or at least two low regions inside its box (a coloured board's pits do not)."""
+    reg, m = regions[i], meas[i]
+    assert m is not None
+    low = m.height - config.hole_min_depth_m
+    rows, cols = reg.pixels()
+    rows, cols = rows[::4], cols[::4]
+    hs = geometry.height[rows, cols]
+    with np.errstate(invalid="ignore"):
+        cand = hs < low
+    # hole bottoms face up; an object's side faces, low too, do not
+    if int(cand.sum()) >= 8 and int(geometry.up_facing(rows[cand], cols[cand]).sum()) >= 8:
+        return True
+    r0, c0, r1, c1 = reg.box
+    inside = 0
+    for j, r in enumerate(regions):
+        mj = meas[j]
+        if j != i and mj is not None and mj.height < low and r.box[0] >= r0 and r.box[1] >= c0 \
+                and r.box[2] <= r1 and r.box[3] <= c1:
+            inside += 1
+    return inside >= 2
 
 
 def _board(i: int, regions: list[Region], meas: list[Measurement | None],
@@ -96,7 +123,9 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     with np.errstate(invalid="ignore"):
         low = outline & (h < m.height - config.hole_min_depth_m) & geometry.valid[sl]
     n_low, _, st_low, _ = cv2.connectedComponentsWithStats(low.astype(np.uint8), connectivity=8)
-    if int((st_low[1:, cv2.CC_STAT_AREA] >= 15).sum()) < 2:
+    areas = st_low[1:, cv2.CC_STAT_AREA]
+    # Several pits, none of them most of the outline (a tray's or bowl's inside is one big pit).
+    if int((areas >= 15).sum()) < 2 or areas.max() > 0.3 * float(outline.sum()):
         return None
     rows, cols = reg.pixels()
     step = max(len(rows) // 4000, 1)
@@ -127,20 +156,19 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     n, lab, stats, _ = cv2.connectedComponentsWithStats(pit.astype(np.uint8), connectivity=8)
     plane_n, plane_d = geometry.plane.normal, geometry.plane.offset
     table_T_world = world_T_table.inverse()
-    pits: list[tuple[F64, float, NDArray[np.bool_]]] = []
-    for k in range(1, n):
-        if stats[k, cv2.CC_STAT_AREA] < 15:
-            continue
-        x0, y0 = stats[k, cv2.CC_STAT_LEFT], stats[k, cv2.CC_STAT_TOP]
-        sub = lab[y0:y0 + stats[k, cv2.CC_STAT_HEIGHT], x0:x0 + stats[k, cv2.CC_STAT_WIDTH]] == k
-        pr, pc = np.nonzero(sub)
-        pr, pc = pr + y0 + reg.box[0], pc + x0 + reg.box[1]
-        # Rays through the pit meet the top plane inside the hole's opening.
-        opening = geometry.camera.intersect_plane(pc, pr, plane_n, plane_d + top)
-        xy = table_T_world.apply(opening)[:, :2]
-        pits.append((xy, 0.0, sub))
-    if len(pits) < 2:
+    big = [k for k in range(1, n) if stats[k, cv2.CC_STAT_AREA] >= 15]
+    if len(big) < 2:
         return None
+    # Rays through a pit meet the top plane inside the hole's opening (all pits in one go).
+    pr, pc = np.nonzero(pit)
+    pl = lab[pr, pc]
+    keep = np.isin(pl, big)
+    pr, pc, pl = pr[keep], pc[keep], pl[keep]
+    opening = geometry.camera.intersect_plane(pc + reg.box[1], pr + reg.box[0], plane_n, plane_d + top)
+    xy_all = table_T_world.apply(opening)[:, :2]
+    order = np.argsort(pl, kind="stable")
+    bounds = np.searchsorted(pl[order], big + [n])
+    pits = [xy_all[order[bounds[q]:bounds[q + 1]]] for q in range(len(big))]
     # Board frame: the footprint of the whole region (its outer walls included).
     centre, yaw, long, short = m.centre_xy, m.yaw, m.long, m.short
     yaw = axis_nearest_x(yaw, square=True)
@@ -152,7 +180,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
 
     centre_guess = centre
     pit_uv, sizes = [], []
-    for xy, _, _ in pits:
+    for xy in pits:
         uv = to_board(xy)
         lo, hi = uv.min(axis=0), uv.max(axis=0)
         pit_uv.append((lo + hi) / 2)
@@ -170,7 +198,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     merged: list[tuple[F64, int]] = []
     for p in pit_uv:
         for g_i, (q, cnt) in enumerate(merged):
-            if np.linalg.norm(p - q) < 0.6 * size:
+            if math.hypot(*(p - q)) < 0.6 * size:
                 merged[g_i] = ((q * cnt + p) / (cnt + 1), cnt + 1)
                 break
         else:
@@ -186,15 +214,15 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
         above_pts = mj.points[mj.points[:, 2] > top + 0.002]
         if len(above_pts) < 8:
             continue
-        peg_c, _, pl, ps = footprint(above_pts[:, :2])
+        peg_c, _, peg_l, peg_s = footprint(above_pts[:, :2])
         uv = to_board(peg_c)
-        if pl < 2 * size and abs(uv[0]) < long / 2 - 0.003 and abs(uv[1]) < short / 2 - 0.003:
+        if peg_l < 2 * size and abs(uv[0]) < long / 2 - 0.003 and abs(uv[1]) < short / 2 - 0.003:
             peg_uv.append((j, uv))
-            pegs[j] = (peg_c, (pl + ps) / 2)
+            pegs[j] = (peg_c, (peg_l + peg_s) / 2)
     # A filled hole's pit is biased (the peg hides part of it): the peg stands for the hole instead
     # (at lower weight: it has play in the hole).
     free_pits = [(p, 1.0 if cnt == 1 else 0.3) for p, cnt in merged
-                 if not any(np.linalg.norm(p - uv) < size for _, uv in peg_uv)]
+                 if not any(math.hypot(*(p - uv)) < size for _, uv in peg_uv)]
     cand = np.array([*[p for p, _ in free_pits], *[uv for _, uv in peg_uv]])
     w = np.array([wt for _, wt in free_pits] + [0.3] * len(peg_uv))
     if len(cand) < 2:
@@ -206,7 +234,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     # Filled: a peg within half a hole of the site.
     peg_sites = {}
     for j, uv in peg_uv:
-        d = [np.linalg.norm(uv - site) for _, site in holes]
+        d = [math.hypot(*(uv - site)) for _, site in holes]
         k = int(np.argmin(d))
         if d[k] < size / 2:
             peg_sites[k] = j

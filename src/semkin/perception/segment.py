@@ -78,9 +78,13 @@ class Region:
         return m
 
     def pixels(self) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
-        """(rows, cols) of the region's pixels in full-image coordinates."""
-        r, c = np.nonzero(self.crop)
-        return r + self.box[0], c + self.box[1]
+        """(rows, cols) of the region's pixels in full-image coordinates (computed once)."""
+        cached = self.__dict__.get("_pixels")
+        if cached is None:
+            r, c = np.nonzero(self.crop)
+            cached = (r + self.box[0], c + self.box[1])
+            self.__dict__["_pixels"] = cached
+        return cached
 
     def union(self, other: Region, **kw) -> Region:  # noqa: ANN003
         r0, c0 = min(self.box[0], other.box[0]), min(self.box[1], other.box[1])
@@ -119,14 +123,20 @@ class RGBDSegmenter:
     def segment(self, observation: Observation, geometry: SceneGeometry) -> list[Region]:
         cfg = self.config
         with np.errstate(invalid="ignore"):
-            fg = geometry.roi & (geometry.height > cfg.min_height_m)
-        cls = self.colors.classify(observation.rgb)
+            fg_full = geometry.roi & (geometry.height > cfg.min_height_m)
+        # Work inside the foreground's bounding box only.
+        rows, cols = np.nonzero(fg_full.any(axis=1))[0], np.nonzero(fg_full.any(axis=0))[0]
+        if len(rows) == 0:
+            return []
+        r0, r1, c0, c1 = int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
+        fg = fg_full[r0:r1, c0:c1]
+        cls = self.colors.classify(observation.rgb[r0:r1, c0:c1])
         grp = self.colors.group[cls]
-        labels, n = _split_by_group(fg, grp, geometry.height)
+        labels, n = _split_by_group(fg, grp, geometry.height[r0:r1, c0:c1])
         if n == 0:
             return []
         labels, n = _merge_fragments(labels, n, cfg.fragment_px)
-        regions = _regions(labels, n, cls, cfg.min_object_px)
+        regions = _regions(labels, n, cls, cfg.min_object_px, (r0, c0), fg_full.shape)
         regions = _join_buttons(regions, geometry, self.colors.is_neutral)
         regions = split_by_footprint(regions, geometry, cfg.min_object_px)
         log.debug("rgbd segmenter: %d regions", len(regions))
@@ -238,9 +248,12 @@ def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int) -> tup
     return inv[labels].astype(np.int32), len(uniq) - 1
 
 
-def _regions(labels: NDArray[np.int32], n: int, cls: NDArray[np.uint8], min_px: int) -> list[Region]:
+def _regions(labels: NDArray[np.int32], n: int, cls: NDArray[np.uint8], min_px: int,
+             origin: tuple[int, int] = (0, 0), shape: tuple[int, ...] | None = None) -> list[Region]:
+    """Regions of a label image cut from a larger image at ``origin`` (row, col) of ``shape``."""
     from scipy.ndimage import find_objects
 
+    full = tuple(shape) if shape is not None else labels.shape
     out = []
     n_cls = int(cls.max()) + 1
     for i, sl in enumerate(find_objects(labels, max_label=n), start=1):
@@ -250,8 +263,8 @@ def _regions(labels: NDArray[np.int32], n: int, cls: NDArray[np.uint8], min_px: 
         if int(crop.sum()) < min_px:
             continue
         counts = np.bincount(cls[sl][crop], minlength=n_cls)
-        box = (sl[0].start, sl[1].start, sl[0].stop, sl[1].stop)
-        out.append(Region(box, crop, labels.shape, color_class=int(np.argmax(counts))))  # type: ignore[arg-type]
+        box = (sl[0].start + origin[0], sl[1].start + origin[1], sl[0].stop + origin[0], sl[1].stop + origin[1])
+        out.append(Region(box, crop, full, color_class=int(np.argmax(counts))))  # type: ignore[arg-type]
     return out
 
 
