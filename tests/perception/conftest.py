@@ -19,6 +19,12 @@ EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "scenes"
 
 @functools.lru_cache(maxsize=16)
 def _render(key: str) -> tuple[Observation, Any]:
+    obs, spec, _ = _render_with_truth(key)
+    return obs, spec
+
+
+@functools.lru_cache(maxsize=16)
+def _render_with_truth(key: str) -> tuple[Observation, Any, Any]:
     import yaml
 
     from semkin.sim.scene_file import load_scene, parse_scene
@@ -29,7 +35,7 @@ def _render(key: str) -> tuple[Observation, Any]:
     try:
         world.reset(q=world.robot.named_pose("observe"))
         world.run_for(0.1)
-        return world.observation(), spec
+        return world.observation(), spec, world.segmentation()
     finally:
         world.close()
 
@@ -38,3 +44,9 @@ def _render(key: str) -> tuple[Observation, Any]:
 def render():
     """render(example_name_or_scene_yaml) -> (Observation, SceneSpec), cached."""
     return _render
+
+
+@pytest.fixture(scope="session")
+def render_truth():
+    """render_truth(name) -> (Observation, SceneSpec, (ground-truth object map, object ids)), cached."""
+    return _render_with_truth

@@ -69,6 +69,7 @@ class _Draft:
     layout: dict[str, Any] | None = None
     holes: list[int] = field(default_factory=list)  # draft indices (boards)
     label_crop: NDArray[np.bool_] | None = None  # where the label may go, if not the whole mask
+    deepest: tuple[int, int] | None = None  # the mask's deepest point (row, col in the crop), if known
 
     def centroid(self) -> tuple[float, float]:
         mo = cv2.moments(self.crop.astype(np.uint8), binaryImage=True)
@@ -165,9 +166,11 @@ def _board_drafts(b: Board, regions: list[Region], meas: list[Measurement | None
             continue
         crop = np.zeros((r1 - r0, c1 - c0), np.uint8)
         cv2.fillConvexPoly(crop, poly - np.array([c0, r0]), 1)
+        centre_uv = uv.mean(axis=0)  # a square's deepest point is its centre
         hole_pose = world_T_table @ SE3.from_xyz_yaw(float(hole.centre_xy[0]), float(hole.centre_xy[1]), b.top, b.yaw)
         out.append(_Draft(crop.astype(bool), (r0, c0), hole_pose, (b.hole_size, b.hole_size, b.hole_depth),
-                          "black", "hole", board=board_idx, index=hole.index, filled=hole.filled))
+                          "black", "hole", board=board_idx, index=hole.index, filled=hole.filled,
+                          deepest=(int(round(centre_uv[1])) - r0, int(round(centre_uv[0])) - c0)))
         out[0].holes.append(offset + len(out) - 1)
     # The board's own label goes on the board's surface, not into a hole.
     label = out[0].crop.copy()
@@ -202,7 +205,7 @@ def _number_and_place(drafts: list[_Draft], obs: Observation, cfg: PerceptionCon
     for i in order:
         lc = drafts[i].label_crop
         crops.append((lc if lc is not None else drafts[i].crop, drafts[i].origin))
-    placements = place_labels(crops, sizes, (W, H))
+    placements = place_labels(crops, sizes, (W, H), deepest=[drafts[i].deepest for i in order])
     marks: list[Mark] = []
     boxes: dict[int, tuple[int, int, int, int]] = {}
     for i, pl in zip(order, placements, strict=True):

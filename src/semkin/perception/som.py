@@ -54,8 +54,11 @@ def label_size(text: str, font_scale: float, pad: int) -> tuple[int, int]:
 
 
 def place_labels(crops: list[tuple[NDArray[np.bool_], tuple[int, int]]], sizes: list[tuple[int, int]],
-                 image_wh: tuple[int, int], max_candidates: int = 600) -> list[Placement]:
-    """Label placements for masks given as (crop, (row0, col0)) with label box sizes (w, h)."""
+                 image_wh: tuple[int, int], max_candidates: int = 600,
+                 deepest: list[tuple[int, int] | None] | None = None) -> list[Placement]:
+    """Label placements for masks given as (crop, (row0, col0)) with label box sizes (w, h).
+    ``deepest`` may give a mask's deepest point (row, col in its crop) when it is known already
+    (the centre of a hole's square), saving its distance transform when that point has room."""
     W, H = image_wh
     order = sorted(range(len(crops)), key=lambda i: int(crops[i][0].sum()))
     placed = np.zeros((0, 4), dtype=np.int64)
@@ -64,8 +67,11 @@ def place_labels(crops: list[tuple[NDArray[np.bool_], tuple[int, int]]], sizes: 
         crop, (r0, c0) = crops[i]
         bw, bh = sizes[i]
         choice = None
-        dt = _dt(crop)
-        if dt is not None:
+        hint = deepest[i] if deepest is not None else None
+        if hint is not None and 0 <= hint[0] < crop.shape[0] and 0 <= hint[1] < crop.shape[1] and crop[hint]:
+            choice = _try(np.array([hint[1] + c0]), np.array([hint[0] + r0]), bw, bh, W, H, placed, anchors=[(0, 0)])
+        dt = _dt(crop) if choice is None else None
+        if choice is None and dt is not None:
             # The deepest point usually has room: try it alone before ranking the whole mask.
             y, x = _deepest(crop, dt)
             choice = _try(np.array([x + c0]), np.array([y + r0]), bw, bh, W, H, placed, anchors=[(0, 0)])
@@ -80,7 +86,7 @@ def place_labels(crops: list[tuple[NDArray[np.bool_], tuple[int, int]]], sizes: 
                     k = int(np.argmin(area))
                     log.warning("label of mask %d overlaps another: no free place for a %dx%d box", i, bw, bh)
                     choice = Placement((int(xs[k]), int(ys[k])), tuple(int(v) for v in boxes[k]), True)  # type: ignore[arg-type]
-        else:
+        elif choice is None:
             choice = Placement((c0, r0), _clamp(c0 - bw // 2, r0 - bh // 2, bw, bh, W, H), True)
         out[i] = choice
         placed = np.vstack([placed, np.array(choice.box, dtype=np.int64)[None]])

@@ -23,6 +23,8 @@ SHAPES: tuple[str, ...] = ("box", "cylinder", "sphere", "rod", "plate", "bowl", 
 class Mark:
     """One Set-of-Mark label and what perception estimated about the region under it.
 
+    ``box_xyxy``: the mask's bounding box (x0, y0, x1, y1), pixels, end-exclusive; ``label_xy``: the
+    (x, y) pixel where the label sits, inside the mask (the deepest point unless another label took it).
     ``world_T_mark``: origin at the centre of the object's top surface, z up, x along its long axis.
     ``extents_m``: (long side, short side, height) in metres. For holes, ``board`` is the board's
     mark id, ``index`` the (row, col) on a grid board or (clock index,) on a circular one, and
