@@ -129,89 +129,107 @@ def robot_poses(json_out: JsonOpt = False) -> None:
             console.print(f"{k}: {v}")
 
 
-# --- demo -------------------------------------------------------------------------------------
+# --- run and demo ------------------------------------------------------------------------------
+DEFAULT_SCENE = Path(__file__).resolve().parents[2] / "examples" / "scenes" / "open_world.yaml"
+DEMO_COMMANDS = (
+    ("open_world", "open_world.yaml",
+     "start from home, then press the red button, then pick the pen and place it on the white board, then return home"),
+    ("pegboard_5x5", "pegboard_5x5.yaml", "fill the middle row"),
+)
+
+
+def _make_router(router: str, base_url: str | None, model: str | None) -> Any:
+    from semkin.semantics import make_router
+
+    cfg: dict[str, Any] = {}
+    if router == "openai":
+        if base_url:
+            cfg["base_url"] = base_url
+        if model:
+            cfg["model"] = model
+    elif base_url or model:
+        raise SemkinError("--base-url and --model are options of --router openai")
+    return make_router(router, **cfg)
+
+
+@app.command("run")
+def run_cmd(
+    command: Annotated[str, typer.Argument(help="The command, e.g. \"press the red button, then go home\".")],
+    scene: Annotated[Path, typer.Option("--scene", help="Scene file (YAML) for the embedded simulator.")] = DEFAULT_SCENE,
+    router: Annotated[str, typer.Option("--router", help="rules (built in) | openai (an OpenAI-compatible VLM server).")] = "rules",
+    base_url: Annotated[str | None, typer.Option(help="openai router: server base URL, e.g. http://127.0.0.1:8000/v1.")] = None,
+    model: Annotated[str | None, typer.Option(help="openai router: model name.")] = None,
+    out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("out/run"),
+    video: Annotated[bool, typer.Option("--video", help="Also write video.gif of the overview camera.")] = False,
+    json_out: JsonOpt = False,
+) -> None:
+    """Observe, perceive, route, plan the whole task, execute and verify it in the simulator.
+
+    Writes observation.png, som.png, scene_facts.md, marks.json, plan.yaml, stage_tree.txt,
+    trajectory.png, video.gif (--video) and report.json to OUT. Exit code: 0 succeeded, 2 refused,
+    1 failed."""
+    from semkin.execution.sim_session import run_in_sim
+
+    r = _make_router(router, base_url, model)
+    with console.status("starting") as status:
+        report = run_in_sim(scene, command, r, out, video=video, on_phase=lambda p: status.update(f"{p} ..."))
+    if json_out:
+        sys.stdout.write(report.model_dump_json() + "\n")
+    else:
+        _print_run(report, out)
+    raise typer.Exit(report.exit_code)
+
+
+def _print_run(report: Any, out: Path) -> None:
+    colour = {"succeeded": "green", "refused": "yellow", "failed": "red"}[report.status]
+    console.print(f"[bold {colour}]{report.status}[/bold {colour}]: {report.command!r}")
+    if report.failure:
+        console.print(f"  failed at [bold]{report.failure.gate}[/bold]: {report.failure.message}")
+    if report.plan and report.plan.get("status") != "ok":
+        console.print(f"  router: {report.plan.get('status')}: {report.plan.get('reason')}")
+    for i, s in enumerate(report.steps, 1):
+        slots = ", ".join(f"{k}={v}" for k, v in s.slots.items())
+        mark = "[green]ok[/green]" if s.verified else ("[red]x[/red]" if s.verified is False else "-")
+        console.print(f"  {i}. {s.primitive}({slots}) {mark} {s.message}")
+    t = ", ".join(f"{k} {v:.0f} ms" for k, v in report.timings_ms.items())
+    console.print(f"  timings: {t}")
+    console.print(f"  files in {out}: {', '.join(report.files)}, report.json")
+
+
 @app.command("demo")
 def demo(
-    out: Annotated[Path, typer.Option("--out", help="Output directory for pictures and the report.")] = Path("out/demo"),
+    out: Annotated[Path, typer.Option("--out", help="Output directory for pictures and reports.")] = Path("out/demo"),
+    video: Annotated[bool, typer.Option("--video/--no-video", help="Write video.gif of each run.")] = True,
     json_out: JsonOpt = False,
 ) -> None:
-    """The main job: render every example scene from the wrist camera (observe pose) and the overview
-    camera, and write the pictures and a short report."""
-    from semkin.bench.sim_bench import example_scene_files
-    from semkin.sim.render_files import write_renders
-    from semkin.sim.scene_file import load_scene
-    from semkin.sim.world import SimWorld
+    """The main job: a multi-step open-world command and a pegboard command in the embedded simulator."""
+    from semkin.execution.sim_session import run_in_sim, summary
+    from semkin.semantics import make_router
 
-    report: dict[str, Any] = {"out": str(out), "scenes": {}}
-    for f in example_scene_files():
-        spec = load_scene(f)
-        world = SimWorld(spec)
-        world.reset(q=world.robot.named_pose("observe"))
-        world.run_for(0.3)
-        d = out / spec.name
-        files = write_renders(world, d, "wrist", prefix="wrist_") + write_renders(world, d, "overview", prefix="overview_")
-        report["scenes"][spec.name] = {"objects": len(spec.objects), "files": [str(p) for p in files if p.suffix == ".png"]}
-        world.close()
-    (out / "report.json").write_text(json.dumps(report, indent=2))
+    scenes = DEFAULT_SCENE.parent
+    results: dict[str, Any] = {}
+    for name, scene_file, command in DEMO_COMMANDS:
+        with console.status(f"{name}: starting") as status:
+            report = run_in_sim(scenes / scene_file, command, make_router("rules"), out / name, video=video,
+                                on_phase=lambda p, n=name: status.update(f"{n}: {p} ..."))
+        results[name] = {"command": command, "out": str(out / name), **summary(report)}
+        if not json_out:
+            _print_run(report, out / name)
+    (out / "demo.json").write_text(json.dumps(results, indent=2, default=_json_default))
     if json_out:
-        emit_json(report)
+        emit_json(results)
         return
-    t = Table(title=f"semkin demo: pictures in {out}")
-    t.add_column("scene")
-    t.add_column("objects")
-    t.add_column("pictures")
-    for name, r in report["scenes"].items():
-        t.add_row(name, str(r["objects"]), "\n".join(r["files"]))
-    Console().print(t)
-
-
-# --- perception -------------------------------------------------------------------------------
-@app.command("perceive")
-def perceive_cmd(
-    scene: Annotated[Path, typer.Option("--scene", help="Scene file (YAML).")],
-    out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("out/perceive"),
-    labels: Annotated[str, typer.Option(help="Label style: numbers | letters.")] = "numbers",
-    segmenter: Annotated[str, typer.Option(help="rgbd (embedded) | fastsam (needs the fastsam extra).")] = "rgbd",
-    weights: Annotated[Path | None, typer.Option(help="fastsam: path of the weights file.")] = None,
-    json_out: JsonOpt = False,
-) -> None:
-    """Render the observe view of a scene, perceive it, and write observation.png, som.png,
-    marks.json and scene_facts.md."""
-    from semkin.perception import PerceptionConfig, perceive
-    from semkin.perception.config import FastSAMConfig
-    from semkin.perception.export import marks_json, write_scene
-    from semkin.sim.scene_file import load_scene
-    from semkin.sim.world import SimWorld
-
-    try:
-        cfg = PerceptionConfig(labels=labels, segmenter=segmenter, fastsam=FastSAMConfig(weights=weights))  # type: ignore[arg-type]
-    except ValueError as e:
-        raise SemkinError(f"perceive: {e}") from None
-    spec = load_scene(scene)
-    world = SimWorld(spec)
-    try:
-        world.reset(q=world.robot.named_pose("observe"))
-        world.run_for(0.3)
-        obs = world.observation()
-    finally:
-        world.close()
-    result = perceive(obs, cfg)
-    paths = write_scene(result, out)
-    if json_out:
-        emit_json({"scene": spec.name, "out": str(out), "files": [str(p) for p in paths],
-                   **marks_json(result, with_masks=False)})
-        return
-    from semkin.perception.facts import scene_facts
-
-    t = Table(title=f"{spec.name}: {len(result.marks)} marks in {1000 * result.timings_s['total']:.0f} ms")
-    for col in ("id", "shape", "colour", "size (cm)", "position (m)", "board", "index", "filled"):
+    t = Table(title=f"semkin demo: reports and pictures in {out}")
+    for col in ("scenario", "status", "steps", "pipeline events", "sim: presses", "sim: pegboard", "at home", "plan ms",
+                "total ms"):
         t.add_column(col)
-    for r in scene_facts(result):
-        t.add_row(str(r["id"]), r["shape"], r["color"], " x ".join(f"{v:g}" for v in r["size_cm"]),
-                  ", ".join(f"{v:.3f}" for v in r["position_m"]), str(r.get("board") or ""),
-                  str(r.get("index") or ""), "" if "filled" not in r else ("yes" if r["filled"] else "no"))
+    for name, r in results.items():
+        tm = r["timings_ms"]
+        t.add_row(name, r["status"], str(r["steps"]), str(r["events"]), str(r["presses"]), str(r["pegboards"]),
+                  str(r["at_home"]), f"{tm.get('plan', 0):.0f}", f"{sum(tm.values()):.0f}")
     Console().print(t)
-    console.print(f"[green]wrote[/green] {', '.join(p.name for p in paths)} to {out}")
+    if any(r["status"] != "succeeded" for r in results.values()):
+        raise typer.Exit(1)
 
 
 # --- bench ------------------------------------------------------------------------------------

@@ -50,8 +50,8 @@ class RunArtifacts:
     last: PerceivedScene | None = None
     task: Task | None = None
     solution: Solution | None = None
-    executed: list[SubSolution] = field(default_factory=list)
-    step_spans: list[tuple[float, float, str]] = field(default_factory=list)
+    #: Executed arm motions, with the step (1-based) each belongs to and its label.
+    executed: list[tuple[int, str, SubSolution]] = field(default_factory=list)
 
 
 class Orchestrator:
@@ -156,10 +156,9 @@ class Orchestrator:
         per_step = split_by_step(sol, len(steps))
         before = scene
         for step, parts, rec, inst_step in zip(steps, per_step, report.steps, instance.steps, strict=True):
-            t0 = self.backend.state().time_s
             ex: ExecutionReport = self._timed(report, "execute", partial(self.backend.execute, Solution.of(parts)))
-            self.artifacts.executed += [p for p in parts if p.trajectory is not None]
-            self.artifacts.step_spans.append((t0, self.backend.state().time_s, f"{step.index}: {step.primitive}"))
+            self.artifacts.executed += [(step.index, f"{step.index}: {step.primitive}", p) for p in parts
+                                        if p.trajectory is not None]
             rec.executed = ex.success
             report.events += _pipeline_events(step, ex, before)
             if not ex.success:
