@@ -210,8 +210,11 @@ def demo(
     results: dict[str, Any] = {}
     for name, scene_file, command in DEMO_COMMANDS:
         with console.status(f"{name}: starting") as status:
+            def phase(p: str, n: str = name) -> None:
+                status.update(f"{n}: {p} ...")
+
             report = run_in_sim(scenes / scene_file, command, make_router("rules"), out / name, video=video,
-                                on_phase=lambda p, n=name: status.update(f"{n}: {p} ..."))
+                                on_phase=phase)
         results[name] = {"command": command, "out": str(out / name), **summary(report)}
         if not json_out:
             _print_run(report, out / name)

@@ -90,7 +90,10 @@ def write_run_files(out: Path, report: RunReport, orch: Orchestrator, frames: li
         (out / "stage_tree.txt").write_text(tree + "\n")
         files.append("stage_tree.txt")
     if art.executed:
-        times, q, qd, spans = [], [], [], []
+        times: list[np.ndarray] = []
+        q: list[np.ndarray] = []
+        qd: list[np.ndarray] = []
+        spans: list[tuple[float, float, str]] = []
         t = 0.0
         for _k, label, part in art.executed:
             tr = part.trajectory
