@@ -180,3 +180,29 @@ def split_by_step(solution: Solution, n_steps: int) -> list[list[SubSolution]]:
     if k != n_steps:
         raise ConfigError(f"solution closes {k} of {n_steps} steps")
     return out
+
+
+def tree_spec(stage: Stage) -> dict[str, Any]:
+    """The stage tree as plain data (type, name, parameters, children): what the golden test pins."""
+    out: dict[str, Any] = {"type": stage.type_name, "name": stage.name}
+    params = _plain(stage.params())
+    if params:
+        out["params"] = params
+    kids = stage.children()
+    if kids:
+        out["children"] = [tree_spec(c) for c in kids]
+    return out
+
+
+def _plain(v: Any) -> Any:
+    import numpy as np
+
+    if isinstance(v, Mapping):
+        return {str(k): _plain(x) for k, x in v.items() if x is not None}
+    if isinstance(v, list | tuple):
+        return [_plain(x) for x in v]
+    if isinstance(v, float | np.floating):
+        return round(float(v), 4) + 0.0
+    if isinstance(v, np.ndarray):
+        return _plain(v.tolist())
+    return v
