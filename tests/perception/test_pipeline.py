@@ -84,3 +84,9 @@ def test_config_is_locked():
         PerceptionConfig(labels="roman")
     with pytest.raises(ValueError):
         PerceptionConfig(colour="red")  # type: ignore[call-arg]
+
+
+def test_shipped_colour_lookup_matches_the_calibration():
+    from semkin.perception.colors import CALIBRATION_FILE, build_lut
+
+    assert np.array_equal(build_lut(json.loads(CALIBRATION_FILE.read_text())), color_model().lut)

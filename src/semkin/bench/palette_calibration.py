@@ -22,7 +22,7 @@ import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
 from semkin.core.palette import PALETTE  # noqa: E402
-from semkin.perception.colors import CALIBRATION_FILE  # noqa: E402
+from semkin.perception.colors import CALIBRATION_FILE, write_lut  # noqa: E402
 from semkin.perception.config import PerceptionConfig  # noqa: E402
 from semkin.perception.geometry import compute_geometry  # noqa: E402
 from semkin.sim.scene_file import parse_scene  # noqa: E402
@@ -97,7 +97,7 @@ def calibrate() -> dict[str, Any]:
         add("table", obs.rgb[table][::7])
         log.info("calibrated %s", color)
     out: dict[str, Any] = {
-        "about": "rendered palette colours at the observe pose; regenerate with python -m semkin.bench.palette_calibration",
+        "about": "rendered palette colours at the observe pose; regenerate with the bench package's palette_calibration module",
         "bin": BIN,
         "colors": {},
     }
@@ -119,7 +119,7 @@ def main() -> None:
     logging.basicConfig(level=logging.INFO)
     data = calibrate()
     Path(CALIBRATION_FILE).write_text(json.dumps(data, separators=(",", ":")) + "\n")
-    log.info("wrote %s", CALIBRATION_FILE)
+    log.info("wrote %s and %s", CALIBRATION_FILE, write_lut(CALIBRATION_FILE))
 
 
 if __name__ == "__main__":

@@ -3,12 +3,14 @@ palette entry).
 
 Both come from a calibration table shipped as data (``data/palette_calibration.json``): how each
 palette colour of ``semkin.core.palette`` looks under the workcell lights. Perception never asks the
-simulator; the bench script ``semkin.bench.palette_calibration`` regenerates the table.
+simulator; the bench package's ``palette_calibration`` module regenerates the table (run it as a
+module with ``python -m``).
 """
 
 from __future__ import annotations
 
 import functools
+import hashlib
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,6 +22,8 @@ from semkin.core.errors import ConfigError
 from semkin.core.palette import PALETTE
 
 CALIBRATION_FILE = Path(__file__).with_name("data") / "palette_calibration.json"
+#: The per-pixel lookup built from it, cached next to it (rebuilt when the calibration changes).
+LUT_FILE = CALIBRATION_FILE.with_name("palette_lut.npz")
 
 #: Colour classes that shading alone cannot tell apart: they form one group when splitting regions.
 NEUTRAL = ("white", "gray", "black", "table", "hole", "button_base")
@@ -68,18 +72,48 @@ class ColorModel:
 
 @functools.lru_cache(maxsize=2)
 def color_model(path: str = str(CALIBRATION_FILE)) -> ColorModel:
-    """Load the calibration table and build the per-pixel lookup (about 0.1 s, cached)."""
-    from scipy.spatial import cKDTree
-
+    """Load the calibration table and its per-pixel lookup (cached; built in ~0.5 s if the shipped
+    ``palette_lut.npz`` is missing or stale)."""
     p = Path(path)
     if not p.is_file():
-        raise ConfigError(f"colour calibration {p} is missing; regenerate it with python -m semkin.bench.palette_calibration")
-    data = json.loads(p.read_text())
+        raise ConfigError(f"colour calibration {p} is missing; regenerate it with the bench package's palette_calibration module (python -m)")
+    text = p.read_text()
+    data = json.loads(text)
     colors = data["colors"]
     names = [*PALETTE, *WORKCELL]
     missing = [n for n in names if n not in colors]
     if missing:
         raise ConfigError(f"colour calibration {p} lacks {missing}; regenerate it")
+    digest = hashlib.sha256(text.encode()).hexdigest()
+    lut = None
+    lut_file = p.with_name(LUT_FILE.name)
+    if lut_file.is_file():
+        with np.load(lut_file) as z:
+            if str(z["digest"]) == digest and z["lut"].shape == (32, 32, 32):
+                lut = z["lut"].astype(np.uint8)
+    if lut is None:
+        lut = build_lut(data)
+    neutral_group = len(names)
+    group = np.array([neutral_group if n in NEUTRAL else i for i, n in enumerate(names)], dtype=np.uint8)
+    top = np.array([colors[n]["top_rgb"] for n in PALETTE], dtype=np.float64)
+    return ColorModel(tuple(names), lut, group, srgb_to_lab(top))
+
+
+def write_lut(path: str | Path = CALIBRATION_FILE) -> Path:
+    """Build the lookup of a calibration file and cache it next to it (``palette_lut.npz``)."""
+    p = Path(path)
+    text = p.read_text()
+    out = p.with_name(LUT_FILE.name)
+    np.savez_compressed(out, lut=build_lut(json.loads(text)), digest=np.array(hashlib.sha256(text.encode()).hexdigest()))
+    return out
+
+
+def build_lut(data: dict) -> NDArray[np.uint8]:
+    """(32, 32, 32) class index of every RGB bin: the class of the nearest calibration sample (CIELAB)."""
+    from scipy.spatial import cKDTree
+
+    colors = data["colors"]
+    names = [*PALETTE, *WORKCELL]
     binsz = int(data["bin"])
     pts, lab_cls = [], []
     for i, n in enumerate(names):
@@ -91,8 +125,4 @@ def color_model(path: str = str(CALIBRATION_FILE)) -> ColorModel:
     q = (np.arange(32) + 0.5) * 8
     grid = np.stack(np.meshgrid(q, q, q, indexing="ij"), axis=-1).reshape(-1, 3)
     _, nn = tree.query(srgb_to_lab(grid))
-    lut = cls_of_sample[nn].astype(np.uint8).reshape(32, 32, 32)
-    neutral_group = len(names)
-    group = np.array([neutral_group if n in NEUTRAL else i for i, n in enumerate(names)], dtype=np.uint8)
-    top = np.array([colors[n]["top_rgb"] for n in PALETTE], dtype=np.float64)
-    return ColorModel(tuple(names), lut, group, srgb_to_lab(top))
+    return np.asarray(cls_of_sample[nn], dtype=np.uint8).reshape(32, 32, 32)
