@@ -4,7 +4,8 @@ Every region is measured in the *table frame*: origin on the fitted plane under 
 the plane normal, x along world x projected onto the plane. From the points:
 
 - footprint: minimum-area rectangle of the points' (x, y) -> centre, long axis, long and short side;
-- height: 99th percentile of height above the plane;
+- height: 99th percentile of height above the plane, or above the top of what the object rests on
+  (``semkin.perception.support``: a pen on a plate, a cube in a bowl);
 - shape features on a small height grid over the footprint: ``flat`` (share of cells within 15% of
   the top: boxes, cylinders ~1, rods ~0.7, spheres ~0.5), ``hollow`` (share of the central cells far
   below the top: bowls, trays), ``corners`` (share of the rectangle's corners occupied: ~0 for round
@@ -56,7 +57,8 @@ class Measurement:
     short: float
     height: float
     n_points: int
-    points: F64  # (N, 3) table-frame points (subsampled), for later refinements
+    points: F64  # (N, 3) table-frame points (subsampled), for later refinements; z above ``base``
+    base: float = 0.0  # height of the surface the object rests on (0 = the table), table frame
     _features: tuple[float, float, float, float, float] | None = None
 
     @property
@@ -94,7 +96,9 @@ class Measurement:
         return self._f()[4]
 
 
-def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3) -> Measurement | None:
+def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: float = 0.0) -> Measurement | None:
+    """The region's footprint and height; heights (``height``, the points' z) count from ``base``,
+    the top of what the object rests on (0: the table), so a pen on a plate is as tall as a pen."""
     rows, cols = region.pixels()
     if len(rows) > MAX_POINTS:
         stride = int(math.ceil(len(rows) / MAX_POINTS))
@@ -104,9 +108,11 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3) -> Meas
     if ok.sum() < 8:
         return None
     pts = table_T_world.apply(world[ok])
+    if base:
+        pts[:, 2] = np.maximum(pts[:, 2] - base, 0.0)
     centre, yaw, long, short = footprint(pts[:, :2])
     height = quantile(pts[:, 2], 0.99)
-    return Measurement(centre, yaw, long, short, height, int(ok.sum()), pts)
+    return Measurement(centre, yaw, long, short, height, int(ok.sum()), pts, base)
 
 
 def footprint(xy: F64) -> tuple[F64, float, float, float]:
@@ -230,7 +236,7 @@ def mark_pose(m: Measurement, shape: str, world_T_table: SE3, top_height: float 
     centre = m.centre_xy
     if shape == "sphere":
         centre = _sphere_centre_xy(m.points, m.centre_xy)
-    h = m.height if top_height is None else top_height
+    h = m.base + m.height if top_height is None else top_height
     table_T_mark = SE3.from_xyz_yaw(float(centre[0]), float(centre[1]), h, yaw)
     return world_T_table @ table_T_mark
 

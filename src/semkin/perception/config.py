@@ -51,6 +51,8 @@ class PerceptionConfig(_Strict):
     # --- regions ---
     min_object_px: int = Field(default=60, ge=1, description="smallest region kept as an object, px")
     fragment_px: int = Field(default=40, ge=1, description="colour fragments smaller than this merge into a neighbour, px")
+    support_min_m: float = Field(default=0.003, gt=0,
+                                 description="a surface this high above the table can carry objects (plate, box, bowl floor), m")
     # --- shapes (geometric conventions, metres) ---
     peg_max_diameter_m: float = Field(default=0.026, gt=0, description="a standing cylinder at most this wide is a peg")
     plate_max_height_m: float = Field(default=0.012, gt=0, description="flat objects at most this tall are plates")

@@ -137,7 +137,7 @@ class RGBDSegmenter:
             return []
         labels, n = _merge_fragments(labels, n, cfg.fragment_px)
         regions = _regions(labels, n, cls, cfg.min_object_px, (r0, c0), fg_full.shape)
-        regions = _join_buttons(regions, geometry, self.colors.is_neutral)
+        regions = _join_buttons(regions, geometry, self.colors.is_neutral, cfg.plate_max_height_m)
         regions = split_by_footprint(regions, geometry, cfg.min_object_px)
         log.debug("rgbd segmenter: %d regions", len(regions))
         return regions
@@ -268,9 +268,13 @@ def _regions(labels: NDArray[np.int32], n: int, cls: NDArray[np.uint8], min_px: 
     return out
 
 
-def _join_buttons(regions: list[Region], geometry: SceneGeometry, is_neutral) -> list[Region]:  # noqa: ANN001
-    """A coloured cap standing 4-30 mm above the neutral region enclosing it, near its centre and
-    a tenth to two thirds of its area, is a button: one region, the cap kept as its part."""
+def _join_buttons(regions: list[Region], geometry: SceneGeometry, is_neutral,  # noqa: ANN001
+                  plate_max_m: float = 0.012) -> list[Region]:
+    """A round coloured cap standing 4-30 mm above the neutral region enclosing it, near its centre
+    and a tenth to two thirds of its area, is a button: one region, the cap kept as its part.
+
+    Not a button: a cap that is not round (it fills under 80% of its enclosing circle in the image:
+    a cube or a pen lying on something), or a base no taller than a plate (a thing lying on a plate)."""
     if len(regions) < 2:
         return regions
     h = geometry.height
@@ -300,6 +304,8 @@ def _join_buttons(regions: list[Region], geometry: SceneGeometry, is_neutral) ->
         base_top = quantile(h[base.slices][base.crop], 0.9)
         if not 0.004 < cap_top - base_top < 0.03 or not 1.5 * cap.area < base.area < 10 * cap.area:
             continue
+        if base_top <= plate_max_m or _circle_fill(cap.crop) < 0.8:
+            continue
         cr, cc = cap.pixels()
         both = cap.union(base)
         br, bc = both.pixels()
@@ -309,6 +315,15 @@ def _join_buttons(regions: list[Region], geometry: SceneGeometry, is_neutral) ->
         both.hint, both.color_class, both.cap = "button", cap.color_class, cap.in_box(both.box)
         joined.append(both)
     return [r for k, r in enumerate(regions) if k not in used] + joined
+
+
+def _circle_fill(crop: NDArray[np.bool_]) -> float:
+    """Area of a mask over the area of its minimum enclosing circle (a disc ~0.9-1, a square 0.64)."""
+    pts = cv2.findNonZero(crop.astype(np.uint8))
+    if pts is None:
+        return 0.0
+    _, r = cv2.minEnclosingCircle(pts)
+    return float(crop.sum()) / max(np.pi * (r + 0.5) ** 2, 1.0)
 
 
 def split_by_footprint(regions: list[Region], geometry: SceneGeometry, min_px: int, cell_m: float = 0.002) -> list[Region]:

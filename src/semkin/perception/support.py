@@ -1,0 +1,118 @@
+"""What each region rests on: the table, or the top of another object (a plate, a box, a bowl's floor).
+
+The segmenters cut regions where the colour changes, so a purple pen lying on a white plate, or a
+cube sitting in a bowl, is already a region of its own. What the pixels of the region alone cannot
+say is *where the object stands*: its visible points are all higher than the table because
+something is under it. This step finds that something from the height steps around each region:
+
+- the region's *ring* (pixels 1-3 px outside its mask) is looked up in the label image of all
+  regions; when at least ``RING_FRAC`` of the ring's valid pixels belong to one other region, that
+  region is the candidate support (the object is surrounded by it, seen from above);
+- the support's surface under the object is the median height of the ring pixels on the support
+  that face up (a plate's or a box's top, a bowl's or a tray's floor; its walls and rim do not
+  face up), or of all its ring pixels where too few face up;
+- the object rests on it when that surface stands at least ``min_base_m`` above the table, the
+  object's top is at least ``min_step_m`` above it, and the object's points do not reach far below
+  it (a box merely touching a taller one shows its side down to the table).
+
+The result is each supported region's base height (metres above the table plane), which the mark
+measurement subtracts: a supported object's height is measured from its support's top, its frame
+stays on its own top. The support keeps its own extents: its footprint (the minimum-area rectangle
+of its points) spans the hidden area under the object.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from semkin.perception.geometry import SceneGeometry, quantile
+from semkin.perception.segment import Region
+
+RING_FRAC = 0.6
+RING_PX = 3
+#: Below this many up-facing ring pixels on the support, all its ring pixels give the surface height.
+MIN_UP_PX = 12
+
+
+@dataclass(frozen=True)
+class Support:
+    """Region ``index`` rests on region ``on`` whose surface there is ``base_m`` above the table."""
+
+    index: int
+    on: int
+    base_m: float
+    ring_frac: float
+
+
+def label_image(regions: list[Region], shape: tuple[int, int]) -> NDArray[np.int32]:
+    """(H, W) image of region index + 1 (0 = no region); later regions win where masks overlap."""
+    lab = np.zeros(shape, dtype=np.int32)
+    for k, r in enumerate(regions):
+        sub = lab[r.slices]
+        sub[r.crop] = k + 1
+    return lab
+
+
+def find_supports(regions: list[Region], geometry: SceneGeometry, skip: set[int] | None = None,
+                  min_base_m: float = 0.003, min_step_m: float = 0.004) -> dict[int, Support]:
+    """Region index -> what it rests on, for the regions that rest on another region (see module doc).
+    Regions in ``skip`` (boards and the pegs seated in them) neither rest on nor carry anything."""
+    skip = skip or set()
+    if len(regions) < 2:
+        return {}
+    H, W = geometry.height.shape
+    lab = label_image(regions, (H, W))
+    height = geometry.height
+    kernel = np.ones((2 * RING_PX + 1, 2 * RING_PX + 1), np.uint8)
+    out: dict[int, Support] = {}
+    for i, reg in enumerate(regions):
+        if i in skip or reg.area == 0:
+            continue
+        r0, c0, r1, c1 = reg.box
+        box = (max(r0 - RING_PX, 0), max(c0 - RING_PX, 0), min(r1 + RING_PX, H), min(c1 + RING_PX, W))
+        own = reg.in_box(box)
+        ring = cv2.dilate(own.astype(np.uint8), kernel).astype(bool) & ~own
+        sl = (slice(box[0], box[2]), slice(box[1], box[3]))
+        h_ring = height[sl]
+        with np.errstate(invalid="ignore"):
+            ring &= np.isfinite(h_ring)
+        n_ring = int(ring.sum())
+        if n_ring < 8:
+            continue
+        nb = lab[sl][ring]
+        counts = np.bincount(nb, minlength=len(regions) + 1)
+        counts[0] = 0
+        counts[i + 1] = 0
+        j = int(np.argmax(counts)) - 1
+        if j < 0 or j in skip:
+            continue
+        frac = float(counts[j + 1]) / n_ring
+        if frac < RING_FRAC:
+            continue
+        on_j = ring & (lab[sl] == j + 1)
+        rr, cc = np.nonzero(on_j)
+        rr, cc = rr + box[0], cc + box[1]
+        up = geometry.up_facing(rr, cc)
+        hs = height[rr, cc]
+        base = quantile(hs[up], 0.5) if int(up.sum()) >= MIN_UP_PX else quantile(hs, 0.5)
+        if not np.isfinite(base) or base < min_base_m:
+            continue
+        pr, pc = reg.pixels()
+        own_h = height[pr, pc]
+        top = quantile(own_h, 0.99)
+        if not top - base >= min_step_m:
+            continue
+        if quantile(own_h, 0.05) < base - 0.004:
+            continue  # its side reaches below the surface around it: it stands lower, beside it
+        out[i] = Support(i, j, float(base), frac)
+    # A support cannot itself rest on what it carries (two regions enclosing each other).
+    for i, s in list(out.items()):
+        t = out.get(s.on)
+        if t is not None and t.on == i:
+            drop = i if s.base_m < t.base_m else s.on
+            out.pop(drop, None)
+    return out
