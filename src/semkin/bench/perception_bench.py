@@ -1,7 +1,8 @@
 """`semkin bench perception`: perception against the simulator's ground truth.
 
 Scenes: the example scenes plus ``n_random`` seeded random scenes (``semkin.bench.random_scenes``).
-For each, the wrist camera renders the observe view after a short settle; ``perceive`` sees only
+For each, the wrist camera renders the observe view after a short settle (longer where objects were
+dropped onto or into others, ``settle_s``); ``perceive`` sees only
 that observation. Ground truth (``SimWorld.segmentation()``, ``world_state()``, the scene spec,
 ``hole_world_xy``) is read here and nowhere in the pipeline.
 
@@ -11,7 +12,10 @@ Metrics (gates in ``GATES``):
 - for found objects: position error = distance from the mark origin to the true centre of the
   object's top surface (bottom centre + height; a button's top is its cap); size error = the largest
   of |long - L|, |short - W|, |height - H| with the true extents sorted the same way; colour and
-  shape-class accuracy (pegboard -> board, seated pegs are pegs);
+  shape-class accuracy (pegboard -> board, seated pegs are pegs). An object resting on another (a
+  pen on a plate, a cube in a bowl: ``_placements``, from the settled world state) has its own
+  extents and its own top as truth; ``per_kind`` lists these also as "<kind> on <kind>" /
+  "<kind> in <kind>", and ``stacked`` sums them up;
 - holes: every hole of every board gets a hole mark of that board at the right grid (row, col) or
   clock index (nearest hole mark within half a hole of the true centre), with the right ``filled``;
 - time per frame: CPU time of the one thread running ``perceive`` (pinned to one core; OpenCV and
@@ -34,11 +38,11 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 import numpy as np  # noqa: E402
 
-from semkin.bench.random_scenes import random_scenes  # noqa: E402
+from semkin.bench.random_scenes import STACK_SETTLE_S, random_scenes  # noqa: E402
 from semkin.perception import PerceptionConfig, perceive  # noqa: E402
 from semkin.perception.types import PerceivedScene  # noqa: E402
 from semkin.sim.builder import BOARD_BASE_M, BUTTON_CAP_H_M, hole_world_xy  # noqa: E402
-from semkin.sim.scene_file import CircleLayout, GridLayout, SceneSpec, load_scene  # noqa: E402
+from semkin.sim.scene_file import CircleLayout, GridLayout, SceneSpec, footprint, load_scene  # noqa: E402
 from semkin.sim.world import SimWorld  # noqa: E402
 
 log = logging.getLogger(__name__)
@@ -68,6 +72,35 @@ def gt_extents(kind: str, ext: tuple[float, float, float]) -> tuple[float, float
     return (max(ex, ey), min(ex, ey), ez)
 
 
+def settle_s(spec: SceneSpec) -> float:
+    """How long to let physics run before the observation: longer when objects start above the
+    table (dropped onto their support, or into a bowl or a tray)."""
+    return STACK_SETTLE_S if any(o.pose[2] > 0 for o in spec.objects) else SETTLE_S
+
+
+def _inside(poly: np.ndarray, xy: np.ndarray) -> bool:
+    """Whether a point lies inside a convex polygon (corners in order)."""
+    d = np.roll(poly, -1, axis=0) - poly
+    cross = d[:, 0] * (xy[1] - poly[:, 1]) - d[:, 1] * (xy[0] - poly[:, 0])
+    return bool((cross >= 0).all() or (cross <= 0).all())
+
+
+def _placements(spec: SceneSpec, positions: dict[str, np.ndarray]) -> dict[str, str]:
+    """Object id -> "on <kind>" / "in <kind>" for objects that came to rest on another object (its
+    bottom above the table, its centre over that object's footprint); pegs in boards excluded."""
+    out: dict[str, str] = {}
+    for o in spec.objects:
+        p = positions.get(o.id)
+        if p is None or p[2] < 0.002 or o.kind == "pegboard":
+            continue
+        below = [s for s in spec.objects if s.id != o.id and s.kind != "pegboard"
+                 and positions.get(s.id, np.array(s.pose[:3]))[2] < p[2] - 0.001 and _inside(footprint(s), p[:2])]
+        if below:
+            s = max(below, key=lambda s: positions.get(s.id, np.array(s.pose[:3]))[2])
+            out[o.id] = f"{'in' if s.kind in ('bowl', 'tray') else 'on'} {s.kind}"
+    return out
+
+
 def _shape_of(kind: str) -> str:
     return "board" if kind == "pegboard" else kind
 
@@ -87,7 +120,7 @@ def _scene_truth(spec: SceneSpec, world: SimWorld) -> dict[str, dict[str, Any]]:
             travel = float(world.data.qpos[world.buttons[o.id].qpos_adr])
             ext = (ext[0], ext[1], ext[2] + travel)
         truth[o.id] = {"kind": o.kind, "color": o.color if isinstance(o.color, str) else None, "extents": ext,
-                       "top": pos + np.array([0, 0, ext[2]]), "yaw": float(yaw), "raw": o.extents}
+                       "top": pos + np.array([0, 0, ext[2]]), "yaw": float(yaw), "raw": o.extents, "placement": None}
         if o.kind == "pegboard":
             pd, _, ph = o.peg.size
             for idx in spec.filled_holes(o):
@@ -95,7 +128,12 @@ def _scene_truth(spec: SceneSpec, world: SimWorld) -> dict[str, dict[str, Any]]:
                 pst = state.get(pid)
                 ppos = np.array(pst["position"]) if pst else np.array([*hole_world_xy(o)[idx], o.pose[2] + BOARD_BASE_M])
                 truth[pid] = {"kind": "peg", "color": o.peg.color if isinstance(o.peg.color, str) else None,
-                              "extents": (pd, pd, ph), "top": ppos + np.array([0, 0, ph]), "yaw": 0.0, "raw": (pd, pd, ph)}
+                              "extents": (pd, pd, ph), "top": ppos + np.array([0, 0, ph]), "yaw": 0.0, "raw": (pd, pd, ph),
+                              "placement": None}
+    positions = {oid: np.array(st["position"]) for oid, st in state.items()}
+    for oid, where in _placements(spec, positions).items():
+        if oid in truth:
+            truth[oid]["placement"] = where
     return truth
 
 
@@ -113,7 +151,7 @@ def evaluate_scene(spec: SceneSpec, config: PerceptionConfig | None = None, pin_
     world = SimWorld(spec)
     try:
         world.reset(q=world.robot.named_pose("observe"))
-        world.run_for(SETTLE_S)
+        world.run_for(settle_s(spec))
         obs = world.observation()
         seg, ids = world.segmentation()
         truth = _scene_truth(spec, world)
@@ -143,6 +181,8 @@ def evaluate_scene(spec: SceneSpec, config: PerceptionConfig | None = None, pin_
             continue
         t = truth[oid]
         row: dict[str, Any] = {"scene": spec.name, "object": oid, "kind": t["kind"], "iou": 0.0, "found": False}
+        if t["placement"]:
+            row["placement"] = t["placement"]
         if len(objects):
             iou = inter[:, j] / (mark_area + gt_area[j] - inter[:, j])
             k = int(np.argmax(iou))
@@ -247,6 +287,8 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
     by_kind: dict[str, list[dict[str, Any]]] = defaultdict(list)
     for r in rows:
         by_kind[r["kind"]].append(r)
+        if r.get("placement"):  # stacked and contained objects also by what they rest on / in
+            by_kind[f"{r['kind']} {r['placement']}"].append(r)
     hole_by_layout: dict[str, list[dict[str, Any]]] = defaultdict(list)
     for h in holes:
         hole_by_layout[h["layout"]].append(h)
@@ -269,13 +311,15 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
         "time_per_frame_kind_median_ms": _time_by_family(results),
         "timings_ms_median": stage,
         "per_kind": {k: _summary(v) for k, v in sorted(by_kind.items())},
+        "stacked": _summary([r for r in rows if r.get("placement")]),
         "holes_per_layout": {k: {"holes": len(v), "index_accuracy": round(sum(h["ok"] for h in v) / len(v), 4),
                                  "filled_accuracy": round(sum(h["filled_ok"] for h in v) / len(v), 4),
                                  "position_error_median_mm": _round(_median(
                                      [1000 * h["position_error_m"] for h in v if "position_error_m" in h]))}
                              for k, v in sorted(hole_by_layout.items())},
         "failures": {
-            "missed": [f"{r['scene']}:{r['object']} ({r['kind']}, iou {r['iou']:.2f})" for r in rows if not r["found"]][:30],
+            "missed": [f"{r['scene']}:{r['object']} ({r['kind']}{' ' + r['placement'] if r.get('placement') else ''}, "
+                       f"iou {r['iou']:.2f})" for r in rows if not r["found"]][:30],
             "shape": [f"{r['scene']}:{r['object']} {r['kind']} -> {r['shape']}" for r in rows if r["found"] and not r["shape_ok"]][:30],
             "color": [f"{r['scene']}:{r['object']} -> {r['color']}" for r in rows if r["found"] and r["color_ok"] is False][:30],
             "holes": [f"{h['scene']}:{h['board']} {h['index']} -> {h.get('got_index')}" for h in holes if not h["ok"]][:30],

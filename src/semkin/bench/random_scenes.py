@@ -13,14 +13,19 @@ does (reach, table, no interpenetration); a draw that breaks one is re-drawn. Fa
 - ``open_world``: 4-9 objects drawn from every kind (box, cylinder, sphere, rod, plate, bowl, tray,
   button, peg, and now and then a small 3x3 pegboard), any palette colour, random sizes and yaws; in
   about half the scenes one pair of boxes *touch* side by side, in two colours from different
-  colour groups (not both of white/grey/black, which shading cannot tell apart).
+  colour groups (not both of white/grey/black, which shading cannot tell apart); in about 60% of the
+  scenes one or two *stacked or contained* pairs: a box, a rod, a peg lying on its side or a short
+  cylinder on a plate, a small box on a bigger box, a box or a lying peg in a bowl or a tray. The
+  upper object starts a few mm above its support (above the rim for a container) and physics
+  settles it (``STACK_SETTLE_S``); the two are in different colour groups, as for touching pairs.
 - ``pegboard_3x3``, ``pegboard_5x5``, ``pegboard_circle12``: one board (random pitch or radius,
   yaw within +-20 deg so its own indices are the image's, any colour but black, which would hide its
   holes), each hole filled with a random probability, 0-5 loose pegs, sometimes one more object.
   Pegs are chromatic and never the board's colour.
 
 Everything lies inside the wrist camera's view from the ``observe`` pose (x 0.29-0.67 m,
-|y| <= 0.26 m), on the table (z = 0), at least ``CLEARANCE_M`` apart unless touching on purpose.
+|y| <= 0.26 m), on the table (z = 0), at least ``CLEARANCE_M`` apart unless touching or stacked on purpose; only stacked objects start
+above the table (pose z > 0).
 """
 
 from __future__ import annotations
@@ -44,6 +49,14 @@ COLORS = tuple(PALETTE)
 NEUTRAL = ("white", "gray", "black")
 CHROMATIC = tuple(c for c in COLORS if c not in NEUTRAL)
 OBJECT_KINDS = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg")
+#: What rests on or in what (support kind -> payload kinds; "lying_peg" is a rod of a peg's size).
+STACKS = {"plate": ("box", "rod", "lying_peg", "cylinder"), "box": ("box",), "bowl": ("box", "lying_peg"),
+          "tray": ("box", "lying_peg", "rod")}
+#: Simulated seconds a scene with dropped objects needs to come to rest (a drop from a bowl's rim
+#: takes about 0.1 s, the bounce dies within a few tenths).
+STACK_SETTLE_S = 0.8
+#: Wall and floor thickness of the simulated bowls and trays (``semkin.sim.builder.WALL_M``).
+_WALL_M = 0.006
 
 
 def random_scenes(seed: int, n: int, families: tuple[str, ...] = FAMILIES,
@@ -161,6 +174,9 @@ def _open_world(rng: np.random.Generator) -> list[dict[str, Any]]:
     if rng.random() < 0.15:
         objs.extend(_board_objects(rng, placer, "pegboard_3x3", small=True))
     n = int(rng.integers(4, 10))
+    if rng.random() < 0.6:  # placed first: a support needs room
+        for _ in range(int(rng.integers(1, 3))):
+            objs.extend(_stacked_pair(rng, placer, names))
     for _ in range(n * 3):
         if len(objs) >= n:
             break
@@ -179,6 +195,71 @@ def _open_world(rng: np.random.Generator) -> list[dict[str, Any]]:
     return objs
 
 
+def _other_group_color(rng: np.random.Generator, ca: str) -> str:
+    return str(rng.choice([k for k in COLORS if k != ca and not (k in NEUTRAL and ca in NEUTRAL)]))
+
+
+def _stacked_pair(rng: np.random.Generator, placer: _Placer, names: Iterator[str]) -> list[dict[str, Any]]:
+    """A support on the table and one object resting on it (or in it, for a bowl or a tray), the
+    object's footprint well inside the support's top (or floor, clear of the walls)."""
+    u = rng.uniform
+    support = str(rng.choice(list(STACKS)))
+    payload = str(rng.choice(STACKS[support]))
+    if support == "box":
+        s_size = [u(0.05, 0.08), u(0.05, 0.08), u(0.02, 0.045)]
+    else:
+        s_size = _size(rng, support)
+    if payload == "lying_peg":
+        d = u(0.016, 0.02)
+        p_size, p_kind = [u(0.048, 0.06), d, d], "rod"
+    elif payload == "rod":
+        d = u(0.01, 0.018)
+        p_size, p_kind = [u(0.06, 0.12), d, d], "rod"
+    elif payload == "cylinder":
+        d = u(0.03, 0.045)
+        p_size, p_kind = [d, d, u(0.02, 0.05)], "cylinder"
+    else:
+        side = (0.02, 0.035) if support == "box" else (0.02, 0.04)
+        p_size, p_kind = [u(*side), u(*side), u(0.02, 0.04)], "box"
+    pose = placer.place(s_size[0], s_size[1])
+    if pose is None:
+        return []
+    x, y, yaw = pose
+    contained = support in ("bowl", "tray")
+    # Room for the payload's centre: inside the top (or the floor, clear of the walls by 1 cm).
+    margin = (_WALL_M + 0.01) if contained else 0.006
+    if support == "bowl":
+        r = s_size[0] / 2 - margin - math.hypot(p_size[0], p_size[1]) / 2
+        if r < 0:
+            placer.polys.pop()
+            return []
+        a, rr = u(-math.pi, math.pi), r * math.sqrt(u(0, 1))
+        dx, dy, p_yaw = rr * math.cos(a), rr * math.sin(a), u(-math.pi / 2, math.pi / 2)
+    else:
+        # Axis-aligned with the support (a rod along its long side) so it fits by construction.
+        p_yaw_rel = 0.0 if p_size[0] > min(s_size) - 2 * margin else float(rng.choice([0.0, math.pi / 2]))
+        ex, ey = (p_size[0], p_size[1]) if p_yaw_rel == 0.0 else (p_size[1], p_size[0])
+        if s_size[0] < s_size[1] and p_yaw_rel == 0.0 and p_size[0] > s_size[0] - 2 * margin:
+            p_yaw_rel, ex, ey = math.pi / 2, p_size[1], p_size[0]
+        hx, hy = s_size[0] / 2 - margin - ex / 2, s_size[1] / 2 - margin - ey / 2
+        if hx < 0 or hy < 0:
+            placer.polys.pop()
+            return []
+        lx, ly = u(-hx, hx), u(-hy, hy)
+        c, sn = math.cos(yaw), math.sin(yaw)
+        dx, dy, p_yaw = c * lx - sn * ly, sn * lx + c * ly, yaw + p_yaw_rel
+    # Start a few mm above the support's top (a container's rim) and let physics settle it.
+    z = s_size[2] + (0.003 if contained else 0.002)
+    sc = str(rng.choice(COLORS))
+    pc = _other_group_color(rng, sc)
+    sid = next(names)
+    return [
+        {"id": sid, "kind": support, "color": sc, "size": _r(s_size), "pose": _r([x, y, 0.0, yaw])},
+        {"id": next(names), "kind": p_kind, "color": pc, "size": _r(p_size),
+         "pose": _r([x + dx, y + dy, z, (p_yaw + math.pi / 2) % math.pi - math.pi / 2])},
+    ]
+
+
 def _touching_pair(rng: np.random.Generator, placer: _Placer, names: Iterator[str]) -> list[dict[str, Any]]:
     """Two boxes side by side, touching along a face, in colours from different colour groups."""
     for _ in range(50):
@@ -195,7 +276,7 @@ def _touching_pair(rng: np.random.Generator, placer: _Placer, names: Iterator[st
             continue
         placer.polys.extend([pa, pb])
         ca = str(rng.choice(COLORS))
-        cb = str(rng.choice([k for k in COLORS if k != ca and not (k in NEUTRAL and ca in NEUTRAL)]))
+        cb = _other_group_color(rng, ca)
         return [
             {"id": next(names), "kind": "box", "color": ca, "size": _r(a_size), "pose": _r([x, y, 0.0, yaw])},
             {"id": next(names), "kind": "box", "color": cb, "size": _r(b_size), "pose": _r([bx, by, 0.0, yaw])},

@@ -6,8 +6,12 @@ say is *where the object stands*: its visible points are all higher than the tab
 something is under it. This step finds that something from the height steps around each region:
 
 - the region's *ring* (pixels 1-3 px outside its mask) is looked up in the label image of all
-  regions; when at least ``RING_FRAC`` of the ring's valid pixels belong to one other region, that
-  region is the candidate support (the object is surrounded by it, seen from above);
+  regions. Its *contact* pixels are those level with the lowest object pixel beside them: where a
+  visible side of the object meets the surface it stands on (the rest of the ring lies beyond
+  occluding edges: a tall cube near the edge of a box hides the table behind the box). When at
+  least ``RING_FRAC`` of the contact pixels (of all ring pixels where hardly any touch: a camera
+  straight above, a rod's round side) belong to one other region, that region is the candidate
+  support; a box touching a taller box side by side has its contact pixels on the table;
 - the support's surface under the object is the median height of the ring pixels on the support
   that face up (a plate's or a box's top, a bowl's or a tray's floor; its walls and rim do not
   face up), or of all its ring pixels where too few face up;
@@ -36,6 +40,8 @@ RING_FRAC = 0.6
 RING_PX = 3
 #: Below this many up-facing ring pixels on the support, all its ring pixels give the surface height.
 MIN_UP_PX = 12
+#: A ring pixel this close in height to the lowest object pixel beside it is where the two touch.
+CONTACT_M = 0.005
 
 
 @dataclass(frozen=True)
@@ -78,22 +84,30 @@ def find_supports(regions: list[Region], geometry: SceneGeometry, skip: set[int]
         ring = cv2.dilate(own.astype(np.uint8), kernel).astype(bool) & ~own
         sl = (slice(box[0], box[2]), slice(box[1], box[3]))
         h_ring = height[sl]
-        with np.errstate(invalid="ignore"):
-            ring &= np.isfinite(h_ring)
+        finite = np.isfinite(h_ring)
+        ring &= finite
         n_ring = int(ring.sum())
         if n_ring < 8:
             continue
-        nb = lab[sl][ring]
-        counts = np.bincount(nb, minlength=len(regions) + 1)
-        counts[0] = 0
+        lab_ring = lab[sl][ring]
+        # Contact pixels: ring pixels level (within CONTACT_M) with the lowest object pixel next to
+        # them, where the object's visible side meets the surface it stands on. The rest of the
+        # ring lies across occluding edges (the object's top edge over whatever is behind it) and
+        # says nothing about what is under it.
+        h_own = np.where(own & finite, h_ring, np.float32(np.inf)).astype(np.float32)
+        low = cv2.erode(h_own, kernel)[ring]
+        hr = h_ring[ring]
+        contact = np.abs(hr - low) < CONTACT_M
+        n_contact = int(contact.sum())
+        use = contact if n_contact >= max(8, int(0.1 * n_ring)) else np.ones(n_ring, dtype=bool)
+        counts = np.bincount(lab_ring[use], minlength=len(regions) + 1)
         counts[i + 1] = 0
-        j = int(np.argmax(counts)) - 1
-        if j < 0 or j in skip:
+        j = int(np.argmax(counts[1:]))  # the most common other region (the table, label 0, counts too)
+        frac = float(counts[j + 1]) / max(int(use.sum()), 1)
+        if j in skip or counts[j + 1] == 0 or frac < RING_FRAC:
             continue
-        frac = float(counts[j + 1]) / n_ring
-        if frac < RING_FRAC:
-            continue
-        on_j = ring & (lab[sl] == j + 1)
+        on_j = np.zeros_like(ring)
+        on_j[ring] = use & (lab_ring == j + 1)
         rr, cc = np.nonzero(on_j)
         rr, cc = rr + box[0], cc + box[1]
         up = geometry.up_facing(rr, cc)
