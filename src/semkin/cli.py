@@ -327,6 +327,43 @@ def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
     Console().print(t)
 
 
+@bench_app.command("paper")
+def bench_paper(
+    json_out: JsonOpt = False,
+    seed: SeedOpt = 0,
+    trials: Annotated[int, typer.Option(help="Trials per scenario family (the paper: 30).")] = 30,
+    workers: Annotated[int, typer.Option(help="Worker processes (results do not depend on it).")] = 2,
+    router: Annotated[str, typer.Option(help="rules | openai")] = "rules",
+    base_url: Annotated[str | None, typer.Option(help="openai router: server base URL.")] = None,
+    model: Annotated[str | None, typer.Option(help="openai router: model name.")] = None,
+    marks: Annotated[bool, typer.Option("--marks/--no-marks", help="Ablation: send the VLM the unmarked image.")] = True,
+    out: Annotated[Path, typer.Option(help="Output directory: trials.jsonl, report.md, gates.png, summary.json.")] = Path("out/bench_paper"),
+) -> None:
+    """The paper's study: open-world and pegboard scenarios with perception, translation and
+    execution gates; prints the paper's table for this run."""
+    from semkin.bench.paper import run_paper
+
+    cfg = {k: v for k, v in {"base_url": base_url, "model": model}.items() if v}
+    with console.status("bench paper") as status:
+        def progress(n: int, total: int, rec: dict[str, Any]) -> None:
+            status.update(f"bench paper: {n}/{total} trials ({rec['family']} {rec['index']}: {rec['category']})")
+
+        res = run_paper(seed=seed, trials=trials, workers=workers, router=router, router_config=cfg, marks=marks,
+                        out=out, progress=progress)
+    if json_out:
+        emit_json(res)
+        return
+    t = Table(title=f"semkin bench paper (seed {seed}, {trials} per scenario, {res['wall_s']} s)")
+    for col in ("scenario", "end to end", "perception", "translation", "execution", "paper end to end"):
+        t.add_column(col)
+    for k, row in res["table"].items():
+        a, b = res["paper"][k]["end_to_end"]
+        t.add_row(k, f"{row['end_to_end_count']}", row["perception_count"], row["translation_count"],
+                  row["execution_count"], f"{a}/{b}")
+    Console().print(t)
+    console.print(f"report: {out / 'report.md'}, chart: {out / 'gates.png'}")
+
+
 def _print_bench(res: dict[str, Any]) -> None:
     t = Table(title=res.get("bench", "bench"))
     t.add_column("metric")

@@ -13,6 +13,7 @@ the simulator. Expressions a template may use (each a one-key mapping):
 - ``{direction_vector: $dir}``: the world vector of an image direction
 - ``{moved: $slot, direction: $dir, distance_m: d}``: the object's collision object after a push
 - ``{sum: [a, b, ...]}``: a number
+- ``{pregrasp_width: $slot}``: the gripper opening to approach the object with (m)
 """
 
 from __future__ import annotations
@@ -106,6 +107,7 @@ class Binder:
     slots: Mapping[str, Any]
     tree: FrameTree
     where: str
+    template_robot: RobotDescription = DEFAULT_ROBOT
 
     def mark(self, slot: str) -> Mark:
         v = self.slots.get(slot)
@@ -163,9 +165,47 @@ def _place_on(b: Binder, e: Mapping[str, Any]) -> SE3:
         board = _board(b, m)
         top = board.world_T_mark.t[2]
         return SE3(rot_z(yaw_of(board.world_T_mark)), np.array([T.t[0], T.t[1], top + 0.002]))
+    carried = b.mark(b._slot_name(e["object"])) if "object" in e else None
+    xy = free_spot(b.scene, m, carried)
     if m.shape in CONTAINERS:
-        return SE3(rot_z(yaw), np.array([T.t[0], T.t[1], T.t[2] + 0.010]))
-    return SE3(rot_z(yaw), np.array([T.t[0], T.t[1], T.t[2] + 0.001]))
+        return SE3(rot_z(yaw), np.array([xy[0], xy[1], T.t[2] + 0.010]))
+    return SE3(rot_z(yaw), np.array([xy[0], xy[1], T.t[2] + 0.001]))
+
+
+def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m: float = 0.01) -> np.ndarray:
+    """Where on ``target`` to put ``carried``: the point nearest the target's centre whose distance to
+    every other object resting on the target leaves room for the carried object (+ 1.5 cm); the
+    centre when nothing else is there (or no point has room)."""
+    T = target.world_T_mark
+    centre = np.asarray(T.t[:2], dtype=float)
+    half = 0.5 * (max(carried.extents_m[:2]) if carried is not None else 0.03)
+    R2 = T.R[:2, :2]
+    hx, hy = target.extents_m[0] / 2, target.extents_m[1] / 2
+
+    def inside(p: np.ndarray, pad: float) -> bool:
+        loc = R2.T @ (p - centre)
+        return bool(abs(loc[0]) <= hx - pad and abs(loc[1]) <= hy - pad)
+
+    others = [m for m in scene.marks if m.id not in (target.id, getattr(carried, "id", None))
+              and m.shape not in ("hole", "board") and inside(np.asarray(m.position[:2]), -0.005)]
+    if not others:
+        return centre
+    radii = [(np.asarray(m.position[:2]), 0.5 * float(np.hypot(*m.extents_m[:2]))) for m in others]
+
+    def room(p: np.ndarray) -> float:
+        return min(float(np.linalg.norm(p - q)) - r for q, r in radii)
+
+    need = half * math.sqrt(2) + 0.015
+    best: tuple[float, np.ndarray] | None = None
+    for u in np.arange(-hx, hx + 1e-9, step_m):
+        for v in np.arange(-hy, hy + 1e-9, step_m):
+            p = centre + R2 @ np.array([u, v])
+            if not inside(p, half * 0.8) or room(p) < need:
+                continue
+            d = float(np.hypot(u, v))
+            if best is None or d < best[0]:
+                best = (d, p)
+    return centre if best is None else best[1]
 
 
 def _board(b: Binder, hole: Mark) -> Mark:
@@ -212,6 +252,15 @@ def _moved(b: Binder, e: Mapping[str, Any]) -> CollisionObject:
     return CollisionObject(o.id, o.shape, o.size, SE3.from_translation(d * dist) @ o.world_T_object)
 
 
+def _pregrasp_width(b: Binder, e: Mapping[str, Any]) -> float:
+    """Open only as wide as the object needs (its widest graspable side + 16 mm): full opening
+    would hit neighbours standing close by."""
+    m = b.mark(b._slot_name(e["pregrasp_width"]))
+    g = b.template_robot.gripper
+    sides = [s for s in (m.extents_m[0], m.extents_m[1]) if s <= g.max_opening_m - 0.006] or [min(m.extents_m[:2])]
+    return float(min(g.max_opening_m, max(sides) + 0.016))
+
+
 def _sum(b: Binder, e: Mapping[str, Any]) -> float:
     return float(sum(float(b.resolve(v)) for v in e["sum"]))
 
@@ -224,5 +273,6 @@ _EXPRESSIONS = {
     "direction_vector": _direction_vector,
     "moved": _moved,
     "sum": _sum,
+    "pregrasp_width": _pregrasp_width,
 }
 EXPRESSIONS: tuple[str, ...] = tuple(_EXPRESSIONS)

@@ -7,7 +7,7 @@ shape                     nouns
 ========================  =========================================================
 rod                       rod, stylus, pen, pencil, marker, screwdriver, stick, bar, wand, chopstick, baton
 box                       cube, block, brick, box (a box something goes *into* is a tray first)
-cylinder                  cylinder, can, tin, bottle, jar, tube, puck, canister
+cylinder (or peg)         cylinder, can, tin, bottle, jar, tube, puck, canister
 sphere                    ball, sphere, marble, orb
 plate                     plate, board, pad, mat, coaster, tile, sheet, platform
 board (pegboard)          pegboard, board (a "board" is a plate where a plate fits, a pegboard where holes do)
@@ -35,7 +35,8 @@ NOUNS: dict[str, tuple[str, ...]] = {
                      "baton"], ("rod",)),
     **dict.fromkeys(["cube", "block", "brick"], ("box",)),
     "box": ("box", "tray"),
-    **dict.fromkeys(["cylinder", "can", "tin", "bottle", "jar", "tube", "puck", "canister"], ("cylinder",)),
+    # A peg is a small cylinder: "the cylinder" may be one that perception calls a peg.
+    **dict.fromkeys(["cylinder", "can", "tin", "bottle", "jar", "tube", "puck", "canister"], ("cylinder", "peg")),
     **dict.fromkeys(["ball", "sphere", "marble", "orb"], ("sphere",)),
     **dict.fromkeys(["plate", "pad", "mat", "coaster", "tile", "sheet", "platform"], ("plate",)),
     "board": ("plate", "board"),

@@ -5,11 +5,11 @@ description: >
 slots:
   pick_frame: {type: mark, shapes: [box, cylinder, sphere, rod, peg], doc: the object to pick}
   place_frame: {type: mark, shapes: [plate, bowl, tray, hole, box, cylinder], doc: where to put it}
-# `{place_on: $place_frame}` is the object's bottom-centre pose at the target: on top of a surface
-# at its perceived height, dropped 1 cm above a container's rim at its centre, or 2 mm above a
-# hole's board top (the peg drops in). `when` keeps a stage only for the listed target shapes.
+# `{place_on: $place_frame, object: $pick_frame}` is the object's bottom-centre pose at the target:
+# on top of a surface at its perceived height, dropped 1 cm above a container's rim, each at the
+# free spot nearest the centre; or 2 mm above a hole's board top (the peg drops in). `when` keeps a stage only for the listed target shapes.
 stages:
-  - {type: Gripper, name: open hand, action: open}
+  - {type: Gripper, name: open hand, width_m: {pregrasp_width: $pick_frame}}
   - {type: Connect, name: move to pick}
   - type: SerialContainer
     name: pick
@@ -33,7 +33,7 @@ stages:
       - {type: MoveRelative, name: lower, direction: [0, 0, -1], min_distance_m: 0.04, max_distance_m: 0.10, tcp_speed_mps: 0.10}
       - type: ComputeIK
         name: place pose IK
-        generator: {type: GeneratePlacePose, name: place poses, object: $pick_frame, pose: {place_on: $place_frame}, angle_delta_rad: 1.5708}
+        generator: {type: GeneratePlacePose, name: place poses, object: $pick_frame, pose: {place_on: $place_frame, object: $pick_frame}, angle_delta_rad: 1.5708}
       - {type: Gripper, name: release, action: open}
       - {type: ModifyPlanningScene, name: detach object, detach: [$pick_frame]}
       - {type: MoveRelative, name: retreat, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.10}

@@ -1,0 +1,530 @@
+"""Scenario generators of the paper study (seeded, documented), and their goals.
+
+Two families, as in the source paper:
+
+- ``open_world`` (open-world sequential manipulation): a random table from
+  :mod:`semkin.bench.random_scenes` (every kind of object, random colours, sizes and yaws), in
+  about a third of the trials with a *twin*: a second object of the same kind and colour that only
+  size or position tells apart. The command chains 2-4 clauses drawn from: go home first, press a
+  button, pick-and-place an object onto a plate or into a bowl or tray, push an object 4-8 cm in an
+  image direction, return home. Objects are named by colour and a noun from the router's
+  documented lexicon, or, when that is ambiguous, by a size superlative or a position word that
+  singles them out in ground truth; phrasings vary.
+- ``pegboard`` (dense spatial reasoning): a 3x3, 5x5 or circle-12 board with a random initial fill
+  and loose pegs; the command names a region: a row or column (top / middle / bottom, left /
+  middle / right, "row 2"), a half, a diagonal, the corners, the empty holes, the holes next to
+  the only filled one, or (circle) the next N holes clockwise or counter-clockwise from 12 o'clock.
+  Pegs are added so that there are enough for the region.
+
+A trial's goal is a list of conditions over the world (:func:`goal_holds`), checked on the
+simulator's final state for the execution gate and on the symbolically updated ground truth for
+the translation gate. Every goal is false at the start and achievable (reachable, graspable).
+Trial ``i`` of family ``f`` depends only on ``(seed, f, i)``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+
+from semkin.bench.random_scenes import random_scene
+from semkin.core.errors import SceneError
+from semkin.sim.builder import hole_world_xy
+from semkin.sim.scene_file import SceneObject, SceneSpec, _penetration, footprint, hole_centres, parse_scene
+
+FAMILIES = ("open_world", "pegboard")
+FAMILY_SEED = {"open_world": 1, "pegboard": 2}
+GRIPPER_FIT_M = 0.042
+VIEW_X = (0.29, 0.67)
+VIEW_Y = (-0.26, 0.26)
+
+NOUNS = {
+    "box": ("cube", "block"), "cylinder": ("cylinder", "can"), "sphere": ("ball",), "rod": ("pen", "stylus", "marker"),
+    "peg": ("peg",), "plate": ("plate", "board", "pad"), "bowl": ("bowl",), "tray": ("tray", "bin"), "button": ("button",),
+}
+PICK_KINDS = ("box", "cylinder", "rod", "peg")
+TARGET_KINDS = ("plate", "bowl", "tray")
+PUSH_KINDS = ("box", "cylinder")
+DIRECTION_XY = {"left": (0.0, 1.0), "right": (0.0, -1.0), "forward": (1.0, 0.0), "back": (-1.0, 0.0)}
+
+
+@dataclass
+class Trial:
+    """One generated trial: the scene (a scene-file mapping), the command, the ground-truth objects
+    the command refers to (holes as ``"<board>#<index>"``) and the goal conditions."""
+
+    family: str
+    index: int
+    seed: int
+    scene: dict[str, Any]
+    command: str
+    referred: list[str]
+    goal: list[dict[str, Any]]
+    notes: str = ""
+    tags: list[str] = field(default_factory=list)
+
+    def spec(self) -> SceneSpec:
+        return parse_scene(self.scene, source=f"trial {self.family}/{self.index}")
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+def trial_rng(seed: int, family: str, index: int) -> np.random.Generator:
+    return np.random.default_rng([seed, FAMILY_SEED[family], index])
+
+
+def generate(family: str, index: int, seed: int, max_tries: int = 40) -> Trial:
+    """Trial ``index`` of ``family``: deterministic for (seed, family, index)."""
+    if family not in FAMILIES:
+        raise SceneError(f"unknown scenario family {family!r}; families: {', '.join(FAMILIES)}")
+    rng = trial_rng(seed, family, index)
+    for _ in range(max_tries):
+        t = _open_world(rng, index, seed) if family == "open_world" else _pegboard(rng, index, seed)
+        if t is not None:
+            return t
+    raise SceneError(f"could not generate a {family} trial {index} for seed {seed} in {max_tries} tries")
+
+
+def generate_trials(seed: int, per_family: int, families: tuple[str, ...] = FAMILIES) -> list[Trial]:
+    return [generate(f, i, seed) for f in families for i in range(per_family)]
+
+
+# --- scene helpers --------------------------------------------------------------------------------
+
+
+def _objects(data: dict[str, Any]) -> list[dict[str, Any]]:
+    return data["objects"]
+
+
+def _try_add(data: dict[str, Any], obj: dict[str, Any], rng: np.random.Generator, clearance: float = 0.015,
+             tries: int = 60) -> dict[str, Any] | None:
+    """Place ``obj`` at a random free spot in view (its pose x, y drawn here); None if none found."""
+    spec = parse_scene(data)
+    others = [footprint(o) for o in spec.objects]
+    for _ in range(tries):
+        x, y = float(rng.uniform(*VIEW_X)), float(rng.uniform(*VIEW_Y))
+        cand = dict(obj, pose=[round(x, 4), round(y, 4), 0.0, obj["pose"][3]])
+        so = SceneObject.model_validate(cand)
+        fp = footprint(so)
+        if not (VIEW_X[0] <= fp[:, 0].min() and fp[:, 0].max() <= VIEW_X[1]
+                and VIEW_Y[0] <= fp[:, 1].min() and fp[:, 1].max() <= VIEW_Y[1]):
+            continue
+        grown = _grow(fp, clearance)
+        if all(_penetration(grown, o) <= 0 for o in others):
+            new = {**data, "objects": [*_objects(data), cand]}
+            try:
+                parse_scene(new)
+            except SceneError:
+                continue
+            return new
+    return None
+
+
+def _grow(poly: np.ndarray, d: float) -> np.ndarray:
+    c = poly.mean(axis=0)
+    v = poly - c
+    n = np.linalg.norm(v, axis=1, keepdims=True)
+    return c + v * (1 + d / np.maximum(n, 1e-9))
+
+
+def _volume(o: SceneObject) -> float:
+    ex, ey, ez = o.extents
+    return ex * ey * ez
+
+
+def _fits_gripper(o: SceneObject) -> bool:
+    ex, ey, _ = o.extents
+    return (min(ex, ey) if o.kind in ("box", "rod") else ex) <= GRIPPER_FIT_M and o.extents[2] >= 0.012
+
+
+def _rect(cx: float, cy: float, yaw: float, ex: float, ey: float) -> np.ndarray:
+    c, s = math.cos(yaw), math.sin(yaw)
+    loc = np.array([[1, 1], [-1, 1], [-1, -1], [1, -1]]) * np.array([ex / 2, ey / 2])
+    return loc @ np.array([[c, s], [-s, c]]) + np.array([cx, cy])
+
+
+def graspable(o: SceneObject, spec: SceneSpec) -> bool:
+    """A top-down grasp exists: some closing direction across a side that fits the gripper, with room
+    for both fingers (2.6 cm beyond each face, 2.2 cm wide, plus the planner's 5 mm padding around
+    them) free of other objects."""
+    if not _fits_gripper(o):
+        return False
+    ex, ey, _ = o.extents
+    x, y, _, yaw = o.pose
+    others = [footprint(p) for p in spec.objects if p.id != o.id]
+    if o.kind in ("box", "rod"):
+        options = [(yaw + math.pi / 2, ey), (yaw, ex)]  # (closing direction, width across it)
+    else:
+        options = [(yaw + k * math.pi / 4, ex) for k in range(4)]
+    for direction, width in options:
+        if width > GRIPPER_FIT_M:
+            continue
+        c, s = math.cos(direction), math.sin(direction)
+        ok = True
+        for side in (1, -1):
+            d = side * (width / 2 + 0.013)
+            zone = _rect(x + c * d, y + s * d, direction, 0.036, 0.032)
+            if any(_penetration(zone, p) > 0 for p in others):
+                ok = False
+                break
+        if ok:
+            return True
+    return False
+
+
+def _refer(o: SceneObject, spec: SceneSpec, rng: np.random.Generator, noun: str | None = None) -> str | None:
+    """A phrase naming ``o`` uniquely among the objects of its kind, from ground truth; None if none."""
+    noun = noun or str(rng.choice(NOUNS[o.kind]))
+    same = [p for p in spec.objects if p.kind == o.kind]
+    same_color = [p for p in same if p.color == o.color]
+    color = o.color if isinstance(o.color, str) else None
+    if len(same) == 1 and rng.random() < 0.3:
+        return f"the {noun}"
+    if color and len(same_color) == 1:
+        return f"the {color} {noun}"
+    pool = same_color if color else same
+    # Size: the extreme by volume, clearly (25 %) apart from the next.
+    vols = sorted((_volume(p), p.id) for p in pool)
+    if len(vols) >= 2:
+        if vols[-1][1] == o.id and vols[-1][0] > 1.25 * vols[-2][0]:
+            return f"the {'biggest' if rng.random() < 0.5 else 'largest'} {color + ' ' if color else ''}{noun}"
+        if vols[0][1] == o.id and vols[0][0] * 1.25 < vols[1][0]:
+            return f"the smallest {color + ' ' if color else ''}{noun}"
+    # Position: leftmost / rightmost (y), clearly apart (3 cm).
+    ys = sorted((p.pose[1], p.id) for p in pool)
+    if len(ys) >= 2:
+        if ys[-1][1] == o.id and ys[-1][0] - ys[-2][0] > 0.03:
+            return f"the leftmost {color + ' ' if color else ''}{noun}"
+        if ys[0][1] == o.id and ys[1][0] - ys[0][0] > 0.03:
+            return f"the rightmost {color + ' ' if color else ''}{noun}"
+    return None
+
+
+# --- open world --------------------------------------------------------------------------------
+
+
+def _with_twin(data: dict[str, Any], rng: np.random.Generator) -> tuple[dict[str, Any], bool]:
+    spec = parse_scene(data)
+    cands = [o for o in spec.objects if o.kind in PICK_KINDS and graspable(o, spec) and isinstance(o.color, str)]
+    if not cands:
+        return data, False
+    o = cands[int(rng.integers(len(cands)))]
+    scale = float(rng.choice([0.7, 1.0, 1.4]))
+    ex, ey, ez = o.extents
+    if o.kind in ("cylinder", "peg"):
+        d = min(ex * scale, GRIPPER_FIT_M)
+        size = [d, d, ez * max(scale, 0.8)]
+    elif o.kind == "rod":
+        size = [ex * scale, ey, ez]
+    else:
+        size = [min(ex * scale, GRIPPER_FIT_M), min(ey * scale, GRIPPER_FIT_M), ez * scale]
+    twin = {"id": f"{o.id}_twin", "kind": o.kind, "color": o.color, "size": [round(v, 4) for v in size],
+            "pose": [0.0, 0.0, 0.0, round(float(rng.uniform(-1.5, 1.5)), 3)]}
+    new = _try_add(data, twin, rng)
+    return (new, True) if new is not None else (data, False)
+
+
+def _push_clear(o: SceneObject, spec: SceneSpec, d: tuple[float, float], dist: float) -> bool:
+    """The swept footprint (plus the fingers' start 4 cm behind) stays in view and free of others."""
+    fp = footprint(o)
+    back = fp - np.array(d) * 0.05
+    ahead = fp + np.array(d) * (dist + 0.015)
+    swept = np.vstack([back, ahead])
+    from scipy.spatial import ConvexHull
+
+    hull = swept[ConvexHull(swept).vertices]
+    if not (VIEW_X[0] <= ahead[:, 0].min() and ahead[:, 0].max() <= VIEW_X[1]
+            and VIEW_Y[0] <= ahead[:, 1].min() and ahead[:, 1].max() <= VIEW_Y[1]):
+        return False
+    r = math.hypot(*(np.asarray(o.pose[:2]) + np.array(d) * dist))
+    if not 0.3 <= r <= 0.72:
+        return False
+    return all(_penetration(_grow(hull, 0.01), footprint(p)) <= 0 for p in spec.objects if p.id != o.id)
+
+
+def _open_world(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
+    spec0 = random_scene(rng, "open_world", name=f"open_world_{seed}_{index}")
+    data = spec0.model_dump(mode="json", exclude_none=True)
+    twin = False
+    if rng.random() < 0.35:
+        data, twin = _with_twin(data, rng)
+    spec = parse_scene(data)
+    buttons = [o for o in spec.objects if o.kind == "button"]
+    picks = [o for o in spec.objects if o.kind in PICK_KINDS and graspable(o, spec)]
+    targets = [o for o in spec.objects if o.kind in TARGET_KINDS]
+    pushes = [o for o in spec.objects if o.kind in PUSH_KINDS]
+    if twin:  # make the twin matter: refer to one of the pair
+        twins = [o for o in picks if o.id.endswith("_twin")]
+        pair = [o for o in picks if twins and o.id == twins[0].id.removesuffix("_twin")] + twins[:1]
+        picks = pair or picks
+    clauses: list[tuple[str, list[str], list[dict[str, Any]]]] = []
+    used: set[str] = set()
+    kinds = ["press", "place", "push"]
+    rng.shuffle(kinds)
+    n_actions = int(rng.integers(1, 4))
+    for kind in kinds:
+        if len(clauses) >= n_actions:
+            break
+        if kind == "press" and buttons:
+            b = buttons[int(rng.integers(len(buttons)))]
+            ref = _refer(b, spec, rng)
+            if ref:
+                verb = str(rng.choice(["press", "push", "hit"]))
+                clauses.append((f"{verb} {ref}", [b.id], [{"type": "pressed", "button": b.id, "count": 1}]))
+                used.add(b.id)
+        elif kind == "place" and picks and targets:
+            o = picks[int(rng.integers(len(picks)))]
+            t = targets[int(rng.integers(len(targets)))]
+            if o.id in used or o.pose[2] > 0:
+                continue
+            ro, rt = _refer(o, spec, rng), _refer(t, spec, rng)
+            if not (ro and rt):
+                continue
+            prep = "on" if t.kind == "plate" else "in"
+            form = int(rng.integers(4))
+            phrase = [f"put {ro} {prep} {rt}", f"pick {ro} and place it {prep}{'to' if prep == 'in' else ''} {rt}",
+                      f"move {ro} {'onto' if prep == 'on' else 'into'} {rt}",
+                      f"pick up {ro} and drop it {'onto' if prep == 'on' else 'into'} {rt}"][form]
+            clauses.append((phrase, [o.id, t.id], [{"type": "on", "object": o.id, "target": t.id}]))
+            used.update({o.id, t.id})
+        elif kind == "push" and pushes:
+            o = pushes[int(rng.integers(len(pushes)))]
+            if o.id in used:
+                continue
+            dname = str(rng.choice(list(DIRECTION_XY)))
+            dist = float(rng.choice([0.04, 0.05, 0.06, 0.08]))
+            if not _push_clear(o, spec, DIRECTION_XY[dname], dist):
+                continue
+            ro = _refer(o, spec, rng)
+            if not ro:
+                continue
+            verb = str(rng.choice(["push", "slide"]))
+            d = [DIRECTION_XY[dname][0] * dist, DIRECTION_XY[dname][1] * dist]
+            clauses.append((f"{verb} {ro} {dname} {round(dist * 100)} cm", [o.id],
+                            [{"type": "moved", "object": o.id, "delta": d, "tol_m": 0.03}]))
+            used.add(o.id)
+    if not clauses:
+        return None
+    goal = [g for _, _, gs in clauses for g in gs]
+    # Buttons not pressed by the command stay unpressed.
+    pressed = {g["button"] for g in goal if g["type"] == "pressed"}
+    goal += [{"type": "pressed", "button": b.id, "count": 0} for b in buttons if b.id not in pressed]
+    texts = [c[0] for c in clauses]
+    start_home = rng.random() < 0.4
+    end_home = rng.random() < 0.6
+    if start_home:
+        texts.insert(0, str(rng.choice(["start from home", "first go home", "go home"])))
+    if end_home:
+        texts.append(str(rng.choice(["return home", "go back home", "finally go home"])))
+        goal.append({"type": "at_home"})
+    command = _join(texts, rng)
+    referred = sorted({oid for c in clauses for oid in c[1]})
+    tags = ["twin"] if twin else []
+    return Trial("open_world", index, seed, data, command, referred, goal, tags=tags)
+
+
+def _join(texts: list[str], rng: np.random.Generator) -> str:
+    if len(texts) == 1:
+        return texts[0]
+    style = int(rng.integers(3))
+    if style == 0:
+        return ", then ".join(texts)
+    if style == 1:
+        return ", ".join(texts[:-1]) + " and then " + texts[-1]
+    return "; then ".join(texts)
+
+
+# --- pegboards ---------------------------------------------------------------------------------
+
+
+def _grid_regions(rows: int, cols: int) -> list[tuple[str, set[tuple[int, int]]]]:
+    cells = {(r, c) for r in range(rows) for c in range(cols)}
+    out = [
+        ("the top row", {(0, c) for c in range(cols)}),
+        ("the bottom row", {(rows - 1, c) for c in range(cols)}),
+        ("the left column", {(r, 0) for r in range(rows)}),
+        ("the right column", {(r, cols - 1) for r in range(rows)}),
+        ("the diagonal from the top left to the bottom right", {(i, i) for i in range(min(rows, cols))}),
+        ("the other diagonal, from the top right to the bottom left", {(i, cols - 1 - i) for i in range(min(rows, cols))}),
+        ("the four corners", {(0, 0), (0, cols - 1), (rows - 1, 0), (rows - 1, cols - 1)}),
+        ("the upper half", {(r, c) for r, c in cells if r < rows // 2}),
+        ("the lower half", {(r, c) for r, c in cells if r >= rows - rows // 2}),
+        ("the left half", {(r, c) for r, c in cells if c < cols // 2}),
+        ("the right half", {(r, c) for r, c in cells if c >= cols - cols // 2}),
+    ]
+    if rows % 2:
+        out.append(("the middle row", {(rows // 2, c) for c in range(cols)}))
+    if cols % 2:
+        out.append(("the middle column", {(r, cols // 2) for r in range(rows)}))
+    k = 1 + (rows // 2 if rows > 2 else 0)
+    out.append((f"row {k}", {(k, c) for c in range(cols)}) if k < rows else ("the top row", {(0, c) for c in range(cols)}))
+    return out
+
+
+def _pegboard(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
+    fam = str(rng.choice(["pegboard_3x3", "pegboard_5x5", "pegboard_circle12"]))
+    spec = random_scene(rng, fam, name=f"{fam}_{seed}_{index}")
+    boards = [o for o in spec.objects if o.kind == "pegboard"]
+    if not boards:
+        return None
+    board = boards[0]
+    data = spec.model_dump(mode="json", exclude_none=True)
+    filled = set(spec.filled_holes(board))
+    lay = board.layout
+    assert lay is not None
+    all_holes = [idx for idx, _, _ in hole_centres(board)]
+    empty = [h for h in all_holes if h not in filled]
+    options: list[tuple[str, list[tuple[int, ...]], bool]] = []  # (phrase, target holes in order, ordered)
+    if lay.type == "grid":
+        for phrase, region in _grid_regions(lay.rows, lay.cols):
+            options.append((f"fill {phrase}", sorted(h for h in region if h not in filled), False))
+        if len(filled) == 1:
+            (r0, c0), = filled  # type: ignore[misc]
+            adj = {(r0 + dr, c0 + dc) for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1))} & set(all_holes)
+            options.append(("fill the holes next to the filled one", sorted(adj), False))
+    else:
+        n = lay.holes
+        for k in (2, 3, 4):
+            for direction, step in (("clockwise", 1), ("counter-clockwise", -1)):
+                seq: list[tuple[int, ...]] = [(i * step % n,) for i in range(n)]
+                seq = [h for h in seq if h not in filled][:k]
+                options.append((f"fill the first {k} empty holes {direction} from 12 o'clock", seq, True))
+        clock: list[tuple[int, ...]] = [(3,), (6,), (9,)]
+        options.append(("fill the holes at 3, 6 and 9 o'clock", [h for h in clock if h not in filled], False))
+    if len(empty) <= 6:
+        options.append(("fill all the empty holes", sorted(empty), False))
+    options = [o for o in options if 1 <= len(o[1]) <= 6]
+    if not options:
+        return None
+    phrase, target, ordered = options[int(rng.integers(len(options)))]
+    # Enough loose pegs: add some beside the board if needed.
+    peg_size = list(board.peg.size)
+    peg_color = board.peg.color
+    loose = [o for o in spec.objects if o.kind == "peg"]
+    k = 0
+    while len(loose) + k < len(target):
+        peg = {"id": f"extra_peg_{k + 1}", "kind": "peg", "color": peg_color, "size": peg_size, "pose": [0, 0, 0, 0.0]}
+        new = _try_add(data, peg, rng, clearance=0.02)
+        if new is None:
+            return None
+        data = new
+        k += 1
+    if k == 0 and rng.random() < 0.2:
+        phrase = phrase.replace("fill", str(rng.choice(["put pegs in", "insert pegs into", "fill up"])), 1)
+    board_id = board.id
+    goal = [{"type": "filled", "board": board_id, "holes": [list(h) if len(h) > 1 else h[0] for h in target],
+             "ordered": ordered}]
+    referred = [board_id, *[f"{board_id}#{','.join(str(i) for i in h)}" for h in target]]
+    return Trial("pegboard", index, seed, data, phrase, referred, goal, tags=[fam])
+
+
+# --- goals -------------------------------------------------------------------------------------
+
+
+class WorldView(Protocol):
+    """What goal conditions read: implemented for the simulator's state and for the symbolic world."""
+
+    def presses(self, button: str) -> int: ...
+
+    def on(self, obj: str, target: str) -> bool: ...
+
+    def displacement(self, obj: str) -> np.ndarray: ...
+
+    def filled(self, board: str) -> set[tuple[int, ...]]: ...
+
+    def insert_order(self, board: str) -> list[tuple[int, ...]]: ...
+
+    def at_home(self) -> bool: ...
+
+
+def _hole(v: Any) -> tuple[int, ...]:
+    return tuple(v) if isinstance(v, list | tuple) else (int(v),)
+
+
+def goal_holds(goal: list[dict[str, Any]], initial_filled: dict[str, set[tuple[int, ...]]], view: WorldView) -> str | None:
+    """None when every condition holds, else why the first one does not."""
+    for g in goal:
+        t = g["type"]
+        if t == "pressed":
+            n = view.presses(g["button"])
+            if n != g["count"]:
+                return f"button {g['button']!r} pressed {n} times, expected {g['count']}"
+        elif t == "on":
+            if not view.on(g["object"], g["target"]):
+                return f"{g['object']!r} is not on/in {g['target']!r}"
+        elif t == "moved":
+            d = view.displacement(g["object"])
+            err = float(np.linalg.norm(d[:2] - np.asarray(g["delta"])))
+            if err > g["tol_m"]:
+                return f"{g['object']!r} moved by {np.round(d[:2], 3).tolist()} m, expected {g['delta']} (off by {err:.3f} m)"
+        elif t == "filled":
+            want = initial_filled.get(g["board"], set()) | {_hole(h) for h in g["holes"]}
+            got = view.filled(g["board"])
+            if got != want:
+                missing, extra = sorted(want - got), sorted(got - want)
+                return f"board {g['board']!r}: missing {missing}, unexpected {extra}"
+            if g.get("ordered"):
+                order = [h for h in view.insert_order(g["board"]) if h in {_hole(x) for x in g["holes"]}]
+                if order != [_hole(h) for h in g["holes"]]:
+                    return f"board {g['board']!r}: holes filled in order {order}, expected {[_hole(h) for h in g['holes']]}"
+        elif t == "at_home":
+            if not view.at_home():
+                return "the arm is not at home at the end"
+        else:
+            raise SceneError(f"unknown goal condition {t!r}")
+    return None
+
+
+class SimView:
+    """Goal conditions on the simulator's world state (``before`` and ``after`` exports, event log)."""
+
+    def __init__(self, spec: SceneSpec, before: dict[str, Any], after: dict[str, Any], events: list[dict[str, Any]]) -> None:
+        self.spec, self.before, self.after, self.events = spec, before, after, events
+
+    def presses(self, button: str) -> int:
+        return int(self.after["buttons"][button]["presses"])
+
+    def on(self, obj: str, target: str) -> bool:
+        o = self.after["objects"][obj]
+        t = self.after["objects"][target]
+        tspec = self.spec.object(target)
+        if self.after["robot"]["holding"] == obj:
+            return False
+        p, c = np.asarray(o["position"]), np.asarray(t["position"])
+        from semkin.core.se3 import quat_to_matrix
+
+        R = quat_to_matrix(t["quaternion"])
+        local = R.T @ (p - c)
+        ex, ey, ez = tspec.extents
+        return bool(abs(local[0]) <= ex / 2 + 0.005 and abs(local[1]) <= ey / 2 + 0.005 and -0.01 <= local[2] <= ez + 0.03)
+
+    def displacement(self, obj: str) -> np.ndarray:
+        return np.asarray(self.after["objects"][obj]["position"]) - np.asarray(self.before["objects"][obj]["position"])
+
+    def filled(self, board: str) -> set[tuple[int, ...]]:
+        return {_hole(h) for h in self.after["pegboards"][board]["filled"]}
+
+    def insert_order(self, board: str) -> list[tuple[int, ...]]:
+        return [_hole(e["hole"]) for e in self.events if e["type"] == "insert" and e.get("on") == board]
+
+    def at_home(self) -> bool:
+        return bool(self.after["robot"]["at_home"])
+
+
+def initial_filled(spec: SceneSpec) -> dict[str, set[tuple[int, ...]]]:
+    return {o.id: set(spec.filled_holes(o)) for o in spec.objects if o.kind == "pegboard"}
+
+
+def gt_holes(spec: SceneSpec) -> dict[str, tuple[str, tuple[int, ...], tuple[float, float], float]]:
+    """Ground-truth holes by key ``"<board>#<index>"``: (board id, index, world xy, board top z)."""
+    out = {}
+    for o in spec.objects:
+        if o.kind == "pegboard":
+            top = o.pose[2] + o.extents[2]
+            for idx, xy in hole_world_xy(o).items():
+                out[f"{o.id}#{','.join(str(i) for i in idx)}"] = (o.id, idx, xy, top)
+    return out
