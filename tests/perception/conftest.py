@@ -30,11 +30,13 @@ def _render_with_truth(key: str) -> tuple[Observation, Any, Any]:
     from semkin.sim.scene_file import load_scene, parse_scene
     from semkin.sim.world import SimWorld
 
-    spec = load_scene(EXAMPLES / f"{key}.yaml") if (EXAMPLES / f"{key}.yaml").is_file() else parse_scene(yaml.safe_load(key))
+    is_example = "\n" not in key and (EXAMPLES / f"{key}.yaml").is_file()
+    spec = load_scene(EXAMPLES / f"{key}.yaml") if is_example else parse_scene(yaml.safe_load(key))
     world = SimWorld(spec)
     try:
         world.reset(q=world.robot.named_pose("observe"))
-        world.run_for(0.1)
+        # Objects that start above the table (dropped onto a plate, into a bowl) need time to land.
+        world.run_for(0.8 if any(o.pose[2] > 0 for o in spec.objects) else 0.1)
         return world.observation(), spec, world.segmentation()
     finally:
         world.close()

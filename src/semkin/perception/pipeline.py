@@ -36,7 +36,7 @@ from semkin.perception.geometry import SceneGeometry, compute_geometry
 from semkin.perception.pegboard import Board, find_boards
 from semkin.perception.segment import Region, RGBDSegmenter, Segmenter
 from semkin.perception.som import draw_som, label_size, label_text, mark_color, place_labels
-from semkin.perception.support import find_supports
+from semkin.perception.support import find_supports, join_pieces
 from semkin.perception.types import Mark, PerceivedScene
 
 log = logging.getLogger(__name__)
@@ -119,6 +119,13 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
             seated[j] = b
     # Objects resting on other objects (on a plate, in a bowl): measured from their support's top.
     supports = find_supports(regions, geom, skip=in_board | set(seated), min_base_m=cfg.support_min_m)
+    if any(s.pieces for s in supports.values()):
+        regions = list(regions)
+        joined = join_pieces(regions, supports)
+        for k in joined:
+            meas[k] = None
+        for j in set(joined.values()):
+            meas[j] = measure(regions[j], geom, table_T_world)
     for i, s in supports.items():
         meas[i] = measure(regions[i], geom, table_T_world, base=s.base_m)
     drafts: list[_Draft] = []

@@ -10,7 +10,8 @@ something is under it. This step finds that something from the height steps arou
   visible side of the object meets the surface it stands on (the rest of the ring lies beyond
   occluding edges: a tall cube near the edge of a box hides the table behind the box). When at
   least ``RING_FRAC`` of the contact pixels (of all ring pixels where hardly any touch: a camera
-  straight above, a rod's round side) belong to one other region, that region is the candidate
+  straight above, a rod's round side; table pixels far below the object's edge then count half:
+  they may lie under an overhang) belong to one other region, that region is the candidate
   support; a box touching a taller box side by side has its contact pixels on the table;
 - the support's surface under the object is the median height of the ring pixels on the support
   that face up (a plate's or a box's top, a bowl's or a tray's floor; its walls and rim do not
@@ -22,7 +23,8 @@ something is under it. This step finds that something from the height steps arou
 The result is each supported region's base height (metres above the table plane), which the mark
 measurement subtracts: a supported object's height is measured from its support's top, its frame
 stays on its own top. The support keeps its own extents: its footprint (the minimum-area rectangle
-of its points) spans the hidden area under the object.
+of its points) spans the hidden area under the object, and a support the object cuts in two (a pen
+lying across a plate) is joined back into one region (``join_pieces``).
 """
 
 from __future__ import annotations
@@ -46,12 +48,15 @@ CONTACT_M = 0.005
 
 @dataclass(frozen=True)
 class Support:
-    """Region ``index`` rests on region ``on`` whose surface there is ``base_m`` above the table."""
+    """Region ``index`` rests on region ``on`` (with ``pieces``) whose surface there is ``base_m``
+    above the table."""
 
     index: int
     on: int
     base_m: float
     ring_frac: float
+    #: Other regions that are pieces of the same support, cut apart by the object lying across it.
+    pieces: tuple[int, ...] = ()
 
 
 def label_image(regions: list[Region], shape: tuple[int, int]) -> NDArray[np.int32]:
@@ -99,15 +104,26 @@ def find_supports(regions: list[Region], geometry: SceneGeometry, skip: set[int]
         hr = h_ring[ring]
         contact = np.abs(hr - low) < CONTACT_M
         n_contact = int(contact.sum())
-        use = contact if n_contact >= max(8, int(0.1 * n_ring)) else np.ones(n_ring, dtype=bool)
-        counts = np.bincount(lab_ring[use], minlength=len(regions) + 1)
+        if n_contact >= max(8, int(0.1 * n_ring)):
+            use, weight = contact, np.ones(n_contact)
+        else:
+            # Hardly any contact: every ring pixel votes, but table pixels far below the object's
+            # edge only half (they may lie under an overhang: a pen longer than the plate it is on).
+            use = np.ones(n_ring, dtype=bool)
+            weight = np.where((lab_ring == 0) & ~contact, 0.5, 1.0)
+        counts = np.bincount(lab_ring[use], weights=weight, minlength=len(regions) + 1).astype(np.float64)
         counts[i + 1] = 0
         j = int(np.argmax(counts[1:]))  # the most common other region (the table, label 0, counts too)
-        frac = float(counts[j + 1]) / max(int(use.sum()), 1)
-        if j in skip or counts[j + 1] == 0 or frac < RING_FRAC:
+        if j in skip or counts[j + 1] == 0:
+            continue
+        # Pieces of one support cut apart by the object (a pen lying across a plate): other regions
+        # of the support's colour class whose ring pixels lie at the same height.
+        pieces = _pieces(regions, i, j, counts, lab_ring, hr, skip)
+        frac = float(counts[j + 1] + sum(counts[k + 1] for k in pieces)) / max(float(counts.sum()), 1e-9)
+        if frac < RING_FRAC:
             continue
         on_j = np.zeros_like(ring)
-        on_j[ring] = use & (lab_ring == j + 1)
+        on_j[ring] = use & np.isin(lab_ring, [j + 1, *(k + 1 for k in pieces)])
         rr, cc = np.nonzero(on_j)
         rr, cc = rr + box[0], cc + box[1]
         up = geometry.up_facing(rr, cc)
@@ -122,7 +138,7 @@ def find_supports(regions: list[Region], geometry: SceneGeometry, skip: set[int]
             continue
         if quantile(own_h, 0.05) < base - 0.004:
             continue  # its side reaches below the surface around it: it stands lower, beside it
-        out[i] = Support(i, j, float(base), frac)
+        out[i] = Support(i, j, float(base), frac, tuple(pieces))
     # A support cannot itself rest on what it carries (two regions enclosing each other).
     for i, s in list(out.items()):
         t = out.get(s.on)
@@ -130,3 +146,42 @@ def find_supports(regions: list[Region], geometry: SceneGeometry, skip: set[int]
             drop = i if s.base_m < t.base_m else s.on
             out.pop(drop, None)
     return out
+
+
+def _pieces(regions: list[Region], i: int, j: int, counts: NDArray[np.floating], lab_ring: NDArray[np.int32],
+            h_ring: NDArray[np.float32], skip: set[int], tol_m: float = 0.003) -> list[int]:
+    """Regions in the ring of region ``i``, besides ``j``, of ``j``'s colour class and whose ring
+    pixels lie at ``j``'s height (median within ``tol_m``): more of the same surface."""
+    cls = regions[j].color_class
+    if cls is None:
+        return []
+    h_j = quantile(h_ring[lab_ring == j + 1], 0.5)
+    out = []
+    for k in np.nonzero(counts[1:])[0].tolist():
+        if k in (i, j) or k in skip or regions[k].color_class != cls:
+            continue
+        if abs(quantile(h_ring[lab_ring == k + 1], 0.5) - h_j) <= tol_m:
+            out.append(int(k))
+    return out
+
+
+def join_pieces(regions: list[Region], supports: dict[int, Support]) -> dict[int, int]:
+    """Join the pieces of every cut support into the support's region (in place: the support's entry
+    becomes the union, each piece's an empty region); returns piece index -> support index."""
+    joined: dict[int, int] = {}
+
+    def root(k: int) -> int:
+        while k in joined:
+            k = joined[k]
+        return k
+
+    for s in supports.values():
+        j = root(s.on)
+        for k in s.pieces:
+            k = root(k)
+            if k == j:
+                continue
+            regions[j] = regions[j].union(regions[k], color_class=regions[j].color_class)
+            regions[k] = Region((0, 0, 0, 0), np.zeros((0, 0), bool), regions[k].shape)
+            joined[k] = j
+    return joined
