@@ -105,3 +105,13 @@ def test_a_pen_longer_than_the_plate_across_it_leaves_one_plate(render):
     assert marks["white"].shape == "plate" and np.allclose(marks["white"].extents_m, (0.10, 0.08, 0.006), atol=0.002)
     assert marks["purple"].shape == "rod" and np.allclose(marks["purple"].extents_m, (0.14, 0.014, 0.014), atol=0.002)
     assert np.allclose(marks["purple"].position, [0.55, -0.05, 0.020], atol=0.002)
+
+
+def test_a_box_behind_a_slightly_lower_one_is_not_on_it(render):
+    # Seen from the blue box's side, the grey box shows only its top, 5 mm above the blue one's.
+    obs, _ = render(_scene([
+        {"id": "grey", "kind": "box", "color": "gray", "size": [0.0228, 0.0262, 0.0578], "pose": [0.4587, 0.0224, 0.0, -0.3189]},
+        {"id": "blue", "kind": "box", "color": "blue", "size": [0.0425, 0.0235, 0.0528], "pose": [0.4897, 0.0121, 0.0, -0.3189]},
+    ]))
+    marks = _by_color(perceive(obs))
+    assert abs(marks["gray"].extents_m[2] - 0.0578) < 0.002 and abs(marks["blue"].extents_m[2] - 0.0528) < 0.002

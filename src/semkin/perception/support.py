@@ -17,8 +17,10 @@ something is under it. This step finds that something from the height steps arou
   that face up (a plate's or a box's top, a bowl's or a tray's floor; its walls and rim do not
   face up), or of all its ring pixels where too few face up;
 - the object rests on it when that surface stands at least ``min_base_m`` above the table, the
-  object's top is at least ``min_step_m`` above it, and the object's points do not reach far below
-  it (a box merely touching a taller one shows its side down to the table).
+  object's top is at least ``min_step_m`` above it, the object's points do not reach far below
+  it (a box merely touching a taller one shows its side down to the table), and the centre of the
+  object's footprint lies over the support's (a box standing behind a slightly lower one, its
+  sides hidden, shows only a top a few mm above its neighbour's).
 
 The result is each supported region's base height (metres above the table plane), which the mark
 measurement subtracts: a supported object's height is measured from its support's top, its frame
@@ -138,6 +140,8 @@ def find_supports(regions: list[Region], geometry: SceneGeometry, skip: set[int]
             continue
         if quantile(own_h, 0.05) < base - 0.004:
             continue  # its side reaches below the surface around it: it stands lower, beside it
+        if not _over(geometry, reg, [regions[k] for k in (j, *pieces)]):
+            continue  # beside it, level with its top (a box behind a slightly lower one)
         out[i] = Support(i, j, float(base), frac, tuple(pieces))
     # A support cannot itself rest on what it carries (two regions enclosing each other).
     for i, s in list(out.items()):
@@ -146,6 +150,27 @@ def find_supports(regions: list[Region], geometry: SceneGeometry, skip: set[int]
             drop = i if s.base_m < t.base_m else s.on
             out.pop(drop, None)
     return out
+
+
+def _xy(geometry: SceneGeometry, regions: list[Region], max_points: int = 1500) -> NDArray[np.float32]:
+    """World (x, y) of the regions' pixels (subsampled), finite ones only."""
+    rows = np.concatenate([r.pixels()[0] for r in regions])
+    cols = np.concatenate([r.pixels()[1] for r in regions])
+    step = max(len(rows) // max_points, 1)
+    rows, cols = rows[::step], cols[::step]
+    xy = np.stack([geometry.xyz[0][rows, cols], geometry.xyz[1][rows, cols]], axis=-1)
+    return np.asarray(xy[np.isfinite(xy).all(axis=1)], dtype=np.float32)
+
+
+def _over(geometry: SceneGeometry, obj: Region, support: list[Region], tol_m: float = 0.003) -> bool:
+    """Whether the object's footprint centre lies over the support's (convex hull of its points):
+    what rests on something has its weight over it."""
+    o, sp = _xy(geometry, [obj], 600), _xy(geometry, support)
+    if len(o) < 3 or len(sp) < 3:
+        return False
+    hull = cv2.convexHull(sp)
+    c = np.median(o, axis=0)
+    return bool(cv2.pointPolygonTest(hull, (float(c[0]), float(c[1])), True) >= -tol_m)
 
 
 def _pieces(regions: list[Region], i: int, j: int, counts: NDArray[np.floating], lab_ring: NDArray[np.int32],
