@@ -148,14 +148,19 @@ def _rect(cx: float, cy: float, yaw: float, ex: float, ey: float) -> np.ndarray:
 
 
 def graspable(o: SceneObject, spec: SceneSpec) -> bool:
-    """A top-down grasp exists: some closing direction across a side that fits the gripper, with room
-    for both fingers (2.6 cm beyond each face, 2.2 cm wide, plus the planner's 5 mm padding around
-    them) free of other objects."""
+    """A top-down grasp exists: some closing direction across a side that fits the gripper with room
+    for both fingers (2.6 cm beyond each face, 2.2 cm wide, plus the planner's 5 mm padding), and
+    for the palm (7 x 9 cm) and the wrist camera (7 cm to one side) above the objects around."""
     if not _fits_gripper(o):
         return False
-    ex, ey, _ = o.extents
-    x, y, _, yaw = o.pose
-    others = [footprint(p) for p in spec.objects if p.id != o.id]
+    ex, ey, h = o.extents
+    x, y, z, yaw = o.pose
+    tcp_z = z + max(h - min(h / 2, 0.03), 0.014)
+    others = [(footprint(p), p.pose[2] + p.extents[2]) for p in spec.objects if p.id != o.id]
+
+    def free(zone: np.ndarray, above_z: float = -1.0) -> bool:
+        return all(_penetration(zone, fp) <= 0 for fp, top in others if top > above_z)
+
     if o.kind in ("box", "rod"):
         options = [(yaw + math.pi / 2, ey), (yaw, ex)]  # (closing direction, width across it)
     else:
@@ -164,15 +169,16 @@ def graspable(o: SceneObject, spec: SceneSpec) -> bool:
         if width > GRIPPER_FIT_M:
             continue
         c, s = math.cos(direction), math.sin(direction)
-        ok = True
+        fingers = [_rect(x + c * d, y + s * d, direction, 0.036, 0.032) for d in (width / 2 + 0.013, -width / 2 - 0.013)]
+        if not all(free(f) for f in fingers):
+            continue
+        if not free(_rect(x, y, direction, 0.10, 0.08), above_z=tcp_z + 0.03):
+            continue
+        # The camera sits 7 cm to one side of the closing direction; either side will do.
         for side in (1, -1):
-            d = side * (width / 2 + 0.013)
-            zone = _rect(x + c * d, y + s * d, direction, 0.036, 0.032)
-            if any(_penetration(zone, p) > 0 for p in others):
-                ok = False
-                break
-        if ok:
-            return True
+            cx, cy = x - s * side * 0.07, y + c * side * 0.07
+            if free(_rect(cx, cy, direction, 0.10, 0.035), above_z=tcp_z + 0.09):
+                return True
     return False
 
 

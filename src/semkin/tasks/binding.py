@@ -190,10 +190,11 @@ def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m:
               and m.shape not in ("hole", "board") and inside(np.asarray(m.position[:2]), -0.005)]
     if not others:
         return centre
-    radii = [(np.asarray(m.position[:2]), 0.5 * float(np.hypot(*m.extents_m[:2]))) for m in others]
+    rects = [(np.asarray(m.position[:2]), m.world_T_mark.R[:2, :2], np.asarray(m.extents_m[:2]) / 2) for m in others]
 
     def room(p: np.ndarray) -> float:
-        return min(float(np.linalg.norm(p - q)) - r for q, r in radii)
+        """Distance from ``p`` to the nearest other object's footprint rectangle."""
+        return min(float(np.linalg.norm(np.maximum(np.abs(Rm.T @ (p - c)) - h, 0.0))) for c, Rm, h in rects)
 
     need = half * math.sqrt(2) + 0.015
     best: tuple[float, np.ndarray] | None = None
