@@ -283,7 +283,6 @@ def test_equal_sizes_are_a_tie_not_a_guess():
     (demo_scene(pegs=2), "fill the bottom row", "needs 5 pegs, only 2 loose pegs"),
     (CIRCLE, "fill the top row", "circle of 12 holes: it has no rows"),
     (CIRCLE, "put a peg at 12 o'clock", "already filled"),
-    (circle_scene(holes=8), "put a peg at 1 o'clock", "none at 1 o'clock"),
     (demo_scene(filled=[]), "fill the holes adjacent to the filled one", "no filled hole"),
     (DEMO, f"put the pen in mark {hole(DEMO, 0, 1)}", "only pegs go into holes"),
     (DEMO, "put the pen in the top left corner", "is 2 (blue rod); pegs for the holes takes peg"),

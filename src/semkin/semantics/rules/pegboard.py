@@ -12,9 +12,16 @@ top-left, circle (k,) clockwise from 12 o'clock); the words follow DESIGN.md:
 - corners: "the corners", "the top left corner"; border / edge / perimeter; inner holes; the centre;
 - the holes adjacent to (4-neighbourhood; on a circle the two neighbours) the filled one / a region;
 - circles: "N o'clock", "every other hole", "top / bottom / left / right hole", halves by position;
-- "N holes" takes the first N in the order asked for: reading order (row by row from the top-left;
-  clockwise from 12 o'clock on a circle) unless "clockwise" / "counter-clockwise" (around the
-  board's centre, from 12 o'clock or "starting at N o'clock").
+- "N holes", "N empty holes", "the first N empty holes", "the next N holes" take the first N
+  *empty* holes in the order asked for: reading order (row by row from the top-left; clockwise
+  from 12 o'clock on a circle) unless "clockwise" / "counter-clockwise" (around the board's centre,
+  from 12 o'clock or "starting at / from N o'clock"); the steps insert the pegs in that order.
+  "The first N holes" are the first N holes themselves: when some of them are already filled, that
+  and "the first N empty holes" differ, and the router asks which;
+- o'clock on a circle of N holes (indexed clockwise from hole 0 = 12 o'clock, as perception
+  reports them): k o'clock is the hole whose index angle (360 deg * i / N) lies within half a hole
+  spacing of k * 30 deg; exactly half way between two holes is a clarify. Lists: "the holes at 3,
+  6 and 9 o'clock".
 """
 
 from __future__ import annotations
@@ -37,7 +44,8 @@ _ORD = "|".join(sorted(ORDINALS, key=len, reverse=True))
 _NUM = r"\d+|" + "|".join(k for k in NUMBERS if " " not in k)
 _FILLER = {"the", "of", "hole", "holes", "in", "on", "at", "all", "every", "each", "empty", "remaining", "free", "open",
            "rest", "a", "an", "peg", "pegs", "with", "and", "board", "pegboard", "whole", "entire", "one", "ones",
-           "other", "that", "are", "is", "still", "spots", "positions", "places", "fill", "up", "into", "to", ","}
+           "other", "that", "are", "is", "still", "spots", "positions", "places", "fill", "up", "into", "to", ",",
+           "position", "going", "moving", "working", "round"}
 
 
 @dataclass(frozen=True)
@@ -48,6 +56,7 @@ class Region:
     order: str = "reading"  # reading | clockwise | counterclockwise
     start_clock: int | None = None  # o'clock the order starts from
     indefinite: bool = False  # "a hole", "a corner": any one will do
+    literal: bool = False  # "the first N holes": ``count`` names the first N holes, filled ones included
 
 
 def is_region(text: str) -> bool:
@@ -60,11 +69,19 @@ def _num(s: str) -> int:
 
 def parse_region(text: str) -> Region:
     t = " " + " ".join(text.split()) + " "
+    t = _CLOCK_LIST.sub(_expand_clock_list, t)
     count = None
-    m = re.search(rf"\b({_NUM})\s+(?:(?:more|empty|free|open|of the)\s+)?(?:holes?|pegs?|spots?)\b", t)
-    if m:
-        count = _num(m.group(1))
+    literal = False
+    m = _FIRST_N.search(t)
+    if m and (m.group(2) or not m.group(4).endswith("s")):
+        count = _num(m.group(2)) if m.group(2) else 1
+        literal = m.group(1) == "first" and not m.group(3)
         t = t[:m.start()] + " holes " + t[m.end():]
+    else:
+        m = re.search(rf"\b({_NUM})\s+(?:(?:more|{_EMPTY}|of the)\s+)?(?:holes?|pegs?|spots?)\b", t)
+        if m:
+            count = _num(m.group(1))
+            t = t[:m.start()] + " holes " + t[m.end():]
     order = "reading"
     if re.search(r"\bcounterclockwise\b", t):
         order = "counterclockwise"
@@ -72,8 +89,9 @@ def parse_region(text: str) -> Region:
         order = "clockwise"
     t = re.sub(r"\b(?:in (?:a |the )?)?(?:counterclockwise|clockwise)(?: order| direction)?\b", " ", t)
     start = None
-    m = re.search(r"\b(?:start(?:ing)?|beginning|going)\s+(?:at|from|with)\s+(?:the\s+)?(\d+) o'clock(?: hole)?", t) or \
-        re.search(r"\bfrom (\d+) o'clock\b", t)
+    m = re.search(r"\b(?:start(?:ing)?|beginning|going)\s+(?:at|from|with)\s+(?:the\s+)?(?:hole\s+at\s+)?(\d+) o'clock"
+                  r"(?: hole| position)?", t) or \
+        re.search(r"\bfrom (?:the\s+)?(?:hole\s+at\s+)?(\d+) o'clock(?: hole| position)?", t)
     if m:
         start = int(m.group(1)) % 12
         t = t[:m.start()] + t[m.end():]
@@ -86,7 +104,19 @@ def parse_region(text: str) -> Region:
         if p.strip():
             parts.append(_atoms(p, text))
     return Region(text=text.strip(), parts=tuple(parts), count=count, order=order, start_clock=start,
-                  indefinite=indefinite)
+                  indefinite=indefinite, literal=literal)
+
+
+_EMPTY = r"empty|free|open|unfilled|vacant|remaining"
+#: "the first 3 empty holes", "the next two holes", "the first hole"
+_FIRST_N = re.compile(rf"\b(first|next)\s+(?:({_NUM})\s+)?(?:({_EMPTY})\s+)?(holes?|spots?)\b")
+#: "3, 6 and 9 o'clock", "3 and 9 o'clock"
+_CLOCK_LIST = re.compile(r"\b(\d{1,2}(?:\s*,\s*\d{1,2})*\s*,?\s+(?:and|&)\s+\d{1,2})\s+o'clock\b")
+
+
+def _expand_clock_list(m: re.Match[str]) -> str:
+    nums = re.findall(r"\d+", m.group(1))
+    return ", ".join(f"{n} o'clock" for n in nums[:-1]) + f" and {nums[-1]} o'clock"
 
 
 _ATOMS: list[tuple[re.Pattern[str], object]] = []
@@ -258,7 +288,8 @@ def _atoms_plain(part: str, full: str, allow_filled: bool = False) -> tuple[Atom
     if left:
         raise Refusal("infeasible", f"I do not understand {' '.join(left)!r} in the pegboard region {full.strip()!r}; "
                       "regions: rows, columns, halves, diagonals, corners, border, centre, holes adjacent to ..., "
-                      "N o'clock, every other hole")
+                      "N o'clock (or a list: 3, 6 and 9 o'clock), every other hole, the first N (empty) holes "
+                      "clockwise from N o'clock")
     return tuple(out)
 
 
@@ -414,10 +445,7 @@ def _eval_circle(atom: Atom, board: SymObject, holes: list[SymObject], where: st
     by_k = {h.index[0]: h.id for h in holes}  # type: ignore[index]
     k = atom[0]
     if k == "clock":
-        pos = atom[1] * n / 12
-        if abs(pos - round(pos)) > 1e-9:
-            raise Refusal("infeasible", f"{where} has {n} holes: none at {atom[1] or 12} o'clock")
-        return {by_k[int(round(pos)) % n]}
+        return {by_k[clock_index(atom[1], n, where, by_k)]}
     if k == "index":
         if not 0 <= atom[1] < n:
             raise Refusal("infeasible", f"hole {atom[1]} does not exist: {where} has holes 0..{n - 1}")
@@ -432,6 +460,18 @@ def _eval_circle(atom: Atom, board: SymObject, holes: list[SymObject], where: st
     if k == "extreme":
         return _extreme_hole(atom[1], board, holes, where)
     raise Refusal("infeasible", f"region {atom!r} is not known")  # pragma: no cover
+
+
+def clock_index(clock: int, n: int, where: str, by_k: dict[int, int] | None = None) -> int:
+    """The index of the hole at ``clock`` o'clock on a circle of ``n`` holes (hole 0 at 12 o'clock,
+    indices clockwise): the one within half a hole spacing; exactly half way is a clarify."""
+    pos = (clock % 12) * n / 12  # in hole spacings from hole 0
+    lo = math.floor(pos + 1e-9)
+    if abs(pos - lo - 0.5) < 1e-9:
+        pair = [lo % n, (lo + 1) % n]
+        raise Refusal("clarify", f"{where} has {n} holes: {clock or 12} o'clock is half way between holes {pair[0]} and "
+                      f"{pair[1]}; say which", [by_k[i] for i in pair] if by_k else ())
+    return int(round(pos)) % n
 
 
 def _extreme_hole(side: str, board: SymObject, holes: list[SymObject], where: str) -> set[int]:
@@ -467,6 +507,13 @@ def _ordered(picked: list[SymObject], board: SymObject, holes: list[SymObject], 
     start = region.start_clock or 0
     if region.order == "reading" and kind == "grid":
         return sorted(picked, key=lambda h: tuple(h.index or ()))
+    if kind == "circle":
+        # Round the board by index from the hole at the start (hole 0 is 12 o'clock, indices clockwise).
+        n = len(holes)
+        by_k = {h.index[0]: h.id for h in holes}  # type: ignore[index]
+        s = clock_index(start, n, f"board {board.id}", by_k)
+        sign = -1 if region.order == "counterclockwise" else 1
+        return sorted(picked, key=lambda h: sign * (h.index[0] - s) % n)  # type: ignore[index]
 
     def ang(h: SymObject) -> tuple[float, float]:
         a = round(clockwise_angle(h, board, start), 6)

@@ -374,6 +374,12 @@ class _Run:
         where = f"{region.text or 'the board'} of board {board.id}"
         if not targets:
             raise Refusal("infeasible", f"{where} has no holes")
+        if region.literal and region.count is not None and any(h.filled for h in targets[:region.count]):
+            span = targets[:region.count]
+            first_empty = [h for h in targets if not h.filled][:region.count]
+            raise Refusal("clarify", f"{where} are {describe_all(span)}: fill just the empty ones of those, or the "
+                          f"first {region.count} empty holes ({describe_all(first_empty)})?",
+                          sorted({h.id for h in span if not h.filled} | {h.id for h in first_empty}))
         empty = [h for h in targets if not h.filled]
         if not empty:
             raise Refusal("infeasible", f"{where}: {'the hole is' if len(targets) == 1 else f'all {len(targets)} holes are'} "
