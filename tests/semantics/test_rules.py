@@ -158,6 +158,10 @@ GRID = [
     ("fill the upper half of the left column", lambda r, c: c == 0 and r < 2),
     ("fill the diagonal", lambda r, c: r == c and r != 2),
     ("fill the anti-diagonal", lambda r, c: r + c == 4 and r != 2),
+    ("fill the other diagonal, from the top right to the bottom left", lambda r, c: r + c == 4 and r != 2),
+    ("fill the diagonal, from the bottom left to the top right", lambda r, c: r + c == 4 and r != 2),
+    ("fill the main diagonal, running from the top left corner to the bottom right corner",
+     lambda r, c: r == c and r != 2),
     ("fill the corners", lambda r, c: r in (0, 4) and c in (0, 4)),
     ("put a peg in the top left corner", lambda r, c: (r, c) == (0, 0)),
     ("put a peg in the bottom-right corner hole", lambda r, c: (r, c) == (4, 4)),
@@ -237,6 +241,7 @@ def test_every_other_hole():
     (DEMO, "put the peg in the empty hole", None),
     (demo_scene(filled=[(1, 1), (3, 3)]), "fill the holes adjacent to the filled one", None),
     (demo_scene(filled=[]), "put a peg in the corner", None),
+    (DEMO, "fill the other diagonal, from the top left to the bottom right", None),
 ])
 def test_clarify_lists_candidates(scene, command, candidates):
     inst = ROUTER.route(command, scene)
@@ -286,6 +291,7 @@ def test_equal_sizes_are_a_tie_not_a_guess():
     (demo_scene(filled=[]), "fill the holes adjacent to the filled one", "no filled hole"),
     (DEMO, f"put the pen in mark {hole(DEMO, 0, 1)}", "only pegs go into holes"),
     (DEMO, "put the pen in the top left corner", "is 2 (blue rod); pegs for the holes takes peg"),
+    (DEMO, "fill the diagonal from the top left to the top right", "not the two ends of a diagonal"),
 ])
 def test_infeasible_with_reason(scene, command, why):
     inst = ROUTER.route(command, scene)

@@ -70,6 +70,8 @@ def _num(s: str) -> int:
 def parse_region(text: str) -> Region:
     t = " " + " ".join(text.split()) + " "
     t = _CLOCK_LIST.sub(_expand_clock_list, t)
+    # "the other diagonal, from the top right to the bottom left": the comma adds, it does not list.
+    t = re.sub(r"\bdiagonal\s*,\s*(?=(?:going\s+|running\s+)?from\b)", "diagonal ", t)
     count = None
     literal = False
     m = _FIRST_N.search(t)
@@ -182,6 +184,25 @@ def _half(m: re.Match[str]) -> Atom:
 @_rx(r"\b(?:both|the two|two|all)\s+diagonals\b|\bdiagonals\b")
 def _diags(m: re.Match[str]) -> Atom:
     return ("diag", "both")
+
+
+_CORNER_AT = r"(?:the\s+)?(top|upper|bottom|lower)[ -](left|right)(?:\s+corner)?"
+_ANTI_ADJ = ("anti", "other", "second", "secondary", "counter")
+
+
+@_rx(r"\b(?:(anti|other|second|secondary|counter|main|leading|principal|first)[ -]?)?diagonal\s+"
+     rf"(?:(?:going|running|that goes|that runs|which goes|which runs)\s+)?from\s+{_CORNER_AT}(?:\s+to\s+{_CORNER_AT})?")
+def _diag_from(m: re.Match[str]) -> Atom:
+    """"the diagonal from the top right to the bottom left", "the other diagonal, from the top right ..."."""
+    adj, v1, h1, v2, h2 = m.groups()
+    top1 = v1 in ("top", "upper")
+    kind = "main" if top1 == (h1 == "left") else "anti"
+    if v2 is not None and ((v2 in ("top", "upper")) == top1 or h2 == h1):
+        raise Refusal("infeasible", f"{m.group(0)!r}: those corners are not the two ends of a diagonal")
+    if adj is not None and ("anti" if adj in _ANTI_ADJ else "main") != kind:
+        raise Refusal("clarify", f"{m.group(0)!r}: the {adj} diagonal does not run from the {v1} {h1}; which diagonal? "
+                      "(top left to bottom right, or top right to bottom left)")
+    return ("diag", kind)
 
 
 @_rx(r"\b(?:anti|other|second|secondary|counter)[ -]?diagonal\b|\bdiagonal from (?:the )?top[ -]right(?: to (?:the )?bottom[ -]left)?"
