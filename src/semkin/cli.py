@@ -235,6 +235,55 @@ def demo(
         raise typer.Exit(1)
 
 
+# --- perception -------------------------------------------------------------------------------
+@app.command("perceive")
+def perceive_cmd(
+    scene: Annotated[Path, typer.Option("--scene", help="Scene file (YAML).")],
+    out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("out/perceive"),
+    labels: Annotated[str, typer.Option(help="Label style: numbers | letters.")] = "numbers",
+    segmenter: Annotated[str, typer.Option(help="rgbd (embedded) | fastsam (needs the fastsam extra).")] = "rgbd",
+    weights: Annotated[Path | None, typer.Option(help="fastsam: path of the weights file.")] = None,
+    json_out: JsonOpt = False,
+) -> None:
+    """Render the observe view of a scene, perceive it, and write observation.png, som.png,
+    marks.json and scene_facts.md."""
+    from semkin.perception import PerceptionConfig, perceive
+    from semkin.perception.config import FastSAMConfig
+    from semkin.perception.export import marks_json, write_scene
+    from semkin.sim.scene_file import load_scene
+    from semkin.sim.world import SimWorld
+
+    try:
+        cfg = PerceptionConfig(labels=labels, segmenter=segmenter, fastsam=FastSAMConfig(weights=weights))  # type: ignore[arg-type]
+    except ValueError as e:
+        raise SemkinError(f"perceive: {e}") from None
+    spec = load_scene(scene)
+    world = SimWorld(spec)
+    try:
+        world.reset(q=world.robot.named_pose("observe"))
+        world.run_for(0.3)
+        obs = world.observation()
+    finally:
+        world.close()
+    result = perceive(obs, cfg)
+    paths = write_scene(result, out)
+    if json_out:
+        emit_json({"scene": spec.name, "out": str(out), "files": [str(p) for p in paths],
+                   **marks_json(result, with_masks=False)})
+        return
+    from semkin.perception.facts import scene_facts
+
+    t = Table(title=f"{spec.name}: {len(result.marks)} marks in {1000 * result.timings_s['total']:.0f} ms")
+    for col in ("id", "shape", "colour", "size (cm)", "position (m)", "board", "index", "filled"):
+        t.add_column(col)
+    for r in scene_facts(result):
+        t.add_row(str(r["id"]), r["shape"], r["color"], " x ".join(f"{v:g}" for v in r["size_cm"]),
+                  ", ".join(f"{v:.3f}" for v in r["position_m"]), str(r.get("board") or ""),
+                  str(r.get("index") or ""), "" if "filled" not in r else ("yes" if r["filled"] else "no"))
+    Console().print(t)
+    console.print(f"[green]wrote[/green] {', '.join(p.name for p in paths)} to {out}")
+
+
 # --- bench ------------------------------------------------------------------------------------
 SeedOpt = Annotated[int, typer.Option("--seed", help="Seed of every random generator.")]
 
