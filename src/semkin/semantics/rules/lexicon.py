@@ -7,7 +7,8 @@ shape                     nouns
 ========================  =========================================================
 rod                       rod, stylus, pen, pencil, marker, screwdriver, stick, bar, wand, chopstick, baton
 box                       cube, block, brick, box (a box something goes *into* is a tray first)
-cylinder (or peg)         cylinder, can, tin, bottle, jar, tube, puck, canister
+cylinder (or peg)         cylinder, can, tin, bottle, jar, tube, puck, canister (a peg where no cylinder
+                          fits, and among the ranked in "the smallest white cylinder")
 sphere                    ball, sphere, marble, orb
 plate                     plate, board, pad, mat, coaster, tile, sheet, platform
 board (pegboard)          pegboard, board (a "board" is a plate where a plate fits, a pegboard where holes do)

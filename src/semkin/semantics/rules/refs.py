@@ -287,7 +287,15 @@ class Resolver:
         table = INTO_SHAPES if prep in INTO else ONTO_SHAPES
         if np_.noun in table:
             return [(s,) for s in table[np_.noun]]
-        return [NOUNS[np_.noun]]
+        shapes = NOUNS[np_.noun]
+        if len(shapes) > 1 and shapes[0] == "cylinder" and "peg" in shapes:
+            # A peg is a small cylinder (perception splits them by width alone). "The cylinder" is the one
+            # perception calls a cylinder when there is one, but a comparison ("the smallest white
+            # cylinder", "the leftmost can") ranks every cylinder, pegs included.
+            if np_.size is not None or np_.position is not None or np_.middle:
+                return [shapes]
+            return [("cylinder",), shapes]
+        return [shapes]
 
     def _filters(self, np_: NounPhrase, cands: list[SymObject]) -> list[SymObject]:
         if np_.colors:
