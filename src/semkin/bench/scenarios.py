@@ -172,20 +172,43 @@ def graspable(o: SceneObject, spec: SceneSpec) -> bool:
         fingers = [_rect(x + c * d, y + s * d, direction, 0.036, 0.032) for d in (width / 2 + 0.013, -width / 2 - 0.013)]
         if not all(free(f) for f in fingers):
             continue
-        if not free(_rect(x, y, direction, 0.10, 0.08), above_z=tcp_z + 0.03):
-            continue
-        # The camera sits 7 cm to one side of the closing direction; either side will do.
-        for side in (1, -1):
-            cx, cy = x - s * side * 0.07, y + c * side * 0.07
-            if free(_rect(cx, cy, direction, 0.10, 0.035), above_z=tcp_z + 0.09):
-                return True
+        if _room_above(x, y, direction, tcp_z, others):
+            return True
     return False
+
+
+def _room_above(x: float, y: float, direction: float, tcp_z: float, others: list[tuple[np.ndarray, float]]) -> bool:
+    """Room for the palm (7 x 9 cm, from 3 cm above the tcp) and the wrist camera (7 cm to one side of
+    the closing ``direction``, from 9 cm above the tcp) over the objects around (footprint, top z)."""
+    def free(zone: np.ndarray, above_z: float) -> bool:
+        return all(_penetration(zone, fp) <= 0 for fp, top in others if top > above_z)
+
+    if not free(_rect(x, y, direction, 0.10, 0.08), tcp_z + 0.03):
+        return False
+    c, s = math.cos(direction), math.sin(direction)
+    return any(free(_rect(x - s * side * 0.07, y + c * side * 0.07, direction, 0.10, 0.035), tcp_z + 0.09)
+               for side in (1, -1))
+
+
+def all_objects(spec: SceneSpec) -> list[SceneObject]:
+    """The scene's objects plus the pegs its boards' ``filled`` holes seat (they are objects too)."""
+    from semkin.sim.builder import seated_peg_id
+
+    out = list(spec.objects)
+    for b in spec.objects:
+        if b.kind == "pegboard":
+            holes = hole_world_xy(b)
+            for idx in spec.filled_holes(b):
+                x, y = holes[idx]
+                out.append(SceneObject.model_validate({"id": seated_peg_id(b.id, idx), "kind": "peg", "color": b.peg.color,
+                                                       "size": list(b.peg.size), "pose": [x, y, b.pose[2], 0.0]}))
+    return out
 
 
 def _refer(o: SceneObject, spec: SceneSpec, rng: np.random.Generator, noun: str | None = None) -> str | None:
     """A phrase naming ``o`` uniquely among the objects of its kind, from ground truth; None if none."""
     noun = noun or str(rng.choice(NOUNS[o.kind]))
-    same = [p for p in spec.objects if p.kind == o.kind]
+    same = [p for p in all_objects(spec) if p.kind == o.kind]
     same_color = [p for p in same if p.color == o.color]
     color = o.color if isinstance(o.color, str) else None
     if len(same) == 1 and rng.random() < 0.3:
@@ -248,6 +271,14 @@ def _push_clear(o: SceneObject, spec: SceneSpec, d: tuple[float, float], dist: f
         return False
     r = math.hypot(*(np.asarray(o.pose[:2]) + np.array(d) * dist))
     if not 0.3 <= r <= 0.72:
+        return False
+    # The closed fingers start behind the object, fingertips 6 mm up: room for the palm and camera there.
+    ex, ey, _ = o.extents
+    half = 0.5 * (abs(math.cos(o.pose[3]) * d[0] + math.sin(o.pose[3]) * d[1]) * ex
+                  + abs(-math.sin(o.pose[3]) * d[0] + math.cos(o.pose[3]) * d[1]) * ey)
+    sx, sy = o.pose[0] - d[0] * (half + 0.027), o.pose[1] - d[1] * (half + 0.027)
+    others = [(footprint(p), p.pose[2] + p.extents[2]) for p in spec.objects if p.id != o.id]
+    if not any(_room_above(sx, sy, math.atan2(d[1], d[0]) + k * math.pi / 2, 0.016, others) for k in range(4)):
         return False
     return all(_penetration(_grow(hull, 0.01), footprint(p)) <= 0 for p in spec.objects if p.id != o.id)
 

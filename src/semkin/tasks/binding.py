@@ -14,6 +14,8 @@ the simulator. Expressions a template may use (each a one-key mapping):
 - ``{moved: $slot, direction: $dir, distance_m: d}``: the object's collision object after a push
 - ``{sum: [a, b, ...]}``: a number
 - ``{pregrasp_width: $slot}``: the gripper opening to approach the object with (m)
+- ``{release_width: $slot}``: the opening that lets go of the held object without hitting neighbours (m)
+- ``{touching: $slot}``: collision pairs of the object with the table and everything it touches
 """
 
 from __future__ import annotations
@@ -262,6 +264,52 @@ def _pregrasp_width(b: Binder, e: Mapping[str, Any]) -> float:
     return float(min(g.max_opening_m, max(sides) + 0.016))
 
 
+def _release_width(b: Binder, e: Mapping[str, Any]) -> float:
+    """Open just enough to let go (the held width + 14 mm): a full opening would hit pegs seated in
+    the neighbouring holes or the walls of a container."""
+    m = b.mark(b._slot_name(e["release_width"]))
+    g = b.template_robot.gripper
+    return float(min(g.max_opening_m, min(m.extents_m[:2]) + 0.014))
+
+
+def _touching(b: Binder, e: Mapping[str, Any]) -> list[list[str]]:
+    """Collision pairs of the mark's object with every object it touches (what it rests on or leans
+    against), so that it may be lifted off them."""
+    m = b.mark(b._slot_name(e["touching"]))
+    o = collision_object(m)
+    assert o is not None
+    pairs = [[o.id, "table"]]
+    for other in b.scene.marks:
+        if other.id == m.id or other.shape == "hole":
+            continue
+        if _boxes_touch(m, other, gap_m=0.008):
+            pairs.append([o.id, object_id(other)])
+    return pairs
+
+
+def _boxes_touch(a: Mark, c: Mark, gap_m: float) -> bool:
+    """Whether the footprints (grown by ``gap_m``) overlap and the height ranges meet."""
+    za = (a.world_T_mark.t[2] - a.extents_m[2], a.world_T_mark.t[2])
+    zc = (c.world_T_mark.t[2] - c.extents_m[2], c.world_T_mark.t[2])
+    if za[0] > zc[1] + gap_m or zc[0] > za[1] + gap_m:
+        return False
+    pa, pc = _corners(a, gap_m), _corners(c, 0.0)
+    for poly in (pa, pc):
+        for i in range(4):
+            edge = poly[(i + 1) % 4] - poly[i]
+            n = np.array([-edge[1], edge[0]])
+            if (pa @ n).max() < (pc @ n).min() or (pc @ n).max() < (pa @ n).min():
+                return False
+    return True
+
+
+def _corners(m: Mark, grow: float) -> np.ndarray:
+    T = m.world_T_mark
+    hx, hy = m.extents_m[0] / 2 + grow, m.extents_m[1] / 2 + grow
+    loc = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
+    return loc @ T.R[:2, :2].T + T.t[:2]
+
+
 def _sum(b: Binder, e: Mapping[str, Any]) -> float:
     return float(sum(float(b.resolve(v)) for v in e["sum"]))
 
@@ -275,5 +323,7 @@ _EXPRESSIONS = {
     "moved": _moved,
     "sum": _sum,
     "pregrasp_width": _pregrasp_width,
+    "release_width": _release_width,
+    "touching": _touching,
 }
 EXPRESSIONS: tuple[str, ...] = tuple(_EXPRESSIONS)

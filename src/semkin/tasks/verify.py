@@ -59,6 +59,29 @@ def _hole_after(hole: Mark, before: PerceivedScene, after: PerceivedScene) -> Ma
     return min(same, key=lambda m: float(np.linalg.norm(_xy(m) - _xy(hole))))
 
 
+MIN_NEW_PIXELS = 80
+
+
+def _interior_points(scene: PerceivedScene, container: Mark, obj: Mark) -> int:
+    """Pixels seen inside ``container`` (its footprint less 1 cm of wall) on a surface at least half
+    the object's smallest extent above the container's floor."""
+    from semkin.perception.config import PerceptionConfig
+    from semkin.perception.geometry import compute_geometry
+
+    g = compute_geometry(scene.observation, PerceptionConfig())
+    X, Y, Z = g.xyz
+    T = container.world_T_mark
+    R2 = T.R[:2, :2]
+    dx, dy = X - T.t[0], Y - T.t[1]
+    u = R2[0, 0] * dx + R2[1, 0] * dy
+    v = R2[0, 1] * dx + R2[1, 1] * dy
+    floor = T.t[2] - container.extents_m[2] + 0.006
+    with np.errstate(invalid="ignore"):
+        inside = (np.abs(u) < container.extents_m[0] / 2 - 0.01) & (np.abs(v) < container.extents_m[1] / 2 - 0.01)
+        raised = Z > floor + 0.5 * min(obj.extents_m)
+    return int(np.count_nonzero(inside & raised & g.valid))
+
+
 def verify_step(step: Step, before: PerceivedScene, after: PerceivedScene | None, robot_state: RobotState,
                 robot: RobotDescription, executed_ok: bool) -> Verdict:
     """Whether ``step`` had its effect. ``after`` is None for steps that end away from ``observe``."""
@@ -85,6 +108,13 @@ def verify_step(step: Step, before: PerceivedScene, after: PerceivedScene | None
         if not found and target.shape in CONTAINERS:
             # Inside a bowl or tray the object may be seen only in part: accept any new region of its colour there.
             found = [m for m in after.marks if m.color == obj.color and _inside(_xy(m), target)]
+            if not found:
+                # A container and an object of similar colour may be one region: look at the depth
+                # instead, for new surface inside the container, above its floor.
+                grown = _interior_points(after, target, obj) - _interior_points(before, target, obj)
+                if grown >= MIN_NEW_PIXELS:
+                    return Verdict(True, f"{grown} new pixels of surface inside mark {target.id} "
+                                         f"({target.color} {target.shape}) where the {obj.color} {obj.shape} went")
         if not found:
             return Verdict(False, f"no {obj.color} {obj.shape} found on mark {target.id} ({target.color} {target.shape})")
         return Verdict(True, f"{obj.color} {obj.shape} now on/in mark {target.id} (seen as mark {found[0].id})")

@@ -21,23 +21,26 @@ stages:
         name: grasp pose IK
         generator: {type: GenerateGraspPose, name: grasp poses, object: $pick_frame, angle_delta_rad: 0.7854}
       - {type: Gripper, name: close, action: close, force_n: 60, object: $pick_frame}
-      - {type: ModifyPlanningScene, name: attach object, attach: [$pick_frame], allow: [[$pick_frame, table]]}
+      # The object may be lifted off whatever it rests on or leans against (the table, a box, a plate).
+      - {type: ModifyPlanningScene, name: attach object, attach: [$pick_frame], allow: {touching: $pick_frame}}
       - {type: MoveRelative, name: lift, direction: [0, 0, 1], min_distance_m: 0.05, max_distance_m: 0.10, tcp_speed_mps: 0.15}
-      - {type: ModifyPlanningScene, name: forbid object-table, forbid: [[$pick_frame, table], [fingers, table]]}
+      - {type: ModifyPlanningScene, name: forbid object-support, forbid: {touching: $pick_frame}}
+      - {type: ModifyPlanningScene, name: forbid fingers-table, forbid: [[fingers, table]]}
   - {type: Connect, name: move to place}
   - type: SerialContainer
     name: place
     when: {slot: place_frame, shapes: [plate, bowl, tray, box, cylinder]}
     stages:
-      - {type: ModifyPlanningScene, name: allow object-target, allow: [[$pick_frame, $place_frame]]}
+      # Low objects are held close to their bottom: the fingertips come near the target's surface.
+      - {type: ModifyPlanningScene, name: allow object-target, allow: [[$pick_frame, $place_frame], [fingers, $place_frame]]}
       - {type: MoveRelative, name: lower, direction: [0, 0, -1], min_distance_m: 0.04, max_distance_m: 0.10, tcp_speed_mps: 0.10}
       - type: ComputeIK
         name: place pose IK
         generator: {type: GeneratePlacePose, name: place poses, object: $pick_frame, pose: {place_on: $place_frame, object: $pick_frame}, angle_delta_rad: 1.5708}
-      - {type: Gripper, name: release, action: open}
+      - {type: Gripper, name: release, width_m: {release_width: $pick_frame}}
       - {type: ModifyPlanningScene, name: detach object, detach: [$pick_frame]}
       - {type: MoveRelative, name: retreat, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.10}
-      - {type: ModifyPlanningScene, name: forbid gripper-object, forbid: [[gripper, $pick_frame], [$pick_frame, $place_frame]]}
+      - {type: ModifyPlanningScene, name: forbid gripper-object, forbid: [[gripper, $pick_frame], [$pick_frame, $place_frame], [fingers, $place_frame]]}
   - type: SerialContainer
     name: insert
     when: {slot: place_frame, shapes: [hole]}
@@ -47,7 +50,7 @@ stages:
       - type: ComputeIK
         name: insertion pose IK
         generator: {type: GeneratePlacePose, name: insertion poses, object: $pick_frame, pose: {place_on: $place_frame}, angle_delta_rad: 1.5708}
-      - {type: Gripper, name: release, action: open}
+      - {type: Gripper, name: release, width_m: {release_width: $pick_frame}}
       - {type: ModifyPlanningScene, name: detach peg, detach: [$pick_frame]}
       - {type: MoveRelative, name: retreat, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.08}
       - {type: ModifyPlanningScene, name: forbid gripper-peg, forbid: [[gripper, $pick_frame], [$pick_frame, {board_of: $place_frame}]]}
