@@ -33,10 +33,13 @@ def test_place_pose_sits_on_the_perceived_top_and_insertion_above_the_hole() -> 
     sc = scene()
     task = interpret(STEPS, sc, load_library())
     tree = {c.name: c for c in task.stages()}
-    place = tree["place"].children()[2].children()[0]  # ComputeIK -> GeneratePlacePose
+    def generator(container):  # noqa: ANN001, ANN202 - the ComputeIK's pose generator
+        return next(c for c in container.children() if c.type_name == "ComputeIK").children()[0]
+
+    place = generator(tree["place"])
     plate = sc.mark(3)
     assert math.isclose(place.pose.t[2], plate.world_T_mark.t[2] + 0.001, abs_tol=1e-9)
-    insert = tree["insert"].children()[2].children()[0]
+    insert = generator(tree["insert"])
     hole, board = sc.mark(6), sc.mark(5)
     assert abs(insert.pose.t[0] - hole.world_T_mark.t[0]) < 1e-9 and abs(insert.pose.t[1] - hole.world_T_mark.t[1]) < 1e-9
     assert math.isclose(insert.pose.t[2], board.world_T_mark.t[2] + 0.002, abs_tol=1e-9)

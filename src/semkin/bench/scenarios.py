@@ -190,6 +190,25 @@ def _room_above(x: float, y: float, direction: float, tcp_z: float, others: list
                for side in (1, -1))
 
 
+def fits_on(o: SceneObject, t: SceneObject, spec: SceneSpec) -> bool:
+    """Whether ``o`` can go on or into ``t``: nothing else rests on or across ``t``, and ``o`` fits (a
+    container's inside; a plate with at most 2 cm of overhang)."""
+    tfp = footprint(t)
+    for p in spec.objects:
+        if p.id in (o.id, t.id) or p.pose[2] <= 0.001:
+            continue
+        if _penetration(footprint(p), tfp) > 0:
+            return False
+    a, b = sorted(o.extents[:2], reverse=True)
+    ta, tb = sorted(t.extents[:2], reverse=True)
+    if t.kind == "plate":
+        return a <= ta + 0.02 and b <= tb
+    inner_a, inner_b = ta - 0.012 - 0.01, tb - 0.012 - 0.01
+    if t.kind == "bowl":
+        return a <= inner_a * 0.9 and o.extents[2] <= t.extents[2] + 0.03
+    return a <= inner_a and b <= inner_b and o.extents[2] <= t.extents[2] + 0.03
+
+
 def all_objects(spec: SceneSpec) -> list[SceneObject]:
     """The scene's objects plus the pegs its boards' ``filled`` holes seat (they are objects too)."""
     from semkin.sim.builder import seated_peg_id
@@ -260,7 +279,7 @@ def _with_twin(data: dict[str, Any], rng: np.random.Generator) -> tuple[dict[str
 def _push_clear(o: SceneObject, spec: SceneSpec, d: tuple[float, float], dist: float) -> bool:
     """The swept footprint (plus the fingers' start 4 cm behind) stays in view and free of others."""
     fp = footprint(o)
-    back = fp - np.array(d) * 0.05
+    back = fp - np.array(d) * 0.065
     ahead = fp + np.array(d) * (dist + 0.015)
     swept = np.vstack([back, ahead])
     from scipy.spatial import ConvexHull
@@ -276,7 +295,7 @@ def _push_clear(o: SceneObject, spec: SceneSpec, d: tuple[float, float], dist: f
     ex, ey, _ = o.extents
     half = 0.5 * (abs(math.cos(o.pose[3]) * d[0] + math.sin(o.pose[3]) * d[1]) * ex
                   + abs(-math.sin(o.pose[3]) * d[0] + math.cos(o.pose[3]) * d[1]) * ey)
-    sx, sy = o.pose[0] - d[0] * (half + 0.027), o.pose[1] - d[1] * (half + 0.027)
+    sx, sy = o.pose[0] - d[0] * (half + 0.042), o.pose[1] - d[1] * (half + 0.042)
     others = [(footprint(p), p.pose[2] + p.extents[2]) for p in spec.objects if p.id != o.id]
     if not any(_room_above(sx, sy, math.atan2(d[1], d[0]) + k * math.pi / 2, 0.016, others) for k in range(4)):
         return False
@@ -316,7 +335,7 @@ def _open_world(rng: np.random.Generator, index: int, seed: int) -> Trial | None
         elif kind == "place" and picks and targets:
             o = picks[int(rng.integers(len(picks)))]
             t = targets[int(rng.integers(len(targets)))]
-            if o.id in used or o.pose[2] > 0:
+            if o.id in used or o.pose[2] > 0 or not fits_on(o, t, spec):
                 continue
             ro, rt = _refer(o, spec, rng), _refer(t, spec, rng)
             if not (ro and rt):

@@ -16,6 +16,7 @@ the simulator. Expressions a template may use (each a one-key mapping):
 - ``{pregrasp_width: $slot}``: the gripper opening to approach the object with (m)
 - ``{release_width: $slot}``: the opening that lets go of the held object without hitting neighbours (m)
 - ``{touching: $slot}``: collision pairs of the object with the table and everything it touches
+- ``{fingers_near: $slot, radius_m: r}``: collision pairs of the fingers with what stands within r of a mark
 """
 
 from __future__ import annotations
@@ -269,7 +270,17 @@ def _release_width(b: Binder, e: Mapping[str, Any]) -> float:
     the neighbouring holes or the walls of a container."""
     m = b.mark(b._slot_name(e["release_width"]))
     g = b.template_robot.gripper
-    return float(min(g.max_opening_m, min(m.extents_m[:2]) + 0.014))
+    return float(min(g.max_opening_m, min(m.extents_m[:2]) + float(e.get("margin_m", 0.014))))
+
+
+def _fingers_near(b: Binder, e: Mapping[str, Any]) -> list[list[str]]:
+    """Collision pairs of the fingers with the objects standing within ``radius_m`` of a mark (pegs in
+    the holes around a target hole: the fingers pass them with millimetres to spare)."""
+    m = b.mark(b._slot_name(e["fingers_near"]))
+    r = float(e.get("radius_m", 0.05))
+    c = np.asarray(m.position[:2])
+    return [["fingers", object_id(o)] for o in b.scene.marks
+            if o.id != m.id and o.shape not in ("hole", "board") and float(np.linalg.norm(np.asarray(o.position[:2]) - c)) < r]
 
 
 def _touching(b: Binder, e: Mapping[str, Any]) -> list[list[str]]:
@@ -325,5 +336,6 @@ _EXPRESSIONS = {
     "pregrasp_width": _pregrasp_width,
     "release_width": _release_width,
     "touching": _touching,
+    "fingers_near": _fingers_near,
 }
 EXPRESSIONS: tuple[str, ...] = tuple(_EXPRESSIONS)

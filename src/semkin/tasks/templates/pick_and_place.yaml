@@ -46,11 +46,14 @@ stages:
     when: {slot: place_frame, shapes: [hole]}
     stages:
       - {type: ModifyPlanningScene, name: allow peg-board, allow: [[$pick_frame, {board_of: $place_frame}]]}
+      # Pegs seated in the neighbouring holes stand a few millimetres from the fingers.
+      - {type: ModifyPlanningScene, name: allow fingers-neighbours, allow: {fingers_near: $place_frame, radius_m: 0.05}}
       - {type: MoveRelative, name: straight insertion, direction: [0, 0, -1], min_distance_m: 0.04, max_distance_m: 0.08, tcp_speed_mps: 0.04}
       - type: ComputeIK
         name: insertion pose IK
         generator: {type: GeneratePlacePose, name: insertion poses, object: $pick_frame, pose: {place_on: $place_frame}, angle_delta_rad: 1.5708}
-      - {type: Gripper, name: release, width_m: {release_width: $pick_frame}}
+      - {type: Gripper, name: release, width_m: {release_width: $pick_frame, margin_m: 0.008}}
       - {type: ModifyPlanningScene, name: detach peg, detach: [$pick_frame]}
       - {type: MoveRelative, name: retreat, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.08}
       - {type: ModifyPlanningScene, name: forbid gripper-peg, forbid: [[gripper, $pick_frame], [$pick_frame, {board_of: $place_frame}]]}
+      - {type: ModifyPlanningScene, name: forbid fingers-neighbours, forbid: {fingers_near: $place_frame, radius_m: 0.05}}
