@@ -40,6 +40,13 @@ def test_a_peg_only_cylinder_is_still_found():
     assert reaches(inst, PlacedOn(1, 2), SymbolicWorld.from_scene(only_pegs)) is None, inst
 
 
+def test_a_peg_is_no_can():
+    only_pegs = build_scene([O("peg", "yellow", (0.60, -0.10), (0.024, 0.024, 0.048)),
+                             O("tray", "gray", (0.45, 0.20), (0.15, 0.10, 0.04))])
+    inst = ROUTER.route("put the yellow can in the tray", only_pegs)
+    assert inst.status == "infeasible" and "no yellow can" in inst.reason
+
+
 def test_pegs_are_not_cans_for_peg_words():
     # the 34 mm cylinder is no peg: the biggest peg is the white one
     inst = ROUTER.route("put the biggest peg in the tray", SCENE)

@@ -7,8 +7,8 @@ shape                     nouns
 ========================  =========================================================
 rod                       rod, stylus, pen, pencil, marker, screwdriver, stick, bar, wand, chopstick, baton
 box                       cube, block, brick, box (a box something goes *into* is a tray first)
-cylinder (or peg)         cylinder, can, tin, bottle, jar, tube, puck, canister (a peg where no cylinder
-                          fits, and among the ranked in "the smallest white cylinder")
+cylinder                  cylinder, can, tin, bottle, jar, tube, puck, canister ("cylinder" also names a peg,
+                          a small cylinder: where no cylinder fits, and when ranking: "the smallest white cylinder")
 sphere                    ball, sphere, marble, orb
 plate                     plate, board, pad, mat, coaster, tile, sheet, platform
 board (pegboard)          pegboard, board (a "board" is a plate where a plate fits, a pegboard where holes do)
@@ -36,8 +36,9 @@ NOUNS: dict[str, tuple[str, ...]] = {
                      "baton"], ("rod",)),
     **dict.fromkeys(["cube", "block", "brick"], ("box",)),
     "box": ("box", "tray"),
-    # A peg is a small cylinder: "the cylinder" may be one that perception calls a peg.
-    **dict.fromkeys(["cylinder", "can", "tin", "bottle", "jar", "tube", "puck", "canister"], ("cylinder", "peg")),
+    # A peg is a small cylinder: "the cylinder" may be one that perception calls a peg (not so a can).
+    "cylinder": ("cylinder", "peg"),
+    **dict.fromkeys(["can", "tin", "bottle", "jar", "tube", "puck", "canister"], ("cylinder",)),
     **dict.fromkeys(["ball", "sphere", "marble", "orb"], ("sphere",)),
     **dict.fromkeys(["plate", "pad", "mat", "coaster", "tile", "sheet", "platform"], ("plate",)),
     "board": ("plate", "board"),
