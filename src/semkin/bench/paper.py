@@ -411,6 +411,7 @@ def chart(path: Path, result: dict[str, Any]) -> None:
         ax.set_title(s.replace("_", " "))
         ax.set_ylim(0, 1.1)
     axes[0].set_ylabel("pass rate")
-    axes[0].legend(fontsize=8, loc="lower left")
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=2, fontsize=8)
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -457,6 +457,9 @@ def _pegboard(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
     if not options:
         return None
     phrase, target, ordered = options[int(rng.integers(len(options)))]
+    # The router may take any loose peg: every one must be graspable (room for fingers, palm, camera).
+    if not all(graspable(o, spec) for o in spec.objects if o.kind == "peg"):
+        return None
     # Enough loose pegs: add some beside the board if needed.
     peg_size = list(board.peg.size)
     peg_color = board.peg.color

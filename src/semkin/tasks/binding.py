@@ -266,11 +266,13 @@ def _pregrasp_width(b: Binder, e: Mapping[str, Any]) -> float:
 
 
 def _release_width(b: Binder, e: Mapping[str, Any]) -> float:
-    """Open just enough to let go (the held width + 14 mm): a full opening would hit pegs seated in
-    the neighbouring holes or the walls of a container."""
+    """Open just enough to let go: the widest side the object can be held across + ``margin_m``
+    (the grasp may be across either side). A full opening would hit pegs seated in the
+    neighbouring holes or the walls of a container."""
     m = b.mark(b._slot_name(e["release_width"]))
     g = b.template_robot.gripper
-    return float(min(g.max_opening_m, min(m.extents_m[:2]) + float(e.get("margin_m", 0.014))))
+    sides = [s for s in m.extents_m[:2] if s <= g.max_opening_m - 0.006] or [min(m.extents_m[:2])]
+    return float(min(g.max_opening_m, max(sides) + float(e.get("margin_m", 0.014))))
 
 
 def _fingers_near(b: Binder, e: Mapping[str, Any]) -> list[list[str]]:
