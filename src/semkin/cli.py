@@ -223,14 +223,16 @@ def demo(
         emit_json(results)
         return
     t = Table(title=f"semkin demo: reports and pictures in {out}")
-    for col in ("scenario", "status", "steps", "pipeline events", "sim: presses", "sim: pegboard", "at home", "plan ms",
-                "total ms"):
+    for col in ("scenario", "status", "steps", "what the simulator saw", "plan", "total"):
         t.add_column(col)
     for name, r in results.items():
         tm = r["timings_ms"]
-        t.add_row(name, r["status"], str(r["steps"]), str(r["events"]), str(r["presses"]), str(r["pegboards"]),
-                  str(r["at_home"]), f"{tm.get('plan', 0):.0f}", f"{sum(tm.values()):.0f}")
-    Console().print(t)
+        seen = [f"{b} pressed {n}x" for b, n in r["presses"].items() if n]
+        seen += [f"{b}: {len(v['filled'])} holes filled" for b, v in r["pegboards"].items()]
+        seen.append("arm home" if r["at_home"] else "arm not home")
+        t.add_row(name, r["status"], str(r["steps"]), ", ".join(seen), f"{tm.get('plan', 0) / 1000:.2f} s",
+                  f"{sum(tm.values()) / 1000:.1f} s")
+    Console(width=max(100, Console().width)).print(t)
     if any(r["status"] != "succeeded" for r in results.values()):
         raise typer.Exit(1)
 
