@@ -157,7 +157,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     plane_n, plane_d = geometry.plane.normal, geometry.plane.offset
     table_T_world = world_T_table.inverse()
     big = [k for k in range(1, n) if stats[k, cv2.CC_STAT_AREA] >= 15]
-    if len(big) < 2:
+    if not big:
         return None
     # Rays through a pit meet the top plane inside the hole's opening (all pits in one go).
     pr, pc = np.nonzero(pit)
@@ -178,7 +178,6 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     def to_board(p: F64) -> F64:
         return (p - centre) @ Rb
 
-    centre_guess = centre
     pit_uv, sizes = [], []
     for xy in pits:
         uv = to_board(xy)
@@ -187,26 +186,10 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
         sizes.append(float((hi - lo).max()))
     # Extents between pixel centres miss one pixel's footprint on the plate.
     px_m = float(np.nanmedian(geometry.camera.world_T_camera.inverse().apply(
-        world_T_table.apply(np.array([[*centre_guess, top]])))[:, 2])) / geometry.camera.info.fx
-    size = float(np.median(sizes)) + px_m
-    ok = [k for k, sz in enumerate(sizes) if 0.5 * size < sz < 1.6 * size]
-    if len(ok) < 2 or not 0.006 < size < 0.08:
-        return None
-    pit_uv = [pit_uv[k] for k in ok]
-    sizes = [sizes[k] for k in ok]
-    # Pieces of one hole (a filled hole's ring, cut by its peg) merge: centres closer than a hole.
-    merged: list[tuple[F64, int]] = []
-    for p in pit_uv:
-        for g_i, (q, cnt) in enumerate(merged):
-            if math.hypot(*(p - q)) < 0.6 * size:
-                merged[g_i] = ((q * cnt + p) / (cnt + 1), cnt + 1)
-                break
-        else:
-            merged.append((p, 1))
+        world_T_table.apply(np.array([[*centre, top]])))[:, 2])) / geometry.camera.info.fx
     # Pegs standing in the outline, rising above the top: their part above the board gives the
     # peg's axis (whatever the colour seam around it in the hole).
-    peg_uv: list[tuple[int, F64]] = []
-    pegs: dict[int, tuple[F64, float]] = {}
+    peg_cand: list[tuple[int, F64, float, F64, float]] = []  # region, uv, long side, centre, diameter
     for j in range(len(regions)):
         mj = meas[j]
         if j == i or j in taken or j in absorbed_set or mj is None or mj.height < top + 0.005:
@@ -216,9 +199,55 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
             continue
         peg_c, _, peg_l, peg_s = footprint(above_pts[:, :2])
         uv = to_board(peg_c)
-        if peg_l < 2 * size and abs(uv[0]) < long / 2 - 0.003 and abs(uv[1]) < short / 2 - 0.003:
+        if peg_l < 0.08 and abs(uv[0]) < long / 2 - 0.003 and abs(uv[1]) < short / 2 - 0.003:
+            peg_cand.append((j, uv, peg_l, peg_c, (peg_l + peg_s) / 2))
+    # A filled hole shows only pieces of the gap between its peg and its walls: pits touching a
+    # peg (centre within the peg's radius plus the piece's half size) are those pieces. The hole
+    # size comes from the other pits, the empty holes (their median would otherwise be a piece's
+    # size on a board with many filled holes), else from the pieces around each peg taken together.
+    ring_of: dict[int, int] = {}
+    for k, (p, sz) in enumerate(zip(pit_uv, sizes, strict=True)):
+        for q, (_, uv, _, _, dp) in enumerate(peg_cand):
+            if math.hypot(*(p - uv)) < 1.15 * (dp / 2 + sz / 2) + px_m:
+                ring_of[k] = q
+                break
+    free_k = [k for k in range(len(pits)) if k not in ring_of]
+    size = 0.0
+    if free_k:
+        areas_f = np.array([len(pits[k]) for k in free_k], float)
+        solid = [k for k, a in zip(free_k, areas_f, strict=True) if a >= 0.25 * areas_f.max()]
+        size = float(np.median([sizes[k] for k in solid])) + px_m
+    elif ring_of:
+        ext = []
+        for q in set(ring_of.values()):
+            uv = np.concatenate([to_board(pits[k]) for k, qq in ring_of.items() if qq == q])
+            ext.append(float((uv.max(axis=0) - uv.min(axis=0)).max()))
+        dp_med = float(np.median([peg_cand[q][4] for q in set(ring_of.values())]))
+        size = max(float(np.median(ext)) + px_m, dp_med + 2 * px_m)
+    if not 0.006 < size < 0.08:
+        return None
+    peg_uv: list[tuple[int, F64]] = []
+    pegs: dict[int, tuple[F64, float]] = {}
+    for j, uv, peg_l, peg_c, dp in peg_cand:
+        if peg_l < 2 * size:
             peg_uv.append((j, uv))
-            pegs[j] = (peg_c, (peg_l + peg_s) / 2)
+            pegs[j] = (peg_c, dp)
+    ok = [k for k in free_k if 0.5 * size < sizes[k] < 1.6 * size]
+    # Hole evidence: empty holes and pegs seen seated in a hole (pieces of pit around them); pegs
+    # standing on a plain top are no evidence of holes.
+    ringed = {peg_cand[q][0] for q in ring_of.values()}
+    if len(ok) + len([j for j, _ in peg_uv if j in ringed]) < 2:
+        return None
+    pit_uv = [pit_uv[k] for k in ok]
+    # Pieces of one hole merge: centres closer than a hole.
+    merged: list[tuple[F64, int]] = []
+    for p in pit_uv:
+        for g_i, (q, cnt) in enumerate(merged):
+            if math.hypot(*(p - q)) < 0.6 * size:
+                merged[g_i] = ((q * cnt + p) / (cnt + 1), cnt + 1)
+                break
+        else:
+            merged.append((p, 1))
     # A filled hole's pit is biased (the peg hides part of it): the peg stands for the hole instead
     # (at lower weight: it has play in the hole).
     free_pits = [(p, 1.0 if cnt == 1 else 0.3) for p, cnt in merged
