@@ -207,9 +207,9 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     # size on a board with many filled holes), else from the pieces around each peg taken together.
     ring_of: dict[int, int] = {}
     for k, (p, sz) in enumerate(zip(pit_uv, sizes, strict=True)):
-        for q, (_, uv, _, _, dp) in enumerate(peg_cand):
+        for qi, (_, uv, _, _, dp) in enumerate(peg_cand):
             if math.hypot(*(p - uv)) < 1.15 * (dp / 2 + sz / 2) + px_m:
-                ring_of[k] = q
+                ring_of[k] = qi
                 break
     free_k = [k for k in range(len(pits)) if k not in ring_of]
     size = 0.0
@@ -219,10 +219,10 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
         size = float(np.median([sizes[k] for k in solid])) + px_m
     elif ring_of:
         ext = []
-        for q in set(ring_of.values()):
-            uv = np.concatenate([to_board(pits[k]) for k, qq in ring_of.items() if qq == q])
+        for qi in set(ring_of.values()):
+            uv = np.concatenate([to_board(pits[k]) for k, qq in ring_of.items() if qq == qi])
             ext.append(float((uv.max(axis=0) - uv.min(axis=0)).max()))
-        dp_med = float(np.median([peg_cand[q][4] for q in set(ring_of.values())]))
+        dp_med = float(np.median([peg_cand[qi][4] for qi in set(ring_of.values())]))
         size = max(float(np.median(ext)) + px_m, dp_med + 2 * px_m)
     if not 0.006 < size < 0.08:
         return None
@@ -235,7 +235,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     ok = [k for k in free_k if 0.5 * size < sizes[k] < 1.6 * size]
     # Hole evidence: empty holes and pegs seen seated in a hole (pieces of pit around them); pegs
     # standing on a plain top are no evidence of holes.
-    ringed = {peg_cand[q][0] for q in ring_of.values()}
+    ringed = {peg_cand[qi][0] for qi in ring_of.values()}
     if len(ok) + len([j for j, _ in peg_uv if j in ringed]) < 2:
         return None
     pit_uv = [pit_uv[k] for k in ok]
