@@ -146,7 +146,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
         if not inside.any():
             continue
         mj = meas[j]
-        if mj is not None and mj.height > top + 0.003:
+        if mj is not None and _rises(mj, top + 0.003):
             above |= inside
         elif float((inside & outline).sum()) >= 0.9 * r.area:
             absorbed.append(j)
@@ -192,7 +192,8 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     peg_cand: list[tuple[int, F64, float, F64, float]] = []  # region, uv, long side, centre, diameter
     for j in range(len(regions)):
         mj = meas[j]
-        if j == i or j in taken or j in absorbed_set or mj is None or mj.height < top + 0.005:
+        if j == i or j in taken or j in absorbed_set or mj is None or mj.height < top + 0.005 \
+                or not _rises(mj, top + 0.003):
             continue
         above_pts = mj.points[mj.points[:, 2] > top + 0.002]
         if len(above_pts) < 8:
@@ -278,6 +279,12 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
         full[regions[j].slices] |= regions[j].crop
     seated = {j: pegs[j] for j in peg_sites.values()}
     return Board(i, absorbed, centre, yaw, long, short, top, size, hole_depth, layout, hole_list, full, seated)
+
+
+def _rises(m: Measurement, level: float) -> bool:
+    """A good part of the region stands above ``level`` (not a few edge pixels of mixed depth, as
+    on a piece of pit beside a seated peg)."""
+    return bool(m.height > level and float(np.mean(m.points[:, 2] > level)) >= 0.25)
 
 
 def _fit_layout(cand: F64, w: F64) -> tuple[dict[str, Any] | None, list[tuple[tuple[int, ...], F64]]]:
