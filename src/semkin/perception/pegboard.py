@@ -1,7 +1,9 @@
 """Pegboards: a board region, its holes with grid (row, col) or clock indices, and which are filled.
 
-A region is a board when its top is a flat plate (at least 8 mm above the table) with at least two
-similar square pits in it. Every index is computed geometrically, never guessed:
+A region is a board when its top is a flat plate (at least 8 mm above the table) with pits in it
+and at least two pieces of hole evidence: empty holes (pits of one size) and pegs seated in holes
+(pegs with pieces of pit around them). The hole size comes from the empty pits, else from the pits
+around the seated pegs. Every index is computed geometrically, never guessed:
 
 1. the board frame: minimum-area rectangle of the top-surface points; of its axes the one nearest
    world +x (image-up) is the board's x, so a board turned by more than 45 degrees is re-indexed in
