@@ -38,6 +38,7 @@ import numpy as np
 
 from semkin.core.errors import SceneError
 from semkin.core.palette import PALETTE
+from semkin.core.polygons import penetration, rectangle
 from semkin.sim.scene_file import SceneSpec, parse_scene
 
 FAMILIES = ("open_world", "pegboard_3x3", "pegboard_5x5", "pegboard_circle12")
@@ -118,21 +119,12 @@ def _size(rng: np.random.Generator, kind: str) -> list[float]:
 
 
 def _corners(x: float, y: float, yaw: float, ex: float, ey: float, pad: float = 0.0) -> np.ndarray:
-    c, s = math.cos(yaw), math.sin(yaw)
-    loc = np.array([[1, 1], [-1, 1], [-1, -1], [1, -1]]) * np.array([ex / 2 + pad, ey / 2 + pad])
-    return loc @ np.array([[c, s], [-s, c]]) + np.array([x, y])
+    return rectangle(x, y, yaw, ex + 2 * pad, ey + 2 * pad)
 
 
 def _separated(a: np.ndarray, b: np.ndarray) -> bool:
-    """Whether two convex polygons are disjoint (separating axis)."""
-    for poly in (a, b):
-        for i in range(len(poly)):
-            e = poly[(i + 1) % len(poly)] - poly[i]
-            n = np.array([-e[1], e[0]])
-            pa, pb = a @ n, b @ n
-            if pa.max() <= pb.min() or pb.max() <= pa.min():
-                return True
-    return False
+    """Whether two convex polygons are disjoint (they may touch)."""
+    return penetration(a, b) <= 0
 
 
 def _in_view(poly: np.ndarray) -> bool:

@@ -32,8 +32,10 @@ import numpy as np
 
 from semkin.bench.random_scenes import random_scene
 from semkin.core.errors import SceneError
+from semkin.core.polygons import penetration as _penetration
+from semkin.core.polygons import rectangle as _rect
 from semkin.sim.builder import hole_world_xy
-from semkin.sim.scene_file import SceneObject, SceneSpec, _penetration, footprint, hole_centres, parse_scene
+from semkin.sim.scene_file import SceneObject, SceneSpec, footprint, hole_centres, parse_scene
 
 FAMILIES = ("open_world", "pegboard")
 FAMILY_SEED = {"open_world": 1, "pegboard": 2}
@@ -139,12 +141,6 @@ def _volume(o: SceneObject) -> float:
 def _fits_gripper(o: SceneObject) -> bool:
     ex, ey, _ = o.extents
     return (min(ex, ey) if o.kind in ("box", "rod") else ex) <= GRIPPER_FIT_M and o.extents[2] >= 0.012
-
-
-def _rect(cx: float, cy: float, yaw: float, ex: float, ey: float) -> np.ndarray:
-    c, s = math.cos(yaw), math.sin(yaw)
-    loc = np.array([[1, 1], [-1, 1], [-1, -1], [1, -1]]) * np.array([ex / 2, ey / 2])
-    return loc @ np.array([[c, s], [-s, c]]) + np.array([cx, cy])
 
 
 def graspable(o: SceneObject, spec: SceneSpec) -> bool:

@@ -17,6 +17,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from semkin.core.errors import ConfigError, SceneError, choices
 from semkin.core.palette import resolve_color
+from semkin.core.polygons import penetration, rectangle
 
 KINDS = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "pegboard")
 
@@ -222,24 +223,7 @@ def footprint(obj: SceneObject) -> np.ndarray:
     """Corners (4, 2) of the object's footprint on the table, world xy."""
     ex, ey, _ = obj.extents
     x, y, _, yaw = obj.pose
-    c, s = math.cos(yaw), math.sin(yaw)
-    local = np.array([[ex, ey], [-ex, ey], [-ex, -ey], [ex, -ey]]) / 2
-    return local @ np.array([[c, s], [-s, c]]) + np.array([x, y])
-
-
-def _penetration(a: np.ndarray, b: np.ndarray) -> float:
-    """Separating-axis overlap depth of two convex polygons (0 if they are apart or touch)."""
-    depth = math.inf
-    for poly in (a, b):
-        for i in range(len(poly)):
-            edge = poly[(i + 1) % len(poly)] - poly[i]
-            n = np.array([-edge[1], edge[0]]) / (np.linalg.norm(edge) + 1e-12)
-            pa, pb = a @ n, b @ n
-            overlap = min(pa.max(), pb.max()) - max(pa.min(), pb.min())
-            if overlap <= 0:
-                return 0.0
-            depth = min(depth, overlap)
-    return depth
+    return rectangle(x, y, yaw, ex, ey)
 
 
 def check_scene(spec: SceneSpec, source: str = "<scene>") -> None:
@@ -283,7 +267,7 @@ def check_scene(spec: SceneSpec, source: str = "<scene>") -> None:
             zb = (b.pose[2], b.pose[2] + b.extents[2])
             if za[1] <= zb[0] + 1e-6 or zb[1] <= za[0] + 1e-6:
                 continue
-            d = _penetration(footprint(a), footprint(b))
+            d = penetration(footprint(a), footprint(b))
             if d > 1e-3:
                 raise SceneError(
                     f"{source}: object {b.id!r}, field 'pose': overlaps object {a.id!r} by {d * 1000:.1f} mm"

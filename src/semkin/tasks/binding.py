@@ -30,6 +30,7 @@ import numpy as np
 
 from semkin.core.errors import ConfigError, SemkinError, choices
 from semkin.core.frames import FrameTree
+from semkin.core.polygons import penetration, rectangle
 from semkin.core.se3 import SE3, rot_z
 from semkin.motion.scene import CollisionObject, PlanningScene
 from semkin.perception.types import Mark, PerceivedScene
@@ -301,26 +302,17 @@ def _touching(b: Binder, e: Mapping[str, Any]) -> list[list[str]]:
 
 
 def _boxes_touch(a: Mark, c: Mark, gap_m: float) -> bool:
-    """Whether the footprints (grown by ``gap_m``) overlap and the height ranges meet."""
+    """Whether the footprints (``a``'s grown by ``gap_m``) overlap and the height ranges meet."""
     za = (a.world_T_mark.t[2] - a.extents_m[2], a.world_T_mark.t[2])
     zc = (c.world_T_mark.t[2] - c.extents_m[2], c.world_T_mark.t[2])
     if za[0] > zc[1] + gap_m or zc[0] > za[1] + gap_m:
         return False
-    pa, pc = _corners(a, gap_m), _corners(c, 0.0)
-    for poly in (pa, pc):
-        for i in range(4):
-            edge = poly[(i + 1) % 4] - poly[i]
-            n = np.array([-edge[1], edge[0]])
-            if (pa @ n).max() < (pc @ n).min() or (pc @ n).max() < (pa @ n).min():
-                return False
-    return True
+    return penetration(_footprint(a, gap_m), _footprint(c, 0.0)) > 0
 
 
-def _corners(m: Mark, grow: float) -> np.ndarray:
+def _footprint(m: Mark, grow: float) -> np.ndarray:
     T = m.world_T_mark
-    hx, hy = m.extents_m[0] / 2 + grow, m.extents_m[1] / 2 + grow
-    loc = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
-    return loc @ T.R[:2, :2].T + T.t[:2]
+    return rectangle(T.t[0], T.t[1], yaw_of(T), m.extents_m[0] + 2 * grow, m.extents_m[1] + 2 * grow)
 
 
 def _sum(b: Binder, e: Mapping[str, Any]) -> float:
