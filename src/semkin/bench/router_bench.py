@@ -441,9 +441,13 @@ def gen_impossible(scene: PerceivedScene, rng: np.random.Generator) -> Case | No
     opts: list[str] = []
     present = {(m.shape, m.color) for m in scene.marks}
     for shape, nouns in PICK_NOUNS.items():
-        missing = [c for c in COLORS if (shape, c) not in present and not (shape == "box" and ("tray", c) in present)]
+        noun = str(rng.choice(nouns))
+        # Every shape the noun can name must be missing in that colour ("the cylinder" also names pegs).
+        named = set(NOUNS.get(noun, (shape,))) | {shape}
+        missing = [c for c in COLORS if not any((s, c) in present for s in named)
+                   and not (shape == "box" and ("tray", c) in present)
+                   and not (noun == "cylinder" and ("peg", c) in present)]
         if missing:
-            noun = str(rng.choice(nouns))
             t = _pick_target(scene, rng, -1)
             if t is not None:
                 opts.append(_place_phrase(rng, f"the {rng.choice(missing)} {noun}", t[2], f"the {t[0].color} {t[1]}"))

@@ -50,6 +50,7 @@ NOUNS = {
 PICK_KINDS = ("box", "cylinder", "rod", "peg")
 TARGET_KINDS = ("plate", "bowl", "tray")
 PUSH_KINDS = ("box", "cylinder")
+PUSH_MAX_HEIGHT_M = 0.045
 DIRECTION_XY = {"left": (0.0, 1.0), "right": (0.0, -1.0), "forward": (1.0, 0.0), "back": (-1.0, 0.0)}
 
 
@@ -308,7 +309,9 @@ def _open_world(rng: np.random.Generator, index: int, seed: int) -> Trial | None
     buttons = [o for o in spec.objects if o.kind == "button"]
     picks = [o for o in spec.objects if o.kind in PICK_KINDS and graspable(o, spec)]
     targets = [o for o in spec.objects if o.kind in TARGET_KINDS]
-    pushes = [o for o in spec.objects if o.kind in PUSH_KINDS]
+    # The closed fingers push from 6 mm up; the palm starts 5 cm up: taller objects would meet the
+    # palm and tip over, so they are not pushed (the planner refuses such a push).
+    pushes = [o for o in spec.objects if o.kind in PUSH_KINDS and o.extents[2] <= PUSH_MAX_HEIGHT_M and o.pose[2] == 0]
     if twin:  # make the twin matter: refer to one of the pair
         twins = [o for o in picks if o.id.endswith("_twin")]
         pair = [o for o in picks if twins and o.id == twins[0].id.removesuffix("_twin")] + twins[:1]

@@ -17,7 +17,10 @@ stages:
       - type: ComputeIK
         name: push start IK
         generator: {type: GeneratePose, name: push start, pose: {push_start: $object, direction: $direction, gap_m: 0.03}, angle_delta_rad: 1.5708}
-      - {type: ModifyPlanningScene, name: allow gripper-object, allow: [[gripper, $object]]}
+      # Only the fingers may touch the object: a palm hitting a tall object would tip it over, so such
+      # a push fails at planning (with the contact named) instead of knocking the object down.
+      - {type: ModifyPlanningScene, name: allow fingers-object, allow: [[fingers, $object]]}
       - {type: MoveRelative, name: push, direction: {direction_vector: $direction}, max_distance_m: {sum: [$distance, 0.03]}, tcp_speed_mps: 0.05}
       - {type: ModifyPlanningScene, name: object moved, remove: [$object], add: [{moved: $object, direction: $direction, distance_m: $distance}]}
       - {type: MoveRelative, name: retreat, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.08}
+      - {type: ModifyPlanningScene, name: forbid fingers-object, forbid: [[fingers, $object]]}
