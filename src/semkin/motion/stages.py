@@ -601,10 +601,11 @@ class ModifyPlanningScene(Stage):
         self.remove_ids = list(remove)
 
     def _apply(self, scene: PlanningScene, world_T_tcp: SE3 | None) -> PlanningScene:
-        for o in self.add_objects:
-            scene = scene.with_object(o)
+        # Remove first, then add: "remove X, add X at its new pose" moves an object.
         for oid in self.remove_ids:
             scene = scene.without_object(oid)
+        for o in self.add_objects:
+            scene = scene.with_object(o)
         if self.attach_ids or self.detach_ids:
             if world_T_tcp is None:
                 raise PlanningError(f"{self.label}: attach/detach needs the robot's pose; put it after the generator "
