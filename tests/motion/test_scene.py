@@ -75,3 +75,13 @@ def test_collision_check_is_fast(table_scene: PlanningScene) -> None:
     per_check = (time.perf_counter() - t) / 500
     assert per_check < 200e-6, f"{per_check * 1e6:.0f} us per check"
     assert DEFAULT_ROBOT.gripper.max_opening_m == OPEN
+
+
+def test_remove_then_add_moves_an_object() -> None:
+    from semkin.core import SE3
+    from semkin.motion import CollisionObject, ModifyPlanningScene, PlanningScene
+
+    scene = PlanningScene.from_objects([CollisionObject.box("b", (0.04, 0.04, 0.04), SE3.from_xyz_yaw(0.5, 0.0, 0.0, 0.0))])
+    moved = CollisionObject.box("b", (0.04, 0.04, 0.04), SE3.from_xyz_yaw(0.5, 0.1, 0.0, 0.0))
+    out, _ = ModifyPlanningScene("move b", remove=["b"], add=[moved]).static(scene, 0.05)
+    assert list(out.objects) == ["b"] and abs(out.objects["b"].world_T_object.t[1] - 0.1) < 1e-12
