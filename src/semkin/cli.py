@@ -138,15 +138,13 @@ DEMO_COMMANDS = (
 )
 
 
-def _make_router(router: str, base_url: str | None, model: str | None) -> Any:
+def _make_router(router: str, base_url: str | None, model: str | None, **openai_options: Any) -> Any:
+    """A router from CLI options; ``openai_options`` (api, marks, ...) apply to ``--router openai`` only."""
     from semkin.semantics import make_router
 
     cfg: dict[str, Any] = {}
     if router == "openai":
-        if base_url:
-            cfg["base_url"] = base_url
-        if model:
-            cfg["model"] = model
+        cfg = {**openai_options, **({"base_url": base_url} if base_url else {}), **({"model": model} if model else {})}
     elif base_url or model:
         raise SemkinError("--base-url and --model are options of --router openai")
     return make_router(router, **cfg)
@@ -314,12 +312,9 @@ def bench_router(json_out: JsonOpt = False, seed: SeedOpt = 0,
                  ) -> None:
     """Routers on generated commands per family: translation accuracy (symbolic goal reached), refusals, latency."""
     from semkin.bench.router_bench import run_router_bench
-    from semkin.semantics import make_router
 
-    opts: dict[str, Any] = {}
-    if router == "openai":
-        opts = {"api": api, "marks": marks, **({"base_url": base_url} if base_url else {}), **({"model": model} if model else {})}
-    res = run_router_bench(seed=seed, per_family=per_family, router=make_router(router, **opts))
+    r = _make_router(router, base_url, model, api=api, marks=marks)
+    res = run_router_bench(seed=seed, per_family=per_family, router=r)
     if json_out:
         emit_json(res)
     else:

@@ -26,7 +26,7 @@ import math
 import multiprocessing as mp
 import os
 import time
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 from typing import Any
 
@@ -291,7 +291,7 @@ def run_paper(seed: int = 0, trials: int = 30, workers: int = 2, router: str = "
     ctx = mp.get_context("spawn")
     with ProcessPoolExecutor(max_workers=max(1, workers), mp_context=ctx, max_tasks_per_child=1) as pool:
         futures = {pool.submit(run_trial, t, spec): k for k, t in enumerate(all_trials)}
-        for n_done, fut in enumerate(_as_completed(futures), 1):
+        for n_done, fut in enumerate(as_completed(futures), 1):
             k = futures[fut]
             records[k] = fut.result()
             if progress:
@@ -303,12 +303,6 @@ def run_paper(seed: int = 0, trials: int = 30, workers: int = 2, router: str = "
         write_outputs(out, result, records)
         result["out"] = str(out)
     return result
-
-
-def _as_completed(futures: dict[Any, int]) -> Any:
-    from concurrent.futures import as_completed
-
-    return as_completed(futures)
 
 
 def summarize(records: list[dict[str, Any]], families: tuple[str, ...] = FAMILIES) -> dict[str, Any]:

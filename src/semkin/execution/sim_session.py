@@ -7,10 +7,8 @@ reads the SimWorld's ground truth, after the fact, for the report's ``evaluation
 
 from __future__ import annotations
 
-import json
 import logging
 from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -19,6 +17,7 @@ import numpy as np
 from semkin.execution.sim import SimBackend
 from semkin.perception.export import write_scene
 from semkin.semantics import Router
+from semkin.sim.render_files import write_png
 from semkin.sim.scene_file import load_scene
 from semkin.sim.world import SimWorld
 from semkin.tasks.artifacts import plot_trajectory, write_video
@@ -29,12 +28,6 @@ log = logging.getLogger(__name__)
 
 VIDEO_SIZE = (480, 360)
 VIDEO_FPS = 10.0
-
-
-@dataclass
-class SimRun:
-    report: RunReport
-    world_after: dict[str, Any]
 
 
 def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path | None = None, video: bool = False,
@@ -72,7 +65,7 @@ def write_run_files(out: Path, report: RunReport, orch: Orchestrator, frames: li
         written = write_scene(art.first, out)
         files += [p.name for p in written]
     if art.last is not None:
-        write_scene_named(art.last, out, "after_")
+        write_png(out / "after_som.png", art.last.som_image)
         files += ["after_som.png"]
     if report.plan is not None:
         from semkin.semantics import TaskInstance
@@ -116,12 +109,6 @@ def write_run_files(out: Path, report: RunReport, orch: Orchestrator, frames: li
     report.files = files
 
 
-def write_scene_named(scene: Any, out: Path, prefix: str) -> None:
-    import cv2
-
-    cv2.imwrite(str(out / f"{prefix}som.png"), np.ascontiguousarray(scene.som_image[..., ::-1]))
-
-
 def summary(report: RunReport) -> dict[str, Any]:
     ev = report.evaluation
     after = ev.get("after", {})
@@ -132,4 +119,4 @@ def summary(report: RunReport) -> dict[str, Any]:
             "timings_ms": report.timings_ms}
 
 
-__all__ = ["run_in_sim", "summary", "SimRun", "json"]
+__all__ = ["run_in_sim", "summary"]

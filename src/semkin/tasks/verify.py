@@ -51,7 +51,7 @@ def _inside(p: np.ndarray, target: Mark, margin: float = 0.01) -> bool:
     return bool(abs(local[0]) <= target.extents_m[0] / 2 + margin and abs(local[1]) <= target.extents_m[1] / 2 + margin)
 
 
-def _hole_after(hole: Mark, before: PerceivedScene, after: PerceivedScene) -> Mark | None:
+def _hole_after(hole: Mark, after: PerceivedScene) -> Mark | None:
     """The same hole in the new observation: nearest hole mark with the same index."""
     same = [m for m in after.marks if m.shape == "hole" and m.index == hole.index]
     if not same:
@@ -100,7 +100,7 @@ def verify_step(step: Step, before: PerceivedScene, after: PerceivedScene | None
         if still:
             return Verdict(False, f"mark {obj.id} ({obj.color} {obj.shape}) is still at its place (mark {still[0].id} now)")
         if target.shape == "hole":
-            h = _hole_after(target, before, after)
+            h = _hole_after(target, after)
             if h is None:
                 return Verdict(False, f"hole {target.index} of board {target.board} is no longer seen")
             return Verdict(bool(h.filled), f"hole {list(target.index or ())} is {'filled' if h.filled else 'still empty'}")
