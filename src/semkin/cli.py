@@ -166,7 +166,7 @@ def run_cmd(
     Writes observation.png, som.png, scene_facts.md, marks.json, plan.yaml, stage_tree.txt,
     trajectory.png, video.gif (--video) and report.json to OUT. Exit code: 0 succeeded, 2 refused,
     1 failed."""
-    from semkin.execution.sim_session import run_in_sim
+    from semkin.app.session import run_in_sim
 
     r = _make_router(router, base_url, model)
     with console.status("starting") as status:
@@ -201,7 +201,7 @@ def demo(
     json_out: JsonOpt = False,
 ) -> None:
     """The main job: a multi-step open-world command and a pegboard command in the embedded simulator."""
-    from semkin.execution.sim_session import run_in_sim, summary
+    from semkin.app.session import run_in_sim, summary
     from semkin.semantics import make_router
 
     scenes = DEFAULT_SCENE.parent

@@ -22,16 +22,18 @@ def _same_angles(a: np.ndarray, b: np.ndarray) -> bool:
 def test_analytic_ik_round_trip(q: np.ndarray) -> None:
     T = fk(q)
     sols = ur_ik(T)
+    atol = 1e-7
     if abs(np.sin(q[4])) < 1e-3:
         # Wrist singularity: wrist 3 is redundant with the planar joints; the closed form picks it and
         # may miss, the numeric fallback of IKSolver covers it.
         res = IKSolver(DEFAULT_ROBOT, "tool0").solve(T, q)
         assert res.solutions, "a pose from FK must have IK solutions"
         sols = res.solutions
+        atol = 1e-6  # the numeric fallback converges to about 1e-7
     assert sols, "a pose from FK must have IK solutions"
     for s in sols:
         F = fk(s)
-        assert np.allclose(F.matrix(), T.matrix(), atol=1e-7)
+        assert np.allclose(F.matrix(), T.matrix(), atol=atol)
     # Away from singularities (wrist 2 near 0 leaves wrist 3 free) the original is among them.
     if abs(np.sin(q[4])) > 1e-3:
         assert any(_same_angles(s, q) for s in sols)

@@ -11,8 +11,8 @@ import pytest
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
+from semkin.library import AtHome, FilledHoles, InOrder, PlacedOn, Pressed  # noqa: E402
 from semkin.semantics import RulesRouter, SymbolicWorld, reaches  # noqa: E402
-from semkin.semantics.symbolic import AtHome, FilledHoles, InOrder, PlacedOn, Pressed  # noqa: E402
 
 
 def _perceived(name: str):

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
+from semkin.library import AllOf, AtHome, FilledHoles, InOrder, PlacedOn, Pressed, Pushed
 from semkin.semantics import RulesRouter, SymbolicWorld, reaches
-from semkin.semantics.symbolic import AllOf, AtHome, FilledHoles, InOrder, PlacedOn, Pressed, Pushed
 from tests.semantics.scenes import circle_scene, demo_scene, tabletop_scene
 
 ROUTER = RulesRouter()

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import pytest
 
+from semkin.library import FilledHoles
 from semkin.semantics import RulesRouter, SymbolicWorld, reaches
-from semkin.semantics.symbolic import FilledHoles
 from semkin.semantics.synthetic import ObjectSpec as O
 from semkin.semantics.synthetic import build_scene
 

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
+from semkin.library import PlacedOn, Pushed
 from semkin.semantics import RulesRouter, SymbolicWorld, reaches
-from semkin.semantics.symbolic import PlacedOn, Pushed
 from semkin.semantics.synthetic import ObjectSpec as O
 from semkin.semantics.synthetic import build_scene
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
+from semkin.library import AtHome, FilledHoles, InOrder, PlacedOn, Pressed, Pushed
 from semkin.semantics import Step, SymbolicError, SymbolicWorld, TaskInstance, check_goal
-from semkin.semantics.symbolic import AtHome, FilledHoles, InOrder, PlacedOn, Pressed, Pushed
 from tests.semantics.scenes import demo_scene
 
 SCENE = demo_scene(filled=[(0, 0)])

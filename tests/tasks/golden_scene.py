@@ -10,10 +10,10 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from semkin.library import load_library
 from semkin.perception.types import PerceivedScene
 from semkin.semantics.synthetic import ObjectSpec, build_scene
 from semkin.tasks.interpreter import BoundStep, interpret, tree_spec
-from semkin.tasks.library import load_library
 
 GOLDEN = Path(__file__).parent / "golden" / "stage_tree.json"
 

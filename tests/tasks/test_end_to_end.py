@@ -4,7 +4,7 @@ from pathlib import Path
 
 import numpy as np
 
-from semkin.execution.sim_session import run_in_sim
+from semkin.app.session import run_in_sim
 from semkin.perception.types import PerceivedScene
 from semkin.semantics import RulesRouter, TaskInstance
 

@@ -7,9 +7,9 @@ from pathlib import Path
 import pytest
 
 from semkin.core.errors import ConfigError
+from semkin.library import PRIMITIVES_DIR, load_library
 from semkin.tasks.binding import BindingError, planning_scene
 from semkin.tasks.interpreter import BoundStep, interpret
-from semkin.tasks.library import TEMPLATE_DIR, load_library
 from tests.tasks.golden_scene import GOLDEN, STEPS, current_tree, scene
 
 
@@ -54,9 +54,10 @@ def test_planning_scene_comes_from_marks_without_holes() -> None:
 def _write_template(tmp: Path, name: str, text: str) -> Path:
     d = tmp / "lib"
     d.mkdir(exist_ok=True)
-    for f in TEMPLATE_DIR.glob("*.yaml"):
+    for f in PRIMITIVES_DIR.glob("*.yaml"):
         if f.stem != name:
             (d / f.name).write_text(f.read_text())
+        (d / f"{f.stem}.py").write_text(f.with_suffix(".py").read_text())
     (d / f"{name}.yaml").write_text(text)
     return d
 

@@ -69,10 +69,10 @@ def _router(spec: dict[str, Any]) -> Any:
 def run_trial(trial: Trial, router_spec: dict[str, Any]) -> dict[str, Any]:
     """Run one trial end to end; return its JSON record (gates, failure category, timings)."""
     os.environ.setdefault("MUJOCO_GL", "egl")
+    from semkin.app.orchestrator import Orchestrator
     from semkin.execution.sim import SimBackend
     from semkin.motion import seed_ompl
     from semkin.sim.world import SimWorld
-    from semkin.tasks.orchestrator import Orchestrator
 
     seed_ompl(trial.seed * 1000 + trial.index * 10 + (1 if trial.family == "open_world" else 2))
     t0 = time.perf_counter()

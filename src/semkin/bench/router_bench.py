@@ -23,11 +23,7 @@ from typing import Any
 import numpy as np
 
 from semkin.core.palette import PALETTE
-from semkin.perception.types import Mark, PerceivedScene
-from semkin.semantics.instance import TaskInstance
-from semkin.semantics.router import Router, make_router
-from semkin.semantics.rules.lexicon import NOUNS
-from semkin.semantics.symbolic import (
+from semkin.library import (
     AtHome,
     FilledHoles,
     Goal,
@@ -38,6 +34,10 @@ from semkin.semantics.symbolic import (
     SymbolicWorld,
     reaches,
 )
+from semkin.perception.types import Mark, PerceivedScene
+from semkin.semantics.instance import TaskInstance
+from semkin.semantics.router import Router, make_router
+from semkin.semantics.rules.lexicon import NOUNS
 from semkin.semantics.synthetic import ObjectSpec, TopDownCamera, build_scene
 
 log = logging.getLogger(__name__)

@@ -50,3 +50,12 @@ class Observation:
     joint_positions: NDArray[np.float64]
     gripper_opening_m: float
     time_s: float = 0.0
+
+
+@dataclass(frozen=True)
+class RobotState:
+    """What the robot reports: arm joints (rad), gripper opening (m), backend time (s)."""
+
+    q: NDArray[np.float64]
+    gripper_m: float
+    time_s: float

@@ -5,25 +5,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
-import numpy as np
-from numpy.typing import NDArray
-
 from semkin.core.errors import SemkinError
-from semkin.core.observation import Observation
+from semkin.core.observation import Observation, RobotState
 from semkin.motion.solution import Solution
 
 
 class ExecutionError(SemkinError):
     """A backend could not execute a solution (not connected, wrong start state, controller fault)."""
-
-
-@dataclass(frozen=True)
-class RobotState:
-    """What the robot reports: arm joints (rad), gripper opening (m), backend time (s)."""
-
-    q: NDArray[np.float64]
-    gripper_m: float
-    time_s: float
 
 
 @dataclass(frozen=True)

@@ -17,6 +17,8 @@ from semkin.core.se3 import SE3
 
 Shape = Literal["box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "hole"]
 SHAPES: tuple[str, ...] = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "hole")
+#: Shapes that hold what is put in them (an object inside may be seen only in part).
+CONTAINERS: tuple[str, ...] = ("bowl", "tray")
 
 
 @dataclass(frozen=True, eq=False)

@@ -10,11 +10,11 @@
 This package sees only perception's output (marks, SoM image, observation), never the simulator.
 """
 
+from semkin.library import SymbolicError, SymbolicWorld, check_goal, reaches
 from semkin.semantics.instance import STATUSES, Status, Step, TaskInstance
 from semkin.semantics.router import ROUTERS, Router, RouterError, make_router
 from semkin.semantics.rules import RulesRouter
 from semkin.semantics.schema import InstanceSchema, InstanceValidationError, Issue
-from semkin.semantics.symbolic import SymbolicError, SymbolicWorld, check_goal, reaches
 
 __all__ = [
     "ROUTERS",

@@ -18,10 +18,10 @@ from typing import Any
 from pydantic import ValidationError
 
 from semkin.core.errors import SemkinError, choices
+from semkin.library import Primitive, Slot, as_library
 from semkin.perception.types import Mark, PerceivedScene
 from semkin.semantics.instance import STATUSES, TaskInstance
 from semkin.semantics.parsing import extract_payload
-from semkin.tasks.library import Slot, Template, load_library
 
 TOP_KEYS = ("reasoning", "status", "reason", "candidates", "steps")
 
@@ -61,9 +61,9 @@ class InstanceValidationError(SemkinError):
 class InstanceSchema:
     """The schema of task instances for one scene and one template library."""
 
-    def __init__(self, scene: PerceivedScene | Sequence[Mark], library: Mapping[str, Template] | None = None) -> None:
+    def __init__(self, scene: PerceivedScene | Sequence[Mark], library: Mapping[str, Primitive] | None = None) -> None:
         self.marks: tuple[Mark, ...] = tuple(scene.marks if isinstance(scene, PerceivedScene) else scene)
-        self.library: dict[str, Template] = dict(load_library() if library is None else library)
+        self.library: dict[str, Primitive] = as_library(library)
         self._by_id = {m.id: m for m in self.marks}
         self._valid: dict[tuple[str, str], tuple[int, ...]] = {}
         for t in self.library.values():
@@ -323,7 +323,7 @@ def _short(v: Any, n: int = 60) -> str:
     return r if len(r) <= n else r[: n - 3] + "..."
 
 
-def _normalised(data: dict[str, Any], library: Mapping[str, Template]) -> dict[str, Any]:
+def _normalised(data: dict[str, Any], library: Mapping[str, Primitive]) -> dict[str, Any]:
     """Coerce checked values to their slot types (mark ids to int, numbers to float)."""
     out = {k: data[k] for k in TOP_KEYS if k in data and data[k] is not None}
     out["candidates"] = [_as_int(c) for c in data.get("candidates", []) or []]

@@ -28,20 +28,16 @@ from typing import Any
 
 import numpy as np
 
+from semkin.core.directions import DIRECTIONS, canonical, direction_xyz
 from semkin.core.errors import ConfigError, SemkinError, choices
 from semkin.core.frames import FrameTree
 from semkin.core.polygons import penetration, rectangle
 from semkin.core.se3 import SE3, rot_z
+from semkin.library import Primitive
 from semkin.motion.scene import CollisionObject, PlanningScene
-from semkin.perception.types import Mark, PerceivedScene
+from semkin.perception.types import CONTAINERS, Mark, PerceivedScene
 from semkin.robot.description import DEFAULT_ROBOT, RobotDescription
-from semkin.tasks.library import Template
 
-#: Image directions (DESIGN.md conventions): image-up = +x ("forward"), image-right = -y.
-DIRECTIONS: dict[str, tuple[float, float, float]] = {
-    "left": (0.0, 1.0, 0.0), "right": (0.0, -1.0, 0.0), "forward": (1.0, 0.0, 0.0), "back": (-1.0, 0.0, 0.0),
-}
-CONTAINERS = ("bowl", "tray")
 FINGERTIP_BELOW_TCP_M = 0.010
 PUSH_FINGERTIP_HEIGHT_M = 0.006
 FINGER_HALF_WIDTH_M = 0.012
@@ -107,7 +103,7 @@ class Binder:
     """Resolves one step's template expressions against the perceived scene."""
 
     scene: PerceivedScene
-    template: Template
+    template: Primitive
     slots: Mapping[str, Any]
     tree: FrameTree
     where: str
@@ -225,9 +221,10 @@ def _board_of(b: Binder, e: Mapping[str, Any]) -> str:
 
 def _direction(b: Binder, ref: Any) -> np.ndarray:
     d = b.resolve(ref)
-    if d not in DIRECTIONS:
-        raise BindingError(f"{b.where}: unknown direction {d!r}; directions: {choices(DIRECTIONS)}")
-    return np.array(DIRECTIONS[d])
+    try:
+        return direction_xyz(canonical(str(d)))
+    except ConfigError:
+        raise BindingError(f"{b.where}: unknown direction {d!r}; directions: {choices(DIRECTIONS)}") from None
 
 
 def _push_start(b: Binder, e: Mapping[str, Any]) -> SE3:

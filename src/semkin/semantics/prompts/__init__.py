@@ -13,7 +13,7 @@ from pathlib import Path
 from string import Template as StrTemplate
 
 from semkin.core.errors import ConfigError, choices
-from semkin.tasks.library import Template
+from semkin.library import Primitive
 
 PROMPT_DIR = Path(__file__).parent
 SEPARATOR = "=== user ==="
@@ -54,7 +54,7 @@ def load_prompt(name_or_path: str | Path = "grounding") -> Prompt:
     return Prompt(system=system.strip() + "\n", user=user.strip() + "\n", source=str(p))
 
 
-def library_text(library: Mapping[str, Template]) -> str:
+def library_text(library: Mapping[str, Primitive]) -> str:
     """The primitive library as prompt lines: name, slots (type, allowed shapes / values / range), description."""
     lines = []
     for t in library.values():

@@ -31,9 +31,9 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from semkin.library import SymbolicWorld, SymObject
 from semkin.semantics.rules.lexicon import NUMBERS, ORDINALS
 from semkin.semantics.rules.refs import Refusal, describe_all
-from semkin.semantics.symbolic import SymbolicWorld, SymObject
 
 Atom = tuple  # ("row", k), ("col", k), ("half", side), ("diag", kind), ("corner", which), ...
 

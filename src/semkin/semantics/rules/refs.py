@@ -14,6 +14,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from semkin.core.errors import SemkinError, choices
+from semkin.library import SymbolicWorld, SymObject
 from semkin.semantics.rules.lexicon import (
     ANY,
     COLORS,
@@ -28,7 +29,6 @@ from semkin.semantics.rules.lexicon import (
     SIDES,
     SIZE_WORDS,
 )
-from semkin.semantics.symbolic import SymbolicWorld, SymObject
 
 #: Ties: a superlative needs the winner ahead by this much.
 SIZE_MARGIN = 0.15  # relative

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
+from semkin.library import Primitive, SymbolicError, SymbolicWorld, SymObject, as_library
 from semkin.perception.types import PerceivedScene
 from semkin.semantics.instance import Step, TaskInstance
 from semkin.semantics.rules.lexicon import DIRECTION_WORDS, VERBS
@@ -39,8 +40,6 @@ from semkin.semantics.rules.pegboard import (
 )
 from semkin.semantics.rules.refs import NounPhrase, Refusal, Resolver, describe, describe_all, parse_np
 from semkin.semantics.schema import InstanceSchema
-from semkin.semantics.symbolic import SymbolicError, SymbolicWorld, SymObject
-from semkin.tasks.library import Template, load_library
 
 log = logging.getLogger(__name__)
 
@@ -100,8 +99,8 @@ class RulesRouter:
 
     name = "rules"
 
-    def __init__(self, library: Mapping[str, Template] | None = None) -> None:
-        self.library = dict(load_library() if library is None else library)
+    def __init__(self, library: Mapping[str, Primitive] | None = None) -> None:
+        self.library = as_library(library)
 
     def route(self, command: str, scene: PerceivedScene) -> TaskInstance:
         schema = InstanceSchema(scene, self.library)
@@ -246,7 +245,7 @@ class _Run:
             return self._fill(pegs, region_text, pool=True)
         raise Refusal("infeasible", f"no primitive does {cl.text!r}")  # pragma: no cover
 
-    def _need(self, primitive: str) -> Template:
+    def _need(self, primitive: str) -> Primitive:
         if primitive not in self.lib:
             raise Refusal("infeasible", f"the template library has no {primitive!r} primitive; primitives: "
                           f"{', '.join(self.lib)}")

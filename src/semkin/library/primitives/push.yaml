@@ -20,7 +20,7 @@ stages:
       # Only the fingers may touch the object: a palm hitting a tall object would tip it over, so such
       # a push fails at planning (with the contact named) instead of knocking the object down.
       - {type: ModifyPlanningScene, name: allow fingers-object, allow: [[fingers, $object]]}
-      - {type: MoveRelative, name: push, direction: {direction_vector: $direction}, max_distance_m: {sum: [$distance, 0.03]}, tcp_speed_mps: 0.05}
+      - {type: MoveRelative, name: push, direction: {direction_vector: $direction}, max_distance_m: {sum: [$distance, 0.03]}, tcp_speed_mps: 0.05, emits: push}
       # Adding an object with the id of one in the scene replaces it: the object is where the push left it.
       - {type: ModifyPlanningScene, name: object moved, add: [{moved: $object, direction: $direction, distance_m: $distance}]}
       - {type: MoveRelative, name: retreat, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.08}

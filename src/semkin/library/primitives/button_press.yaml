@@ -14,6 +14,6 @@ stages:
         name: hover IK
         generator: {type: GeneratePose, name: hover pose, pose: {above: $press, fingertips_m: 0.06}, angle_delta_rad: 1.5708}
       - {type: ModifyPlanningScene, name: allow fingers-button, allow: [[fingers, $press]]}
-      - {type: MoveRelative, name: push down, direction: [0, 0, -1], max_distance_m: 0.0675, tcp_speed_mps: 0.05}
+      - {type: MoveRelative, name: push down, direction: [0, 0, -1], max_distance_m: 0.0675, tcp_speed_mps: 0.05, emits: press}
       - {type: MoveRelative, name: come up, direction: [0, 0, 1], max_distance_m: 0.0675, tcp_speed_mps: 0.10}
       - {type: ModifyPlanningScene, name: forbid fingers-button, forbid: [[fingers, $press]]}

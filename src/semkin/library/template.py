@@ -1,7 +1,7 @@
-"""The template library: one YAML file per primitive (shipped in ``semkin/tasks/templates``).
+"""A primitive's template: its YAML file (slots a router fills, stages the interpreter compiles).
 
-This module reads each template's slots (what a router fills). Stages (what the interpreter
-compiles into motion stages) are read and checked by the interpreter.
+The file holds ``primitive``, ``description``, ``slots`` and ``stages``; this module reads and checks
+the slots and keeps the stage entries as data (``semkin.library.stages`` checks them).
 """
 
 from __future__ import annotations
@@ -14,8 +14,6 @@ import yaml
 
 from semkin.core.errors import ConfigError, choices
 from semkin.perception.types import SHAPES
-
-TEMPLATE_DIR = Path(__file__).parent / "templates"
 
 
 @dataclass(frozen=True)
@@ -62,6 +60,7 @@ def _slot(name: str, raw: Any, where: str) -> Slot:
 
 
 def load_template(path: Path) -> Template:
+    """Read one template file; its stages are checked later, with the rest of the primitive."""
     where = str(path)
     try:
         raw = yaml.safe_load(path.read_text())
@@ -75,21 +74,3 @@ def load_template(path: Path) -> Template:
     slots = {n: _slot(n, s, where) for n, s in (raw.get("slots") or {}).items()}
     return Template(primitive=str(raw["primitive"]), description=str(raw.get("description", "")).strip(), slots=slots,
                     stages=list(raw.get("stages") or []), source=where)
-
-
-def load_library(directory: Path | None = None) -> dict[str, Template]:
-    """All templates in ``directory`` (default: the shipped library), by primitive name."""
-    d = TEMPLATE_DIR if directory is None else Path(directory)
-    files = sorted(d.glob("*.yaml"))
-    if not files:
-        raise ConfigError(f"no templates (*.yaml) in {str(d)!r}")
-    lib: dict[str, Template] = {}
-    from semkin.tasks.interpreter import check_template
-
-    for f in files:
-        t = load_template(f)
-        check_template(t)
-        if t.primitive in lib:
-            raise ConfigError(f"{f}: primitive {t.primitive!r} is already defined in {lib[t.primitive].source}")
-        lib[t.primitive] = t
-    return lib

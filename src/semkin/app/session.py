@@ -14,15 +14,15 @@ from typing import Any
 
 import numpy as np
 
+from semkin.app.artifacts import plot_trajectory, write_video
+from semkin.app.orchestrator import Orchestrator, RunOptions
+from semkin.app.report import RunReport
 from semkin.execution.sim import SimBackend
 from semkin.perception.export import write_scene
 from semkin.semantics import Router
 from semkin.sim.render_files import write_png
 from semkin.sim.scene_file import load_scene
 from semkin.sim.world import SimWorld
-from semkin.tasks.artifacts import plot_trajectory, write_video
-from semkin.tasks.orchestrator import Orchestrator, RunOptions
-from semkin.tasks.report import RunReport
 
 log = logging.getLogger(__name__)
 

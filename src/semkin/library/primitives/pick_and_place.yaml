@@ -20,7 +20,7 @@ stages:
       - type: ComputeIK
         name: grasp pose IK
         generator: {type: GenerateGraspPose, name: grasp poses, object: $pick_frame, angle_delta_rad: 0.7854}
-      - {type: Gripper, name: close, action: close, force_n: 60, object: $pick_frame}
+      - {type: Gripper, name: close, action: close, force_n: 60, object: $pick_frame, emits: grasp}
       # The object may be lifted off whatever it rests on or leans against (the table, a box, a plate).
       - {type: ModifyPlanningScene, name: attach object, attach: [$pick_frame], allow: {touching: $pick_frame}}
       - {type: MoveRelative, name: lift, direction: [0, 0, 1], min_distance_m: 0.05, max_distance_m: 0.10, tcp_speed_mps: 0.15}
@@ -37,7 +37,7 @@ stages:
       - type: ComputeIK
         name: place pose IK
         generator: {type: GeneratePlacePose, name: place poses, object: $pick_frame, pose: {place_on: $place_frame, object: $pick_frame}, angle_delta_rad: 1.5708}
-      - {type: Gripper, name: release, width_m: {release_width: $pick_frame}}
+      - {type: Gripper, name: release, width_m: {release_width: $pick_frame}, emits: release}
       - {type: ModifyPlanningScene, name: detach object, detach: [$pick_frame]}
       - {type: MoveRelative, name: retreat, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.10}
       - {type: ModifyPlanningScene, name: forbid gripper-object, forbid: [[gripper, $pick_frame], [$pick_frame, $place_frame], [fingers, $place_frame]]}
@@ -52,7 +52,7 @@ stages:
       - type: ComputeIK
         name: insertion pose IK
         generator: {type: GeneratePlacePose, name: insertion poses, object: $pick_frame, pose: {place_on: $place_frame}, angle_delta_rad: 1.5708}
-      - {type: Gripper, name: release, width_m: {release_width: $pick_frame, margin_m: 0.008}}
+      - {type: Gripper, name: release, width_m: {release_width: $pick_frame, margin_m: 0.008}, emits: insert}
       - {type: ModifyPlanningScene, name: detach peg, detach: [$pick_frame]}
       - {type: MoveRelative, name: retreat, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.08}
       - {type: ModifyPlanningScene, name: forbid gripper-peg, forbid: [[gripper, $pick_frame], [$pick_frame, {board_of: $place_frame}]]}

@@ -16,8 +16,10 @@ from typing import Any
 
 import numpy as np
 
+from semkin.app.report import RunReport, StepRecord
 from semkin.core.errors import SemkinError
 from semkin.execution.base import Backend, Camera, ExecutionReport
+from semkin.library import EventContext, PipelineEvent, Primitive, StepCheck, as_library
 from semkin.motion import CollisionObject, MoveTo, PlanningFailure, PlanningScene, Solution, State, Task
 from semkin.motion.solution import SubSolution
 from semkin.perception import PerceptionConfig, perceive, scene_facts
@@ -26,9 +28,6 @@ from semkin.robot.description import DEFAULT_ROBOT, RobotDescription
 from semkin.semantics import InstanceSchema, InstanceValidationError, Router, RouterError, TaskInstance
 from semkin.tasks.binding import BindingError, planning_scene
 from semkin.tasks.interpreter import BoundStep, interpret, split_by_step
-from semkin.tasks.library import Template, load_library
-from semkin.tasks.report import RunReport, StepRecord
-from semkin.tasks.verify import verify_step
 
 log = logging.getLogger(__name__)
 
@@ -56,13 +55,13 @@ class RunArtifacts:
 
 class Orchestrator:
     def __init__(self, backend: Backend, camera: Camera, router: Router, robot: RobotDescription = DEFAULT_ROBOT,
-                 library: Mapping[str, Template] | None = None, options: RunOptions | None = None,
+                 library: Mapping[str, Primitive] | None = None, options: RunOptions | None = None,
                  on_phase: Callable[[str], None] | None = None) -> None:
         self.backend = backend
         self.camera = camera
         self.router = router
         self.robot = robot
-        self.library = dict(library) if library is not None else load_library()
+        self.library = as_library(library)
         self.options = options or RunOptions()
         self.on_phase = on_phase or (lambda _p: None)
         self.artifacts = RunArtifacts()
@@ -133,8 +132,10 @@ class Orchestrator:
         steps = [BoundStep(i + 1, s.primitive, dict(s.slots)) for i, s in enumerate(instance.steps)]
         report.steps = [StepRecord(primitive=s.primitive, slots=dict(s.slots)) for s in steps]
         # bind + interpret + plan the whole task
+        declared: dict[int, dict[str, str]] = {}
         try:
-            task = self._timed(report, "bind", lambda: interpret(steps, scene, self.library, name=command[:60]))
+            task = self._timed(report, "bind", lambda: interpret(steps, scene, self.library, name=command[:60],
+                                                                 events=declared))
         except BindingError as e:
             report.fail("translation", str(e))
             return
@@ -160,18 +161,22 @@ class Orchestrator:
             self.artifacts.executed += [(step.index, f"{step.index}: {step.primitive}", p) for p in parts
                                         if p.trajectory is not None]
             rec.executed = ex.success
-            report.events += _pipeline_events(step, ex, before)
+            report.events += [e.as_dict() for e in
+                              _pipeline_events(self.library[step.primitive], step, ex, before, declared.get(step.index, {}))]
             if not ex.success:
                 rec.message = ex.message
                 report.fail("execution", f"step {step.index} ({step.primitive}): {ex.message}")
                 return
             if not self.options.verify:
                 continue
+            prim = self.library[step.primitive]
             after = None
-            if step.primitive not in ("home", "button_press"):
+            if prim.observe:
                 after = self._timed(report, "verify", self._perceive)
                 self.artifacts.last = after
-            verdict = verify_step(inst_step, before, after, self.backend.state(), self.robot, ex.success)
+            verdict = prim.verify(StepCheck(slots=dict(inst_step.slots), before=before, after=after,
+                                            robot_state=self.backend.state(), robot=self.robot, executed_ok=ex.success,
+                                            segments=tuple(ex.segments)))
             rec.verified = verdict.ok
             rec.message = verdict.message
             if not verdict.ok:
@@ -180,29 +185,15 @@ class Orchestrator:
         report.status = "succeeded"
 
 
-def _pipeline_events(step: BoundStep, ex: ExecutionReport, scene: PerceivedScene) -> list[dict[str, Any]]:
-    """grasp / release / press / insert / home, from the pipeline's own commands and the robot's state."""
-    out: list[dict[str, Any]] = []
-    s = step.slots
+def _pipeline_events(prim: Primitive, step: BoundStep, ex: ExecutionReport, scene: PerceivedScene,
+                     declared: Mapping[str, str]) -> list[PipelineEvent]:
+    """The events of the executed segments whose stages declared one (``emits`` in the template)."""
+    ctx = EventContext(step=step.index, slots=step.slots, scene=scene)
+    out: list[PipelineEvent] = []
     for seg in ex.segments:
-        t = round(seg.end_time_s, 3)
-        if step.primitive == "pick_and_place" and seg.stage == "close":
-            if seg.gripper_opening_m > 0.002:
-                out.append({"t": t, "type": "grasp", "mark": s["pick_frame"], "opening_m": round(seg.gripper_opening_m, 4)})
-            else:
-                out.append({"t": t, "type": "grasp_missed", "mark": s["pick_frame"]})
-        elif step.primitive == "pick_and_place" and seg.stage == "release":
-            target = scene.mark(int(s["place_frame"]))
-            ev = {"t": t, "type": "insert" if target.shape == "hole" else "release", "mark": s["pick_frame"],
-                  "on": s["place_frame"]}
-            if target.shape == "hole":
-                ev["hole"] = list(target.index or ())
-            out.append(ev)
-        elif step.primitive == "button_press" and seg.stage == "push down":
-            out.append({"t": t, "type": "press", "mark": s["press"]})
-        elif step.primitive == "push" and seg.stage == "push":
-            out.append({"t": t, "type": "push", "mark": s["object"], "direction": s["direction"],
-                        "distance_m": s["distance"]})
-        elif step.primitive == "home" and seg.stage == "move home":
-            out.append({"t": t, "type": "home"})
+        kind = declared.get(seg.stage)
+        if kind is not None:
+            ev = prim.event(kind, seg, ctx)
+            if ev is not None:
+                out.append(ev)
     return out

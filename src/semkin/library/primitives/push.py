@@ -1,0 +1,45 @@
+"""push: slide an object along the table in an image direction, gripper closed and low."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from semkin.core.directions import DIRECTIONS, canonical, direction_xy
+from semkin.core.errors import ConfigError, choices
+from semkin.library.events import EventContext, PipelineEvent
+from semkin.library.registry import RouterHook
+from semkin.library.symbolic import Event, SymbolicWorld, SymStep
+from semkin.library.verification import FOUND_NEAR_M, StepCheck, Verdict, candidates, xy
+
+OBSERVE = True
+ROUTER = RouterHook(verbs={"push": ("push", "slide", "shove", "nudge", "drag", "shift"), "move": ("move",)},
+                    object_slot="object")
+
+
+def effect(world: SymbolicWorld, step: SymStep) -> None:
+    o = step.mark(world, "object")
+    try:
+        d = canonical(str(step.slots["direction"]))
+    except ConfigError:
+        raise step.fail(f"direction {step.slots['direction']!r}; directions: {choices(DIRECTIONS)}") from None
+    dist = float(step.slots["distance"])
+    world.lift(o.id)
+    o.position = o.position + np.array([*direction_xy(d), 0.0]) * dist
+    world.events.append(Event("push", o.id, direction=str(step.slots["direction"]), distance=dist))
+
+
+def verify(check: StepCheck) -> Verdict:
+    obj = check.mark("object")
+    expect = xy(obj) + direction_xy(str(check.slots["direction"])) * float(check.slots["distance"])
+    cands = candidates(obj, check.observed())
+    if not cands:
+        return Verdict(False, f"mark {obj.id} ({obj.color} {obj.shape}) is no longer seen")
+    best = min(cands, key=lambda m: float(np.linalg.norm(xy(m) - expect)))
+    err = float(np.linalg.norm(xy(best) - expect))
+    return Verdict(err < FOUND_NEAR_M, f"{obj.color} {obj.shape} {err * 100:.1f} cm from where the push should take it")
+
+
+def event(kind: str, segment: object, ctx: EventContext) -> PipelineEvent:
+    return PipelineEvent(t=round(float(segment.end_time_s), 3), type=kind, step=ctx.step,  # type: ignore[attr-defined]
+                         mark=int(ctx.slots["object"]), direction=str(ctx.slots["direction"]),
+                         distance_m=float(ctx.slots["distance"]))
