@@ -18,6 +18,7 @@ from semkin.app.artifacts import plot_trajectory, write_video
 from semkin.app.orchestrator import Orchestrator, RunOptions
 from semkin.app.report import RunReport
 from semkin.execution.sim import SimBackend
+from semkin.library import Library
 from semkin.perception.export import write_scene
 from semkin.semantics import Router
 from semkin.sim.render_files import write_png
@@ -31,7 +32,8 @@ VIDEO_FPS = 10.0
 
 
 def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path | None = None, video: bool = False,
-               options: RunOptions | None = None, on_phase: Callable[[str], None] | None = None) -> RunReport:
+               options: RunOptions | None = None, on_phase: Callable[[str], None] | None = None,
+               library: Library | None = None) -> RunReport:
     """Run ``command`` on the scene; write the run's files to ``out`` (if given); return the report."""
     spec = load_scene(scene_file)
     world = SimWorld(spec)
@@ -40,7 +42,7 @@ def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path |
         world.add_step_hook(lambda w: frames.append(w.render_rgb("overview", size=VIDEO_SIZE)), 1.0 / VIDEO_FPS)
     before = world.world_state()
     backend = SimBackend(world)
-    orch = Orchestrator(backend, backend, router, options=options, on_phase=on_phase)
+    orch = Orchestrator(backend, backend, router, library=library, options=options, on_phase=on_phase)
     with backend:
         report = orch.run(command)
     report.scene = str(scene_file)

@@ -188,73 +188,88 @@ def _perception_gate(trial: Trial, spec: Any, before: dict[str, Any], scene: Any
     return mapping, None
 
 
-class SymbolicGT:
-    """The ground-truth world, changed by each primitive of a task instance as it says."""
+#: Scene kinds -> the shape names the symbolic world (and the primitives' effects) use.
+KIND_SHAPE = {"pegboard": "board"}
 
-    def __init__(self, spec: Any, before: dict[str, Any]) -> None:
-        self.spec = spec
-        self.press_count = {b: v["presses"] for b, v in before["buttons"].items()}
-        self.rest: dict[str, str] = {}
-        self.delta: dict[str, np.ndarray] = {}
-        self.filled_now = {b: set(tuple(h) if isinstance(h, list) else (h,) for h in v["filled"])
-                           for b, v in before["pegboards"].items()}
-        self.inserts: dict[str, list[tuple[int, ...]]] = {b: [] for b in self.filled_now}
-        self.home = bool(before["robot"]["at_home"])
 
-    def apply(self, step: dict[str, Any], mapping: dict[int, str]) -> str | None:
-        p = step["primitive"]
+class GroundTruthWorld:
+    """The ground-truth world as a symbolic world: each mark the perception gate matched stands for
+    the object (or hole) it covers, with that object's true kind, size, position and filled state.
+    A plan is applied with the primitives' own effects (the registry), so the check is the same
+    one routers are scored with; this class then answers the goal conditions (``WorldView``)."""
 
-        def obj(slot: str) -> str | None:
-            return mapping.get(int(step[slot]))
+    def __init__(self, spec: Any, before: dict[str, Any], mapping: dict[int, str], library: Any = None) -> None:
+        from semkin.bench.scenarios import all_objects, gt_holes
+        from semkin.library import SymbolicWorld, SymObject
 
-        if p == "home":
-            self.home = True
-            return None
-        self.home = False
-        if p == "button_press":
-            b = obj("press")
-            if b is None or b not in self.press_count:
-                return f"press: mark {step['press']} is not a button in ground truth"
-            self.press_count[b] += 1
-        elif p == "pick_and_place":
-            o, t = obj("pick_frame"), obj("place_frame")
-            if o is None or t is None:
-                return f"pick_and_place: mark {step['pick_frame'] if o is None else step['place_frame']} matches no object"
-            if "#" in t:
-                board, idx = t.split("#")
-                hole = tuple(int(v) for v in idx.split(","))
-                if hole in self.filled_now[board]:
-                    return f"pick_and_place: hole {list(hole)} of {board!r} is already filled"
-                self.filled_now[board].add(hole)
-                self.inserts[board].append(hole)
-            self.rest[o] = t
-        elif p == "push":
-            o = obj("object")
-            if o is None:
-                return f"push: mark {step['object']} matches no object"
-            from semkin.bench.scenarios import DIRECTION_XY
+        self.mapping = mapping
+        self.library = library
+        self.by_key = {v: k for k, v in mapping.items()}
+        self.initial_filled = {b: {tuple(h) if isinstance(h, list) else (h,) for h in v["filled"]}
+                               for b, v in before["pegboards"].items()}
+        self.initial_presses = {b: int(v["presses"]) for b, v in before["buttons"].items()}
+        objs = {o.id: o for o in all_objects(spec)}
+        holes = gt_holes(spec)
+        sym: dict[int, SymObject] = {}
+        for mid, key in mapping.items():
+            if key in holes:
+                board, idx, xy, top = holes[key]
+                size = spec.object(board).hole_size
+                sym[mid] = SymObject(mid, "hole", "black", np.array([xy[0], xy[1], top]), (size, size, 0.0),
+                                     board=self.by_key.get(board), index=idx, filled=idx in self.initial_filled[board])
+                continue
+            o = objs[key]
+            pos = np.asarray(before["objects"][key]["position"], float) + [0.0, 0.0, o.extents[2]]
+            color = o.color if isinstance(o.color, str) else "rgb"
+            sym[mid] = SymObject(mid, KIND_SHAPE.get(o.kind, o.kind), color, pos, o.extents)
+        self.world = SymbolicWorld.of(sym)
+        self.world.at_home = bool(before["robot"]["at_home"])
 
-            d = np.asarray(DIRECTION_XY[str(step["direction"])]) * float(step["distance"])
-            self.delta[o] = self.delta.get(o, np.zeros(2)) + d
+    def apply(self, steps: list[dict[str, Any]]) -> str | None:
+        """Apply the plan's steps; the reason when one cannot be applied."""
+        from semkin.library import SymbolicError
+        from semkin.semantics import TaskInstance
+
+        try:
+            self.world = self.world.apply(TaskInstance.model_validate({"status": "ok", "steps": steps}).steps, self.library)
+        except SymbolicError as e:
+            return str(e)
         return None
 
+    # --- WorldView ------------------------------------------------------------------------------
     def presses(self, button: str) -> int:
-        return self.press_count.get(button, 0)
+        mid = self.by_key.get(button)
+        return self.initial_presses.get(button, 0) + (self.world.presses.get(mid, 0) if mid is not None else 0)
 
     def on(self, obj: str, target: str) -> bool:
-        return self.rest.get(obj) == target
+        o, t = self.by_key.get(obj), self.by_key.get(target)
+        return o is not None and t is not None and self.world.support.get(o) == t
 
     def displacement(self, obj: str) -> np.ndarray:
-        return self.delta.get(obj, np.zeros(2))
+        mid = self.by_key.get(obj)
+        if mid is None:
+            return np.zeros(2)
+        return (self.world.objects[mid].position - self.world.start[mid])[:2]
 
     def filled(self, board: str) -> set[tuple[int, ...]]:
-        return self.filled_now.get(board, set())
+        out = set(self.initial_filled.get(board, set()))
+        for key, mid in self.by_key.items():
+            h = self.world.objects.get(mid)
+            if h is not None and h.shape == "hole" and key.split("#")[0] == board:
+                idx = tuple(h.index or ())
+                (out.add if h.filled else out.discard)(idx)
+        return out
 
     def insert_order(self, board: str) -> list[tuple[int, ...]]:
-        return self.inserts.get(board, [])
+        order = []
+        for e in self.world.events:
+            t = self.world.objects.get(e.target) if e.kind == "place" and e.target is not None else None
+            if t is not None and t.shape == "hole" and self.mapping[t.id].split("#")[0] == board:
+                order.append(tuple(t.index or ()))
+        return order
 
     def at_home(self) -> bool:
-        return self.home
+        return self.world.at_home
 
 
 def _translation_gate(trial: Trial, spec: Any, before: dict[str, Any], report: Any, scene: Any,
@@ -266,11 +281,10 @@ def _translation_gate(trial: Trial, spec: Any, before: dict[str, Any], report: A
         return report.failure.message
     if report.plan.get("status") != "ok":
         return f"router answered {report.plan.get('status')}: {report.plan.get('reason')}"
-    world = SymbolicGT(spec, before)
-    for step in report.plan["steps"]:
-        why = world.apply(step, mapping)
-        if why:
-            return why
+    world = GroundTruthWorld(spec, before, mapping)
+    why = world.apply(report.plan["steps"])
+    if why:
+        return why
     why = goal_holds(trial.goal, initial_filled(spec), world)
     return None if why is None else f"the plan, applied to ground truth, misses the goal: {why}"
 

@@ -161,12 +161,13 @@ def check_goal(goal: Goal, before: SymbolicWorld, after: SymbolicWorld) -> str |
     return goal.holds(before, after)
 
 
-def reaches(instance: Any, goal: Goal, world: SymbolicWorld) -> str | None:
-    """Apply ``instance`` to ``world`` and check ``goal``: None on success, else why it fails."""
+def reaches(instance: Any, goal: Goal, world: SymbolicWorld, library: Any = None) -> str | None:
+    """Apply ``instance`` (a task instance) to ``world`` with the primitives of ``library`` (default:
+    the shipped ones) and check ``goal``: None on success, else why it fails."""
     if instance.status != "ok":
         return f"router answered {instance.status}: {instance.reason}"
     try:
-        after = world.apply(instance)
+        after = world.apply(instance, library)
     except SymbolicError as e:
         return str(e)
     return check_goal(goal, world, after)

@@ -90,15 +90,8 @@ DETERMINERS = {"the", "a", "an", "this", "that", "these", "those", "my", "your",
 FILLERS = {"of", "colored", "coloured", "up", "down", "please", "object's", "again"}
 
 #: Verb classes. "push" is a press for a button, a push for anything given a direction.
-VERBS: dict[str, str] = {
-    **dict.fromkeys(["press", "hit", "tap", "click", "activate", "trigger", "depress", "punch"], "press"),
-    **dict.fromkeys(["pick", "grab", "grasp", "take", "lift", "get", "fetch", "collect", "seize"], "pick"),
-    **dict.fromkeys(["put", "place", "drop", "set", "lay", "position", "deposit", "stack", "insert", "bring", "carry",
-                     "transfer", "plug"], "place"),
-    **dict.fromkeys(["push", "slide", "shove", "nudge", "drag", "shift"], "push"),
-    "move": "move",
-    **dict.fromkeys(["fill", "populate", "occupy", "complete"], "fill"),
-}
+# Verbs come from the primitive library: each primitive's ``ROUTER`` hook lists its verb words by
+# verb class (``semkin.library.RouterHook``); see ``semkin.semantics.rules.router.verb_table``.
 
 DIRECTION_WORDS: dict[str, str] = {
     "left": "left", "right": "right", "forward": "forward", "forwards": "forward", "ahead": "forward", "away": "forward",

@@ -22,6 +22,7 @@ import logging
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
@@ -29,7 +30,7 @@ from scipy.optimize import linear_sum_assignment
 from semkin.library import Primitive, SymbolicError, SymbolicWorld, SymObject, as_library
 from semkin.perception.types import PerceivedScene
 from semkin.semantics.instance import Step, TaskInstance
-from semkin.semantics.rules.lexicon import DIRECTION_WORDS, VERBS
+from semkin.semantics.rules.lexicon import DIRECTION_WORDS
 from semkin.semantics.rules.pegboard import (
     Region,
     board_kind,
@@ -125,9 +126,19 @@ def normalise(text: str) -> str:
     return " ".join(t.split())
 
 
-def split_clauses(text: str) -> list[str]:
+def verb_table(library: Mapping[str, Primitive] | None = None) -> dict[str, tuple[str, str]]:
+    """Verb word -> (verb class, primitive), from the primitives' router hooks."""
+    out: dict[str, tuple[str, str]] = {}
+    for p in as_library(library).values():
+        for cls, words in p.router.verbs.items():
+            for w in words:
+                out.setdefault(w, (cls, p.primitive))
+    return out
+
+
+def split_clauses(text: str, verbs_table: Mapping[str, Any] | None = None) -> list[str]:
     out: list[str] = []
-    verbs = "|".join(sorted(VERBS, key=len, reverse=True))
+    verbs = "|".join(sorted(verbs_table if verbs_table is not None else verb_table(), key=len, reverse=True))
     before_verb = re.compile(rf"\s*(?:,\s*(?:and\s+)?|\band\s+)(?=(?:{verbs}|go|return|come|head|finish|end|start|begin|home)\b)")
     for chunk in _SEQ.split(text):
         if not chunk or not chunk.strip(" ,"):
@@ -149,6 +160,7 @@ class _Run:
         self.world = world
         self.schema = schema
         self.lib = schema.library
+        self.verbs = verb_table(self.lib)
         self.ref = Resolver(world)
         self.pending: list[SymObject] = []
         self.steps: list[Step] = []
@@ -162,7 +174,7 @@ class _Run:
     # --- the command --------------------------------------------------------------------------
     def command(self, text: str) -> list[Step]:
         norm = normalise(text)
-        clauses = split_clauses(norm)
+        clauses = split_clauses(norm, self.verbs)
         if not clauses:
             raise Refusal("clarify", "the command is empty: say what to do")
         prev: _Clause | None = None
@@ -182,7 +194,7 @@ class _Run:
         if not steps:
             return
         try:
-            self.world = self.world.apply(steps)
+            self.world = self.world.apply(steps, self.lib)
         except SymbolicError as e:  # e.g. a pen into a hole: the slot allows holes, only pegs fit
             raise Refusal("infeasible", str(e).split("): ", 1)[-1]) from None
         # The resolver sees the world after the steps (filled holes, moved objects), same objects by id.
@@ -194,8 +206,8 @@ class _Run:
         if _HOME.fullmatch(c):
             return _Clause(c, "home", None)
         w = c.split()[0]
-        if w in VERBS:
-            return _Clause(c, VERBS[w], w)
+        if w in self.verbs:
+            return _Clause(c, self.verbs[w][0], w)
         if prev is not None and prev.verb not in (None, "home") and prev.verb_word:
             # Ellipsis: "press the red button, the blue one" -> "press the blue one".
             return _Clause(prev.verb_word + " " + c, prev.verb, prev.verb_word)
@@ -243,7 +255,25 @@ class _Run:
             pegs = parse_np(m.group(1)) if m else None
             region_text = rest[:m.start()] if m else rest
             return self._fill(pegs, region_text, pool=True)
-        raise Refusal("infeasible", f"no primitive does {cl.text!r}")  # pragma: no cover
+        return self._generic(rest, cl)
+
+    def _generic(self, rest: str, cl: _Clause) -> list[Step]:
+        """A primitive outside the router's own grammar, said as "VERB the <noun phrase>" (its
+        ``ROUTER`` hook names the verbs and the mark slot the noun phrase fills)."""
+        prim = self._need(self.verbs[cl.verb_word or ""][1])
+        slot = prim.router.object_slot
+        if slot is None:
+            if rest:
+                raise Refusal("infeasible", f"{cl.text!r}: {prim.primitive} takes no object")
+            self.ref.notes.append(f"{cl.text!r} -> {prim.primitive}")
+            return [Step(primitive=prim.primitive)]
+        rest = re.sub(r"^(?:at|to|towards?|over|above|on)\s+", "", rest)
+        others = [s for s in prim.slots if s != slot]
+        if others:
+            raise Refusal("infeasible", f"{cl.text!r}: the built-in router cannot fill {prim.primitive}'s slots "
+                          f"{', '.join(others)}")
+        objs = self._objects(parse_np(rest), prim.primitive, slot, f"to {cl.verb_word}")
+        return [Step(primitive=prim.primitive, slots={slot: o.id}) for o in objs]
 
     def _need(self, primitive: str) -> Primitive:
         if primitive not in self.lib:
