@@ -7,9 +7,10 @@ import pytest
 
 from semkin.core.se3 import SE3
 from semkin.execution import Backend, ExecutionError, SimBackend
-from semkin.motion import CollisionObject, PlanningScene, State, pick_and_place_task
+from semkin.motion import CollisionObject, PlanningScene, State
 from semkin.robot import DEFAULT_ROBOT
 from semkin.sim import SimWorld, parse_scene
+from tests.motion.recipes import pick_and_place_task
 
 HOME = DEFAULT_ROBOT.named_pose("home")
 OPEN = DEFAULT_ROBOT.gripper.max_opening_m

@@ -24,10 +24,10 @@ from semkin.motion import (
     SerialContainer,
     State,
     Task,
-    pick_and_place_task,
     stage_type,
 )
 from semkin.motion.stages import top_down
+from tests.motion.recipes import pick_and_place_task
 
 from .conftest import HOME
 

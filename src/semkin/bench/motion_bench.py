@@ -2,7 +2,8 @@
 as one task and executed in physics.
 
 The bench is the caller: it knows the ground truth and hands the planner the objects it would
-otherwise get from perception. Every trajectory it plans is re-checked densely for collisions
+otherwise get from perception (exact marks). The pick-and-place task is the one ``semkin run``
+executes: the library's ``pick_and_place`` template, bound to those marks and interpreted. Every trajectory it plans is re-checked densely for collisions
 (in the scene of its own stage) and for the joint speed limit.
 """
 
@@ -17,6 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from semkin.core.se3 import SE3
+from semkin.library import default_library
 from semkin.motion import (
     CollisionObject,
     PlanningFailure,
@@ -25,13 +27,15 @@ from semkin.motion import (
     Solution,
     State,
     checker_for,
-    pick_and_place_task,
     seed_ompl,
     time_linear,
 )
 from semkin.motion.solvers import first_collision, limits_for
+from semkin.perception.types import PerceivedScene
 from semkin.robot import DEFAULT_ROBOT
 from semkin.robot.kinematics import fk_all
+from semkin.tasks.binding import planning_scene
+from semkin.tasks.interpreter import BoundStep, interpret
 
 log = logging.getLogger(__name__)
 Array = NDArray[np.float64]
@@ -174,18 +178,29 @@ def random_pick_place(rng: np.random.Generator, n_distractors: int = 2) -> dict[
         taken.append((dx, dy, _footprint_r(s)))
         objs.append({"id": f"distractor_{k}", "kind": "box", "color": "blue", "size": list(s),
                      "pose": [dx, dy, 0.0, float(rng.uniform(0, math.pi))]})
-    tx, ty = _spot(rng, taken, _footprint_r(size))
+    tx, ty = _spot(rng, taken, _footprint_r(PLATE_SIZE_M))
+    objs.append({"id": "target_plate", "kind": "plate", "color": "white", "size": list(PLATE_SIZE_M),
+                 "pose": [tx, ty, 0.0, 0.0]})
     return {"objects": objs, "target": (tx, ty)}
 
 
-def planning_scene_of(objects: list[dict[str, Any]]) -> PlanningScene:
-    """What the caller knows about the objects (here: ground truth; later: perception)."""
-    cos = [CollisionObject.table()]
+#: The place target: a thin plate (the template library places onto a perceived surface).
+PLATE_SIZE_M = (0.12, 0.12, 0.008)
+
+
+def marks_of(objects: list[dict[str, Any]]) -> PerceivedScene:
+    """The marks perception would give for ``objects`` (drawn by a synthetic top-down camera): the
+    benchmark measures motion, not perception, so it starts from exact marks."""
+    from semkin.semantics.synthetic import ObjectSpec, build_scene
+
+    specs = []
     for o in objects:
-        x, y, z, yaw = o["pose"]
-        shape = "box" if o["kind"] == "box" else "cylinder"
-        cos.append(CollisionObject(o["id"], shape, tuple(o["size"]), SE3.from_xyz_yaw(x, y, z, yaw)))  # type: ignore[arg-type]
-    return PlanningScene.from_objects(cos)
+        x, y, _z, yaw = o["pose"]
+        sx, sy, sz = o["size"]
+        if sy > sx:
+            sx, sy, yaw = sy, sx, yaw + math.pi / 2
+        specs.append(ObjectSpec(o["kind"], o["color"], (x, y), (sx, sy, sz), yaw=yaw))
+    return build_scene(specs)
 
 
 def run_pick_place(rng: np.random.Generator, trials: int, execute: bool = True) -> dict[str, Any]:
@@ -200,11 +215,13 @@ def run_pick_place(rng: np.random.Generator, trials: int, execute: bool = True) 
     exec_failures: list[str] = []
     for trial in range(trials):
         case = random_pick_place(rng)
-        scene = planning_scene_of(case["objects"])
+        marks = marks_of(case["objects"])
         home = DEFAULT_ROBOT.named_pose("home")
-        start = State(home, OPEN_M, scene)
+        start = State(home, OPEN_M, planning_scene(marks))
         tx, ty = case["target"]
-        task = pick_and_place_task("target_obj", SE3.from_xyz_yaw(tx, ty, 0.0, 0.0))
+        # The task `semkin run` executes: the pick_and_place template, bound to the marks.
+        step = BoundStep(1, "pick_and_place", {"pick_frame": 1, "place_frame": len(case["objects"])})
+        task = interpret([step], marks, default_library(), name=f"pick_place_{trial}")
         t0 = time.perf_counter()
         try:
             sol = task.plan(start, timeout_s=5.0)[0]
@@ -230,7 +247,7 @@ def run_pick_place(rng: np.random.Generator, trials: int, execute: bool = True) 
         pose = world.object_pose("target_obj")
         err = float(np.hypot(pose.t[0] - tx, pose.t[1] - ty))
         upright = float(pose.R[2, 2]) > math.cos(math.radians(10))
-        ok = report.success and err < 0.01 and abs(pose.t[2]) < 0.01 and upright
+        ok = report.success and err < 0.01 and abs(pose.t[2] - PLATE_SIZE_M[2]) < 0.01 and upright
         errors.append(err)
         executed_ok += ok
         if not ok:

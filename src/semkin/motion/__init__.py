@@ -4,7 +4,7 @@ time parameterization and solutions.
 The planning scene is built from what the caller gives it (never from the simulator)::
 
     from semkin.core import SE3
-    from semkin.motion import CollisionObject, PlanningScene, State, pick_and_place_task
+    from semkin.motion import CollisionObject, CurrentState, MoveTo, PlanningScene, State, Task
     from semkin.robot import DEFAULT_ROBOT
 
     scene = PlanningScene.from_objects([
@@ -12,16 +12,17 @@ The planning scene is built from what the caller gives it (never from the simula
         CollisionObject.box("cube", (0.04, 0.04, 0.04), SE3.from_xyz_yaw(0.5, 0.0, 0.0, 0.0)),
     ])
     start = State(DEFAULT_ROBOT.named_pose("home"), 0.05, scene)
-    task = pick_and_place_task("cube", SE3.from_xyz_yaw(0.45, -0.2, 0.0, 0.0))
+    task = Task("observe", [CurrentState("current"), MoveTo("observe", goal="observe")])
     solution = task.plan(start)[0]     # raises PlanningFailure with an explanation tree
     print(task.describe())
+
+Tasks made of primitives come from the template library (``semkin.library``, ``semkin.tasks``).
 """
 
 from semkin.motion.collision import CollisionChecker, Contact, checker_for
 from semkin.motion.containers import Alternatives, Fallbacks, SerialContainer
 from semkin.motion.errors import PlanningError, PlanningFailure
 from semkin.motion.ik import IKSolver, ur_ik
-from semkin.motion.recipes import pick, pick_and_place_task, place
 from semkin.motion.registry import STAGE_TYPES, stage_type
 from semkin.motion.scene import CollisionObject, PlanningScene
 from semkin.motion.solution import GripperCommand, Solution, State, SubSolution
@@ -50,5 +51,5 @@ __all__ = [
     "Stage", "PROPERTY_DEFAULTS", "CurrentState", "FixedState", "GeneratePose", "GenerateGraspPose",
     "GeneratePlacePose", "ComputeIK", "MoveTo", "MoveRelative", "Gripper", "ModifyPlanningScene", "Connect",
     "SerialContainer", "Alternatives", "Fallbacks", "Task", "STAGE_TYPES", "stage_type",
-    "pick", "place", "pick_and_place_task", "PlanningError", "PlanningFailure",
+    "PlanningError", "PlanningFailure",
 ]

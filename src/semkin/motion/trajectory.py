@@ -152,9 +152,9 @@ def time_linear(waypoints: ArrayLike, limits: Limits, dt: float = SAMPLE_DT_S) -
     for k in range(len(W) - 1):
         dq = W[k + 1] - W[k]
         adq = np.abs(dq)
-        if adq.max() < 1e-12:
-            continue
         nz = adq > 1e-12
+        if not nz.any():  # the same waypoint twice (to rounding): nothing to time
+            continue
         v = float(np.min(limits.velocity[nz] / adq[nz]))
         a = float(np.min(limits.acceleration[nz] / adq[nz]))
         ts, s, sd, sdd = _sample_profile(_profile_1d(1.0, v, a), dt)

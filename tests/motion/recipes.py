@@ -1,13 +1,14 @@
-"""Ready-made stage sequences (what the pick_and_place template compiles to), built from plain parameters."""
+"""A pick-and-place built from motion stages by hand: a fixture for the motion layer's own tests.
+
+The product has one pick-and-place, the library's template (``semkin.library.primitives``); this
+fixture exercises the motion stages below that layer without it."""
 
 from __future__ import annotations
 
 import math
 from typing import Any
 
-from semkin.motion.containers import SerialContainer
-from semkin.motion.stage import Stage
-from semkin.motion.stages import (
+from semkin.motion import (
     ComputeIK,
     Connect,
     CurrentState,
@@ -17,8 +18,10 @@ from semkin.motion.stages import (
     ModifyPlanningScene,
     MoveRelative,
     MoveTo,
+    SerialContainer,
+    Stage,
+    Task,
 )
-from semkin.motion.task import Task
 
 
 def pick(object: str, support: str = "table", approach_m: tuple[float, float] = (0.06, 0.12),
