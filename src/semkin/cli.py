@@ -18,7 +18,12 @@ import typer  # noqa: E402
 from rich.console import Console  # noqa: E402
 from rich.table import Table  # noqa: E402
 
+from semkin import __version__  # noqa: E402
 from semkin.core.errors import SemkinError  # noqa: E402
+from semkin.examples import resolve_scene, scene_names, scene_path  # noqa: E402
+from semkin.execution.registry import BACKENDS  # noqa: E402
+from semkin.perception.registry import SEGMENTERS  # noqa: E402
+from semkin.semantics.router import ROUTERS  # noqa: E402
 
 app = typer.Typer(help="semkin: language-guided manipulation with Set-of-Mark perception and MTC-style planning.",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
@@ -30,6 +35,8 @@ app.add_typer(robot_app, name="robot")
 app.add_typer(bench_app, name="bench")
 
 console = Console(stderr=True)
+SCENE_HELP = f"Scene file (YAML), or the name of a shipped scene: {', '.join(scene_names())}."
+ROUTER_HELP = f"The router. {ROUTERS.help()}."
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print machine-readable JSON on stdout.")]
 
 
@@ -49,18 +56,26 @@ def _json_default(o: Any) -> Any:
     raise TypeError(f"not JSON serialisable: {type(o).__name__}")
 
 
+def _print_version(value: bool) -> None:
+    if value:
+        sys.stdout.write(f"semkin {__version__}\n")
+        raise typer.Exit()
+
+
 @app.callback()
-def _main(verbose: Annotated[bool, typer.Option("--verbose", "-v", help="Log at INFO level.")] = False) -> None:
+def _main(verbose: Annotated[bool, typer.Option("--verbose", "-v", help="Log at INFO level.")] = False,
+          version: Annotated[bool, typer.Option("--version", callback=_print_version, is_eager=True,
+                                                help="Print the version and exit.")] = False) -> None:
     logging.basicConfig(level=logging.INFO if verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
 
 
 # --- scene ------------------------------------------------------------------------------------
 @scene_app.command("check")
-def scene_check(file: Path, json_out: JsonOpt = False) -> None:
+def scene_check(file: Annotated[str, typer.Argument(help=SCENE_HELP)], json_out: JsonOpt = False) -> None:
     """Validate a scene file and print a summary of its objects."""
     from semkin.sim.scene_file import load_scene
 
-    spec = load_scene(file)
+    spec = load_scene(resolve_scene(file))
     rows: list[dict[str, Any]] = [{"id": o.id, "kind": o.kind, "color": o.color if isinstance(o.color, str) else list(o.color),
              "size": [round(v, 4) for v in o.extents], "pose": list(o.pose),
              **({"layout": o.layout.model_dump() if o.layout else None, "filled": spec.filled_holes(o)} if o.kind == "pegboard" else {})}
@@ -79,7 +94,7 @@ def scene_check(file: Path, json_out: JsonOpt = False) -> None:
 
 @scene_app.command("render")
 def scene_render(
-    file: Path,
+    file: Annotated[str, typer.Argument(help=SCENE_HELP)],
     out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("out/render"),
     camera: Annotated[str, typer.Option("--camera", help="wrist | overview")] = "wrist",
     pose: Annotated[str, typer.Option("--pose", help="Named arm pose to render from.")] = "observe",
@@ -88,7 +103,7 @@ def scene_render(
     """Render a scene: rgb.png, depth.png (colourised), depth.npy and state.json."""
     from semkin.sim.render_files import render_scene_files
 
-    written = render_scene_files(file, out, camera=camera, pose=pose)
+    written = render_scene_files(resolve_scene(file), out, camera=camera, pose=pose)
     if json_out:
         emit_json({"out": str(out), "files": [str(p) for p in written]})
     else:
@@ -130,7 +145,6 @@ def robot_poses(json_out: JsonOpt = False) -> None:
 
 
 # --- run and demo ------------------------------------------------------------------------------
-DEFAULT_SCENE = Path(__file__).resolve().parents[2] / "examples" / "scenes" / "open_world.yaml"
 DEMO_COMMANDS = (
     ("open_world", "open_world.yaml",
      "start from home, then press the red button, then pick the pen and place it on the white board, then return home"),
@@ -153,8 +167,9 @@ def _make_router(router: str, base_url: str | None, model: str | None, **openai_
 @app.command("run")
 def run_cmd(
     command: Annotated[str, typer.Argument(help="The command, e.g. \"press the red button, then go home\".")],
-    scene: Annotated[Path, typer.Option("--scene", help="Scene file (YAML) for the embedded simulator.")] = DEFAULT_SCENE,
-    router: Annotated[str, typer.Option("--router", help="rules (built in) | openai (an OpenAI-compatible VLM server).")] = "rules",
+    scene: Annotated[str, typer.Option("--scene", help=SCENE_HELP)] = "open_world",
+    router: Annotated[str, typer.Option("--router", help=ROUTER_HELP)] = ROUTERS.names()[0],
+    backend: Annotated[str, typer.Option("--backend", help=f"The robot. {BACKENDS.help()}.")] = BACKENDS.names()[0],
     base_url: Annotated[str | None, typer.Option(help="openai router: server base URL, e.g. http://127.0.0.1:8000/v1.")] = None,
     model: Annotated[str | None, typer.Option(help="openai router: model name.")] = None,
     out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("out/run"),
@@ -168,9 +183,13 @@ def run_cmd(
     1 failed."""
     from semkin.execution.sim_session import run_in_sim
 
+    BACKENDS.entry(backend)  # a typo lists the backends
+    if backend != "sim":  # every registered backend needs its run session; only the simulator has one yet
+        raise SemkinError(f"--backend {backend!r}: semkin run has a session for the 'sim' backend only")
+    scene_file = resolve_scene(scene)
     r = _make_router(router, base_url, model)
     with console.status("starting") as status:
-        report = run_in_sim(scene, command, r, out, video=video, on_phase=lambda p: status.update(f"{p} ..."))
+        report = run_in_sim(scene_file, command, r, out, video=video, on_phase=lambda p: status.update(f"{p} ..."))
     if json_out:
         sys.stdout.write(report.model_dump_json() + "\n")
     else:
@@ -204,14 +223,13 @@ def demo(
     from semkin.execution.sim_session import run_in_sim, summary
     from semkin.semantics import make_router
 
-    scenes = DEFAULT_SCENE.parent
     results: dict[str, Any] = {}
     for name, scene_file, command in DEMO_COMMANDS:
         with console.status(f"{name}: starting") as status:
             def phase(p: str, n: str = name) -> None:
                 status.update(f"{n}: {p} ...")
 
-            report = run_in_sim(scenes / scene_file, command, make_router("rules"), out / name, video=video,
+            report = run_in_sim(scene_path(scene_file), command, make_router("rules"), out / name, video=video,
                                 on_phase=phase)
         results[name] = {"command": command, "out": str(out / name), **summary(report)}
         if not json_out:
@@ -238,10 +256,10 @@ def demo(
 # --- perception -------------------------------------------------------------------------------
 @app.command("perceive")
 def perceive_cmd(
-    scene: Annotated[Path, typer.Option("--scene", help="Scene file (YAML).")],
+    scene: Annotated[str, typer.Option("--scene", help=SCENE_HELP)],
     out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("out/perceive"),
     labels: Annotated[str, typer.Option(help="Label style: numbers | letters.")] = "numbers",
-    segmenter: Annotated[str, typer.Option(help="rgbd (embedded) | fastsam (needs the fastsam extra).")] = "rgbd",
+    segmenter: Annotated[str, typer.Option(help=f"The segmenter. {SEGMENTERS.help()}.")] = SEGMENTERS.names()[0],
     weights: Annotated[Path | None, typer.Option(help="fastsam: path of the weights file.")] = None,
     json_out: JsonOpt = False,
 ) -> None:
@@ -253,11 +271,12 @@ def perceive_cmd(
     from semkin.sim.scene_file import load_scene
     from semkin.sim.world import SimWorld
 
+    SEGMENTERS.entry(segmenter)  # a typo lists the segmenters
     try:
         cfg = PerceptionConfig(labels=labels, segmenter=segmenter, fastsam=FastSAMConfig(weights=weights))  # type: ignore[arg-type]
     except ValueError as e:
         raise SemkinError(f"perceive: {e}") from None
-    spec = load_scene(scene)
+    spec = load_scene(resolve_scene(scene))
     world = SimWorld(spec)
     try:
         world.reset(q=world.robot.named_pose("observe"))
@@ -304,7 +323,7 @@ def bench_sim(json_out: JsonOpt = False, seed: SeedOpt = 0,
 @bench_app.command("router")
 def bench_router(json_out: JsonOpt = False, seed: SeedOpt = 0,
                  per_family: Annotated[int, typer.Option(help="Generated commands per family.")] = 30,
-                 router: Annotated[str, typer.Option(help="rules | openai")] = "rules",
+                 router: Annotated[str, typer.Option(help=ROUTER_HELP)] = ROUTERS.names()[0],
                  base_url: Annotated[str | None, typer.Option(help="openai: server root, e.g. http://127.0.0.1:8000/v1")] = None,
                  model: Annotated[str | None, typer.Option(help="openai: model name")] = None,
                  api: Annotated[str, typer.Option(help="openai: openai | ollama")] = "openai",
@@ -379,7 +398,7 @@ def bench_paper(
     seed: SeedOpt = 0,
     trials: Annotated[int, typer.Option(help="Trials per scenario family (the paper: 30).")] = 30,
     workers: Annotated[int, typer.Option(help="Worker processes (results do not depend on it).")] = 2,
-    router: Annotated[str, typer.Option(help="rules | openai")] = "rules",
+    router: Annotated[str, typer.Option(help=ROUTER_HELP)] = ROUTERS.names()[0],
     base_url: Annotated[str | None, typer.Option(help="openai router: server base URL.")] = None,
     model: Annotated[str | None, typer.Option(help="openai router: model name.")] = None,
     marks: Annotated[bool, typer.Option("--marks/--no-marks", help="Ablation: send the VLM the unmarked image.")] = True,
@@ -389,6 +408,7 @@ def bench_paper(
     execution gates; prints the paper's table for this run."""
     from semkin.bench.paper import run_paper
 
+    ROUTERS.entry(router)  # a typo lists the routers before any worker starts
     cfg = {k: v for k, v in {"base_url": base_url, "model": model}.items() if v}
     with console.status("bench paper") as status:
         def progress(n: int, total: int, rec: dict[str, Any]) -> None:

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import functools
 import os
-from pathlib import Path
 from typing import Any
 
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -13,8 +12,9 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 import pytest  # noqa: E402
 
 from semkin.core.observation import Observation  # noqa: E402
+from semkin.examples import scenes_dir
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "scenes"
+EXAMPLES = scenes_dir()
 
 
 @functools.lru_cache(maxsize=16)

@@ -6,8 +6,9 @@ from pathlib import Path
 from typer.testing import CliRunner
 
 from semkin.cli import app
+from semkin.examples import scene_path
 
-SCENE = Path(__file__).parents[2] / "examples" / "scenes" / "open_world.yaml"
+SCENE = scene_path("open_world")
 
 
 def test_perceive_writes_its_four_files(tmp_path: Path) -> None:

@@ -11,6 +11,7 @@ import pytest
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
+from semkin.examples import scene_path
 from semkin.semantics import RulesRouter, SymbolicWorld, reaches  # noqa: E402
 from semkin.semantics.symbolic import AtHome, FilledHoles, InOrder, PlacedOn, Pressed  # noqa: E402
 
@@ -20,7 +21,7 @@ def _perceived(name: str):
     from semkin.sim.scene_file import load_scene
     from semkin.sim.world import SimWorld
 
-    w = SimWorld(load_scene(f"examples/scenes/{name}.yaml"))
+    w = SimWorld(load_scene(scene_path(name)))
     try:
         w.reset(q=w.robot.named_pose("observe"))
         w.run_for(0.3)

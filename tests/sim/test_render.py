@@ -8,9 +8,10 @@ import pytest
 from typer.testing import CliRunner
 
 from semkin.cli import app
+from semkin.examples import scene_files
 from semkin.sim import SimWorld, load_scene
 
-EXAMPLES = sorted((Path(__file__).parents[2] / "examples" / "scenes").glob("*.yaml"))
+EXAMPLES = scene_files()
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)

@@ -6,9 +6,10 @@ from pathlib import Path
 import pytest
 
 from semkin.core.errors import SceneError
+from semkin.examples import scene_files
 from semkin.sim import load_scene, parse_scene
 
-EXAMPLES = sorted((Path(__file__).parents[2] / "examples" / "scenes").glob("*.yaml"))
+EXAMPLES = scene_files()
 
 BASE = {
     "name": "t",

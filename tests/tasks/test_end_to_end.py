@@ -4,11 +4,12 @@ from pathlib import Path
 
 import numpy as np
 
+from semkin.examples import scenes_dir
 from semkin.execution.sim_session import run_in_sim
 from semkin.perception.types import PerceivedScene
 from semkin.semantics import RulesRouter, TaskInstance
 
-SCENES = Path(__file__).parents[2] / "examples" / "scenes"
+SCENES = scenes_dir()
 DEMO = "start from home, then press the red button, then pick the pen and place it on the white board, then return home"
 
 

@@ -69,7 +69,7 @@ def _router(spec: dict[str, Any]) -> Any:
 def run_trial(trial: Trial, router_spec: dict[str, Any]) -> dict[str, Any]:
     """Run one trial end to end; return its JSON record (gates, failure category, timings)."""
     os.environ.setdefault("MUJOCO_GL", "egl")
-    from semkin.execution.sim import SimBackend
+    from semkin.execution.sim import SimBackend, SimCamera
     from semkin.motion import seed_ompl
     from semkin.sim.world import SimWorld
     from semkin.tasks.orchestrator import Orchestrator
@@ -85,9 +85,9 @@ def run_trial(trial: Trial, router_spec: dict[str, Any]) -> dict[str, Any]:
         world.run_for(0.5)  # let objects settle before the robot looks
         seg, ids = world.segmentation()  # ground truth of the frame the pipeline is about to see
         before = world.world_state()
-        backend = SimBackend(world)
-        orch = Orchestrator(backend, backend, _router(router_spec))
-        with backend:
+        backend, camera = SimBackend(world), SimCamera(world)
+        orch = Orchestrator(backend, camera, _router(router_spec))
+        with backend, camera:
             report = orch.run(trial.command)
         world.flush_events()
         after = world.world_state()

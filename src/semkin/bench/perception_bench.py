@@ -31,7 +31,6 @@ import os
 import statistics
 import time
 from collections import defaultdict
-from pathlib import Path
 from typing import Any
 
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -39,6 +38,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 import numpy as np  # noqa: E402
 
 from semkin.bench.random_scenes import STACK_SETTLE_S, random_scenes  # noqa: E402
+from semkin.examples import scene_files  # noqa: E402
 from semkin.perception import PerceptionConfig, perceive  # noqa: E402
 from semkin.perception.types import PerceivedScene  # noqa: E402
 from semkin.sim.builder import BOARD_BASE_M, BUTTON_CAP_H_M, hole_world_xy  # noqa: E402
@@ -47,7 +47,6 @@ from semkin.sim.world import SimWorld  # noqa: E402
 
 log = logging.getLogger(__name__)
 
-EXAMPLES = Path(__file__).resolve().parents[3] / "examples" / "scenes"
 MIN_VISIBLE_PX = 30
 SETTLE_S = 0.2
 GATES = {
@@ -273,7 +272,7 @@ def _round(v: float | None, nd: int = 2) -> float | None:
 def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionConfig | None = None,
                          include_examples: bool = True) -> dict[str, Any]:
     t_start = time.perf_counter()
-    specs: list[SceneSpec] = [load_scene(f) for f in sorted(EXAMPLES.glob("*.yaml"))] if include_examples else []
+    specs: list[SceneSpec] = [load_scene(f) for f in scene_files()] if include_examples else []
     specs += random_scenes(seed, n_random)
     results = []
     for spec in specs:

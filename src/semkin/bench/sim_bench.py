@@ -10,18 +10,17 @@ from typing import Any
 
 import numpy as np
 
+from semkin.examples import scene_files, scenes_dir
 from semkin.sim.scene_file import load_scene
 from semkin.sim.world import SimWorld
 
-EXAMPLES = Path(__file__).resolve().parents[3] / "examples" / "scenes"
-
 
 def example_scene_files() -> list[Path]:
-    files = sorted(EXAMPLES.glob("*.yaml"))
+    files = scene_files()
     if not files:
         from semkin.core.errors import ConfigError
 
-        raise ConfigError(f"no example scenes found in {EXAMPLES}")
+        raise ConfigError(f"no example scenes found in {scenes_dir()}")
     return files
 
 

@@ -1,9 +1,11 @@
-"""Execution backends: run a planned motion Solution on a robot (``sim``: the MuJoCo workcell).
+"""Execution: the robot and camera seams and their implementations (``sim``: the MuJoCo workcell).
 
-Backends are imported lazily so that a real-robot backend's dependencies stay optional::
+:class:`Backend` and :class:`Camera` are base classes that own connect / disconnect, the context
+manager and the "call connect() first" guard. Backends are chosen by name from :data:`BACKENDS`
+and imported lazily, so a real robot's dependencies stay optional::
 
-    from semkin.execution import SimBackend
-    with SimBackend(world) as robot:
+    from semkin.execution import SimBackend, SimCamera
+    with SimBackend(world) as robot, SimCamera(world) as camera:
         report = robot.execute(solution)
 """
 
@@ -11,14 +13,25 @@ from __future__ import annotations
 
 from typing import Any
 
-from semkin.execution.base import Backend, Camera, ExecutionError, ExecutionReport, RobotState, SegmentReport
+from semkin.execution.base import (
+    Backend,
+    Camera,
+    ExecutionError,
+    ExecutionReport,
+    NotConnectedError,
+    RobotState,
+    SegmentReport,
+)
+from semkin.execution.config import SimBackendConfig
+from semkin.execution.registry import BACKENDS
 
-__all__ = ["Backend", "Camera", "ExecutionError", "ExecutionReport", "RobotState", "SegmentReport", "SimBackend"]
+__all__ = ["BACKENDS", "Backend", "Camera", "ExecutionError", "ExecutionReport", "NotConnectedError", "RobotState",
+           "SegmentReport", "SimBackend", "SimBackendConfig", "SimCamera"]
 
 
 def __getattr__(name: str) -> Any:
-    if name == "SimBackend":
-        from semkin.execution.sim import SimBackend
+    if name in ("SimBackend", "SimCamera"):
+        from semkin.execution import sim
 
-        return SimBackend
+        return getattr(sim, name)
     raise AttributeError(name)

@@ -1,20 +1,43 @@
-"""The backend seam: ``connect``, ``state``, ``execute``, ``disconnect`` (and a context manager)."""
+"""The hardware seams, as lerobot shapes them: a :class:`Backend` (the arm and gripper: ``connect``,
+``state``, ``execute``, ``disconnect``) and a :class:`Camera` (``connect``, ``observe``,
+``disconnect``). Both are small base classes that own the connection state, the context manager
+and the "call connect() first" guard; a subclass writes only the verbs that talk to its device::
+
+    class MyBackend(Backend):
+        name = "mine"
+        def _connect(self) -> None: ...           # open the controller connection
+        def _disconnect(self) -> None: ...
+        def _state(self) -> RobotState: ...
+        def _execute(self, solution: Solution) -> ExecutionReport: ...
+
+``connect`` and ``disconnect`` are idempotent; ``state``, ``execute`` and ``observe`` raise
+:class:`NotConnectedError` until ``connect`` succeeded. The simulator provides both seams
+(:mod:`semkin.execution.sim`); a real robot and a real camera are separate objects.
+"""
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
-from typing import Any, Protocol, runtime_checkable
+from types import TracebackType
+from typing import TYPE_CHECKING, Any, ClassVar, Self
 
 import numpy as np
 from numpy.typing import NDArray
 
 from semkin.core.errors import SemkinError
 from semkin.core.observation import Observation
-from semkin.motion.solution import Solution
+
+if TYPE_CHECKING:  # the motion layer is heavy to import; the seam only names its Solution
+    from semkin.motion.solution import Solution
 
 
 class ExecutionError(SemkinError):
     """A backend could not execute a solution (not connected, wrong start state, controller fault)."""
+
+
+class NotConnectedError(ExecutionError):
+    """A backend or camera was used before ``connect()`` (or after ``disconnect()``)."""
 
 
 @dataclass(frozen=True)
@@ -71,19 +94,89 @@ class ExecutionReport:
         }
 
 
-@runtime_checkable
-class Backend(Protocol):
-    def connect(self) -> None: ...
+class _Device(ABC):
+    """Connection state, context manager and guard shared by the seams (``kind`` names it in errors)."""
 
-    def state(self) -> RobotState: ...
+    #: The registry name of the implementation ("sim", "ur", ...), used in messages.
+    name: ClassVar[str] = "device"
+    kind: ClassVar[str] = "device"
 
-    def execute(self, solution: Solution) -> ExecutionReport: ...
+    _connected: bool = False
 
-    def disconnect(self) -> None: ...
+    @property
+    def is_connected(self) -> bool:
+        return self._connected
+
+    def connect(self) -> None:
+        """Open the device; a second call is a no-op. A failure leaves it disconnected."""
+        if self._connected:
+            return
+        self._connect()
+        self._connected = True
+
+    def disconnect(self) -> None:
+        """Close the device; a no-op when not connected. It counts as closed even if closing fails."""
+        if not self._connected:
+            return
+        try:
+            self._disconnect()
+        finally:
+            self._connected = False
+
+    def __enter__(self) -> Self:
+        self.connect()
+        return self
+
+    def __exit__(self, et: type[BaseException] | None, ev: BaseException | None, tb: TracebackType | None) -> None:
+        self.disconnect()
+
+    def _require_connected(self, verb: str) -> None:
+        if not self._connected:
+            raise NotConnectedError(f"{self.name} {self.kind}: {verb}() while not connected; call connect() first "
+                                    "(or use it as a context manager: with ... as device:)")
+
+    @abstractmethod
+    def _connect(self) -> None:
+        """Open the connection to the device (raise a SemkinError naming what failed)."""
+
+    @abstractmethod
+    def _disconnect(self) -> None:
+        """Release the device."""
 
 
-@runtime_checkable
-class Camera(Protocol):
-    """The wrist camera with the robot state at the moment of the frame."""
+class Backend(_Device):
+    """The robot: reports its state and executes planned solutions. Subclasses implement
+    ``_connect``, ``_disconnect``, ``_state`` and ``_execute``; the public verbs guard them."""
 
-    def observe(self) -> Observation: ...
+    kind = "backend"
+
+    def state(self) -> RobotState:
+        """Arm joints, gripper opening and backend time, as the robot reports them."""
+        self._require_connected("state")
+        return self._state()
+
+    def execute(self, solution: Solution) -> ExecutionReport:
+        """Run ``solution`` (it must start where the arm is) and report what the robot saw."""
+        self._require_connected("execute")
+        return self._execute(solution)
+
+    @abstractmethod
+    def _state(self) -> RobotState: ...
+
+    @abstractmethod
+    def _execute(self, solution: Solution) -> ExecutionReport: ...
+
+
+class Camera(_Device):
+    """The wrist RGB-D camera: each frame comes with intrinsics, camera pose and the robot state at
+    the moment of the frame (an :class:`~semkin.core.observation.Observation`). Subclasses implement
+    ``_connect``, ``_disconnect`` and ``_observe``."""
+
+    kind = "camera"
+
+    def observe(self) -> Observation:
+        self._require_connected("observe")
+        return self._observe()
+
+    @abstractmethod
+    def _observe(self) -> Observation: ...

@@ -1,4 +1,9 @@
-"""The MuJoCo backend: runs a motion Solution on a SimWorld.
+"""The MuJoCo backend and camera: :class:`SimBackend` runs a motion Solution on a SimWorld,
+:class:`SimCamera` renders its wrist camera. Both drive the same world::
+
+    with SimBackend(world) as robot, SimCamera(world) as camera:
+        report = robot.execute(solution)
+        observation = camera.observe()
 
 The arm's position actuators track each timed trajectory (position + velocity feed-forward);
 gripper stages command the physical fingers and wait; attach/detach are planning-only (a grasp
@@ -10,12 +15,12 @@ in the SimWorld, for evaluation only.
 from __future__ import annotations
 
 import logging
-from types import TracebackType
 
 import numpy as np
 
 from semkin.core.observation import Observation
-from semkin.execution.base import ExecutionError, ExecutionReport, RobotState, SegmentReport
+from semkin.execution.base import Backend, Camera, ExecutionError, ExecutionReport, RobotState, SegmentReport
+from semkin.execution.config import SimBackendConfig
 from semkin.motion.solution import Solution
 from semkin.sim.world import SimWorld
 
@@ -25,49 +30,34 @@ log = logging.getLogger(__name__)
 OBJECT_DETECT_M = 0.002
 
 
-class SimBackend:
-    """Executes solutions on ``world``. ``start_tolerance_rad``: how far the arm may be from a solution's
-    start; ``tracking_tolerance_rad``: the largest tracking error still counted as success."""
+class SimBackend(Backend):
+    """Executes solutions on ``world`` (the ``sim`` backend; options in :class:`SimBackendConfig`)."""
 
-    def __init__(self, world: SimWorld, start_tolerance_rad: float = 0.03, tracking_tolerance_rad: float = 0.05,
-                 settle_s: float = 0.2) -> None:
+    name = "sim"
+
+    def __init__(self, world: SimWorld, config: SimBackendConfig | None = None) -> None:
         self.world = world
-        self.start_tolerance_rad = start_tolerance_rad
-        self.tracking_tolerance_rad = tracking_tolerance_rad
-        self.settle_s = settle_s
-        self._connected = False
+        self.config = config or SimBackendConfig()
 
     # --- the seam -----------------------------------------------------------------------------
-    def connect(self) -> None:
-        self._connected = True
+    def _connect(self) -> None:
+        """Nothing to open: the world runs in this process."""
 
-    def disconnect(self) -> None:
-        self._connected = False
+    def _disconnect(self) -> None:
+        """Nothing to release: the world's owner closes it."""
 
-    def __enter__(self) -> SimBackend:
-        self.connect()
-        return self
-
-    def __exit__(self, et: type[BaseException] | None, ev: BaseException | None, tb: TracebackType | None) -> None:
-        self.disconnect()
-
-    def _require(self) -> None:
-        if not self._connected:
-            raise ExecutionError("sim backend: not connected; call connect() first (or use it as a context manager)")
-
-    def state(self) -> RobotState:
-        self._require()
+    def _state(self) -> RobotState:
         w = self.world
         return RobotState(w.arm_q(), w.gripper_opening(), w.time)
 
-    def execute(self, solution: Solution) -> ExecutionReport:
-        self._require()
+    def _execute(self, solution: Solution) -> ExecutionReport:
         w = self.world
+        tol = self.config
         q0 = w.arm_q()
         dev = float(np.abs(q0 - solution.start.q).max())
-        if dev > self.start_tolerance_rad:
+        if dev > tol.start_tolerance_rad:
             raise ExecutionError(f"sim backend: the arm is {dev:.3f} rad from the solution's start "
-                                 f"(tolerance {self.start_tolerance_rad} rad); plan from the current state")
+                                 f"(tolerance {tol.start_tolerance_rad} rad); plan from the current state")
         segments: list[SegmentReport] = []
         ok = True
         message = ""
@@ -77,9 +67,9 @@ class SimBackend:
                 err = w.follow(tr.times, tr.q, tr.qd, settle_s=0.0)
                 segments.append(SegmentReport(part.stage, part.kind, tr.duration, err, end_time_s=w.time,
                                               gripper_opening_m=w.gripper_opening()))
-                if err > self.tracking_tolerance_rad and ok:
+                if err > tol.tracking_tolerance_rad and ok:
                     ok = False
-                    message = f"{part.stage}: tracking error {err:.3f} rad > {self.tracking_tolerance_rad} rad"
+                    message = f"{part.stage}: tracking error {err:.3f} rad > {tol.tracking_tolerance_rad} rad"
             elif part.gripper is not None:
                 g = part.gripper
                 w.set_arm_target(part.end.q)
@@ -92,12 +82,28 @@ class SimBackend:
                 segments.append(SegmentReport(part.stage, part.kind, g.duration_s, 0.0, note, end_time_s=w.time,
                                               gripper_opening_m=opening))
         w.set_arm_target(solution.end.q)
-        w.run_for(self.settle_s)
+        w.run_for(tol.settle_s)
         log.info("executed %d parts, max tracking error %.4f rad", len(solution.parts),
                  max((s.max_tracking_error_rad for s in segments), default=0.0))
-        return ExecutionReport(ok, segments, self.state(), message or "ok")
+        return ExecutionReport(ok, segments, self._state(), message or "ok")
 
-    def observe(self) -> Observation:
-        """The wrist camera's RGB-D frame with the robot state (the Camera seam)."""
-        self._require()
-        return self.world.observation("wrist")
+
+class SimCamera(Camera):
+    """A camera of ``world`` (the wrist camera by default): its RGB-D frame with the robot state.
+
+    The same SimWorld drives the :class:`SimBackend`; the simulator provides both seams."""
+
+    name = "sim"
+
+    def __init__(self, world: SimWorld, camera: str = "wrist") -> None:
+        self.world = world
+        self.camera = camera
+
+    def _connect(self) -> None:
+        """Nothing to open: the renderer belongs to the world."""
+
+    def _disconnect(self) -> None:
+        """Nothing to release."""
+
+    def _observe(self) -> Observation:
+        return self.world.observation(self.camera)

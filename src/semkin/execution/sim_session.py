@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from semkin.execution.sim import SimBackend
+from semkin.execution.sim import SimBackend, SimCamera
 from semkin.perception.export import write_scene
 from semkin.semantics import Router
 from semkin.sim.render_files import write_png
@@ -39,9 +39,9 @@ def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path |
     if video:
         world.add_step_hook(lambda w: frames.append(w.render_rgb("overview", size=VIDEO_SIZE)), 1.0 / VIDEO_FPS)
     before = world.world_state()
-    backend = SimBackend(world)
-    orch = Orchestrator(backend, backend, router, options=options, on_phase=on_phase)
-    with backend:
+    backend, camera = SimBackend(world), SimCamera(world)
+    orch = Orchestrator(backend, camera, router, options=options, on_phase=on_phase)
+    with backend, camera:
         report = orch.run(command)
     report.scene = str(scene_file)
     world.flush_events()

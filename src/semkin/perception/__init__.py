@@ -19,10 +19,12 @@ simulator.
 from semkin.perception.config import FastSAMConfig, PerceptionConfig, RegionOfInterest
 from semkin.perception.facts import facts_markdown, scene_facts
 from semkin.perception.pipeline import make_segmenter, perceive, publish_marks
+from semkin.perception.registry import SEGMENTERS
 from semkin.perception.segment import Region, RGBDSegmenter, Segmenter
 from semkin.perception.types import SHAPES, Mark, PerceivedScene
 
 __all__ = [
+    "SEGMENTERS",
     "perceive",
     "publish_marks",
     "make_segmenter",

@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 
 class _Strict(BaseModel):
@@ -26,6 +26,12 @@ class RegionOfInterest(_Strict):
     image_box_xyxy: tuple[int, int, int, int] | None = None
 
 
+class RGBDConfig(_Strict):
+    """The embedded RGB-D segmenter (``segmenter="rgbd"``) has no options of its own: its thresholds
+    (``min_height_m``, ``fragment_px``, ``min_object_px``, ``plate_max_height_m``) are
+    :class:`PerceptionConfig` fields, shared with measuring and classifying the marks."""
+
+
 class FastSAMConfig(_Strict):
     """The optional FastSAM backend (``pip install semkin[fastsam]``). Weights are never downloaded."""
 
@@ -40,7 +46,9 @@ class FastSAMConfig(_Strict):
 class PerceptionConfig(_Strict):
     """Options of ``perceive``. Defaults suit the 640x480 wrist camera at the observe pose."""
 
-    segmenter: Literal["rgbd", "fastsam"] = "rgbd"
+    segmenter: str = Field(default="rgbd", description="the segmenter by name, one of "
+                           "semkin.perception.registry.SEGMENTERS (rgbd, fastsam)")
+    #: Options of ``segmenter="fastsam"``. A segmenter's options live in the field named like it.
     fastsam: FastSAMConfig = FastSAMConfig()
     roi: RegionOfInterest = RegionOfInterest()
     labels: Literal["numbers", "letters"] = Field(default="numbers", description="how SoM labels are written")
@@ -61,3 +69,20 @@ class PerceptionConfig(_Strict):
     label_font_scale: float = Field(default=0.45, gt=0)
     label_pad_px: int = Field(default=2, ge=0)
     outline_px: int = Field(default=2, ge=1)
+
+    @field_validator("segmenter")
+    @classmethod
+    def _known_segmenter(cls, name: str) -> str:
+        from semkin.core.errors import ConfigError
+        from semkin.perception.registry import SEGMENTERS
+
+        try:
+            SEGMENTERS.entry(name)
+        except ConfigError as e:  # its message lists the valid names; pydantic wants a ValueError
+            raise ValueError(str(e)) from None
+        return name
+
+    def segmenter_options(self) -> BaseModel | None:
+        """The chosen segmenter's options: the field named like it (``fastsam``), else None (defaults)."""
+        opts = getattr(self, self.segmenter, None)
+        return opts if isinstance(opts, BaseModel) else None

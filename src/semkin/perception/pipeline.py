@@ -16,7 +16,7 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from semkin.core.errors import ConfigError, FrameError
+from semkin.core.errors import FrameError
 from semkin.core.frames import FrameTree
 from semkin.core.observation import Observation
 from semkin.core.se3 import SE3
@@ -34,7 +34,7 @@ from semkin.perception.colors import color_model
 from semkin.perception.config import PerceptionConfig
 from semkin.perception.geometry import SceneGeometry, compute_geometry
 from semkin.perception.pegboard import Board, find_boards
-from semkin.perception.segment import Region, RGBDSegmenter, Segmenter
+from semkin.perception.segment import Region, Segmenter
 from semkin.perception.som import draw_som, label_size, label_text, mark_color, place_labels
 from semkin.perception.support import find_supports, join_pieces
 from semkin.perception.types import Mark, PerceivedScene
@@ -44,14 +44,11 @@ ROW_BAND_PX = 48
 
 
 def make_segmenter(config: PerceptionConfig) -> Segmenter:
-    """The segmenter ``config.segmenter`` names ('rgbd' or 'fastsam')."""
-    if config.segmenter == "rgbd":
-        return RGBDSegmenter(config)
-    if config.segmenter == "fastsam":
-        from semkin.perception.fastsam import FastSAMSegmenter
+    """The segmenter ``config.segmenter`` names in :data:`~semkin.perception.registry.SEGMENTERS`,
+    with its options (``config.fastsam`` for 'fastsam')."""
+    from semkin.perception.registry import SEGMENTERS
 
-        return FastSAMSegmenter(config)
-    raise ConfigError(f"unknown segmenter {config.segmenter!r}; segmenters: 'rgbd', 'fastsam'")
+    return SEGMENTERS.create(config.segmenter, config.segmenter_options(), perception=config)
 
 
 @dataclass

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 from typing import Any, Protocol, runtime_checkable
 
-from semkin.core.errors import ConfigError, SemkinError, choices
+from semkin.core.errors import SemkinError
+from semkin.core.registry import Registry
 from semkin.perception.types import PerceivedScene
+from semkin.semantics.config import RulesConfig, VLMConfig
 from semkin.semantics.instance import TaskInstance
 
 
@@ -26,27 +28,26 @@ class Router(Protocol):
     def route(self, command: str, scene: PerceivedScene) -> TaskInstance: ...
 
 
-ROUTERS = ("rules", "openai")
+def _rules(config: RulesConfig) -> Router:
+    from semkin.semantics.rules import RulesRouter
+
+    return RulesRouter()
+
+
+def _openai(config: VLMConfig) -> Router:
+    from semkin.semantics.vlm import VLMRouter
+
+    return VLMRouter(config)
+
+
+#: The routers by name (``--router NAME``); the first is the default.
+ROUTERS: Registry[Router] = Registry("router")
+ROUTERS.register("rules", _rules, RulesConfig, "the built-in deterministic parser (no options)")
+ROUTERS.register("openai", _openai, VLMConfig,
+                 "an OpenAI-compatible VLM server (vLLM, llama.cpp, Ollama; see --base-url, --model)")
 
 
 def make_router(name: str = "rules", **config: Any) -> Router:
-    """A router by name: ``rules`` (built in, the default) or ``openai`` (an OpenAI-compatible VLM
-    server; ``config`` are :class:`semkin.semantics.vlm.VLMConfig` fields)."""
-    if name == "rules":
-        from semkin.semantics.rules import RulesRouter
-
-        if config:
-            raise ConfigError(f"router 'rules' takes no options, got {choices(sorted(config))}")
-        return RulesRouter()
-    if name == "openai":
-        from pydantic import ValidationError
-
-        from semkin.semantics.vlm import VLMConfig, VLMRouter
-
-        try:
-            cfg = VLMConfig(**config)
-        except ValidationError as e:
-            bad = "; ".join(f"{'.'.join(map(str, err['loc']))}: {err['msg']}" for err in e.errors())
-            raise ConfigError(f"router 'openai': {bad}; options: {choices(sorted(VLMConfig.model_fields))}") from None
-        return VLMRouter(cfg)
-    raise ConfigError(f"unknown router {name!r}; routers: {choices(ROUTERS)}")
+    """A router by name from :data:`ROUTERS`: ``rules`` (built in, the default) or ``openai`` (an
+    OpenAI-compatible VLM server; ``config`` are :class:`semkin.semantics.config.VLMConfig` fields)."""
+    return ROUTERS.create(name, ROUTERS.config(name, **config))
