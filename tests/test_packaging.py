@@ -46,11 +46,13 @@ def test_a_plain_install_ships_scenes_and_templates_and_runs(tmp_path: Path) -> 
                     str(src)], check=True, capture_output=True, timeout=120)
     (wheel,) = (tmp_path / "dist").glob("semkin-*.whl")
     assert wheel.name.startswith(f"semkin-{semkin.__version__}-")
-    names = zipfile.ZipFile(wheel).namelist()
-    shipped = {Path(n).name for n in names if n.startswith("semkin/examples/scenes/")}
-    assert {"open_world.yaml", "pegboard_5x5.yaml"} <= shipped
-    templates = {Path(n).stem for n in names if n.endswith(".yaml") and "template" in n}
-    assert {"home", "button_press", "pick_and_place", "push"} <= templates, templates
+    names = set(zipfile.ZipFile(wheel).namelist())
+    # Every file of the package is in the wheel: modules, scenes, templates, prompts, calibration data.
+    package = {p.relative_to(ROOT / "src").as_posix() for p in (ROOT / "src" / "semkin").rglob("*")
+               if p.is_file() and "__pycache__" not in p.parts}
+    assert not package - names, f"missing from the wheel: {sorted(package - names)}"
+    assert {"semkin/examples/scenes/open_world.yaml", "semkin/examples/scenes/pegboard_5x5.yaml"} <= names
+    assert sum(n.endswith(".yaml") and "/examples/" not in n for n in names) >= 4  # the primitives' templates
     assert not any(n.startswith(("examples/", "tests/")) for n in names)
 
     # Install it (no dependencies: they are this environment's) and run the CLI from that copy only.

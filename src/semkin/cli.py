@@ -181,7 +181,7 @@ def run_cmd(
     Writes observation.png, som.png, scene_facts.md, marks.json, plan.yaml, stage_tree.txt,
     trajectory.png, video.gif (--video) and report.json to OUT. Exit code: 0 succeeded, 2 refused,
     1 failed."""
-    from semkin.execution.sim_session import run_in_sim
+    from semkin.app.session import run_in_sim
 
     BACKENDS.entry(backend)  # a typo lists the backends
     if backend != "sim":  # every registered backend needs its run session; only the simulator has one yet
@@ -220,7 +220,7 @@ def demo(
     json_out: JsonOpt = False,
 ) -> None:
     """The main job: a multi-step open-world command and a pegboard command in the embedded simulator."""
-    from semkin.execution.sim_session import run_in_sim, summary
+    from semkin.app.session import run_in_sim, summary
     from semkin.semantics import make_router
 
     results: dict[str, Any] = {}

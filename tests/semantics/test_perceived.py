@@ -11,9 +11,9 @@ import pytest
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
-from semkin.examples import scene_path
+from semkin.examples import scene_path  # noqa: E402
+from semkin.library import AtHome, FilledHoles, InOrder, PlacedOn, Pressed  # noqa: E402
 from semkin.semantics import RulesRouter, SymbolicWorld, reaches  # noqa: E402
-from semkin.semantics.symbolic import AtHome, FilledHoles, InOrder, PlacedOn, Pressed  # noqa: E402
 
 
 def _perceived(name: str):

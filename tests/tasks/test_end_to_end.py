@@ -4,8 +4,8 @@ from pathlib import Path
 
 import numpy as np
 
+from semkin.app.session import run_in_sim
 from semkin.examples import scenes_dir
-from semkin.execution.sim_session import run_in_sim
 from semkin.perception.types import PerceivedScene
 from semkin.semantics import RulesRouter, TaskInstance
 

@@ -22,11 +22,8 @@ from dataclasses import dataclass, field
 from types import TracebackType
 from typing import TYPE_CHECKING, Any, ClassVar, Self
 
-import numpy as np
-from numpy.typing import NDArray
-
 from semkin.core.errors import SemkinError
-from semkin.core.observation import Observation
+from semkin.core.observation import Observation, RobotState
 
 if TYPE_CHECKING:  # the motion layer is heavy to import; the seam only names its Solution
     from semkin.motion.solution import Solution
@@ -38,15 +35,6 @@ class ExecutionError(SemkinError):
 
 class NotConnectedError(ExecutionError):
     """A backend or camera was used before ``connect()`` (or after ``disconnect()``)."""
-
-
-@dataclass(frozen=True)
-class RobotState:
-    """What the robot reports: arm joints (rad), gripper opening (m), backend time (s)."""
-
-    q: NDArray[np.float64]
-    gripper_m: float
-    time_s: float
 
 
 @dataclass(frozen=True)
