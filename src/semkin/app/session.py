@@ -17,7 +17,7 @@ import numpy as np
 from semkin.app.artifacts import plot_trajectory, write_video
 from semkin.app.orchestrator import Orchestrator, RunOptions
 from semkin.app.report import RunReport
-from semkin.execution.sim import SimBackend
+from semkin.execution.sim import SimBackend, SimCamera
 from semkin.library import Library
 from semkin.perception.export import write_scene
 from semkin.semantics import Router
@@ -41,9 +41,9 @@ def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path |
     if video:
         world.add_step_hook(lambda w: frames.append(w.render_rgb("overview", size=VIDEO_SIZE)), 1.0 / VIDEO_FPS)
     before = world.world_state()
-    backend = SimBackend(world)
-    orch = Orchestrator(backend, backend, router, library=library, options=options, on_phase=on_phase)
-    with backend:
+    backend, camera = SimBackend(world), SimCamera(world)
+    orch = Orchestrator(backend, camera, router, library=library, options=options, on_phase=on_phase)
+    with backend, camera:
         report = orch.run(command)
     report.scene = str(scene_file)
     world.flush_events()
