@@ -280,3 +280,24 @@
   command: "Put the gren cube on the red cube."
   expect: clarify
   note: "three green cubes of different sizes; the command names none of them"
+- id: a-arr-0082
+  class: arrangements
+  intent: green-on-red-ambiguous
+  scene: a_held_stack_10
+  command: "Pop the green block onto the red one, would you?"
+  expect: clarify
+  note: "three green cubes of different sizes; the command names none of them"
+- id: a-arr-0083
+  class: arrangements
+  intent: green-on-red-ambiguous
+  scene: a_held_stack_10
+  command: "Red cube on the bottom, green cube on top of it, please."
+  expect: clarify
+  note: "three green cubes of different sizes; the command names none of them"
+- id: a-arr-0084
+  class: arrangements
+  intent: green-on-red-ambiguous
+  scene: a_held_stack_10
+  command: "Could the green cube go on top of the red cube?"
+  expect: clarify
+  note: "three green cubes of different sizes; the command names none of them"
