@@ -134,7 +134,7 @@
   class: basic
   intent: push-pink-cube-up-10cm
   scene: a_held_desk_09
-  command: "Shove the pink cube away from you by 10 cm."
+  command: "Shove the pink cube 10 cm away from the robot."
   expect: ok
   goal:
     - {pushed: {object: pink_cube, direction: up, distance_m: 0.1}}

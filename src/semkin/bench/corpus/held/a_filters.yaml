@@ -44,7 +44,7 @@
   class: filters
   intent: cube-nearest-grey-box-into-bowl
   scene: a_held_desk_09
-  command: "Please move the cube next to the grey box into the black dish."
+  command: "Please drop the cube with the smallest distance to the grey box into the black dish."
   expect: ok
   goal:
     - {"on": {object: pink_cube, target: black_bowl}}
