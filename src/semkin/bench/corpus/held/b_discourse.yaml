@@ -1,0 +1,345 @@
+# Author b, class discourse, split held: 32 entries.
+- id: b-disc-0088
+  class: discourse
+  intent: home-yellow-cyan-tray-home
+  scene: b_workshop
+  command: "Go home, press the yellow button, then move the cyan cube into the tray and go home again."
+  expect: ok
+  goal:
+    - {home: first}
+    - {pressed: {button: yellow_button, times: 1}}
+    - {'on': {object: cyan_cube, target: brown_tray}}
+    - {home: last}
+  ordered: true
+- id: b-disc-0089
+  class: discourse
+  intent: home-yellow-cyan-tray-home
+  scene: b_workshop
+  command: "start at home, press yellow, put the cyan block in the brown tray, finish at home"
+  expect: ok
+  goal:
+    - {home: first}
+    - {pressed: {button: yellow_button, times: 1}}
+    - {'on': {object: cyan_cube, target: brown_tray}}
+    - {home: last}
+  ordered: true
+- id: b-disc-0090
+  class: discourse
+  intent: home-yellow-cyan-tray-home
+  scene: b_workshop
+  command: "First go to the home position. Then press the yellow button. Then put the cyan cube in the tray. Finally return home."
+  expect: ok
+  goal:
+    - {home: first}
+    - {pressed: {button: yellow_button, times: 1}}
+    - {'on': {object: cyan_cube, target: brown_tray}}
+    - {home: last}
+  ordered: true
+- id: b-disc-0091
+  class: discourse
+  intent: home-yellow-cyan-tray-home
+  scene: b_workshop
+  command: "Could you go home first, then push the yellow knob, then drop the cyan cube in the bin, and at the end go back home?"
+  expect: ok
+  goal:
+    - {home: first}
+    - {pressed: {button: yellow_button, times: 1}}
+    - {'on': {object: cyan_cube, target: brown_tray}}
+    - {home: last}
+  ordered: true
+- id: b-disc-0092
+  class: discourse
+  intent: home-yellow-cyan-tray-home
+  scene: b_workshop
+  command: "Home. Yellow button. Cyan cube into the tray. Home again."
+  expect: ok
+  goal:
+    - {home: first}
+    - {pressed: {button: yellow_button, times: 1}}
+    - {'on': {object: cyan_cube, target: brown_tray}}
+    - {home: last}
+  ordered: true
+- id: b-disc-0093
+  class: discourse
+  intent: home-yellow-cyan-tray-home
+  scene: b_workshop
+  command: "Begin and end at home; in between, press the yellow button and after that put the cyan cube in the tray."
+  expect: ok
+  goal:
+    - {home: first}
+    - {pressed: {button: yellow_button, times: 1}}
+    - {'on': {object: cyan_cube, target: brown_tray}}
+    - {home: last}
+  ordered: true
+- id: b-disc-0094
+  class: discourse
+  intent: home-yellow-cyan-tray-home
+  scene: b_workshop
+  command: "Please return home, press the yellow button, place the cyan cube in the brown tray, and go back home afterwards."
+  expect: ok
+  goal:
+    - {home: first}
+    - {pressed: {button: yellow_button, times: 1}}
+    - {'on': {object: cyan_cube, target: brown_tray}}
+    - {home: last}
+  ordered: true
+- id: b-disc-0095
+  class: discourse
+  intent: home-yellow-cyan-tray-home
+  scene: b_workshop
+  command: "Go home frist, press the yellow button, put the cyan cube in the tray, then home."
+  expect: ok
+  goal:
+    - {home: first}
+    - {pressed: {button: yellow_button, times: 1}}
+    - {'on': {object: cyan_cube, target: brown_tray}}
+    - {home: last}
+  ordered: true
+- id: b-disc-0096
+  class: discourse
+  intent: home-yellow-cyan-tray-home
+  scene: b_workshop
+  command: "After going home, press the yellow button; next put the cyan cube into the tray; lastly go home."
+  expect: ok
+  goal:
+    - {home: first}
+    - {pressed: {button: yellow_button, times: 1}}
+    - {'on': {object: cyan_cube, target: brown_tray}}
+    - {home: last}
+  ordered: true
+- id: b-disc-0097
+  class: discourse
+  intent: home-yellow-cyan-tray-home
+  scene: b_workshop
+  command: "Move to home, hit the yellow button, then the turquoise cube goes in the tray, and then home again."
+  expect: ok
+  goal:
+    - {home: first}
+    - {pressed: {button: yellow_button, times: 1}}
+    - {'on': {object: cyan_cube, target: brown_tray}}
+    - {home: last}
+  ordered: true
+- id: b-disc-0098
+  class: discourse
+  intent: home-yellow-cyan-tray-home
+  scene: b_workshop
+  command: "Home first! Then the yellow button, then the cyan cube into the tray, then home once more."
+  expect: ok
+  goal:
+    - {home: first}
+    - {pressed: {button: yellow_button, times: 1}}
+    - {'on': {object: cyan_cube, target: brown_tray}}
+    - {home: last}
+  ordered: true
+- id: b-disc-0099
+  class: discourse
+  intent: ball-plate-left-orange-tray-home
+  scene: b_workshop
+  command: "Put the green ball on the grey plate; after that, take the left orange cube and put it in the tray; then come back home."
+  expect: ok
+  goal:
+    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_left, target: brown_tray}}
+    - {home: last}
+  ordered: true
+  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+- id: b-disc-0100
+  class: discourse
+  intent: ball-plate-left-orange-tray-home
+  scene: b_workshop
+  command: "place the green sphere on the gray plate, then the left orange block in the brown tray, then go home"
+  expect: ok
+  goal:
+    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_left, target: brown_tray}}
+    - {home: last}
+  ordered: true
+  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+- id: b-disc-0101
+  class: discourse
+  intent: ball-plate-left-orange-tray-home
+  scene: b_workshop
+  command: "First the green ball goes on the plate. Next, the orange cube on the left goes into the tray. Finally, home."
+  expect: ok
+  goal:
+    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_left, target: brown_tray}}
+    - {home: last}
+  ordered: true
+  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+- id: b-disc-0102
+  class: discourse
+  intent: ball-plate-left-orange-tray-home
+  scene: b_workshop
+  command: "Could you set the green ball on the grey plate, then drop the left-hand orange cube in the tray, and return home at the end?"
+  expect: ok
+  goal:
+    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_left, target: brown_tray}}
+    - {home: last}
+  ordered: true
+  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+- id: b-disc-0103
+  class: discourse
+  intent: ball-plate-left-orange-tray-home
+  scene: b_workshop
+  command: "Green ball onto the plate; leftmost orange cube into the bin; then home."
+  expect: ok
+  goal:
+    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_left, target: brown_tray}}
+    - {home: last}
+  ordered: true
+  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+- id: b-disc-0104
+  class: discourse
+  intent: ball-plate-left-orange-tray-home
+  scene: b_workshop
+  command: "Move the green ball to the grey disc. Afterwards put the orange cube that's on the left into the tray. Go home when you're done."
+  expect: ok
+  goal:
+    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_left, target: brown_tray}}
+    - {home: last}
+  ordered: true
+  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+- id: b-disc-0105
+  class: discourse
+  intent: ball-plate-left-orange-tray-home
+  scene: b_workshop
+  command: "Put the ball on the plate, then put the left orange cube in the tray, then go home."
+  expect: ok
+  goal:
+    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_left, target: brown_tray}}
+    - {home: last}
+  ordered: true
+  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+- id: b-disc-0106
+  class: discourse
+  intent: ball-plate-left-orange-tray-home
+  scene: b_workshop
+  command: "Put the green ball on the grey plate, then the left orange cube in the tray, then go hmoe."
+  expect: ok
+  goal:
+    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_left, target: brown_tray}}
+    - {home: last}
+  ordered: true
+  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+- id: b-disc-0107
+  class: discourse
+  intent: ball-plate-left-orange-tray-home
+  scene: b_workshop
+  command: "Start with the green ball: on the grey plate. Then the orange cube on the left side: into the brown tray. End at home."
+  expect: ok
+  goal:
+    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_left, target: brown_tray}}
+    - {home: last}
+  ordered: true
+  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+- id: b-disc-0108
+  class: discourse
+  intent: ball-plate-left-orange-tray-home
+  scene: b_workshop
+  command: "Please put the green ball on the gray plate, and once that's done, put the left orange cube in the tray and head home."
+  expect: ok
+  goal:
+    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_left, target: brown_tray}}
+    - {home: last}
+  ordered: true
+  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+- id: b-disc-0109
+  class: discourse
+  intent: ball-plate-left-orange-tray-home
+  scene: b_workshop
+  command: "Green sphere on grey plate, left orange cube in tray, home."
+  expect: ok
+  goal:
+    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_left, target: brown_tray}}
+    - {home: last}
+  ordered: true
+  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+- id: b-disc-0110
+  class: discourse
+  intent: press-black-then-plate-into-tray
+  scene: b_workshop
+  command: "First press the black button. Then pick up the grey plate and put it in the tray."
+  expect: infeasible
+  ordered: false
+  note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
+- id: b-disc-0111
+  class: discourse
+  intent: press-black-then-plate-into-tray
+  scene: b_workshop
+  command: "press the black button and afterwards put the gray plate into the brown tray"
+  expect: infeasible
+  ordered: false
+  note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
+- id: b-disc-0112
+  class: discourse
+  intent: press-black-then-plate-into-tray
+  scene: b_workshop
+  command: "Start by pushing the black knob; then lift the grey plate and drop it in the bin."
+  expect: infeasible
+  ordered: false
+  note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
+- id: b-disc-0113
+  class: discourse
+  intent: press-black-then-plate-into-tray
+  scene: b_workshop
+  command: "Could you press the black button, and after that move the grey plate into the tray?"
+  expect: infeasible
+  ordered: false
+  note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
+- id: b-disc-0114
+  class: discourse
+  intent: press-black-then-plate-into-tray
+  scene: b_workshop
+  command: "Black button, then grey plate into the tray."
+  expect: infeasible
+  ordered: false
+  note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
+- id: b-disc-0115
+  class: discourse
+  intent: press-black-then-plate-into-tray
+  scene: b_workshop
+  command: "Hit the black button first. Next, place the plate inside the tray."
+  expect: infeasible
+  ordered: false
+  note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
+- id: b-disc-0116
+  class: discourse
+  intent: press-black-then-plate-into-tray
+  scene: b_workshop
+  command: "Press the black button, then put the grey plate in the tray, then go home."
+  expect: infeasible
+  ordered: false
+  note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
+- id: b-disc-0117
+  class: discourse
+  intent: press-black-then-plate-into-tray
+  scene: b_workshop
+  command: "First press the blakc button, then put the grey plate in the tray."
+  expect: infeasible
+  ordered: false
+  note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
+- id: b-disc-0118
+  class: discourse
+  intent: press-black-then-plate-into-tray
+  scene: b_workshop
+  command: "Please press the black button and then stash the gray plate in the brown tray."
+  expect: infeasible
+  ordered: false
+  note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
+- id: b-disc-0119
+  class: discourse
+  intent: press-black-then-plate-into-tray
+  scene: b_workshop
+  command: "After pressing the black button, put the grey plate into the tray."
+  expect: infeasible
+  ordered: false
+  note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
