@@ -1,4 +1,4 @@
-# Author b, class pegboard, split dev: 184 entries.
+# Author b, class pegboard, split dev: 227 entries.
 - id: b-peg-0001
   class: pegboard
   intent: 2x2-left-column
@@ -1757,3 +1757,413 @@
     - {filled: {board: round_board, holes: [2, 4, 8]}}
   ordered: false
   note: "12 holes: hour h = hole h"
+- id: b-peg-0185
+  class: pegboard
+  intent: round-board-three-cw-from-1
+  scene: b_peg_two_boards
+  command: "On the round board, fill three holes clockwise starting at 1 o'clock."
+  expect: ok
+  goal:
+    - {filled: {board: round_board, holes: [1, 2, 3]}}
+  ordered: false
+  note: "12 holes: hour h = hole h; the 1 o'clock hole itself included"
+- id: b-peg-0186
+  class: pegboard
+  intent: round-board-three-cw-from-1
+  scene: b_peg_two_boards
+  command: "fill 3 holes going clockwise from one o'clock on the circular board"
+  expect: ok
+  goal:
+    - {filled: {board: round_board, holes: [1, 2, 3]}}
+  ordered: false
+  note: "12 holes: hour h = hole h; the 1 o'clock hole itself included"
+- id: b-peg-0187
+  class: pegboard
+  intent: round-board-three-cw-from-1
+  scene: b_peg_two_boards
+  command: "Could you put pegs in the round board's 1 o'clock hole and the next two clockwise?"
+  expect: ok
+  goal:
+    - {filled: {board: round_board, holes: [1, 2, 3]}}
+  ordered: false
+  note: "12 holes: hour h = hole h; the 1 o'clock hole itself included"
+- id: b-peg-0188
+  class: pegboard
+  intent: round-board-three-cw-from-1
+  scene: b_peg_two_boards
+  command: "Starting with the hole at 1 o'clock, fill three holes of the ring in the clockwise direction."
+  expect: ok
+  goal:
+    - {filled: {board: round_board, holes: [1, 2, 3]}}
+  ordered: false
+  note: "12 holes: hour h = hole h; the 1 o'clock hole itself included"
+- id: b-peg-0189
+  class: pegboard
+  intent: round-board-three-cw-from-1
+  scene: b_peg_two_boards
+  command: "Round board: begin at one o'clock and fill three holes clockwise."
+  expect: ok
+  goal:
+    - {filled: {board: round_board, holes: [1, 2, 3]}}
+  ordered: false
+  note: "12 holes: hour h = hole h; the 1 o'clock hole itself included"
+- id: b-peg-0190
+  class: pegboard
+  intent: round-board-three-cw-from-1
+  scene: b_peg_two_boards
+  command: "Clockwise from 1 o'clock, put a peg in three holes of the round pegboard, please."
+  expect: ok
+  goal:
+    - {filled: {board: round_board, holes: [1, 2, 3]}}
+  ordered: false
+  note: "12 holes: hour h = hole h; the 1 o'clock hole itself included"
+- id: b-peg-0191
+  class: pegboard
+  intent: round-board-three-cw-from-1
+  scene: b_peg_two_boards
+  command: "Fill the holes at 1, 2 and 3 o'clock on the round board."
+  expect: ok
+  goal:
+    - {filled: {board: round_board, holes: [1, 2, 3]}}
+  ordered: false
+  note: "12 holes: hour h = hole h; the 1 o'clock hole itself included"
+- id: b-peg-0192
+  class: pegboard
+  intent: round-board-three-cw-from-1
+  scene: b_peg_two_boards
+  command: "on the round one fill three holes clockwise from 1 oclock"
+  expect: ok
+  goal:
+    - {filled: {board: round_board, holes: [1, 2, 3]}}
+  ordered: false
+  note: "12 holes: hour h = hole h; the 1 o'clock hole itself included"
+- id: b-peg-0193
+  class: pegboard
+  intent: round-board-three-cw-from-1
+  scene: b_peg_two_boards
+  command: "Fill three holse clockwise, starting at 1 o'clock, on the circle board."
+  expect: ok
+  goal:
+    - {filled: {board: round_board, holes: [1, 2, 3]}}
+  ordered: false
+  note: "12 holes: hour h = hole h; the 1 o'clock hole itself included"
+- id: b-peg-0194
+  class: pegboard
+  intent: round-board-three-cw-from-1
+  scene: b_peg_two_boards
+  command: "Go round the round board clockwise from the one o'clock hole and fill three holes, that one included."
+  expect: ok
+  goal:
+    - {filled: {board: round_board, holes: [1, 2, 3]}}
+  ordered: false
+  note: "12 holes: hour h = hole h; the 1 o'clock hole itself included"
+- id: b-peg-0195
+  class: pegboard
+  intent: round-board-three-cw-from-1
+  scene: b_peg_two_boards
+  command: "Put three pegs into the ring, clockwise, the first at 1 o'clock."
+  expect: ok
+  goal:
+    - {filled: {board: round_board, holes: [1, 2, 3]}}
+  ordered: false
+  note: "12 holes: hour h = hole h; the 1 o'clock hole itself included"
+- id: b-peg-0196
+  class: pegboard
+  intent: 2x2-fill-the-rest
+  scene: b_peg_grid2x2
+  command: "Fill the rest of the board."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [0, 1], [1, 0]]}}
+  ordered: false
+  note: "[1, 1] filled; 3 new pegs, 3 loose"
+- id: b-peg-0197
+  class: pegboard
+  intent: 2x2-fill-the-rest
+  scene: b_peg_grid2x2
+  command: "fill all the empty holes"
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [0, 1], [1, 0]]}}
+  ordered: false
+  note: "[1, 1] filled; 3 new pegs, 3 loose"
+- id: b-peg-0198
+  class: pegboard
+  intent: 2x2-fill-the-rest
+  scene: b_peg_grid2x2
+  command: "Could you fill up the remaining holes of the little pegboard?"
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [0, 1], [1, 0]]}}
+  ordered: false
+  note: "[1, 1] filled; 3 new pegs, 3 loose"
+- id: b-peg-0199
+  class: pegboard
+  intent: 2x2-fill-the-rest
+  scene: b_peg_grid2x2
+  command: "Put a peg in every hole that is still free."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [0, 1], [1, 0]]}}
+  ordered: false
+  note: "[1, 1] filled; 3 new pegs, 3 loose"
+- id: b-peg-0200
+  class: pegboard
+  intent: 2x2-fill-the-rest
+  scene: b_peg_grid2x2
+  command: "Fill every empty hole on the 2x2 board, please."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [0, 1], [1, 0]]}}
+  ordered: false
+  note: "[1, 1] filled; 3 new pegs, 3 loose"
+- id: b-peg-0201
+  class: pegboard
+  intent: 2x2-fill-the-rest
+  scene: b_peg_grid2x2
+  command: "Complete the board with pegs."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [0, 1], [1, 0]]}}
+  ordered: false
+  note: "[1, 1] filled; 3 new pegs, 3 loose"
+- id: b-peg-0202
+  class: pegboard
+  intent: 2x2-fill-the-rest
+  scene: b_peg_grid2x2
+  command: "Fill the three empty holes."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [0, 1], [1, 0]]}}
+  ordered: false
+  note: "[1, 1] filled; 3 new pegs, 3 loose"
+- id: b-peg-0203
+  class: pegboard
+  intent: 2x2-fill-the-rest
+  scene: b_peg_grid2x2
+  command: "fill the remaning holes"
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [0, 1], [1, 0]]}}
+  ordered: false
+  note: "[1, 1] filled; 3 new pegs, 3 loose"
+- id: b-peg-0204
+  class: pegboard
+  intent: 2x2-fill-the-rest
+  scene: b_peg_grid2x2
+  command: "Make the board full."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [0, 1], [1, 0]]}}
+  ordered: false
+  note: "[1, 1] filled; 3 new pegs, 3 loose"
+- id: b-peg-0205
+  class: pegboard
+  intent: 2x2-fill-the-rest
+  scene: b_peg_grid2x2
+  command: "Put pegs in the top-left, top-right and bottom-left holes."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [0, 1], [1, 0]]}}
+  ordered: false
+  note: "[1, 1] filled; 3 new pegs, 3 loose"
+- id: b-peg-0206
+  class: pegboard
+  intent: 2x2-fill-the-rest
+  scene: b_peg_grid2x2
+  command: "Use the loose pegs to fill all the free holes of the board."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [0, 1], [1, 0]]}}
+  ordered: false
+  note: "[1, 1] filled; 3 new pegs, 3 loose"
+- id: b-peg-0207
+  class: pegboard
+  intent: square-middle-column-four-pegs
+  scene: b_peg_two_boards
+  command: "Put four pegs in the middle column of the square board."
+  expect: infeasible
+  ordered: false
+  note: "a column of the 3x3 board has only 3 holes"
+- id: b-peg-0208
+  class: pegboard
+  intent: square-middle-column-four-pegs
+  scene: b_peg_two_boards
+  command: "put 4 pegs into the centre column of the square pegboard"
+  expect: infeasible
+  ordered: false
+  note: "a column of the 3x3 board has only 3 holes"
+- id: b-peg-0209
+  class: pegboard
+  intent: square-middle-column-four-pegs
+  scene: b_peg_two_boards
+  command: "Could you place four pegs in the middle column of the 3x3 board?"
+  expect: infeasible
+  ordered: false
+  note: "a column of the 3x3 board has only 3 holes"
+- id: b-peg-0210
+  class: pegboard
+  intent: square-middle-column-four-pegs
+  scene: b_peg_two_boards
+  command: "Fill the square board's middle column with four pegs."
+  expect: infeasible
+  ordered: false
+  note: "a column of the 3x3 board has only 3 holes"
+- id: b-peg-0211
+  class: pegboard
+  intent: square-middle-column-four-pegs
+  scene: b_peg_two_boards
+  command: "Square board, middle column: four pegs, please."
+  expect: infeasible
+  ordered: false
+  note: "a column of the 3x3 board has only 3 holes"
+- id: b-peg-0212
+  class: pegboard
+  intent: square-middle-column-four-pegs
+  scene: b_peg_two_boards
+  command: "I want 4 pegs in the central column of the square grid."
+  expect: infeasible
+  ordered: false
+  note: "a column of the 3x3 board has only 3 holes"
+- id: b-peg-0213
+  class: pegboard
+  intent: square-middle-column-four-pegs
+  scene: b_peg_two_boards
+  command: "Insert four pegs into column 2 of the square board."
+  expect: infeasible
+  ordered: false
+  note: "a column of the 3x3 board has only 3 holes"
+- id: b-peg-0214
+  class: pegboard
+  intent: square-middle-column-four-pegs
+  scene: b_peg_two_boards
+  command: "put four pegs in the midle column of the square board"
+  expect: infeasible
+  ordered: false
+  note: "a column of the 3x3 board has only 3 holes"
+- id: b-peg-0215
+  class: pegboard
+  intent: square-middle-column-four-pegs
+  scene: b_peg_two_boards
+  command: "Stick four pegs in the square board's centre column."
+  expect: infeasible
+  ordered: false
+  note: "a column of the 3x3 board has only 3 holes"
+- id: b-peg-0216
+  class: pegboard
+  intent: square-middle-column-four-pegs
+  scene: b_peg_two_boards
+  command: "On the three-by-three board, put four pegs down the middle column."
+  expect: infeasible
+  ordered: false
+  note: "a column of the 3x3 board has only 3 holes"
+- id: b-peg-0217
+  class: pegboard
+  intent: circle8-opposite-filled
+  scene: b_peg_circle8
+  command: "Put a peg in the hole opposite the filled one."
+  expect: ok
+  goal:
+    - {filled: {board: ring, holes: [4]}}
+  ordered: false
+  note: "hole 0 (12 o'clock) filled; opposite = hole 4 (6 o'clock)"
+- id: b-peg-0218
+  class: pegboard
+  intent: circle8-opposite-filled
+  scene: b_peg_circle8
+  command: "fill the hole across from the one with the peg"
+  expect: ok
+  goal:
+    - {filled: {board: ring, holes: [4]}}
+  ordered: false
+  note: "hole 0 (12 o'clock) filled; opposite = hole 4 (6 o'clock)"
+- id: b-peg-0219
+  class: pegboard
+  intent: circle8-opposite-filled
+  scene: b_peg_circle8
+  command: "Could you fill the hole directly opposite the occupied hole?"
+  expect: ok
+  goal:
+    - {filled: {board: ring, holes: [4]}}
+  ordered: false
+  note: "hole 0 (12 o'clock) filled; opposite = hole 4 (6 o'clock)"
+- id: b-peg-0220
+  class: pegboard
+  intent: circle8-opposite-filled
+  scene: b_peg_circle8
+  command: "Peg the hole on the other side of the ring from the filled one."
+  expect: ok
+  goal:
+    - {filled: {board: ring, holes: [4]}}
+  ordered: false
+  note: "hole 0 (12 o'clock) filled; opposite = hole 4 (6 o'clock)"
+- id: b-peg-0221
+  class: pegboard
+  intent: circle8-opposite-filled
+  scene: b_peg_circle8
+  command: "Fill the 6 o'clock hole."
+  expect: ok
+  goal:
+    - {filled: {board: ring, holes: [4]}}
+  ordered: false
+  note: "hole 0 (12 o'clock) filled; opposite = hole 4 (6 o'clock)"
+- id: b-peg-0222
+  class: pegboard
+  intent: circle8-opposite-filled
+  scene: b_peg_circle8
+  command: "Put one peg in the hole facing the pegged hole across the ring."
+  expect: ok
+  goal:
+    - {filled: {board: ring, holes: [4]}}
+  ordered: false
+  note: "hole 0 (12 o'clock) filled; opposite = hole 4 (6 o'clock)"
+- id: b-peg-0223
+  class: pegboard
+  intent: circle8-opposite-filled
+  scene: b_peg_circle8
+  command: "Fill the bottom hole of the ring, please."
+  expect: ok
+  goal:
+    - {filled: {board: ring, holes: [4]}}
+  ordered: false
+  note: "hole 0 (12 o'clock) filled; opposite = hole 4 (6 o'clock)"
+- id: b-peg-0224
+  class: pegboard
+  intent: circle8-opposite-filled
+  scene: b_peg_circle8
+  command: "fill the hole oposite the filled one"
+  expect: ok
+  goal:
+    - {filled: {board: ring, holes: [4]}}
+  ordered: false
+  note: "hole 0 (12 o'clock) filled; opposite = hole 4 (6 o'clock)"
+- id: b-peg-0225
+  class: pegboard
+  intent: circle8-opposite-filled
+  scene: b_peg_circle8
+  command: "Insert a peg at six o'clock."
+  expect: ok
+  goal:
+    - {filled: {board: ring, holes: [4]}}
+  ordered: false
+  note: "hole 0 (12 o'clock) filled; opposite = hole 4 (6 o'clock)"
+- id: b-peg-0226
+  class: pegboard
+  intent: circle8-opposite-filled
+  scene: b_peg_circle8
+  command: "Fill the hole that is diametrically opposite the one that already has a peg."
+  expect: ok
+  goal:
+    - {filled: {board: ring, holes: [4]}}
+  ordered: false
+  note: "hole 0 (12 o'clock) filled; opposite = hole 4 (6 o'clock)"
+- id: b-peg-0227
+  class: pegboard
+  intent: circle8-opposite-filled
+  scene: b_peg_circle8
+  command: "Put a peg in the lowest hole of the circle."
+  expect: ok
+  goal:
+    - {filled: {board: ring, holes: [4]}}
+  ordered: false
+  note: "hole 0 (12 o'clock) filled; opposite = hole 4 (6 o'clock)"

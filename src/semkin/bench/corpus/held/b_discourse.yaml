@@ -133,136 +133,136 @@
   ordered: true
 - id: b-disc-0099
   class: discourse
-  intent: ball-plate-left-orange-tray-home
+  intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
-  command: "Put the green ball on the grey plate; after that, take the left orange cube and put it in the tray; then come back home."
+  command: "Put the right orange cube on the grey plate; after that, take the left orange cube and put it in the tray; then come back home."
   expect: ok
   goal:
-    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_right, target: gray_plate}}
     - {'on': {object: orange_cube_left, target: brown_tray}}
     - {home: last}
   ordered: true
-  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+  note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
 - id: b-disc-0100
   class: discourse
-  intent: ball-plate-left-orange-tray-home
+  intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
-  command: "place the green sphere on the gray plate, then the left orange block in the brown tray, then go home"
+  command: "place the orange block on the right on the gray plate, then the left orange block in the brown tray, then go home"
   expect: ok
   goal:
-    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_right, target: gray_plate}}
     - {'on': {object: orange_cube_left, target: brown_tray}}
     - {home: last}
   ordered: true
-  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+  note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
 - id: b-disc-0101
   class: discourse
-  intent: ball-plate-left-orange-tray-home
+  intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
-  command: "First the green ball goes on the plate. Next, the orange cube on the left goes into the tray. Finally, home."
+  command: "First the right-hand orange cube goes on the plate. Next, the orange cube on the left goes into the tray. Finally, home."
   expect: ok
   goal:
-    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_right, target: gray_plate}}
     - {'on': {object: orange_cube_left, target: brown_tray}}
     - {home: last}
   ordered: true
-  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+  note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
 - id: b-disc-0102
   class: discourse
-  intent: ball-plate-left-orange-tray-home
+  intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
-  command: "Could you set the green ball on the grey plate, then drop the left-hand orange cube in the tray, and return home at the end?"
+  command: "Could you set the rightmost orange cube on the grey plate, then drop the left-hand one in the tray, and return home at the end?"
   expect: ok
   goal:
-    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_right, target: gray_plate}}
     - {'on': {object: orange_cube_left, target: brown_tray}}
     - {home: last}
   ordered: true
-  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+  note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
 - id: b-disc-0103
   class: discourse
-  intent: ball-plate-left-orange-tray-home
+  intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
-  command: "Green ball onto the plate; leftmost orange cube into the bin; then home."
+  command: "Right orange cube onto the plate; left orange cube into the bin; then home."
   expect: ok
   goal:
-    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_right, target: gray_plate}}
     - {'on': {object: orange_cube_left, target: brown_tray}}
     - {home: last}
   ordered: true
-  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+  note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
 - id: b-disc-0104
   class: discourse
-  intent: ball-plate-left-orange-tray-home
+  intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
-  command: "Move the green ball to the grey disc. Afterwards put the orange cube that's on the left into the tray. Go home when you're done."
+  command: "Move the orange cube that's on the right to the grey plate. Afterwards put the other orange cube, the left one, into the tray. Go home when you're done."
   expect: ok
   goal:
-    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_right, target: gray_plate}}
     - {'on': {object: orange_cube_left, target: brown_tray}}
     - {home: last}
   ordered: true
-  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+  note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
 - id: b-disc-0105
   class: discourse
-  intent: ball-plate-left-orange-tray-home
+  intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
-  command: "Put the ball on the plate, then put the left orange cube in the tray, then go home."
+  command: "Put the right orange cube on the plate, then put the left orange cube in the tray, then go home."
   expect: ok
   goal:
-    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_right, target: gray_plate}}
     - {'on': {object: orange_cube_left, target: brown_tray}}
     - {home: last}
   ordered: true
-  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+  note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
 - id: b-disc-0106
   class: discourse
-  intent: ball-plate-left-orange-tray-home
+  intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
-  command: "Put the green ball on the grey plate, then the left orange cube in the tray, then go hmoe."
+  command: "Put the right orange cube on the grey plate, then the left one in the tray, then go hmoe."
   expect: ok
   goal:
-    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_right, target: gray_plate}}
     - {'on': {object: orange_cube_left, target: brown_tray}}
     - {home: last}
   ordered: true
-  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+  note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
 - id: b-disc-0107
   class: discourse
-  intent: ball-plate-left-orange-tray-home
+  intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
-  command: "Start with the green ball: on the grey plate. Then the orange cube on the left side: into the brown tray. End at home."
+  command: "Start with the orange cube on the right side: onto the grey plate. Then the orange cube on the left side: into the brown tray. End at home."
   expect: ok
   goal:
-    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_right, target: gray_plate}}
     - {'on': {object: orange_cube_left, target: brown_tray}}
     - {home: last}
   ordered: true
-  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+  note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
 - id: b-disc-0108
   class: discourse
-  intent: ball-plate-left-orange-tray-home
+  intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
-  command: "Please put the green ball on the gray plate, and once that's done, put the left orange cube in the tray and head home."
+  command: "Please put the right orange block on the gray plate, and once that's done, put the left orange block in the tray and head home."
   expect: ok
   goal:
-    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_right, target: gray_plate}}
     - {'on': {object: orange_cube_left, target: brown_tray}}
     - {home: last}
   ordered: true
-  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+  note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
 - id: b-disc-0109
   class: discourse
-  intent: ball-plate-left-orange-tray-home
+  intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
-  command: "Green sphere on grey plate, left orange cube in tray, home."
+  command: "Orange cube (right) on grey plate, orange cube (left) in tray, home."
   expect: ok
   goal:
-    - {'on': {object: green_ball, target: gray_plate}}
+    - {'on': {object: orange_cube_right, target: gray_plate}}
     - {'on': {object: orange_cube_left, target: brown_tray}}
     - {home: last}
   ordered: true
-  note: "orange_cube_left y=0.26, orange_cube_right y=-0.06"
+  note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
 - id: b-disc-0110
   class: discourse
   intent: press-black-then-plate-into-tray

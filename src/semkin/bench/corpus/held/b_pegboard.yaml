@@ -1,5 +1,5 @@
-# Author b, class pegboard, split held: 75 entries.
-- id: b-peg-0185
+# Author b, class pegboard, split held: 97 entries.
+- id: b-peg-0228
   class: pegboard
   intent: 6x6-left-half-top-row
   scene: b_peg_grid6x6
@@ -9,7 +9,7 @@
     - {filled: {board: board, holes: [[0, 0], [0, 1], [0, 2]]}}
   ordered: false
   note: "board yaw 0.15 rad (< 45 deg): file indices = image words"
-- id: b-peg-0186
+- id: b-peg-0229
   class: pegboard
   intent: 6x6-left-half-top-row
   scene: b_peg_grid6x6
@@ -19,7 +19,7 @@
     - {filled: {board: board, holes: [[0, 0], [0, 1], [0, 2]]}}
   ordered: false
   note: "board yaw 0.15 rad (< 45 deg): file indices = image words"
-- id: b-peg-0187
+- id: b-peg-0230
   class: pegboard
   intent: 6x6-left-half-top-row
   scene: b_peg_grid6x6
@@ -29,7 +29,7 @@
     - {filled: {board: board, holes: [[0, 0], [0, 1], [0, 2]]}}
   ordered: false
   note: "board yaw 0.15 rad (< 45 deg): file indices = image words"
-- id: b-peg-0188
+- id: b-peg-0231
   class: pegboard
   intent: 6x6-left-half-top-row
   scene: b_peg_grid6x6
@@ -39,7 +39,7 @@
     - {filled: {board: board, holes: [[0, 0], [0, 1], [0, 2]]}}
   ordered: false
   note: "board yaw 0.15 rad (< 45 deg): file indices = image words"
-- id: b-peg-0189
+- id: b-peg-0232
   class: pegboard
   intent: 6x6-left-half-top-row
   scene: b_peg_grid6x6
@@ -49,7 +49,7 @@
     - {filled: {board: board, holes: [[0, 0], [0, 1], [0, 2]]}}
   ordered: false
   note: "board yaw 0.15 rad (< 45 deg): file indices = image words"
-- id: b-peg-0190
+- id: b-peg-0233
   class: pegboard
   intent: 6x6-left-half-top-row
   scene: b_peg_grid6x6
@@ -59,7 +59,7 @@
     - {filled: {board: board, holes: [[0, 0], [0, 1], [0, 2]]}}
   ordered: false
   note: "board yaw 0.15 rad (< 45 deg): file indices = image words"
-- id: b-peg-0191
+- id: b-peg-0234
   class: pegboard
   intent: 6x6-left-half-top-row
   scene: b_peg_grid6x6
@@ -69,7 +69,7 @@
     - {filled: {board: board, holes: [[0, 0], [0, 1], [0, 2]]}}
   ordered: false
   note: "board yaw 0.15 rad (< 45 deg): file indices = image words"
-- id: b-peg-0192
+- id: b-peg-0235
   class: pegboard
   intent: 6x6-left-half-top-row
   scene: b_peg_grid6x6
@@ -79,7 +79,7 @@
     - {filled: {board: board, holes: [[0, 0], [0, 1], [0, 2]]}}
   ordered: false
   note: "board yaw 0.15 rad (< 45 deg): file indices = image words"
-- id: b-peg-0193
+- id: b-peg-0236
   class: pegboard
   intent: 6x6-left-half-top-row
   scene: b_peg_grid6x6
@@ -89,7 +89,7 @@
     - {filled: {board: board, holes: [[0, 0], [0, 1], [0, 2]]}}
   ordered: false
   note: "board yaw 0.15 rad (< 45 deg): file indices = image words"
-- id: b-peg-0194
+- id: b-peg-0237
   class: pegboard
   intent: 6x6-left-half-top-row
   scene: b_peg_grid6x6
@@ -99,7 +99,7 @@
     - {filled: {board: board, holes: [[0, 0], [0, 1], [0, 2]]}}
   ordered: false
   note: "board yaw 0.15 rad (< 45 deg): file indices = image words"
-- id: b-peg-0195
+- id: b-peg-0238
   class: pegboard
   intent: 6x6-left-half-top-row
   scene: b_peg_grid6x6
@@ -109,7 +109,7 @@
     - {filled: {board: board, holes: [[0, 0], [0, 1], [0, 2]]}}
   ordered: false
   note: "board yaw 0.15 rad (< 45 deg): file indices = image words"
-- id: b-peg-0196
+- id: b-peg-0239
   class: pegboard
   intent: 6x6-every-other-second-column
   scene: b_peg_grid6x6
@@ -118,7 +118,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 1], [2, 1], [4, 1]]}}
   ordered: false
-- id: b-peg-0197
+- id: b-peg-0240
   class: pegboard
   intent: 6x6-every-other-second-column
   scene: b_peg_grid6x6
@@ -127,7 +127,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 1], [2, 1], [4, 1]]}}
   ordered: false
-- id: b-peg-0198
+- id: b-peg-0241
   class: pegboard
   intent: 6x6-every-other-second-column
   scene: b_peg_grid6x6
@@ -136,7 +136,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 1], [2, 1], [4, 1]]}}
   ordered: false
-- id: b-peg-0199
+- id: b-peg-0242
   class: pegboard
   intent: 6x6-every-other-second-column
   scene: b_peg_grid6x6
@@ -145,7 +145,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 1], [2, 1], [4, 1]]}}
   ordered: false
-- id: b-peg-0200
+- id: b-peg-0243
   class: pegboard
   intent: 6x6-every-other-second-column
   scene: b_peg_grid6x6
@@ -154,7 +154,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 1], [2, 1], [4, 1]]}}
   ordered: false
-- id: b-peg-0201
+- id: b-peg-0244
   class: pegboard
   intent: 6x6-every-other-second-column
   scene: b_peg_grid6x6
@@ -163,7 +163,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 1], [2, 1], [4, 1]]}}
   ordered: false
-- id: b-peg-0202
+- id: b-peg-0245
   class: pegboard
   intent: 6x6-every-other-second-column
   scene: b_peg_grid6x6
@@ -172,7 +172,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 1], [2, 1], [4, 1]]}}
   ordered: false
-- id: b-peg-0203
+- id: b-peg-0246
   class: pegboard
   intent: 6x6-every-other-second-column
   scene: b_peg_grid6x6
@@ -181,7 +181,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 1], [2, 1], [4, 1]]}}
   ordered: false
-- id: b-peg-0204
+- id: b-peg-0247
   class: pegboard
   intent: 6x6-every-other-second-column
   scene: b_peg_grid6x6
@@ -190,7 +190,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 1], [2, 1], [4, 1]]}}
   ordered: false
-- id: b-peg-0205
+- id: b-peg-0248
   class: pegboard
   intent: 6x6-every-other-second-column
   scene: b_peg_grid6x6
@@ -199,7 +199,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 1], [2, 1], [4, 1]]}}
   ordered: false
-- id: b-peg-0206
+- id: b-peg-0249
   class: pegboard
   intent: 6x6-every-other-second-column
   scene: b_peg_grid6x6
@@ -208,7 +208,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 1], [2, 1], [4, 1]]}}
   ordered: false
-- id: b-peg-0207
+- id: b-peg-0250
   class: pegboard
   intent: 6x6-centre-four
   scene: b_peg_grid6x6
@@ -218,7 +218,7 @@
     - {filled: {board: board, holes: [[2, 2], [2, 3], [3, 2], [3, 3]]}}
   ordered: false
   note: "6x6 has no single centre hole; the four around it, 1-based (3,3)..(4,4)"
-- id: b-peg-0208
+- id: b-peg-0251
   class: pegboard
   intent: 6x6-centre-four
   scene: b_peg_grid6x6
@@ -228,7 +228,7 @@
     - {filled: {board: board, holes: [[2, 2], [2, 3], [3, 2], [3, 3]]}}
   ordered: false
   note: "6x6 has no single centre hole; the four around it, 1-based (3,3)..(4,4)"
-- id: b-peg-0209
+- id: b-peg-0252
   class: pegboard
   intent: 6x6-centre-four
   scene: b_peg_grid6x6
@@ -238,7 +238,7 @@
     - {filled: {board: board, holes: [[2, 2], [2, 3], [3, 2], [3, 3]]}}
   ordered: false
   note: "6x6 has no single centre hole; the four around it, 1-based (3,3)..(4,4)"
-- id: b-peg-0210
+- id: b-peg-0253
   class: pegboard
   intent: 6x6-centre-four
   scene: b_peg_grid6x6
@@ -248,7 +248,7 @@
     - {filled: {board: board, holes: [[2, 2], [2, 3], [3, 2], [3, 3]]}}
   ordered: false
   note: "6x6 has no single centre hole; the four around it, 1-based (3,3)..(4,4)"
-- id: b-peg-0211
+- id: b-peg-0254
   class: pegboard
   intent: 6x6-centre-four
   scene: b_peg_grid6x6
@@ -258,7 +258,7 @@
     - {filled: {board: board, holes: [[2, 2], [2, 3], [3, 2], [3, 3]]}}
   ordered: false
   note: "6x6 has no single centre hole; the four around it, 1-based (3,3)..(4,4)"
-- id: b-peg-0212
+- id: b-peg-0255
   class: pegboard
   intent: 6x6-centre-four
   scene: b_peg_grid6x6
@@ -268,7 +268,7 @@
     - {filled: {board: board, holes: [[2, 2], [2, 3], [3, 2], [3, 3]]}}
   ordered: false
   note: "6x6 has no single centre hole; the four around it, 1-based (3,3)..(4,4)"
-- id: b-peg-0213
+- id: b-peg-0256
   class: pegboard
   intent: 6x6-centre-four
   scene: b_peg_grid6x6
@@ -278,7 +278,7 @@
     - {filled: {board: board, holes: [[2, 2], [2, 3], [3, 2], [3, 3]]}}
   ordered: false
   note: "6x6 has no single centre hole; the four around it, 1-based (3,3)..(4,4)"
-- id: b-peg-0214
+- id: b-peg-0257
   class: pegboard
   intent: 6x6-centre-four
   scene: b_peg_grid6x6
@@ -288,7 +288,7 @@
     - {filled: {board: board, holes: [[2, 2], [2, 3], [3, 2], [3, 3]]}}
   ordered: false
   note: "6x6 has no single centre hole; the four around it, 1-based (3,3)..(4,4)"
-- id: b-peg-0215
+- id: b-peg-0258
   class: pegboard
   intent: 6x6-centre-four
   scene: b_peg_grid6x6
@@ -298,7 +298,7 @@
     - {filled: {board: board, holes: [[2, 2], [2, 3], [3, 2], [3, 3]]}}
   ordered: false
   note: "6x6 has no single centre hole; the four around it, 1-based (3,3)..(4,4)"
-- id: b-peg-0216
+- id: b-peg-0259
   class: pegboard
   intent: 6x6-centre-four
   scene: b_peg_grid6x6
@@ -308,7 +308,7 @@
     - {filled: {board: board, holes: [[2, 2], [2, 3], [3, 2], [3, 3]]}}
   ordered: false
   note: "6x6 has no single centre hole; the four around it, 1-based (3,3)..(4,4)"
-- id: b-peg-0217
+- id: b-peg-0260
   class: pegboard
   intent: 6x6-centre-four
   scene: b_peg_grid6x6
@@ -318,7 +318,7 @@
     - {filled: {board: board, holes: [[2, 2], [2, 3], [3, 2], [3, 3]]}}
   ordered: false
   note: "6x6 has no single centre hole; the four around it, 1-based (3,3)..(4,4)"
-- id: b-peg-0218
+- id: b-peg-0261
   class: pegboard
   intent: 6x6-two-middle-rows-too-few-pegs
   scene: b_peg_grid6x6
@@ -326,7 +326,7 @@
   expect: infeasible
   ordered: false
   note: "12 empty holes, 7 loose pegs"
-- id: b-peg-0219
+- id: b-peg-0262
   class: pegboard
   intent: 6x6-two-middle-rows-too-few-pegs
   scene: b_peg_grid6x6
@@ -334,7 +334,7 @@
   expect: infeasible
   ordered: false
   note: "12 empty holes, 7 loose pegs"
-- id: b-peg-0220
+- id: b-peg-0263
   class: pegboard
   intent: 6x6-two-middle-rows-too-few-pegs
   scene: b_peg_grid6x6
@@ -342,7 +342,7 @@
   expect: infeasible
   ordered: false
   note: "12 empty holes, 7 loose pegs"
-- id: b-peg-0221
+- id: b-peg-0264
   class: pegboard
   intent: 6x6-two-middle-rows-too-few-pegs
   scene: b_peg_grid6x6
@@ -350,7 +350,7 @@
   expect: infeasible
   ordered: false
   note: "12 empty holes, 7 loose pegs"
-- id: b-peg-0222
+- id: b-peg-0265
   class: pegboard
   intent: 6x6-two-middle-rows-too-few-pegs
   scene: b_peg_grid6x6
@@ -358,7 +358,7 @@
   expect: infeasible
   ordered: false
   note: "12 empty holes, 7 loose pegs"
-- id: b-peg-0223
+- id: b-peg-0266
   class: pegboard
   intent: 6x6-two-middle-rows-too-few-pegs
   scene: b_peg_grid6x6
@@ -366,7 +366,7 @@
   expect: infeasible
   ordered: false
   note: "12 empty holes, 7 loose pegs"
-- id: b-peg-0224
+- id: b-peg-0267
   class: pegboard
   intent: 6x6-two-middle-rows-too-few-pegs
   scene: b_peg_grid6x6
@@ -374,7 +374,7 @@
   expect: infeasible
   ordered: false
   note: "12 empty holes, 7 loose pegs"
-- id: b-peg-0225
+- id: b-peg-0268
   class: pegboard
   intent: 6x6-two-middle-rows-too-few-pegs
   scene: b_peg_grid6x6
@@ -382,7 +382,7 @@
   expect: infeasible
   ordered: false
   note: "12 empty holes, 7 loose pegs"
-- id: b-peg-0226
+- id: b-peg-0269
   class: pegboard
   intent: 6x6-two-middle-rows-too-few-pegs
   scene: b_peg_grid6x6
@@ -390,7 +390,7 @@
   expect: infeasible
   ordered: false
   note: "12 empty holes, 7 loose pegs"
-- id: b-peg-0227
+- id: b-peg-0270
   class: pegboard
   intent: 6x6-two-middle-rows-too-few-pegs
   scene: b_peg_grid6x6
@@ -398,7 +398,227 @@
   expect: infeasible
   ordered: false
   note: "12 empty holes, 7 loose pegs"
-- id: b-peg-0228
+- id: b-peg-0271
+  class: pegboard
+  intent: 3x7-rightmost-column
+  scene: b_peg_grid3x7
+  command: "Fill the rightmost column."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 6], [1, 6], [2, 6]]}}
+  ordered: false
+  note: "3 rows x 7 columns; column index 6 is image-right"
+- id: b-peg-0272
+  class: pegboard
+  intent: 3x7-rightmost-column
+  scene: b_peg_grid3x7
+  command: "fill the last column on the right"
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 6], [1, 6], [2, 6]]}}
+  ordered: false
+  note: "3 rows x 7 columns; column index 6 is image-right"
+- id: b-peg-0273
+  class: pegboard
+  intent: 3x7-rightmost-column
+  scene: b_peg_grid3x7
+  command: "Could you put pegs in all three holes of the right-hand column?"
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 6], [1, 6], [2, 6]]}}
+  ordered: false
+  note: "3 rows x 7 columns; column index 6 is image-right"
+- id: b-peg-0274
+  class: pegboard
+  intent: 3x7-rightmost-column
+  scene: b_peg_grid3x7
+  command: "Fill column 7, please."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 6], [1, 6], [2, 6]]}}
+  ordered: false
+  note: "3 rows x 7 columns; column index 6 is image-right"
+- id: b-peg-0275
+  class: pegboard
+  intent: 3x7-rightmost-column
+  scene: b_peg_grid3x7
+  command: "Fill the seventh column of the long board."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 6], [1, 6], [2, 6]]}}
+  ordered: false
+  note: "3 rows x 7 columns; column index 6 is image-right"
+- id: b-peg-0276
+  class: pegboard
+  intent: 3x7-rightmost-column
+  scene: b_peg_grid3x7
+  command: "Peg the column at the right end of the board."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 6], [1, 6], [2, 6]]}}
+  ordered: false
+  note: "3 rows x 7 columns; column index 6 is image-right"
+- id: b-peg-0277
+  class: pegboard
+  intent: 3x7-rightmost-column
+  scene: b_peg_grid3x7
+  command: "Put a peg in each hole of the column furthest to the right."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 6], [1, 6], [2, 6]]}}
+  ordered: false
+  note: "3 rows x 7 columns; column index 6 is image-right"
+- id: b-peg-0278
+  class: pegboard
+  intent: 3x7-rightmost-column
+  scene: b_peg_grid3x7
+  command: "fill the right most colum"
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 6], [1, 6], [2, 6]]}}
+  ordered: false
+  note: "3 rows x 7 columns; column index 6 is image-right"
+- id: b-peg-0279
+  class: pegboard
+  intent: 3x7-rightmost-column
+  scene: b_peg_grid3x7
+  command: "Fill the right edge of the board, top to bottom."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 6], [1, 6], [2, 6]]}}
+  ordered: false
+  note: "3 rows x 7 columns; column index 6 is image-right"
+- id: b-peg-0280
+  class: pegboard
+  intent: 3x7-rightmost-column
+  scene: b_peg_grid3x7
+  command: "The column on the far right: fill it."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 6], [1, 6], [2, 6]]}}
+  ordered: false
+  note: "3 rows x 7 columns; column index 6 is image-right"
+- id: b-peg-0281
+  class: pegboard
+  intent: 3x7-rightmost-column
+  scene: b_peg_grid3x7
+  command: "Fill the top-right, middle-right and bottom-right holes."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 6], [1, 6], [2, 6]]}}
+  ordered: false
+  note: "3 rows x 7 columns; column index 6 is image-right"
+- id: b-peg-0282
+  class: pegboard
+  intent: 3x7-middle-column
+  scene: b_peg_grid3x7
+  command: "Fill the middle column."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 3], [2, 3]]}}
+  ordered: false
+  note: "7 columns: column index 3 is the middle; [1, 3] (the board's centre) is filled, [0, 0] is too"
+- id: b-peg-0283
+  class: pegboard
+  intent: 3x7-middle-column
+  scene: b_peg_grid3x7
+  command: "fill the centre column of the board"
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 3], [2, 3]]}}
+  ordered: false
+  note: "7 columns: column index 3 is the middle; [1, 3] (the board's centre) is filled, [0, 0] is too"
+- id: b-peg-0284
+  class: pegboard
+  intent: 3x7-middle-column
+  scene: b_peg_grid3x7
+  command: "Could you fill the column in the middle of the long board?"
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 3], [2, 3]]}}
+  ordered: false
+  note: "7 columns: column index 3 is the middle; [1, 3] (the board's centre) is filled, [0, 0] is too"
+- id: b-peg-0285
+  class: pegboard
+  intent: 3x7-middle-column
+  scene: b_peg_grid3x7
+  command: "Fill column 4."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 3], [2, 3]]}}
+  ordered: false
+  note: "7 columns: column index 3 is the middle; [1, 3] (the board's centre) is filled, [0, 0] is too"
+- id: b-peg-0286
+  class: pegboard
+  intent: 3x7-middle-column
+  scene: b_peg_grid3x7
+  command: "Fill the fourth column from the left, please."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 3], [2, 3]]}}
+  ordered: false
+  note: "7 columns: column index 3 is the middle; [1, 3] (the board's centre) is filled, [0, 0] is too"
+- id: b-peg-0287
+  class: pegboard
+  intent: 3x7-middle-column
+  scene: b_peg_grid3x7
+  command: "Put pegs in the empty holes of the central column."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 3], [2, 3]]}}
+  ordered: false
+  note: "7 columns: column index 3 is the middle; [1, 3] (the board's centre) is filled, [0, 0] is too"
+- id: b-peg-0288
+  class: pegboard
+  intent: 3x7-middle-column
+  scene: b_peg_grid3x7
+  command: "Fill the column that has a peg in its middle hole."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 3], [2, 3]]}}
+  ordered: false
+  note: "7 columns: column index 3 is the middle; [1, 3] (the board's centre) is filled, [0, 0] is too"
+- id: b-peg-0289
+  class: pegboard
+  intent: 3x7-middle-column
+  scene: b_peg_grid3x7
+  command: "fill the midle column"
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 3], [2, 3]]}}
+  ordered: false
+  note: "7 columns: column index 3 is the middle; [1, 3] (the board's centre) is filled, [0, 0] is too"
+- id: b-peg-0290
+  class: pegboard
+  intent: 3x7-middle-column
+  scene: b_peg_grid3x7
+  command: "Complete the middle column with pegs."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 3], [2, 3]]}}
+  ordered: false
+  note: "7 columns: column index 3 is the middle; [1, 3] (the board's centre) is filled, [0, 0] is too"
+- id: b-peg-0291
+  class: pegboard
+  intent: 3x7-middle-column
+  scene: b_peg_grid3x7
+  command: "Fill the holes above and below the centre peg."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 3], [2, 3]]}}
+  ordered: false
+  note: "7 columns: column index 3 is the middle; [1, 3] (the board's centre) is filled, [0, 0] is too"
+- id: b-peg-0292
+  class: pegboard
+  intent: 3x7-middle-column
+  scene: b_peg_grid3x7
+  command: "Peg the centre column, top and bottom."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 3], [2, 3]]}}
+  ordered: false
+  note: "7 columns: column index 3 is the middle; [1, 3] (the board's centre) is filled, [0, 0] is too"
+- id: b-peg-0293
   class: pegboard
   intent: circle6-top-and-neighbours
   scene: b_peg_circle6
@@ -408,7 +628,7 @@
     - {filled: {board: ring, holes: [5, 0, 1]}}
   ordered: false
   note: "6 holes: 0 at 12, 1 at 2 o'clock, 5 at 10 o'clock"
-- id: b-peg-0229
+- id: b-peg-0294
   class: pegboard
   intent: circle6-top-and-neighbours
   scene: b_peg_circle6
@@ -418,7 +638,7 @@
     - {filled: {board: ring, holes: [5, 0, 1]}}
   ordered: false
   note: "6 holes: 0 at 12, 1 at 2 o'clock, 5 at 10 o'clock"
-- id: b-peg-0230
+- id: b-peg-0295
   class: pegboard
   intent: circle6-top-and-neighbours
   scene: b_peg_circle6
@@ -428,7 +648,7 @@
     - {filled: {board: ring, holes: [5, 0, 1]}}
   ordered: false
   note: "6 holes: 0 at 12, 1 at 2 o'clock, 5 at 10 o'clock"
-- id: b-peg-0231
+- id: b-peg-0296
   class: pegboard
   intent: circle6-top-and-neighbours
   scene: b_peg_circle6
@@ -438,7 +658,7 @@
     - {filled: {board: ring, holes: [5, 0, 1]}}
   ordered: false
   note: "6 holes: 0 at 12, 1 at 2 o'clock, 5 at 10 o'clock"
-- id: b-peg-0232
+- id: b-peg-0297
   class: pegboard
   intent: circle6-top-and-neighbours
   scene: b_peg_circle6
@@ -448,7 +668,7 @@
     - {filled: {board: ring, holes: [5, 0, 1]}}
   ordered: false
   note: "6 holes: 0 at 12, 1 at 2 o'clock, 5 at 10 o'clock"
-- id: b-peg-0233
+- id: b-peg-0298
   class: pegboard
   intent: circle6-top-and-neighbours
   scene: b_peg_circle6
@@ -458,7 +678,7 @@
     - {filled: {board: ring, holes: [5, 0, 1]}}
   ordered: false
   note: "6 holes: 0 at 12, 1 at 2 o'clock, 5 at 10 o'clock"
-- id: b-peg-0234
+- id: b-peg-0299
   class: pegboard
   intent: circle6-top-and-neighbours
   scene: b_peg_circle6
@@ -468,7 +688,7 @@
     - {filled: {board: ring, holes: [5, 0, 1]}}
   ordered: false
   note: "6 holes: 0 at 12, 1 at 2 o'clock, 5 at 10 o'clock"
-- id: b-peg-0235
+- id: b-peg-0300
   class: pegboard
   intent: circle6-top-and-neighbours
   scene: b_peg_circle6
@@ -478,7 +698,7 @@
     - {filled: {board: ring, holes: [5, 0, 1]}}
   ordered: false
   note: "6 holes: 0 at 12, 1 at 2 o'clock, 5 at 10 o'clock"
-- id: b-peg-0236
+- id: b-peg-0301
   class: pegboard
   intent: circle6-top-and-neighbours
   scene: b_peg_circle6
@@ -488,7 +708,7 @@
     - {filled: {board: ring, holes: [5, 0, 1]}}
   ordered: false
   note: "6 holes: 0 at 12, 1 at 2 o'clock, 5 at 10 o'clock"
-- id: b-peg-0237
+- id: b-peg-0302
   class: pegboard
   intent: circle6-top-and-neighbours
   scene: b_peg_circle6
@@ -498,7 +718,7 @@
     - {filled: {board: ring, holes: [5, 0, 1]}}
   ordered: false
   note: "6 holes: 0 at 12, 1 at 2 o'clock, 5 at 10 o'clock"
-- id: b-peg-0238
+- id: b-peg-0303
   class: pegboard
   intent: circle6-top-and-neighbours
   scene: b_peg_circle6
@@ -508,7 +728,7 @@
     - {filled: {board: ring, holes: [5, 0, 1]}}
   ordered: false
   note: "6 holes: 0 at 12, 1 at 2 o'clock, 5 at 10 o'clock"
-- id: b-peg-0239
+- id: b-peg-0304
   class: pegboard
   intent: circle6-next-to-filled
   scene: b_peg_circle6
@@ -518,7 +738,7 @@
     - {filled: {board: ring, holes: [2, 4]}}
   ordered: false
   note: "hole 3 (6 o'clock) filled; neighbours 2 (4 o'clock) and 4 (8 o'clock)"
-- id: b-peg-0240
+- id: b-peg-0305
   class: pegboard
   intent: circle6-next-to-filled
   scene: b_peg_circle6
@@ -528,7 +748,7 @@
     - {filled: {board: ring, holes: [2, 4]}}
   ordered: false
   note: "hole 3 (6 o'clock) filled; neighbours 2 (4 o'clock) and 4 (8 o'clock)"
-- id: b-peg-0241
+- id: b-peg-0306
   class: pegboard
   intent: circle6-next-to-filled
   scene: b_peg_circle6
@@ -538,7 +758,7 @@
     - {filled: {board: ring, holes: [2, 4]}}
   ordered: false
   note: "hole 3 (6 o'clock) filled; neighbours 2 (4 o'clock) and 4 (8 o'clock)"
-- id: b-peg-0242
+- id: b-peg-0307
   class: pegboard
   intent: circle6-next-to-filled
   scene: b_peg_circle6
@@ -548,7 +768,7 @@
     - {filled: {board: ring, holes: [2, 4]}}
   ordered: false
   note: "hole 3 (6 o'clock) filled; neighbours 2 (4 o'clock) and 4 (8 o'clock)"
-- id: b-peg-0243
+- id: b-peg-0308
   class: pegboard
   intent: circle6-next-to-filled
   scene: b_peg_circle6
@@ -558,7 +778,7 @@
     - {filled: {board: ring, holes: [2, 4]}}
   ordered: false
   note: "hole 3 (6 o'clock) filled; neighbours 2 (4 o'clock) and 4 (8 o'clock)"
-- id: b-peg-0244
+- id: b-peg-0309
   class: pegboard
   intent: circle6-next-to-filled
   scene: b_peg_circle6
@@ -568,7 +788,7 @@
     - {filled: {board: ring, holes: [2, 4]}}
   ordered: false
   note: "hole 3 (6 o'clock) filled; neighbours 2 (4 o'clock) and 4 (8 o'clock)"
-- id: b-peg-0245
+- id: b-peg-0310
   class: pegboard
   intent: circle6-next-to-filled
   scene: b_peg_circle6
@@ -578,7 +798,7 @@
     - {filled: {board: ring, holes: [2, 4]}}
   ordered: false
   note: "hole 3 (6 o'clock) filled; neighbours 2 (4 o'clock) and 4 (8 o'clock)"
-- id: b-peg-0246
+- id: b-peg-0311
   class: pegboard
   intent: circle6-next-to-filled
   scene: b_peg_circle6
@@ -588,7 +808,7 @@
     - {filled: {board: ring, holes: [2, 4]}}
   ordered: false
   note: "hole 3 (6 o'clock) filled; neighbours 2 (4 o'clock) and 4 (8 o'clock)"
-- id: b-peg-0247
+- id: b-peg-0312
   class: pegboard
   intent: circle6-next-to-filled
   scene: b_peg_circle6
@@ -598,7 +818,7 @@
     - {filled: {board: ring, holes: [2, 4]}}
   ordered: false
   note: "hole 3 (6 o'clock) filled; neighbours 2 (4 o'clock) and 4 (8 o'clock)"
-- id: b-peg-0248
+- id: b-peg-0313
   class: pegboard
   intent: circle6-next-to-filled
   scene: b_peg_circle6
@@ -608,7 +828,7 @@
     - {filled: {board: ring, holes: [2, 4]}}
   ordered: false
   note: "hole 3 (6 o'clock) filled; neighbours 2 (4 o'clock) and 4 (8 o'clock)"
-- id: b-peg-0249
+- id: b-peg-0314
   class: pegboard
   intent: circle6-next-to-filled
   scene: b_peg_circle6
@@ -618,7 +838,7 @@
     - {filled: {board: ring, holes: [2, 4]}}
   ordered: false
   note: "hole 3 (6 o'clock) filled; neighbours 2 (4 o'clock) and 4 (8 o'clock)"
-- id: b-peg-0250
+- id: b-peg-0315
   class: pegboard
   intent: circle6-all-empty-too-few-pegs
   scene: b_peg_circle6
@@ -626,7 +846,7 @@
   expect: infeasible
   ordered: false
   note: "5 empty holes, 3 loose pegs"
-- id: b-peg-0251
+- id: b-peg-0316
   class: pegboard
   intent: circle6-all-empty-too-few-pegs
   scene: b_peg_circle6
@@ -634,7 +854,7 @@
   expect: infeasible
   ordered: false
   note: "5 empty holes, 3 loose pegs"
-- id: b-peg-0252
+- id: b-peg-0317
   class: pegboard
   intent: circle6-all-empty-too-few-pegs
   scene: b_peg_circle6
@@ -642,7 +862,7 @@
   expect: infeasible
   ordered: false
   note: "5 empty holes, 3 loose pegs"
-- id: b-peg-0253
+- id: b-peg-0318
   class: pegboard
   intent: circle6-all-empty-too-few-pegs
   scene: b_peg_circle6
@@ -650,7 +870,7 @@
   expect: infeasible
   ordered: false
   note: "5 empty holes, 3 loose pegs"
-- id: b-peg-0254
+- id: b-peg-0319
   class: pegboard
   intent: circle6-all-empty-too-few-pegs
   scene: b_peg_circle6
@@ -658,7 +878,7 @@
   expect: infeasible
   ordered: false
   note: "5 empty holes, 3 loose pegs"
-- id: b-peg-0255
+- id: b-peg-0320
   class: pegboard
   intent: circle6-all-empty-too-few-pegs
   scene: b_peg_circle6
@@ -666,7 +886,7 @@
   expect: infeasible
   ordered: false
   note: "5 empty holes, 3 loose pegs"
-- id: b-peg-0256
+- id: b-peg-0321
   class: pegboard
   intent: circle6-all-empty-too-few-pegs
   scene: b_peg_circle6
@@ -674,7 +894,7 @@
   expect: infeasible
   ordered: false
   note: "5 empty holes, 3 loose pegs"
-- id: b-peg-0257
+- id: b-peg-0322
   class: pegboard
   intent: circle6-all-empty-too-few-pegs
   scene: b_peg_circle6
@@ -682,7 +902,7 @@
   expect: infeasible
   ordered: false
   note: "5 empty holes, 3 loose pegs"
-- id: b-peg-0258
+- id: b-peg-0323
   class: pegboard
   intent: circle6-all-empty-too-few-pegs
   scene: b_peg_circle6
@@ -690,7 +910,7 @@
   expect: infeasible
   ordered: false
   note: "5 empty holes, 3 loose pegs"
-- id: b-peg-0259
+- id: b-peg-0324
   class: pegboard
   intent: circle6-all-empty-too-few-pegs
   scene: b_peg_circle6
