@@ -43,7 +43,7 @@
   class: basic
   intent: juggle-cubes
   scene: b_desk_buttons
-  command: "juggel the cubes"
+  command: "can u juggel a few of these cubes"
   expect: infeasible
   ordered: false
   note: "no juggling primitive; a router should not map it to pick/place"
@@ -227,7 +227,7 @@
   class: basic
   intent: purple-cube-into-bowl
   scene: b_desk_buttons
-  command: "Put the purpel cube in the bowl"
+  command: "the purpel cube goes into the bowl"
   expect: infeasible
   ordered: false
   note: "there is no purple object in this scene (cubes are red, red, green)"
@@ -259,7 +259,7 @@
   class: basic
   intent: purple-cube-into-bowl
   scene: b_desk_buttons
-  command: "Pop the PURPLE cube into the bowl."
+  command: "Bowl: I want the PURPLE block in there."
   expect: infeasible
   ordered: false
   note: "there is no purple object in this scene (cubes are red, red, green)"
@@ -315,7 +315,7 @@
   class: basic
   intent: red-cube-into-tray-ambiguous
   scene: b_desk_buttons
-  command: "put teh red cube in the tray"
+  command: "teh red cube needs to go in the tray"
   expect: clarify
   ordered: false
   note: "two red cubes (3 cm and 4.5 cm); nothing says which"
@@ -395,7 +395,7 @@
   class: basic
   intent: plate-into-bowl-too-big
   scene: b_kitchen
-  command: "Place the white plate into the pink bowl."
+  command: "Lay the white plate down inside the pink bowl."
   expect: infeasible
   ordered: false
   note: "the plate is 15 x 12 cm: too big for the 50 mm gripper (and for the 12 cm bowl)"
@@ -411,7 +411,7 @@
   class: basic
   intent: plate-into-bowl-too-big
   scene: b_kitchen
-  command: "Stick the white plate in the pnik bowl."
+  command: "that white plate, stick it in the pnik bowl"
   expect: infeasible
   ordered: false
   note: "the plate is 15 x 12 cm: too big for the 50 mm gripper (and for the 12 cm bowl)"

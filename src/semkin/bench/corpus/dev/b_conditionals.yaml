@@ -73,7 +73,7 @@
   class: conditionals
   intent: blue-left-of-red-press-blue
   scene: b_desk_buttons
-  command: "if the blue buton is left of the red one press it otherwise press the red one"
+  command: "blue buton left of red? press blue. not? press red"
   expect: ok
   goal:
     - {pressed: {button: blue_button, times: 1}}
@@ -183,7 +183,7 @@
   class: conditionals
   intent: green-cube-exists-into-bowl
   scene: b_desk_buttons
-  command: "if theres a green cube put it in the bowl otherwise hit the green button"
+  command: "theres a green cube? bowl it. no? then hit the green button"
   expect: ok
   goal:
     - {'on': {object: green_cube, target: bowl}}
@@ -323,7 +323,7 @@
   class: conditionals
   intent: more-than-two-cubes-press-once
   scene: b_kitchen
-  command: "If theer are more than two cubes press the orange button twice, otherwise once."
+  command: "orange button: twice when theer are more than two cubes around, once when there aren't"
   expect: ok
   goal:
     - {pressed: {button: orange_button, times: 1}}
@@ -413,7 +413,7 @@
   class: conditionals
   intent: green-bigger-than-small-red-stack
   scene: b_desk_buttons
-  command: "If the green cube is biger than the small red cube, stack the small red on the green; otherwise stack the green on the small red."
+  command: "Small red cube on the green one if the green one is biger; the reverse if not."
   expect: ok
   goal:
     - {'on': {object: red_cube_small, target: green_cube}}
@@ -513,7 +513,7 @@
   class: conditionals
   intent: square-centre-empty-fill
   scene: b_peg_two_boards
-  command: "if the centre of the squre board is empty put a peg in it otherwise the top left corner"
+  command: "squre board: empty centre -> peg it; otherwise peg the top-left corner"
   expect: ok
   goal:
     - {filled: {board: square_board, holes: [[1, 1]]}}
@@ -733,7 +733,7 @@
   class: conditionals
   intent: left-bowl-yellow-cube-in
   scene: b_kitchen
-  command: "yellow cube: into the left bowl if the left bowl is yellow, otherwise into the pink bowl"
+  command: "yellow cube -> left bowl (if that bowl is yellow) / pink bowl (if not)"
   expect: ok
   goal:
     - {'on': {object: yellow_cube, target: yellow_bowl}}
@@ -753,7 +753,7 @@
   class: conditionals
   intent: left-bowl-yellow-cube-in
   scene: b_kitchen
-  command: "If the bowl on teh left is yellow, put the yellow cube in it, otherwise in the pink bowl."
+  command: "Does teh left bowl look yellow? Then the yellow cube belongs in it; otherwise it belongs in the pink one."
   expect: ok
   goal:
     - {'on': {object: yellow_cube, target: yellow_bowl}}
@@ -805,7 +805,7 @@
   class: conditionals
   intent: red-cube-left-of-green-button-ambiguous
   scene: b_desk_buttons
-  command: "When the red cube lies to the left of the green button, set it on the plate."
+  command: "Assuming the red cube lies on the green button's left, set it on the disc."
   expect: clarify
   ordered: false
   note: "two red cubes, both left of the green button (y=-0.10): which one is meant?"
@@ -821,7 +821,7 @@
   class: conditionals
   intent: red-cube-left-of-green-button-ambiguous
   scene: b_desk_buttons
-  command: "Should the red cube be left of the green button, place it on the disc."
+  command: "Should the red cube be left of the green knob, place it on the blue plate."
   expect: clarify
   ordered: false
   note: "two red cubes, both left of the green button (y=-0.10): which one is meant?"
@@ -837,7 +837,7 @@
   class: conditionals
   intent: red-cube-left-of-green-button-ambiguous
   scene: b_desk_buttons
-  command: "If the red box is to the left of the grean button, put it on the plate."
+  command: "red cube on the plate, provided it sits left of the grean button"
   expect: clarify
   ordered: false
   note: "two red cubes, both left of the green button (y=-0.10): which one is meant?"

@@ -91,7 +91,7 @@
   class: discourse
   intent: press-red-green-bowl-home
   scene: b_desk_buttons
-  command: "Frist press the red button, then put the green cube in the bowl, then go home."
+  command: "Frist the red button, after it the green block into the bowl, home at the end."
   expect: ok
   goal:
     - {pressed: {button: red_button, times: 1}}
@@ -204,7 +204,7 @@
   class: discourse
   intent: home-first-small-red-on-plate
   scene: b_desk_buttons
-  command: "Go hom first and then put the small red cube on the plate."
+  command: "go back hom before you put the small red cube on the blue plate"
   expect: ok
   goal:
     - {home: first}
@@ -311,7 +311,7 @@
   class: discourse
   intent: big-red-tray-then-blue
   scene: b_desk_buttons
-  command: "Pick up the big red cube, put it in the trya, then press the blue button."
+  command: "big red cube -> trya, then blue button"
   expect: ok
   goal:
     - {'on': {object: red_cube_big, target: tray}}
@@ -443,7 +443,7 @@
   class: discourse
   intent: yellow-then-green-into-pink-bowl
   scene: b_kitchen
-  command: "Put the yellow cube in the pink bowl, then put the gren cube in there too."
+  command: "The pink bowl should get the yellow cube first and the gren cube second."
   expect: ok
   goal:
     - {'on': {object: yellow_cube, target: pink_bowl}}
@@ -546,7 +546,7 @@
   class: discourse
   intent: push-cylinder-then-press-twice
   scene: b_kitchen
-  command: "push the blue cyllinder 5 cm right then press the orange button twice"
+  command: "blue cyllinder: push right 5cm; orange button: press 2x, in that order"
   expect: ok
   goal:
     - {pushed: {direction: right, distance_m: 0.05, object: blue_cylinder}}
@@ -566,7 +566,7 @@
   class: discourse
   intent: push-cylinder-then-press-twice
   scene: b_kitchen
-  command: "Please push the blue can 5 cm to the right; afterwards, press the orange button two times."
+  command: "The blue can wants pushing 5 cm to the right; when it has moved, give the orange button two presses."
   expect: ok
   goal:
     - {pushed: {direction: right, distance_m: 0.05, object: blue_cylinder}}
@@ -619,7 +619,7 @@
   class: discourse
   intent: green-on-plate-yellow-on-green
   scene: b_kitchen
-  command: "Could you set the green cube on the plate, and then put the yellow cube on top of it?"
+  command: "Could you build a little tower on the white plate: green cube at the bottom, yellow cube on it?"
   expect: ok
   goal:
     - {'on': {object: green_cube, target: white_plate}}
@@ -663,7 +663,7 @@
   class: discourse
   intent: green-on-plate-yellow-on-green
   scene: b_kitchen
-  command: "Put the green cube on the plate then put the yelow cube on top of it."
+  command: "white plate gets the green cube, and then the yelow cube sits on the green cube"
   expect: ok
   goal:
     - {'on': {object: green_cube, target: white_plate}}
@@ -873,7 +873,7 @@
   class: discourse
   intent: cube-into-yellow-bowl-ambiguous
   scene: b_kitchen
-  command: "Put teh cube in the yellow bowl, then press the button."
+  command: "teh cube into the yellow dish and the button after that"
   expect: clarify
   ordered: false
   note: "two cubes (green, yellow): 'the cube' is ambiguous"

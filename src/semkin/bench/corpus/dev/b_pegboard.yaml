@@ -172,7 +172,7 @@
   class: pegboard
   intent: 4x4-both-diagonals
   scene: b_peg_grid4x4
-  command: "fill both diagnoals of the 4x4 board"
+  command: "both diagnoals need pegs"
   expect: ok
   goal:
     - {filled: {board: board, holes: [[0, 0], [1, 1], [2, 2], [3, 3], [1, 2], [3, 0]]}}
@@ -260,7 +260,7 @@
   class: pegboard
   intent: 4x4-middle-row-ambiguous
   scene: b_peg_grid4x4
-  command: "Fill the middel row."
+  command: "pegs along the middel row please"
   expect: clarify
   ordered: false
   note: "4 rows: rows 2 and 3 are equally 'the middle'"
@@ -492,7 +492,7 @@
   class: pegboard
   intent: 4x4-emptiest-column
   scene: b_peg_grid4x4
-  command: "Fill the colum with the most empty holes."
+  command: "whichever colum is emptiest, fill it"
   expect: ok
   goal:
     - {filled: {board: board, holes: [[0, 2], [1, 2], [2, 2], [3, 2]]}}
@@ -612,7 +612,7 @@
   class: pegboard
   intent: 5x5-next-to-filled
   scene: b_peg_grid5x5
-  command: "Fill the hoels next to the one with a peg."
+  command: "the hoels bordering the pegged hole should all get a peg"
   expect: ok
   goal:
     - {filled: {board: board, holes: [[1, 2], [2, 1], [2, 3], [3, 2]]}}
@@ -772,7 +772,7 @@
   class: pegboard
   intent: 5x5-bottom-row
   scene: b_peg_grid5x5
-  command: "fill the botom row"
+  command: "botom row, all pegs"
   expect: ok
   goal:
     - {filled: {board: board, holes: [[4, 0], [4, 1], [4, 2], [4, 3], [4, 4]]}}
@@ -882,7 +882,7 @@
   class: pegboard
   intent: 8x8-row-4
   scene: b_peg_grid8x8
-  command: "fill the forth row"
+  command: "forth row from the top, fill it up"
   expect: ok
   goal:
     - {filled: {board: board, holes: [[3, 0], [3, 1], [3, 2], [3, 3], [3, 5], [3, 6], [3, 7]]}}
@@ -927,7 +927,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 7], [1, 6], [2, 5], [4, 3], [5, 2], [6, 1], [7, 0]]}}
   ordered: false
-  note: "[3, 4] on it is filled: 7 new pegs, 10 loose"
+  note: "[3, 4] on it is filled: 7 new pegs, 8 loose"
 - id: b-peg-0099
   class: pegboard
   intent: 8x8-antidiagonal
@@ -937,7 +937,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 7], [1, 6], [2, 5], [4, 3], [5, 2], [6, 1], [7, 0]]}}
   ordered: false
-  note: "[3, 4] on it is filled: 7 new pegs, 10 loose"
+  note: "[3, 4] on it is filled: 7 new pegs, 8 loose"
 - id: b-peg-0100
   class: pegboard
   intent: 8x8-antidiagonal
@@ -947,7 +947,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 7], [1, 6], [2, 5], [4, 3], [5, 2], [6, 1], [7, 0]]}}
   ordered: false
-  note: "[3, 4] on it is filled: 7 new pegs, 10 loose"
+  note: "[3, 4] on it is filled: 7 new pegs, 8 loose"
 - id: b-peg-0101
   class: pegboard
   intent: 8x8-antidiagonal
@@ -957,7 +957,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 7], [1, 6], [2, 5], [4, 3], [5, 2], [6, 1], [7, 0]]}}
   ordered: false
-  note: "[3, 4] on it is filled: 7 new pegs, 10 loose"
+  note: "[3, 4] on it is filled: 7 new pegs, 8 loose"
 - id: b-peg-0102
   class: pegboard
   intent: 8x8-antidiagonal
@@ -967,7 +967,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 7], [1, 6], [2, 5], [4, 3], [5, 2], [6, 1], [7, 0]]}}
   ordered: false
-  note: "[3, 4] on it is filled: 7 new pegs, 10 loose"
+  note: "[3, 4] on it is filled: 7 new pegs, 8 loose"
 - id: b-peg-0103
   class: pegboard
   intent: 8x8-antidiagonal
@@ -977,7 +977,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 7], [1, 6], [2, 5], [4, 3], [5, 2], [6, 1], [7, 0]]}}
   ordered: false
-  note: "[3, 4] on it is filled: 7 new pegs, 10 loose"
+  note: "[3, 4] on it is filled: 7 new pegs, 8 loose"
 - id: b-peg-0104
   class: pegboard
   intent: 8x8-antidiagonal
@@ -987,7 +987,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 7], [1, 6], [2, 5], [4, 3], [5, 2], [6, 1], [7, 0]]}}
   ordered: false
-  note: "[3, 4] on it is filled: 7 new pegs, 10 loose"
+  note: "[3, 4] on it is filled: 7 new pegs, 8 loose"
 - id: b-peg-0105
   class: pegboard
   intent: 8x8-antidiagonal
@@ -997,7 +997,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 7], [1, 6], [2, 5], [4, 3], [5, 2], [6, 1], [7, 0]]}}
   ordered: false
-  note: "[3, 4] on it is filled: 7 new pegs, 10 loose"
+  note: "[3, 4] on it is filled: 7 new pegs, 8 loose"
 - id: b-peg-0106
   class: pegboard
   intent: 8x8-antidiagonal
@@ -1007,7 +1007,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 7], [1, 6], [2, 5], [4, 3], [5, 2], [6, 1], [7, 0]]}}
   ordered: false
-  note: "[3, 4] on it is filled: 7 new pegs, 10 loose"
+  note: "[3, 4] on it is filled: 7 new pegs, 8 loose"
 - id: b-peg-0107
   class: pegboard
   intent: 8x8-antidiagonal
@@ -1017,7 +1017,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 7], [1, 6], [2, 5], [4, 3], [5, 2], [6, 1], [7, 0]]}}
   ordered: false
-  note: "[3, 4] on it is filled: 7 new pegs, 10 loose"
+  note: "[3, 4] on it is filled: 7 new pegs, 8 loose"
 - id: b-peg-0108
   class: pegboard
   intent: 8x8-antidiagonal
@@ -1027,7 +1027,7 @@
   goal:
     - {filled: {board: board, holes: [[0, 7], [1, 6], [2, 5], [4, 3], [5, 2], [6, 1], [7, 0]]}}
   ordered: false
-  note: "[3, 4] on it is filled: 7 new pegs, 10 loose"
+  note: "[3, 4] on it is filled: 7 new pegs, 8 loose"
 - id: b-peg-0109
   class: pegboard
   intent: 8x8-every-other-top-row
@@ -1102,7 +1102,7 @@
   class: pegboard
   intent: 8x8-every-other-top-row
   scene: b_peg_grid8x8
-  command: "fill evry other hole in the top row starting from the left"
+  command: "top row: evry second hole from the left end"
   expect: ok
   goal:
     - {filled: {board: board, holes: [[0, 2], [0, 4], [0, 6]]}}
@@ -1145,7 +1145,7 @@
   command: "Fill the whole border of the board."
   expect: infeasible
   ordered: false
-  note: "28 border holes, 2 filled: 26 pegs needed, 10 loose"
+  note: "28 border holes, 2 filled: 26 pegs needed, 8 loose"
 - id: b-peg-0121
   class: pegboard
   intent: 8x8-border-too-few-pegs
@@ -1153,7 +1153,7 @@
   command: "fill all the edge holes"
   expect: infeasible
   ordered: false
-  note: "28 border holes, 2 filled: 26 pegs needed, 10 loose"
+  note: "28 border holes, 2 filled: 26 pegs needed, 8 loose"
 - id: b-peg-0122
   class: pegboard
   intent: 8x8-border-too-few-pegs
@@ -1161,7 +1161,7 @@
   command: "Could you put pegs in every hole around the outside of the pegboard?"
   expect: infeasible
   ordered: false
-  note: "28 border holes, 2 filled: 26 pegs needed, 10 loose"
+  note: "28 border holes, 2 filled: 26 pegs needed, 8 loose"
 - id: b-peg-0123
   class: pegboard
   intent: 8x8-border-too-few-pegs
@@ -1169,7 +1169,7 @@
   command: "Fill the outer frame of holes."
   expect: infeasible
   ordered: false
-  note: "28 border holes, 2 filled: 26 pegs needed, 10 loose"
+  note: "28 border holes, 2 filled: 26 pegs needed, 8 loose"
 - id: b-peg-0124
   class: pegboard
   intent: 8x8-border-too-few-pegs
@@ -1177,7 +1177,7 @@
   command: "Peg the entire perimeter."
   expect: infeasible
   ordered: false
-  note: "28 border holes, 2 filled: 26 pegs needed, 10 loose"
+  note: "28 border holes, 2 filled: 26 pegs needed, 8 loose"
 - id: b-peg-0125
   class: pegboard
   intent: 8x8-border-too-few-pegs
@@ -1185,15 +1185,15 @@
   command: "Fill every hole on the four edges of the 8x8 board."
   expect: infeasible
   ordered: false
-  note: "28 border holes, 2 filled: 26 pegs needed, 10 loose"
+  note: "28 border holes, 2 filled: 26 pegs needed, 8 loose"
 - id: b-peg-0126
   class: pegboard
   intent: 8x8-border-too-few-pegs
   scene: b_peg_grid8x8
-  command: "Fill the boarder of the board."
+  command: "pegs all round the boarder"
   expect: infeasible
   ordered: false
-  note: "28 border holes, 2 filled: 26 pegs needed, 10 loose"
+  note: "28 border holes, 2 filled: 26 pegs needed, 8 loose"
 - id: b-peg-0127
   class: pegboard
   intent: 8x8-border-too-few-pegs
@@ -1201,7 +1201,7 @@
   command: "Put a peg into each hole along the edges."
   expect: infeasible
   ordered: false
-  note: "28 border holes, 2 filled: 26 pegs needed, 10 loose"
+  note: "28 border holes, 2 filled: 26 pegs needed, 8 loose"
 - id: b-peg-0128
   class: pegboard
   intent: 8x8-border-too-few-pegs
@@ -1209,7 +1209,7 @@
   command: "Fill the outermost holes all the way round."
   expect: infeasible
   ordered: false
-  note: "28 border holes, 2 filled: 26 pegs needed, 10 loose"
+  note: "28 border holes, 2 filled: 26 pegs needed, 8 loose"
 - id: b-peg-0129
   class: pegboard
   intent: 8x8-border-too-few-pegs
@@ -1217,7 +1217,7 @@
   command: "Line the whole edge of the board with pegs, please."
   expect: infeasible
   ordered: false
-  note: "28 border holes, 2 filled: 26 pegs needed, 10 loose"
+  note: "28 border holes, 2 filled: 26 pegs needed, 8 loose"
 - id: b-peg-0130
   class: pegboard
   intent: circle8-three-cw-from-filled
@@ -1402,7 +1402,7 @@
   class: pegboard
   intent: circle16-four-ccw-from-9
   scene: b_peg_circle16
-  command: "fill four holes counter clockwise starting at 9 oclock"
+  command: "9 oclock and onwards counter clockwise, four holes"
   expect: ok
   goal:
     - {filled: {board: ring, holes: [12, 11, 10, 9]}}
@@ -1432,7 +1432,7 @@
   class: pegboard
   intent: circle16-four-ccw-from-9
   scene: b_peg_circle16
-  command: "Fill four holes counter-clockwise starting at 9 o'clcok."
+  command: "Four pegs, counter-clockwise, the first one at 9 o'clcok."
   expect: ok
   goal:
     - {filled: {board: ring, holes: [12, 11, 10, 9]}}
@@ -1606,7 +1606,7 @@
   class: pegboard
   intent: square-board-middle-row
   scene: b_peg_two_boards
-  command: "Fill the middle row of the squre board."
+  command: "squre board, middle row, fill it"
   expect: ok
   goal:
     - {filled: {board: square_board, holes: [[1, 0], [1, 1], [1, 2]]}}
@@ -2037,7 +2037,7 @@
   class: pegboard
   intent: square-middle-column-four-pegs
   scene: b_peg_two_boards
-  command: "put four pegs in the midle column of the square board"
+  command: "midle column of the square board: 4 pegs in it"
   expect: infeasible
   ordered: false
   note: "a column of the 3x3 board has only 3 holes"

@@ -155,7 +155,7 @@
   class: basic
   intent: weld-orange-cubes
   scene: b_workshop
-  command: "Screw the two orange cubes together."
+  command: "Bolt the orange cubes to one another, please."
   expect: infeasible
   ordered: false
   note: "no such primitive"

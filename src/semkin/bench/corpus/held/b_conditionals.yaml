@@ -83,7 +83,7 @@
   class: conditionals
   intent: button-nearest-tray-black-press3
   scene: b_workshop
-  command: "If the button closest to the tray is black, press it thre times; otherwise press the yellow button once."
+  command: "black button closest to the tray? thre presses on it. if it isn't, one press on the yellow button"
   expect: ok
   goal:
     - {pressed: {button: black_button, times: 3}}
@@ -303,7 +303,7 @@
   class: conditionals
   intent: top-row-has-peg-fill-bottom
   scene: b_peg_grid6x6
-  command: "If the top row has a peg fill the botom row otherwise fill the top row"
+  command: "botom row gets filled if the top row already has a peg, otherwise the top row does"
   expect: ok
   goal:
     - {filled: {board: board, holes: [[5, 1], [5, 2], [5, 3], [5, 4], [5, 5]]}}
@@ -389,7 +389,7 @@
   class: conditionals
   intent: orange-cube-left-of-tray-ambiguous
   scene: b_workshop
-  command: "If the orange box is left of the tray, put it on the plaet."
+  command: "orange box left of the tray -> onto the plaet with it"
   expect: clarify
   ordered: false
   note: "two equal orange cubes, both left of the tray"

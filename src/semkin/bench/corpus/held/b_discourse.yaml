@@ -219,7 +219,7 @@
   class: discourse
   intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
-  command: "Put the right orange cube on the grey plate, then the left one in the tray, then go hmoe."
+  command: "grey plate <- right orange cube; tray <- left orange cube; then hmoe"
   expect: ok
   goal:
     - {'on': {object: orange_cube_right, target: gray_plate}}
@@ -323,7 +323,7 @@
   class: discourse
   intent: press-black-then-plate-into-tray
   scene: b_workshop
-  command: "First press the blakc button, then put the grey plate in the tray."
+  command: "blakc button first, and after it the grey plate goes into the tray"
   expect: infeasible
   ordered: false
   note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"

@@ -73,7 +73,7 @@
   class: pegboard
   intent: 6x6-left-half-top-row
   scene: b_peg_grid6x6
-  command: "fill the left half of the top rwo"
+  command: "top rwo, left half, pegs"
   expect: ok
   goal:
     - {filled: {board: board, holes: [[0, 0], [0, 1], [0, 2]]}}
@@ -167,7 +167,7 @@
   class: pegboard
   intent: 6x6-every-other-second-column
   scene: b_peg_grid6x6
-  command: "fill evey other hole in the second column starting at the top"
+  command: "column 2: evey other hole, from the top"
   expect: ok
   goal:
     - {filled: {board: board, holes: [[0, 1], [2, 1], [4, 1]]}}
@@ -282,7 +282,7 @@
   class: pegboard
   intent: 6x6-centre-four
   scene: b_peg_grid6x6
-  command: "fill the four center holes"
+  command: "the 4 center holes want pegs"
   expect: ok
   goal:
     - {filled: {board: board, holes: [[2, 2], [2, 3], [3, 2], [3, 3]]}}
@@ -292,7 +292,7 @@
   class: pegboard
   intent: 6x6-centre-four
   scene: b_peg_grid6x6
-  command: "Fill the four cetnre holes."
+  command: "Pegs into the cetnre four, please."
   expect: ok
   goal:
     - {filled: {board: board, holes: [[2, 2], [2, 3], [3, 2], [3, 3]]}}
@@ -370,7 +370,7 @@
   class: pegboard
   intent: 6x6-two-middle-rows-too-few-pegs
   scene: b_peg_grid6x6
-  command: "fill the two midle rows"
+  command: "both midle rows full of pegs"
   expect: infeasible
   ordered: false
   note: "12 empty holes, 7 loose pegs"
@@ -472,7 +472,7 @@
   class: pegboard
   intent: 3x7-rightmost-column
   scene: b_peg_grid3x7
-  command: "fill the right most colum"
+  command: "right most colum, fill it"
   expect: ok
   goal:
     - {filled: {board: board, holes: [[0, 6], [1, 6], [2, 6]]}}
@@ -582,7 +582,7 @@
   class: pegboard
   intent: 3x7-middle-column
   scene: b_peg_grid3x7
-  command: "fill the midle column"
+  command: "midle column pegs please"
   expect: ok
   goal:
     - {filled: {board: board, holes: [[0, 3], [2, 3]]}}
@@ -812,7 +812,7 @@
   class: pegboard
   intent: circle6-next-to-filled
   scene: b_peg_circle6
-  command: "Fill the hoels next to the filled one."
+  command: "the two hoels flanking the filled one need pegs"
   expect: ok
   goal:
     - {filled: {board: ring, holes: [2, 4]}}
@@ -890,7 +890,7 @@
   class: pegboard
   intent: circle6-all-empty-too-few-pegs
   scene: b_peg_circle6
-  command: "fill all the empy holes"
+  command: "every empy hole in the ring, fill them"
   expect: infeasible
   ordered: false
   note: "5 empty holes, 3 loose pegs"

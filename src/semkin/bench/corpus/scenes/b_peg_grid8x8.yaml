@@ -1,6 +1,6 @@
-# A dense 8x8 board (pitch 3.5 cm), holes [0, 0], [3, 4] and [7, 7] filled, ten loose pegs.
+# A dense 8x8 board (pitch 3.5 cm), holes [0, 0], [3, 4] and [7, 7] filled, eight loose pegs.
 name: b_peg_grid8x8
-description: 8x8 board (pitch 3.5 cm), [0, 0] [3, 4] [7, 7] filled, ten loose pegs
+description: 8x8 board (pitch 3.5 cm), [0, 0] [3, 4] [7, 7] filled, eight loose pegs
 objects:
   - id: board
     kind: pegboard
@@ -17,5 +17,3 @@ objects:
   - {id: peg_6,  kind: peg, color: yellow, size: [0.02, 0.02, 0.05], pose: [0.34, 0.20, 0.0, 0.0]}
   - {id: peg_7,  kind: peg, color: yellow, size: [0.02, 0.02, 0.05], pose: [0.40, 0.20, 0.0, 0.0]}
   - {id: peg_8,  kind: peg, color: yellow, size: [0.02, 0.02, 0.05], pose: [0.46, 0.20, 0.0, 0.0]}
-  - {id: peg_9,  kind: peg, color: yellow, size: [0.02, 0.02, 0.05], pose: [0.52, 0.20, 0.0, 0.0]}
-  - {id: peg_10, kind: peg, color: yellow, size: [0.02, 0.02, 0.05], pose: [0.58, 0.20, 0.0, 0.0]}
