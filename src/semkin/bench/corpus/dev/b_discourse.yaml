@@ -1,4 +1,4 @@
-# Author b, class discourse, split dev: 87 entries.
+# Author b, class discourse, split dev: 98 entries.
 - id: b-disc-0001
   class: discourse
   intent: press-red-green-bowl-home
@@ -815,13 +815,145 @@
   note: "8 holes: 3 o'clock = hole 2, 9 o'clock = hole 6"
 - id: b-disc-0078
   class: discourse
+  intent: small-red-and-green-into-bowl-them-then-home
+  scene: b_desk_buttons
+  command: "Pick up the small red cube and the green cube and put them both in the bowl. Afterwards go home."
+  expect: ok
+  goal:
+    - {'on': {object: red_cube_small, target: bowl}}
+    - {'on': {object: green_cube, target: bowl}}
+    - {home: last}
+  ordered: false
+  note: "'them' = the two cubes; the order between the cubes is free, home is last"
+- id: b-disc-0079
+  class: discourse
+  intent: small-red-and-green-into-bowl-them-then-home
+  scene: b_desk_buttons
+  command: "take the little red block and the green block, drop them in the white bowl, then return home"
+  expect: ok
+  goal:
+    - {'on': {object: red_cube_small, target: bowl}}
+    - {'on': {object: green_cube, target: bowl}}
+    - {home: last}
+  ordered: false
+  note: "'them' = the two cubes; the order between the cubes is free, home is last"
+- id: b-disc-0080
+  class: discourse
+  intent: small-red-and-green-into-bowl-them-then-home
+  scene: b_desk_buttons
+  command: "The small red cube and the green cube: put them into the bowl. When you're done with them, go home."
+  expect: ok
+  goal:
+    - {'on': {object: red_cube_small, target: bowl}}
+    - {'on': {object: green_cube, target: bowl}}
+    - {home: last}
+  ordered: false
+  note: "'them' = the two cubes; the order between the cubes is free, home is last"
+- id: b-disc-0081
+  class: discourse
+  intent: small-red-and-green-into-bowl-them-then-home
+  scene: b_desk_buttons
+  command: "Could you gather the green cube and the smaller red cube, place them in the bowl, and then head back home?"
+  expect: ok
+  goal:
+    - {'on': {object: red_cube_small, target: bowl}}
+    - {'on': {object: green_cube, target: bowl}}
+    - {home: last}
+  ordered: false
+  note: "'them' = the two cubes; the order between the cubes is free, home is last"
+- id: b-disc-0082
+  class: discourse
+  intent: small-red-and-green-into-bowl-them-then-home
+  scene: b_desk_buttons
+  command: "Green cube and small red cube -> bowl. Then home."
+  expect: ok
+  goal:
+    - {'on': {object: red_cube_small, target: bowl}}
+    - {'on': {object: green_cube, target: bowl}}
+    - {home: last}
+  ordered: false
+  note: "'them' = the two cubes; the order between the cubes is free, home is last"
+- id: b-disc-0083
+  class: discourse
+  intent: small-red-and-green-into-bowl-them-then-home
+  scene: b_desk_buttons
+  command: "I'd like the small red cube and the green one in the white dish; after they're both in, go back to the home position."
+  expect: ok
+  goal:
+    - {'on': {object: red_cube_small, target: bowl}}
+    - {'on': {object: green_cube, target: bowl}}
+    - {home: last}
+  ordered: false
+  note: "'them' = the two cubes; the order between the cubes is free, home is last"
+- id: b-disc-0084
+  class: discourse
+  intent: small-red-and-green-into-bowl-them-then-home
+  scene: b_desk_buttons
+  command: "Put those two, the green cube and the tiny red one, into the bowl, and finish at home."
+  expect: ok
+  goal:
+    - {'on': {object: red_cube_small, target: bowl}}
+    - {'on': {object: green_cube, target: bowl}}
+    - {home: last}
+  ordered: false
+  note: "'them' = the two cubes; the order between the cubes is free, home is last"
+- id: b-disc-0085
+  class: discourse
+  intent: small-red-and-green-into-bowl-them-then-home
+  scene: b_desk_buttons
+  command: "Move the small red cube and the green cube into the bowl and then go hone."
+  expect: ok
+  goal:
+    - {'on': {object: red_cube_small, target: bowl}}
+    - {'on': {object: green_cube, target: bowl}}
+    - {home: last}
+  ordered: false
+  note: "'them' = the two cubes; the order between the cubes is free, home is last"
+- id: b-disc-0086
+  class: discourse
+  intent: small-red-and-green-into-bowl-them-then-home
+  scene: b_desk_buttons
+  command: "First get the small red and the green cubes into the bowl (any order), then go home."
+  expect: ok
+  goal:
+    - {'on': {object: red_cube_small, target: bowl}}
+    - {'on': {object: green_cube, target: bowl}}
+    - {home: last}
+  ordered: false
+  note: "'them' = the two cubes; the order between the cubes is free, home is last"
+- id: b-disc-0087
+  class: discourse
+  intent: small-red-and-green-into-bowl-them-then-home
+  scene: b_desk_buttons
+  command: "Both of them, the green block and the small red block, go in the bowl; home afterwards, please."
+  expect: ok
+  goal:
+    - {'on': {object: red_cube_small, target: bowl}}
+    - {'on': {object: green_cube, target: bowl}}
+    - {home: last}
+  ordered: false
+  note: "'them' = the two cubes; the order between the cubes is free, home is last"
+- id: b-disc-0088
+  class: discourse
+  intent: small-red-and-green-into-bowl-them-then-home
+  scene: b_desk_buttons
+  command: "Put the small red cube in the bowl, and the green cube too; once both are there, return home."
+  expect: ok
+  goal:
+    - {'on': {object: red_cube_small, target: bowl}}
+    - {'on': {object: green_cube, target: bowl}}
+    - {home: last}
+  ordered: false
+  note: "'them' = the two cubes; the order between the cubes is free, home is last"
+- id: b-disc-0089
+  class: discourse
   intent: cube-into-yellow-bowl-ambiguous
   scene: b_kitchen
   command: "Put the cube in the yellow bowl, then press the button."
   expect: clarify
   ordered: false
   note: "two cubes (green, yellow): 'the cube' is ambiguous"
-- id: b-disc-0079
+- id: b-disc-0090
   class: discourse
   intent: cube-into-yellow-bowl-ambiguous
   scene: b_kitchen
@@ -829,7 +961,7 @@
   expect: clarify
   ordered: false
   note: "two cubes (green, yellow): 'the cube' is ambiguous"
-- id: b-disc-0080
+- id: b-disc-0091
   class: discourse
   intent: cube-into-yellow-bowl-ambiguous
   scene: b_kitchen
@@ -837,7 +969,7 @@
   expect: clarify
   ordered: false
   note: "two cubes (green, yellow): 'the cube' is ambiguous"
-- id: b-disc-0081
+- id: b-disc-0092
   class: discourse
   intent: cube-into-yellow-bowl-ambiguous
   scene: b_kitchen
@@ -845,7 +977,7 @@
   expect: clarify
   ordered: false
   note: "two cubes (green, yellow): 'the cube' is ambiguous"
-- id: b-disc-0082
+- id: b-disc-0093
   class: discourse
   intent: cube-into-yellow-bowl-ambiguous
   scene: b_kitchen
@@ -853,7 +985,7 @@
   expect: clarify
   ordered: false
   note: "two cubes (green, yellow): 'the cube' is ambiguous"
-- id: b-disc-0083
+- id: b-disc-0094
   class: discourse
   intent: cube-into-yellow-bowl-ambiguous
   scene: b_kitchen
@@ -861,7 +993,7 @@
   expect: clarify
   ordered: false
   note: "two cubes (green, yellow): 'the cube' is ambiguous"
-- id: b-disc-0084
+- id: b-disc-0095
   class: discourse
   intent: cube-into-yellow-bowl-ambiguous
   scene: b_kitchen
@@ -869,7 +1001,7 @@
   expect: clarify
   ordered: false
   note: "two cubes (green, yellow): 'the cube' is ambiguous"
-- id: b-disc-0085
+- id: b-disc-0096
   class: discourse
   intent: cube-into-yellow-bowl-ambiguous
   scene: b_kitchen
@@ -877,7 +1009,7 @@
   expect: clarify
   ordered: false
   note: "two cubes (green, yellow): 'the cube' is ambiguous"
-- id: b-disc-0086
+- id: b-disc-0097
   class: discourse
   intent: cube-into-yellow-bowl-ambiguous
   scene: b_kitchen
@@ -885,7 +1017,7 @@
   expect: clarify
   ordered: false
   note: "two cubes (green, yellow): 'the cube' is ambiguous"
-- id: b-disc-0087
+- id: b-disc-0098
   class: discourse
   intent: cube-into-yellow-bowl-ambiguous
   scene: b_kitchen

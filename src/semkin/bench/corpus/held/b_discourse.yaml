@@ -1,5 +1,5 @@
-# Author b, class discourse, split held: 32 entries.
-- id: b-disc-0088
+# Author b, class discourse, split held: 43 entries.
+- id: b-disc-0099
   class: discourse
   intent: home-yellow-cyan-tray-home
   scene: b_workshop
@@ -11,7 +11,7 @@
     - {'on': {object: cyan_cube, target: brown_tray}}
     - {home: last}
   ordered: true
-- id: b-disc-0089
+- id: b-disc-0100
   class: discourse
   intent: home-yellow-cyan-tray-home
   scene: b_workshop
@@ -23,7 +23,7 @@
     - {'on': {object: cyan_cube, target: brown_tray}}
     - {home: last}
   ordered: true
-- id: b-disc-0090
+- id: b-disc-0101
   class: discourse
   intent: home-yellow-cyan-tray-home
   scene: b_workshop
@@ -35,7 +35,7 @@
     - {'on': {object: cyan_cube, target: brown_tray}}
     - {home: last}
   ordered: true
-- id: b-disc-0091
+- id: b-disc-0102
   class: discourse
   intent: home-yellow-cyan-tray-home
   scene: b_workshop
@@ -47,7 +47,7 @@
     - {'on': {object: cyan_cube, target: brown_tray}}
     - {home: last}
   ordered: true
-- id: b-disc-0092
+- id: b-disc-0103
   class: discourse
   intent: home-yellow-cyan-tray-home
   scene: b_workshop
@@ -59,7 +59,7 @@
     - {'on': {object: cyan_cube, target: brown_tray}}
     - {home: last}
   ordered: true
-- id: b-disc-0093
+- id: b-disc-0104
   class: discourse
   intent: home-yellow-cyan-tray-home
   scene: b_workshop
@@ -71,7 +71,7 @@
     - {'on': {object: cyan_cube, target: brown_tray}}
     - {home: last}
   ordered: true
-- id: b-disc-0094
+- id: b-disc-0105
   class: discourse
   intent: home-yellow-cyan-tray-home
   scene: b_workshop
@@ -83,7 +83,7 @@
     - {'on': {object: cyan_cube, target: brown_tray}}
     - {home: last}
   ordered: true
-- id: b-disc-0095
+- id: b-disc-0106
   class: discourse
   intent: home-yellow-cyan-tray-home
   scene: b_workshop
@@ -95,7 +95,7 @@
     - {'on': {object: cyan_cube, target: brown_tray}}
     - {home: last}
   ordered: true
-- id: b-disc-0096
+- id: b-disc-0107
   class: discourse
   intent: home-yellow-cyan-tray-home
   scene: b_workshop
@@ -107,7 +107,7 @@
     - {'on': {object: cyan_cube, target: brown_tray}}
     - {home: last}
   ordered: true
-- id: b-disc-0097
+- id: b-disc-0108
   class: discourse
   intent: home-yellow-cyan-tray-home
   scene: b_workshop
@@ -119,7 +119,7 @@
     - {'on': {object: cyan_cube, target: brown_tray}}
     - {home: last}
   ordered: true
-- id: b-disc-0098
+- id: b-disc-0109
   class: discourse
   intent: home-yellow-cyan-tray-home
   scene: b_workshop
@@ -131,7 +131,7 @@
     - {'on': {object: cyan_cube, target: brown_tray}}
     - {home: last}
   ordered: true
-- id: b-disc-0099
+- id: b-disc-0110
   class: discourse
   intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
@@ -143,7 +143,7 @@
     - {home: last}
   ordered: true
   note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
-- id: b-disc-0100
+- id: b-disc-0111
   class: discourse
   intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
@@ -155,7 +155,7 @@
     - {home: last}
   ordered: true
   note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
-- id: b-disc-0101
+- id: b-disc-0112
   class: discourse
   intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
@@ -167,7 +167,7 @@
     - {home: last}
   ordered: true
   note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
-- id: b-disc-0102
+- id: b-disc-0113
   class: discourse
   intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
@@ -179,7 +179,7 @@
     - {home: last}
   ordered: true
   note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
-- id: b-disc-0103
+- id: b-disc-0114
   class: discourse
   intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
@@ -191,7 +191,7 @@
     - {home: last}
   ordered: true
   note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
-- id: b-disc-0104
+- id: b-disc-0115
   class: discourse
   intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
@@ -203,7 +203,7 @@
     - {home: last}
   ordered: true
   note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
-- id: b-disc-0105
+- id: b-disc-0116
   class: discourse
   intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
@@ -215,7 +215,7 @@
     - {home: last}
   ordered: true
   note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
-- id: b-disc-0106
+- id: b-disc-0117
   class: discourse
   intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
@@ -227,7 +227,7 @@
     - {home: last}
   ordered: true
   note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
-- id: b-disc-0107
+- id: b-disc-0118
   class: discourse
   intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
@@ -239,7 +239,7 @@
     - {home: last}
   ordered: true
   note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
-- id: b-disc-0108
+- id: b-disc-0119
   class: discourse
   intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
@@ -251,7 +251,7 @@
     - {home: last}
   ordered: true
   note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
-- id: b-disc-0109
+- id: b-disc-0120
   class: discourse
   intent: right-orange-plate-left-orange-tray-home
   scene: b_workshop
@@ -263,7 +263,117 @@
     - {home: last}
   ordered: true
   note: "twins by place: orange_cube_left y=0.26, orange_cube_right y=-0.06"
-- id: b-disc-0110
+- id: b-disc-0121
+  class: discourse
+  intent: corner-then-below-it-then-below-that
+  scene: b_peg_grid6x6
+  command: "First fill the top-left corner. After that, fill the hole right below it. Then the one below that."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [1, 0], [2, 0]]}}
+  ordered: true
+  note: "board yaw 0.15 rad; 'it' / 'that one' chain down column 0"
+- id: b-disc-0122
+  class: discourse
+  intent: corner-then-below-it-then-below-that
+  scene: b_peg_grid6x6
+  command: "put a peg in the top left corner, then in the hole under it, then in the hole under that one"
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [1, 0], [2, 0]]}}
+  ordered: true
+  note: "board yaw 0.15 rad; 'it' / 'that one' chain down column 0"
+- id: b-disc-0123
+  class: discourse
+  intent: corner-then-below-it-then-below-that
+  scene: b_peg_grid6x6
+  command: "Start with the upper-left corner hole. Next, the hole just beneath it. Finally, the hole beneath that."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [1, 0], [2, 0]]}}
+  ordered: true
+  note: "board yaw 0.15 rad; 'it' / 'that one' chain down column 0"
+- id: b-disc-0124
+  class: discourse
+  intent: corner-then-below-it-then-below-that
+  scene: b_peg_grid6x6
+  command: "Could you peg the top-left corner first, then the hole directly below it, and then the next one down?"
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [1, 0], [2, 0]]}}
+  ordered: true
+  note: "board yaw 0.15 rad; 'it' / 'that one' chain down column 0"
+- id: b-disc-0125
+  class: discourse
+  intent: corner-then-below-it-then-below-that
+  scene: b_peg_grid6x6
+  command: "Top-left corner first; then the one under it; then the one under that."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [1, 0], [2, 0]]}}
+  ordered: true
+  note: "board yaw 0.15 rad; 'it' / 'that one' chain down column 0"
+- id: b-disc-0126
+  class: discourse
+  intent: corner-then-below-it-then-below-that
+  scene: b_peg_grid6x6
+  command: "Fill the hole in the top-left corner. Once it has a peg, fill the hole below it, and after that the hole below that one."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [1, 0], [2, 0]]}}
+  ordered: true
+  note: "board yaw 0.15 rad; 'it' / 'that one' chain down column 0"
+- id: b-disc-0127
+  class: discourse
+  intent: corner-then-below-it-then-below-that
+  scene: b_peg_grid6x6
+  command: "Peg the top-left corner, then go one hole down and peg that, then one more down and peg that too."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [1, 0], [2, 0]]}}
+  ordered: true
+  note: "board yaw 0.15 rad; 'it' / 'that one' chain down column 0"
+- id: b-disc-0128
+  class: discourse
+  intent: corner-then-below-it-then-below-that
+  scene: b_peg_grid6x6
+  command: "Fill the top-left corner, then the hole below it, then the one belwo that."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [1, 0], [2, 0]]}}
+  ordered: true
+  note: "board yaw 0.15 rad; 'it' / 'that one' chain down column 0"
+- id: b-disc-0129
+  class: discourse
+  intent: corner-then-below-it-then-below-that
+  scene: b_peg_grid6x6
+  command: "Begin at the top-left corner and work down the first column: that hole, then the next, then the next."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [1, 0], [2, 0]]}}
+  ordered: true
+  note: "board yaw 0.15 rad; 'it' / 'that one' chain down column 0"
+- id: b-disc-0130
+  class: discourse
+  intent: corner-then-below-it-then-below-that
+  scene: b_peg_grid6x6
+  command: "Put pegs in the left column from the top: first the corner, then the hole under it, then the third hole."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [1, 0], [2, 0]]}}
+  ordered: true
+  note: "board yaw 0.15 rad; 'it' / 'that one' chain down column 0"
+- id: b-disc-0131
+  class: discourse
+  intent: corner-then-below-it-then-below-that
+  scene: b_peg_grid6x6
+  command: "Fill the top left corner hole. Then fill the one right under it. Then fill the one under that one."
+  expect: ok
+  goal:
+    - {filled: {board: board, holes: [[0, 0], [1, 0], [2, 0]]}}
+  ordered: true
+  note: "board yaw 0.15 rad; 'it' / 'that one' chain down column 0"
+- id: b-disc-0132
   class: discourse
   intent: press-black-then-plate-into-tray
   scene: b_workshop
@@ -271,7 +381,7 @@
   expect: infeasible
   ordered: false
   note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
-- id: b-disc-0111
+- id: b-disc-0133
   class: discourse
   intent: press-black-then-plate-into-tray
   scene: b_workshop
@@ -279,7 +389,7 @@
   expect: infeasible
   ordered: false
   note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
-- id: b-disc-0112
+- id: b-disc-0134
   class: discourse
   intent: press-black-then-plate-into-tray
   scene: b_workshop
@@ -287,7 +397,7 @@
   expect: infeasible
   ordered: false
   note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
-- id: b-disc-0113
+- id: b-disc-0135
   class: discourse
   intent: press-black-then-plate-into-tray
   scene: b_workshop
@@ -295,7 +405,7 @@
   expect: infeasible
   ordered: false
   note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
-- id: b-disc-0114
+- id: b-disc-0136
   class: discourse
   intent: press-black-then-plate-into-tray
   scene: b_workshop
@@ -303,7 +413,7 @@
   expect: infeasible
   ordered: false
   note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
-- id: b-disc-0115
+- id: b-disc-0137
   class: discourse
   intent: press-black-then-plate-into-tray
   scene: b_workshop
@@ -311,7 +421,7 @@
   expect: infeasible
   ordered: false
   note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
-- id: b-disc-0116
+- id: b-disc-0138
   class: discourse
   intent: press-black-then-plate-into-tray
   scene: b_workshop
@@ -319,7 +429,7 @@
   expect: infeasible
   ordered: false
   note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
-- id: b-disc-0117
+- id: b-disc-0139
   class: discourse
   intent: press-black-then-plate-into-tray
   scene: b_workshop
@@ -327,7 +437,7 @@
   expect: infeasible
   ordered: false
   note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
-- id: b-disc-0118
+- id: b-disc-0140
   class: discourse
   intent: press-black-then-plate-into-tray
   scene: b_workshop
@@ -335,7 +445,7 @@
   expect: infeasible
   ordered: false
   note: "the plate is 14 x 14 cm: too wide to grasp and wider than the tray; the whole command is refused"
-- id: b-disc-0119
+- id: b-disc-0141
   class: discourse
   intent: press-black-then-plate-into-tray
   scene: b_workshop
