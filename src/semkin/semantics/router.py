@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
-from typing import Any, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 from semkin.core.errors import SemkinError
 from semkin.core.registry import Registry
-from semkin.perception.types import PerceivedScene
 from semkin.semantics.config import RulesConfig, VLMConfig
-from semkin.semantics.instance import TaskInstance
+
+if TYPE_CHECKING:  # the seam only names them; choosing a router by name stays a light import
+    from semkin.perception.types import PerceivedScene
+    from semkin.semantics.instance import TaskInstance
 
 
 class RouterError(SemkinError):
