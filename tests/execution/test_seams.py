@@ -93,6 +93,14 @@ def test_a_subclass_must_write_every_verb() -> None:
         Camera()  # type: ignore[abstract]
 
 
+def test_an_unnamed_backend_is_named_by_its_class() -> None:
+    class Unnamed(Recorder):
+        name = ""
+
+    with pytest.raises(NotConnectedError, match=r"^Unnamed backend: state\(\) while not connected"):
+        Unnamed().state()
+
+
 @pytest.fixture(scope="module")
 def world() -> SimWorld:
     w = SimWorld(parse_scene({"name": "seams", "objects": [

@@ -85,8 +85,8 @@ class ExecutionReport:
 class _Device(ABC):
     """Connection state, context manager and guard shared by the seams (``kind`` names it in errors)."""
 
-    #: The registry name of the implementation ("sim", "ur", ...), used in messages.
-    name: ClassVar[str] = "device"
+    #: The registry name of the implementation ("sim", "ur", ...), used in messages (default: the class name).
+    name: ClassVar[str] = ""
     kind: ClassVar[str] = "device"
 
     _connected: bool = False
@@ -120,7 +120,8 @@ class _Device(ABC):
 
     def _require_connected(self, verb: str) -> None:
         if not self._connected:
-            raise NotConnectedError(f"{self.name} {self.kind}: {verb}() while not connected; call connect() first "
+            raise NotConnectedError(f"{self.name or type(self).__name__} {self.kind}: {verb}() while not connected; "
+                                    "call connect() first "
                                     "(or use it as a context manager: with ... as device:)")
 
     @abstractmethod
