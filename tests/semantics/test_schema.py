@@ -107,10 +107,12 @@ def test_status_rules():
     assert ok.candidates == [PEN, PLATE]
 
 
-def test_accepts_text_in_fences_and_coerces_types():
+def test_accepts_text_in_fences_and_never_coerces_types():
     text = ("Sure! Here is the plan:\n```yaml\nstatus: ok\nreason: ''\nreasoning: pen is 2\nsteps:\n"
-            f"  - {{primitive: pick_and_place, pick_frame: '{PEN}', place_frame: {PLATE}}}\n"
+            f"  - {{primitive: pick_and_place, pick_frame: {PEN}, place_frame: {PLATE}}}\n"
             "  - {primitive: push, object: 2, direction: left, distance: 0.1}\n```\n")
+    # A mark id given as a string is refused, not coerced (the schema says integer).
+    assert "is not a mark id" in str(_err(text.replace(f"pick_frame: {PEN}", f"pick_frame: '{PEN}'")))
     inst = SCHEMA.validate(text)
     assert inst.steps[0] == Step(primitive="pick_and_place", slots={"pick_frame": PEN, "place_frame": PLATE})
     assert inst.steps[1]["distance"] == 0.1
@@ -148,7 +150,12 @@ _valid_step = st.one_of(
 @settings(max_examples=60, deadline=None)
 @given(steps=st.lists(_valid_step, min_size=1, max_size=6), reasoning=st.text(max_size=40))
 def test_round_trip_json_yaml(steps, reasoning):
-    inst = SCHEMA.validate({"status": "ok", "reason": "", "reasoning": reasoning, "steps": steps})
+    data = {"status": "ok", "reason": "", "reasoning": reasoning, "steps": steps}
+    if SCHEMA.contradictions([Step.model_validate(x) for x in steps]):  # e.g. a rod into a hole
+        with pytest.raises(InstanceValidationError):
+            SCHEMA.validate(data)
+        return
+    inst = SCHEMA.validate(data)
     assert TaskInstance.from_json(inst.to_json()) == inst
     assert TaskInstance.from_yaml(inst.to_yaml()) == inst
     assert SCHEMA.validate(inst.to_yaml()) == inst

@@ -15,6 +15,8 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, model_serializer, model_validator
 
+from semkin.core.safe_yaml import load_yaml
+
 Status = Literal["ok", "clarify", "infeasible"]
 STATUSES: tuple[str, ...] = ("ok", "clarify", "infeasible")
 SlotValue = int | float | str
@@ -109,7 +111,7 @@ class TaskInstance(BaseModel):
 
     @classmethod
     def from_yaml(cls, text: str) -> TaskInstance:
-        return cls.model_validate(yaml.safe_load(text))
+        return cls.model_validate(load_yaml(text, where="task instance"))
 
     def __str__(self) -> str:
         if self.status != "ok":

@@ -6,9 +6,8 @@ import json
 import re
 from typing import Any
 
-import yaml
-
 from semkin.core.errors import SemkinError
+from semkin.core.safe_yaml import YAMLLoadError, load_yaml
 
 _FENCE = re.compile(r"```[ \t]*([A-Za-z0-9_-]*)[ \t]*\n(.*?)(?:```|\Z)", re.S)
 _THINK = re.compile(r"<think>.*?</think>", re.S | re.I)
@@ -18,11 +17,21 @@ class PayloadError(SemkinError):
     """A model's output holds no JSON or YAML mapping."""
 
 
-def extract_payload(text: str) -> dict[str, Any]:
+#: Default bound on an answer's size (bytes of UTF-8); see ``semantics.limits.RouterLimits``.
+MAX_ANSWER_BYTES = 65_536
+
+
+def extract_payload(text: str, max_bytes: int = MAX_ANSWER_BYTES) -> dict[str, Any]:
     """The first mapping found in ``text``: a fenced block (```json / ```yaml / ```), the whole text as
-    JSON or YAML, or the outermost ``{...}`` span. Reasoning-model ``<think>`` blocks are skipped."""
+    JSON or YAML, or the outermost ``{...}`` span. Reasoning-model ``<think>`` blocks are skipped.
+    YAML is read by the one safe loader (no aliases, bounded depth); answers over ``max_bytes`` are
+    refused before any parsing."""
     if not isinstance(text, str):
         raise PayloadError(f"expected text, got {type(text).__name__}")
+    size = len(text.encode("utf-8", "surrogatepass"))
+    if size > max_bytes:
+        raise PayloadError(f"the answer is {size} bytes, more than the limit of {max_bytes} bytes; "
+                           "answer with one short JSON object")
     body = _THINK.sub("", text).strip()
     if not body:
         raise PayloadError("the output is empty")
@@ -51,13 +60,13 @@ def _load(text: str, tried: list[str], yaml_too: bool = True) -> dict[str, Any] 
         return None
     try:
         v = json.loads(text)
-    except json.JSONDecodeError as e:
-        tried.append(f"JSON: {e}")
+    except (ValueError, RecursionError) as e:  # JSONDecodeError, an int over the digit limit, deep nesting
+        tried.append(f"JSON: {str(e)[:200]}")
         if not yaml_too:
             return None
         try:
-            v = yaml.safe_load(text)
-        except yaml.YAMLError as e2:
-            tried.append(f"YAML: {str(e2).splitlines()[0]}")
+            v = load_yaml(text, where="answer", max_bytes=len(text.encode("utf-8", "surrogatepass")) + 1)
+        except YAMLLoadError as e2:
+            tried.append(f"YAML: {str(e2)[:300]}")
             return None
     return v if isinstance(v, dict) else None

@@ -5,6 +5,14 @@ shape the slot takes (a hole only where a template expects one, and only an empt
 place target); enum slots list their values; numbers carry their range. The schema is exported as
 JSON Schema (to decode under it) and enforced again by :meth:`InstanceSchema.validate`, whose
 error names the step, the slot, the bad value and the valid ones, so it can go back to a model.
+
+Validation is strict and total: it is the one path every router's output takes (the rules router's,
+a model's, an instance given by hand) before anything is bound or moves. Mark ids are ``int`` (not
+``bool``, not ``"7"``, ``"#2"``, ``"²"`` or ``2.0``); numbers are finite ``int``/``float`` within the
+slot's range; a value of any other shape is an :class:`Issue`, never an exception; sizes are bounded
+by :class:`~semkin.semantics.limits.RouterLimits`; and steps that contradict themselves or the scene
+(pick and place on one mark, placing an object on something resting on it, a second peg into a hole
+an earlier step filled) are refused by running the plan through the symbolic world.
 """
 
 from __future__ import annotations
@@ -18,8 +26,10 @@ from typing import Any
 from pydantic import ValidationError
 
 from semkin.core.errors import SemkinError, choices
+from semkin.core.safe_yaml import short_repr
 from semkin.perception.types import Mark, PerceivedScene
-from semkin.semantics.instance import STATUSES, TaskInstance
+from semkin.semantics.instance import STATUSES, Step, TaskInstance
+from semkin.semantics.limits import RouterLimits
 from semkin.semantics.parsing import extract_payload
 from semkin.tasks.library import Slot, Template, load_library
 
@@ -61,8 +71,10 @@ class InstanceValidationError(SemkinError):
 class InstanceSchema:
     """The schema of task instances for one scene and one template library."""
 
-    def __init__(self, scene: PerceivedScene | Sequence[Mark], library: Mapping[str, Template] | None = None) -> None:
+    def __init__(self, scene: PerceivedScene | Sequence[Mark], library: Mapping[str, Template] | None = None,
+                 limits: RouterLimits | None = None) -> None:
         self.marks: tuple[Mark, ...] = tuple(scene.marks if isinstance(scene, PerceivedScene) else scene)
+        self.limits = limits or RouterLimits()
         self.library: dict[str, Template] = dict(load_library() if library is None else library)
         self._by_id = {m.id: m for m in self.marks}
         self._valid: dict[tuple[str, str], tuple[int, ...]] = {}
@@ -107,8 +119,8 @@ class InstanceSchema:
             step_schemas.append({"type": "object", "title": t.primitive, "description": t.description,
                                  "properties": props, "required": ["primitive", *t.slots],
                                  "additionalProperties": False})
-        steps: dict[str, Any] = {"type": "array", "items": {"anyOf": step_schemas}} if step_schemas else \
-            {"type": "array", "maxItems": 0}
+        steps: dict[str, Any] = {"type": "array", "items": {"anyOf": step_schemas},
+                                 "maxItems": self.limits.max_steps} if step_schemas else {"type": "array", "maxItems": 0}
         cand_items = dict(mark_value) if mark_value is not None else {"type": "integer", "enum": list(self.mark_ids)}
         return {
             "title": "TaskInstance",
@@ -148,41 +160,74 @@ class InstanceSchema:
         scene; return the instance or raise :class:`InstanceValidationError` listing every issue."""
         if isinstance(data, TaskInstance):
             data = data.model_dump()
-        elif isinstance(data, str):
+        elif isinstance(data, str | bytes):
             try:
-                data = extract_payload(data)
-            except SemkinError as e:
-                raise InstanceValidationError([Issue(str(e))], payload=data) from None
+                if isinstance(data, bytes):
+                    if len(data) > self.limits.max_answer_bytes:
+                        raise SemkinError(f"the answer is {len(data)} bytes, more than the limit of "
+                                          f"{self.limits.max_answer_bytes} bytes")
+                    data = data.decode("utf-8")
+                data = extract_payload(data, max_bytes=self.limits.max_answer_bytes)
+            except (SemkinError, UnicodeDecodeError) as e:
+                raise InstanceValidationError([Issue(str(e)[:500])], payload=data) from None
         issues = self.issues(data)
         if issues:
             raise InstanceValidationError(issues, payload=data)
         try:
-            return TaskInstance.model_validate(_normalised(data, self.library))
+            inst = TaskInstance.model_validate(_normalised(data, self.library))
         except ValidationError as e:  # cannot happen after issues() passed; kept as a guard
-            raise InstanceValidationError([Issue(err["msg"]) for err in e.errors()], payload=data) from None
+            raise InstanceValidationError([Issue(str(err["msg"])[:300]) for err in e.errors()], payload=data) from None
+        contradictions = self.contradictions(inst.steps)
+        if contradictions:
+            raise InstanceValidationError(contradictions, payload=data)
+        return inst
+
+    def contradictions(self, steps: Sequence[Step]) -> list[Issue]:
+        """Steps that contradict themselves or the scene, found by applying them in order to the
+        symbolic world of the marks: pick and place on one mark, placing an object on something that
+        rests on it, a peg into a hole already filled (by the scene or an earlier step), ..."""
+        from semkin.semantics.symbolic import SymbolicError, SymbolicWorld
+
+        world = SymbolicWorld.from_marks(self.marks)
+        for i, st in enumerate(steps, start=1):
+            try:
+                world._step(i, st)
+            except SymbolicError as e:
+                if "no symbolic effect" in str(e):  # a primitive of another library: nothing to check
+                    continue
+                return [Issue(str(e), step=i, primitive=st.primitive)]
+        return []
 
     def issues(self, data: Any) -> list[Issue]:
         """Every problem of ``data`` against this schema (empty when valid)."""
+        lim = self.limits
         if not isinstance(data, dict):
             return [Issue(f"an instance is a mapping with keys {choices(TOP_KEYS)}, got {type(data).__name__} {_short(data)}")]
         out: list[Issue] = []
         for k in data:
             if k not in TOP_KEYS:
-                out.append(Issue(f"unknown key {k!r}; keys: {choices(TOP_KEYS)}", slot=str(k), value=k, valid=TOP_KEYS))
+                out.append(Issue(f"unknown key {_short(k)}; keys: {choices(TOP_KEYS)}", slot=_key(k), value=k,
+                                 valid=TOP_KEYS))
         status = data.get("status", "ok")
-        if status not in STATUSES:
-            out.append(Issue(f"status {status!r} is not one of {choices(STATUSES)}", slot="status", value=status,
+        if not isinstance(status, str) or status not in STATUSES:
+            out.append(Issue(f"status {_short(status)} is not one of {choices(STATUSES)}", slot="status", value=status,
                              valid=STATUSES))
+            status = None
         for k in ("reason", "reasoning"):
-            if k in data and not isinstance(data[k], str):
+            if k in data and data[k] is not None and not isinstance(data[k], str):
                 out.append(Issue(f"{k} must be a string, got {_short(data[k])}", slot=k, value=data[k]))
+            elif isinstance(data.get(k), str) and len(data[k]) > lim.max_text_chars:
+                out.append(Issue(f"{k} has {len(data[k])} characters, more than the limit of {lim.max_text_chars}",
+                                 slot=k))
         cands = data.get("candidates", []) or []
         if not isinstance(cands, list):
             out.append(Issue(f"candidates must be a list of mark ids, got {_short(cands)}", slot="candidates", value=cands))
+        elif len(cands) > lim.max_candidates:
+            out.append(Issue(f"{len(cands)} candidates, more than the limit of {lim.max_candidates}", slot="candidates"))
         else:
             for c in cands:
                 if _as_int(c) not in self._by_id:
-                    out.append(Issue(f"candidate {c!r} is not a mark in the scene; marks: {choices(self.mark_ids)}",
+                    out.append(Issue(f"candidate {_short(c)} is not a mark id in the scene; marks: {choices(self.mark_ids)}",
                                      slot="candidates", value=c, valid=self.mark_ids))
         steps = data.get("steps", [])
         if steps is None:
@@ -190,6 +235,9 @@ class InstanceSchema:
         if not isinstance(steps, list):
             out.append(Issue(f"steps must be a list, got {_short(steps)}", slot="steps", value=steps))
             steps = []
+        if len(steps) > lim.max_steps:
+            out.append(Issue(f"{len(steps)} steps, more than the limit of {lim.max_steps} per instance", slot="steps"))
+            return out
         if status == "ok" and not steps:
             out.append(Issue("status 'ok' needs at least one step", slot="steps"))
         if status in ("clarify", "infeasible"):
@@ -208,16 +256,16 @@ class InstanceSchema:
         if prim is None:
             return [Issue(f"missing 'primitive'; primitives: {choices(self.primitives)}", step=i, slot="primitive",
                           valid=self.primitives)]
-        if prim not in self.library:
-            return [Issue(f"unknown primitive {prim!r}; primitives: {choices(self.primitives)}", step=i,
+        if not isinstance(prim, str) or prim not in self.library:
+            return [Issue(f"unknown primitive {_short(prim)}; primitives: {choices(self.primitives)}", step=i,
                           slot="primitive", value=prim, valid=self.primitives)]
         t = self.library[prim]
         out: list[Issue] = []
         given = _given_slots(step)
         for k in given:
-            if k not in t.slots:
-                out.append(Issue(f"unknown slot {k!r}; slots of {prim}: {choices(t.slots) or 'none'}", step=i,
-                                 primitive=prim, slot=str(k), value=given[k], valid=tuple(t.slots)))
+            if not isinstance(k, str) or k not in t.slots:
+                out.append(Issue(f"unknown slot {_short(k)}; slots of {prim}: {choices(t.slots) or 'none'}", step=i,
+                                 primitive=prim, slot=_key(k), value=given[k], valid=tuple(t.slots)))
         for s in t.slots.values():
             if s.name not in given:
                 out.append(Issue(f"missing slot; valid values: {self._valid_text(prim, s)}", step=i, primitive=prim,
@@ -244,12 +292,13 @@ class InstanceSchema:
             return issue(f"mark {mid} is {what}; {s.name} takes {' | '.join(s.shapes)}"
                          f"{' (empty holes only)' if 'hole' in s.shapes else ''}; valid: {self._valid_text(prim, s)}")
         if s.type == "enum":
-            if v in s.values:
+            if isinstance(v, str) and v in s.values:
                 return []
             return issue(f"{_short(v)} is not one of {choices(s.values)}")
         x = _as_float(v)
         if x is None:
-            return issue(f"{_short(v)} is not a number ({s.unit or 'SI units'})")
+            what = "not a finite number" if isinstance(v, int | float) and not isinstance(v, bool) else "not a number"
+            return issue(f"{_short(v)} is {what} ({s.unit or 'SI units'}); valid: {self._valid_text(prim, s)}")
         if (s.min is not None and x < s.min) or (s.max is not None and x > s.max):
             return issue(f"{x:g} {s.unit} is out of range {_range(s)}")
         return []
@@ -297,30 +346,31 @@ def _given_slots(step: dict[str, Any]) -> dict[str, Any]:
 
 
 def _as_int(v: Any) -> int | None:
-    if isinstance(v, bool):
-        return None
-    if isinstance(v, int):
-        return v
-    if isinstance(v, float) and v.is_integer():
-        return int(v)
-    if isinstance(v, str) and v.strip().lstrip("#").isdigit():
-        return int(v.strip().lstrip("#"))
-    return None
+    """``v`` if it is an integer (JSON/YAML ``int``), else None. No coercion: ``True``, ``2.0``, ``"7"``,
+    ``" 7"``, ``"#2"``, ``"²"`` and ``"７"`` are not mark ids."""
+    return v if type(v) is int else None
+
+
+#: Numbers beyond this magnitude are refused before float() (10**400 overflows a float).
+_MAX_MAGNITUDE = 1e300
 
 
 def _as_float(v: Any) -> float | None:
-    if isinstance(v, bool):
-        return None
-    try:
-        x = float(v)
-    except (TypeError, ValueError):
-        return None
-    return x if math.isfinite(x) else None
+    """``v`` as a float if it is a finite ``int`` or ``float`` (not ``bool``, not a string), else None."""
+    if type(v) is int:
+        return float(v) if abs(v) <= _MAX_MAGNITUDE else None
+    if type(v) is float:
+        return v if math.isfinite(v) else None
+    return None
 
 
 def _short(v: Any, n: int = 60) -> str:
-    r = repr(v)
-    return r if len(r) <= n else r[: n - 3] + "..."
+    return short_repr(v, n)
+
+
+def _key(k: Any) -> str:
+    """A key for ``Issue.slot``: itself when a short string, else its bounded repr."""
+    return k if isinstance(k, str) and len(k) <= 40 else short_repr(k, 40)
 
 
 def _normalised(data: dict[str, Any], library: Mapping[str, Template]) -> dict[str, Any]:
@@ -334,7 +384,7 @@ def _normalised(data: dict[str, Any], library: Mapping[str, Template]) -> dict[s
         slots: dict[str, Any] = {}
         for s in t.slots.values():
             v = given[s.name]
-            slots[s.name] = _as_int(v) if s.type == "mark" else (float(v) if s.type == "number" else v)
+            slots[s.name] = _as_int(v) if s.type == "mark" else (_as_float(v) if s.type == "number" else v)
         steps.append({"primitive": t.primitive, "slots": slots})
     out["steps"] = steps
     return out

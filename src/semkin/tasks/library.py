@@ -10,9 +10,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
-
 from semkin.core.errors import ConfigError, choices
+from semkin.core.safe_yaml import YAMLLoadError, load_yaml
 from semkin.perception.types import SHAPES
 
 TEMPLATE_DIR = Path(__file__).parent / "templates"
@@ -64,9 +63,9 @@ def _slot(name: str, raw: Any, where: str) -> Slot:
 def load_template(path: Path) -> Template:
     where = str(path)
     try:
-        raw = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as e:
-        raise ConfigError(f"{where}: not valid YAML: {e}") from None
+        raw = load_yaml(path.read_bytes(), where=where)
+    except YAMLLoadError as e:
+        raise ConfigError(str(e)) from None
     if not isinstance(raw, dict) or "primitive" not in raw:
         raise ConfigError(f"{where}: a template is a mapping with 'primitive', 'description', 'slots', 'stages'")
     extra = set(raw) - {"primitive", "description", "slots", "stages"}

@@ -319,6 +319,20 @@ class _Run:
                       [o.id for o in objs])
 
     # --- pick and place -----------------------------------------------------------------------
+    def _not_itself(self, np_t: NounPhrase, objs: list[SymObject], prep: str | None) -> None:
+        """Refuse a target that, read on its own, means the picked object ("pick the small cube and
+        place it on the small cube"): excluding the object would silently pick another one."""
+        if np_t.pronoun:
+            return
+        shapes = self._need("pick_and_place").slots["place_frame"].shapes
+        try:
+            alone = self.ref._resolve(np_t, shapes, "the place to put it", prep, ())
+        except Refusal:
+            return  # ambiguous or nothing on its own: "the cube" then means another cube
+        ids = {o.id for o in objs}
+        if len(alone) == 1 and alone[0].id in ids:
+            raise Refusal("infeasible", f"{np_t.text!r} is {describe(alone[0])}, the object being moved: "
+                          "cannot put an object on itself")
     def _place(self, rest: str, cl: _Clause) -> list[Step]:
         obj_text, prep, target = _split_place(rest, cl.verb_word or "")
         if target is None:
@@ -349,6 +363,7 @@ class _Run:
         np_t = parse_np(target)
         if np_t.many:
             raise Refusal("clarify", f"{target!r}: put {describe_all(objs)} on one place, not several")
+        self._not_itself(np_t, objs, prep)
         (dest,) = self._objects(np_t, "pick_and_place", "place_frame", "the place to put it", prep=prep,
                                 exclude=tuple(o.id for o in objs))
         self.ref.last = objs
