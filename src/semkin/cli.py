@@ -1,6 +1,8 @@
 """The ``semkin`` command. The CLI owns the terminal (rich); the library only logs.
 
 Every command that measures or reports takes ``--json`` (machine-readable output on stdout).
+User and model text is printed escaped (never read as rich markup) and with secrets redacted; a
+SemkinError prints one line (``-v``: the traceback) and exits 1, as JSON on stdout under ``--json``.
 """
 
 from __future__ import annotations
@@ -16,9 +18,11 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 import typer  # noqa: E402
 from rich.console import Console  # noqa: E402
+from rich.markup import escape  # noqa: E402
 from rich.table import Table  # noqa: E402
 
 from semkin.core.errors import SemkinError  # noqa: E402
+from semkin.core.secrets import redact  # noqa: E402
 
 app = typer.Typer(help="semkin: language-guided manipulation with Set-of-Mark perception and MTC-style planning.",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
@@ -33,8 +37,29 @@ console = Console(stderr=True)
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print machine-readable JSON on stdout.")]
 
 
+_VERBOSE = False
+
+
 def emit_json(obj: Any) -> None:
-    sys.stdout.write(json.dumps(obj, indent=None, default=_json_default) + "\n")
+    sys.stdout.write(redact(json.dumps(obj, indent=None, default=_json_default)) + "\n")
+
+
+def _t(v: Any) -> str:
+    """User, file or model text for the terminal: secrets redacted, markup escaped."""
+    return escape(redact(str(v)))
+
+
+class _LogFilter(logging.Filter):
+    """Library log lines on the terminal: secrets redacted; tracebacks only with ``-v``."""
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        msg = record.getMessage()
+        clean = redact(msg)
+        if clean != msg:
+            record.msg, record.args = clean, None
+        if not _VERBOSE and record.exc_info:
+            record.exc_info, record.exc_text = None, None
+        return True
 
 
 def _json_default(o: Any) -> Any:
@@ -51,7 +76,12 @@ def _json_default(o: Any) -> Any:
 
 @app.callback()
 def _main(verbose: Annotated[bool, typer.Option("--verbose", "-v", help="Log at INFO level.")] = False) -> None:
+    global _VERBOSE
+    _VERBOSE = verbose
     logging.basicConfig(level=logging.INFO if verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+    for h in logging.getLogger().handlers:
+        if not any(isinstance(f, _LogFilter) for f in h.filters):
+            h.addFilter(_LogFilter())
 
 
 # --- scene ------------------------------------------------------------------------------------
@@ -68,12 +98,12 @@ def scene_check(file: Path, json_out: JsonOpt = False) -> None:
     if json_out:
         emit_json({"scene": spec.name, "valid": True, "objects": rows})
         return
-    t = Table(title=f"scene {spec.name!r}: valid, {len(rows)} objects")
+    t = Table(title=f"scene {_t(repr(spec.name))}: valid, {len(rows)} objects")
     for col in ("id", "kind", "color", "size (m)", "pose (x, y, z, yaw)", "board"):
         t.add_column(col)
     for r in rows:
         board = f"{r['layout']} filled={r['filled']}" if "layout" in r else ""
-        t.add_row(str(r["id"]), str(r["kind"]), str(r["color"]), str(r["size"]), str(r["pose"]), board)
+        t.add_row(*(_t(r[k]) for k in ("id", "kind", "color", "size", "pose")), _t(board))
     Console().print(t)
 
 
@@ -92,7 +122,7 @@ def scene_render(
     if json_out:
         emit_json({"out": str(out), "files": [str(p) for p in written]})
     else:
-        console.print(f"[green]wrote[/green] {', '.join(p.name for p in written)} to {out}")
+        console.print(f"[green]wrote[/green] {_t(', '.join(p.name for p in written))} to {_t(out)}")
 
 
 # --- robot ------------------------------------------------------------------------------------
@@ -138,15 +168,17 @@ DEMO_COMMANDS = (
 )
 
 
-def _make_router(router: str, base_url: str | None, model: str | None, **openai_options: Any) -> Any:
+def _make_router(router: str, base_url: str | None, model: str | None, deadline_s: float | None = None,
+                 **openai_options: Any) -> Any:
     """A router from CLI options; ``openai_options`` (api, marks, ...) apply to ``--router openai`` only."""
     from semkin.semantics import make_router
 
     cfg: dict[str, Any] = {}
     if router == "openai":
-        cfg = {**openai_options, **({"base_url": base_url} if base_url else {}), **({"model": model} if model else {})}
-    elif base_url or model:
-        raise SemkinError("--base-url and --model are options of --router openai")
+        cfg = {**openai_options, **({"base_url": base_url} if base_url else {}), **({"model": model} if model else {}),
+               **({"deadline_s": deadline_s} if deadline_s is not None else {})}
+    elif base_url or model or deadline_s is not None:
+        raise SemkinError("--base-url, --model and --deadline-s are options of --router openai")
     return make_router(router, **cfg)
 
 
@@ -157,6 +189,8 @@ def run_cmd(
     router: Annotated[str, typer.Option("--router", help="rules (built in) | openai (an OpenAI-compatible VLM server).")] = "rules",
     base_url: Annotated[str | None, typer.Option(help="openai router: server base URL, e.g. http://127.0.0.1:8000/v1.")] = None,
     model: Annotated[str | None, typer.Option(help="openai router: model name.")] = None,
+    deadline_s: Annotated[float | None, typer.Option("--deadline-s", help="openai router: the most seconds routing may "
+                                                     "take, re-asks and retries included (default 180).")] = None,
     out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("out/run"),
     video: Annotated[bool, typer.Option("--video", help="Also write video.gif of the overview camera.")] = False,
     json_out: JsonOpt = False,
@@ -168,11 +202,13 @@ def run_cmd(
     1 failed."""
     from semkin.execution.sim_session import run_in_sim
 
-    r = _make_router(router, base_url, model)
+    if deadline_s is not None and not (0 < deadline_s < float("inf")):
+        raise SemkinError(f"--deadline-s must be a positive number of seconds, got {deadline_s}")
+    r = _make_router(router, base_url, model, deadline_s=deadline_s)
     with console.status("starting") as status:
         report = run_in_sim(scene, command, r, out, video=video, on_phase=lambda p: status.update(f"{p} ..."))
     if json_out:
-        sys.stdout.write(report.model_dump_json() + "\n")
+        sys.stdout.write(redact(report.model_dump_json()) + "\n")
     else:
         _print_run(report, out)
     raise typer.Exit(report.exit_code)
@@ -180,18 +216,18 @@ def run_cmd(
 
 def _print_run(report: Any, out: Path) -> None:
     colour = {"succeeded": "green", "refused": "yellow", "failed": "red"}[report.status]
-    console.print(f"[bold {colour}]{report.status}[/bold {colour}]: {report.command!r}")
+    console.print(f"[bold {colour}]{report.status}[/bold {colour}]: {_t(repr(report.command))}")
     if report.failure:
-        console.print(f"  failed at [bold]{report.failure.gate}[/bold]: {report.failure.message}")
+        console.print(f"  failed at [bold]{_t(report.failure.gate)}[/bold]: {_t(report.failure.message)}")
     if report.plan and report.plan.get("status") != "ok":
-        console.print(f"  router: {report.plan.get('status')}: {report.plan.get('reason')}")
+        console.print(f"  router: {_t(report.plan.get('status'))}: {_t(report.plan.get('reason'))}")
     for i, s in enumerate(report.steps, 1):
         slots = ", ".join(f"{k}={v}" for k, v in s.slots.items())
         mark = "[green]ok[/green]" if s.verified else ("[red]x[/red]" if s.verified is False else "-")
-        console.print(f"  {i}. {s.primitive}({slots}) {mark} {s.message}")
+        console.print(f"  {i}. {_t(s.primitive)}({_t(slots)}) {mark} {_t(s.message)}")
     t = ", ".join(f"{k} {v:.0f} ms" for k, v in report.timings_ms.items())
-    console.print(f"  timings: {t}")
-    console.print(f"  files in {out}: {', '.join(report.files)}, report.json")
+    console.print(f"  timings: {_t(t)}")
+    console.print(f"  files in {_t(out)}: {_t(', '.join(report.files))}, report.json")
 
 
 @app.command("demo")
@@ -228,7 +264,7 @@ def demo(
         seen = [f"{b} pressed {n}x" for b, n in r["presses"].items() if n]
         seen += [f"{b}: {len(v['filled'])} holes filled" for b, v in r["pegboards"].items()]
         seen.append("arm home" if r["at_home"] else "arm not home")
-        t.add_row(name, r["status"], str(r["steps"]), ", ".join(seen), f"{tm.get('plan', 0) / 1000:.2f} s",
+        t.add_row(_t(name), _t(r["status"]), str(r["steps"]), _t(", ".join(seen)), f"{tm.get('plan', 0) / 1000:.2f} s",
                   f"{sum(tm.values()) / 1000:.1f} s")
     Console(width=max(100, Console().width)).print(t)
     if any(r["status"] != "succeeded" for r in results.values()):
@@ -273,15 +309,15 @@ def perceive_cmd(
         return
     from semkin.perception.facts import scene_facts
 
-    t = Table(title=f"{spec.name}: {len(result.marks)} marks in {1000 * result.timings_s['total']:.0f} ms")
+    t = Table(title=f"{_t(spec.name)}: {len(result.marks)} marks in {1000 * result.timings_s['total']:.0f} ms")
     for col in ("id", "shape", "colour", "size (cm)", "position (m)", "board", "index", "filled"):
         t.add_column(col)
     for r in scene_facts(result):
-        t.add_row(str(r["id"]), r["shape"], r["color"], " x ".join(f"{v:g}" for v in r["size_cm"]),
+        t.add_row(str(r["id"]), _t(r["shape"]), _t(r["color"]), " x ".join(f"{v:g}" for v in r["size_cm"]),
                   ", ".join(f"{v:.3f}" for v in r["position_m"]), str(r.get("board") or ""),
                   str(r.get("index") or ""), "" if "filled" not in r else ("yes" if r["filled"] else "no"))
     Console().print(t)
-    console.print(f"[green]wrote[/green] {', '.join(p.name for p in paths)} to {out}")
+    console.print(f"[green]wrote[/green] {_t(', '.join(p.name for p in paths))} to {_t(out)}")
 
 
 # --- bench ------------------------------------------------------------------------------------
@@ -407,7 +443,7 @@ def bench_paper(
         t.add_row(k, f"{row['end_to_end_count']}", row["perception_count"], row["translation_count"],
                   row["execution_count"], f"{a}/{b}")
     Console().print(t)
-    console.print(f"report: {out / 'report.md'}, chart: {out / 'gates.png'}")
+    console.print(f"report: {_t(out / 'report.md')}, chart: {_t(out / 'gates.png')}")
 
 
 def _print_bench(res: dict[str, Any]) -> None:
@@ -415,15 +451,25 @@ def _print_bench(res: dict[str, Any]) -> None:
     t.add_column("metric")
     t.add_column("value")
     for k, v in res.items():
-        t.add_row(k, json.dumps(v, default=_json_default) if not isinstance(v, str) else v)
+        t.add_row(_t(k), _t(json.dumps(v, default=_json_default) if not isinstance(v, str) else v))
     Console().print(t)
 
 
 def main() -> None:
+    """Entry point. A SemkinError is one line on stderr (``-v``: with the traceback), JSON on stdout
+    under ``--json``, and exit code 1."""
     try:
         app()
     except SemkinError as e:
-        console.print(f"[red]error:[/red] {e}")
+        msg = redact(str(e))
+        if "--json" in sys.argv[1:]:
+            emit_json({"error": type(e).__name__, "message": msg})
+        if _VERBOSE:
+            import traceback
+
+            sys.stderr.write(redact(traceback.format_exc()))
+        line = " | ".join(ln.strip() for ln in msg.splitlines() if ln.strip())
+        console.print(f"[red]error:[/red] {_t(type(e).__name__)}: {_t(line)}", markup=True, soft_wrap=True)
         raise SystemExit(1) from None
 
 

@@ -47,8 +47,8 @@ def test_candidate_ids_are_integers(bad):
 
 def test_huge_and_non_finite_numbers_are_validation_errors():
     # A distance of 1 followed by 400 zeros overflowed float(): now an issue naming the slot.
-    text = '{"status": "ok", "steps": [{"primitive": "push", "object": %d, "direction": "left", "distance": 1%s}]}' % (
-        PEN, "0" * 400)
+    text = ('{"status": "ok", "steps": [{"primitive": "push", "object": ' + str(PEN)
+            + ', "direction": "left", "distance": 1' + "0" * 400 + "}]}")
     e = _err(text)
     assert e.issues[0].slot == "distance" and "not a finite number" in str(e)
     for bad in (10 ** 400, 1e400, float("nan"), float("-inf"), "0.1", True):
@@ -57,8 +57,8 @@ def test_huge_and_non_finite_numbers_are_validation_errors():
     assert "out of range [0.01, 0.25] m" in str(e)
     assert SCHEMA.validate(_push(0.1)).steps[0]["distance"] == 0.1
     # Digits beyond Python's int-string limit are refused by the parser, not raised as ValueError.
-    _err('{"status": "ok", "steps": [{"primitive": "push", "object": 2, "direction": "left", "distance": 1%s}]}'
-         % ("0" * 5000))
+    _err('{"status": "ok", "steps": [{"primitive": "push", "object": 2, "direction": "left", "distance": 1'
+         + "0" * 5000 + "}]}")
 
 
 @pytest.mark.parametrize("step", [

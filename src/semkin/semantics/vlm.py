@@ -10,6 +10,11 @@ exponential backoff (at most ``max_retries`` per request); a total ``deadline_s`
 call, so it never hangs. When it gives up, :class:`VLMRouterError` carries every attempt and its raw
 output, as instructor does.
 
+Hostile servers are bounded too: an answer over ``limits.max_answer_bytes`` is refused unparsed (and
+re-asked), the invalid answer sent back with a re-ask is cut to ``limits.reask_answer_chars``, a
+response body is read up to a byte limit only, and the API key is redacted from every attempt, error
+message and log line (a server that echoes it in an error body does not get it into a report).
+
 ``marks=False`` is the ablation without Set-of-Mark: the plain image is sent, the model answers with
 points ``[x, y]`` instead of mark ids, and each point is mapped to the mark under it.
 """
@@ -22,7 +27,7 @@ import logging
 import os
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Literal
 
 import cv2
@@ -32,9 +37,11 @@ from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field
 
 from semkin.core.errors import ConfigError
+from semkin.core.secrets import configured_secrets, redact
 from semkin.perception.facts import facts_markdown
 from semkin.perception.types import Mark, PerceivedScene
 from semkin.semantics.instance import TaskInstance
+from semkin.semantics.limits import RouterLimits
 from semkin.semantics.parsing import PayloadError, extract_payload
 from semkin.semantics.prompts import library_text, load_prompt
 from semkin.semantics.router import RouterError
@@ -74,6 +81,15 @@ class VLMConfig(BaseModel):
     temperature: float = 0.0
     max_tokens: int = Field(default=1024, gt=0)
     point_snap_px: float = Field(default=12.0, ge=0, description="marks=False: a point this close to a mark counts as on it")
+    limits: RouterLimits = Field(default_factory=RouterLimits, description="sizes of answers, steps and re-asks")
+
+    def api_key(self) -> str | None:
+        return os.environ.get(self.api_key_env) if self.api_key_env else None
+
+    @property
+    def max_response_bytes(self) -> int:
+        """The most bytes of one HTTP response read: the answer limit, JSON-escaped, plus the envelope."""
+        return 6 * self.limits.max_answer_bytes + 65_536
 
 
 @dataclass(frozen=True)
@@ -97,10 +113,18 @@ class Attempt:
 class VLMRouterError(RouterError):
     """The model never gave a valid instance (or the server never answered). ``attempts`` has them all."""
 
-    def __init__(self, message: str, attempts: Sequence[Attempt]) -> None:
-        self.attempts = tuple(attempts)
+    def __init__(self, message: str, attempts: Sequence[Attempt], secrets: Sequence[str] = ()) -> None:
+        self.attempts = tuple(_redacted(a, secrets) for a in attempts)
         lines = "\n".join(f"  {i + 1}. {a}" for i, a in enumerate(self.attempts))
-        super().__init__(f"{message}; {len(self.attempts)} attempts:\n{lines}")
+        super().__init__(redact(f"{message}; {len(self.attempts)} attempts:\n{lines}", secrets))
+
+
+def _redacted(a: Attempt, secrets: Sequence[str]) -> Attempt:
+    return replace(a, raw=redact(a.raw, secrets), error=redact(a.error, secrets))
+
+
+def _cut(text: str, n: int) -> str:
+    return text if len(text) <= n else text[:n] + f"\n[... {len(text) - n} more characters cut]"
 
 
 class VLMRouter:
@@ -114,6 +138,7 @@ class VLMRouter:
         self.prompt = load_prompt(c.prompt or ("grounding" if c.marks else "grounding_points"))
         self._client = httpx.Client(transport=transport, follow_redirects=False)
         self.last_attempts: tuple[Attempt, ...] = ()
+        self._secrets: tuple[str, ...] = ()
 
     def close(self) -> None:
         self._client.close()
@@ -127,33 +152,41 @@ class VLMRouter:
     # --- the seam -----------------------------------------------------------------------------
     def route(self, command: str, scene: PerceivedScene) -> TaskInstance:
         c = self.config
-        schema = InstanceSchema(scene)
+        schema = InstanceSchema(scene, limits=c.limits)
         json_schema = schema.json_schema(None if c.marks else POINT_SCHEMA)
         messages = self.messages(command, scene, schema)
         attempts: list[Attempt] = []
         deadline = time.monotonic() + c.deadline_s
+        secrets = self._secrets = configured_secrets([c.api_key()])
         try:
             for ask in range(1, c.max_reasks + 2):
                 t0 = time.monotonic()
                 raw = self._complete(messages, json_schema, attempts, ask, deadline)
                 try:
-                    data = extract_payload(raw)
+                    if time.monotonic() > deadline:
+                        attempts.append(Attempt(ask, "deadline", 0.0, error=f"deadline of {c.deadline_s:g}s passed"))
+                        raise VLMRouterError(f"no valid answer within the deadline of {c.deadline_s:g}s", attempts,
+                                             secrets)
+                    data = extract_payload(raw, max_bytes=c.limits.max_answer_bytes)
                     if c.marks and scene.label_style != "numbers":
                         data = labels_to_ids(data, scene, schema)
                     if not c.marks:
                         data = points_to_marks(data, scene, schema, self._point_scale(scene), c.point_snap_px)
                     inst = schema.validate(data)
                 except (PayloadError, InstanceValidationError) as e:
-                    attempts.append(Attempt(ask, "invalid", time.monotonic() - t0, raw=raw, error=str(e)))
-                    log.info("VLM answer %d invalid: %s", ask, e)
-                    messages = [*messages, {"role": "assistant", "content": raw},
-                                {"role": "user", "content": REASK.format(error=str(e))}]
+                    err = str(e)
+                    attempts.append(Attempt(ask, "invalid", time.monotonic() - t0, raw=_cut(raw, 4 * c.limits.max_answer_bytes),
+                                            error=_cut(err, c.limits.reask_error_chars)))
+                    log.info("VLM answer %d invalid: %s", ask, redact(_cut(err, 2000), secrets))
+                    messages = [*messages, {"role": "assistant", "content": _cut(raw, c.limits.reask_answer_chars)},
+                                {"role": "user", "content": REASK.format(error=_cut(err, c.limits.reask_error_chars))}]
                     continue
                 attempts.append(Attempt(ask, "ok", time.monotonic() - t0, raw=raw))
                 return inst
-            raise VLMRouterError(f"no valid task instance after {c.max_reasks + 1} answers from {c.model!r}", attempts)
+            raise VLMRouterError(f"no valid task instance after {c.max_reasks + 1} answers from {c.model!r}", attempts,
+                                 secrets)
         finally:
-            self.last_attempts = tuple(attempts)
+            self.last_attempts = tuple(_redacted(a, secrets) for a in attempts)
 
     # --- messages -----------------------------------------------------------------------------
     def messages(self, command: str, scene: PerceivedScene, schema: InstanceSchema) -> list[dict[str, Any]]:
@@ -210,7 +243,7 @@ class VLMRouter:
             left = deadline - time.monotonic()
             if left <= 0:
                 attempts.append(Attempt(ask, "deadline", 0.0, error=f"deadline of {c.deadline_s:g}s passed"))
-                raise VLMRouterError(f"{url}: no answer within the deadline of {c.deadline_s:g}s", attempts)
+                raise VLMRouterError(f"{url}: no answer within the deadline of {c.deadline_s:g}s", attempts, self._secrets)
             t0 = time.monotonic()
             timeout = httpx.Timeout(connect=min(c.connect_timeout_s, left), read=min(c.read_timeout_s, left),
                                     write=min(c.read_timeout_s, left), pool=min(c.connect_timeout_s, left))
@@ -227,22 +260,26 @@ class VLMRouter:
                 attempts.append(Attempt(ask, "http", time.monotonic() - t0, raw=text, status_code=status,
                                         error=f"{url} answered {status}"))
                 if status not in RETRY_STATUS:
-                    raise VLMRouterError(f"{url} answered HTTP {status} (not retried)", attempts)
+                    raise VLMRouterError(f"{url} answered HTTP {status} (not retried)", attempts, self._secrets)
             # Exponential backoff; a server's Retry-After is honoured up to backoff_max_s.
             delay = min(max(c.backoff_s * 2 ** retry, retry_after or 0.0), c.backoff_max_s)
             if retry < c.max_retries:
                 log.info("VLM request failed (%s); retrying in %.2fs", attempts[-1].kind, delay)
                 time.sleep(max(0.0, min(delay, deadline - time.monotonic())))
-        raise VLMRouterError(f"{url}: no answer after {c.max_retries + 1} tries", attempts)
+        raise VLMRouterError(f"{url}: no answer after {c.max_retries + 1} tries", attempts, self._secrets)
 
     def _post(self, url: str, payload: bytes, timeout: httpx.Timeout, deadline: float) -> tuple[int, str, float | None]:
         # Streamed so that a server trickling bytes cannot outlast the deadline.
         with self._client.stream("POST", url, content=payload, headers=self._headers(), timeout=timeout) as r:
-            chunks = []
+            chunks, size, cap = [], 0, self.config.max_response_bytes
             for chunk in r.iter_bytes():
                 chunks.append(chunk)
+                size += len(chunk)
                 if time.monotonic() > deadline:
                     raise httpx.ReadTimeout("deadline passed while reading the answer")
+                if size > cap:  # the rest is not read: the cut text fails validation and is re-asked
+                    log.info("VLM response over %d bytes; the rest is not read", cap)
+                    break
             ra = r.headers.get("retry-after")
             try:
                 retry_after = float(ra) if ra is not None else None
