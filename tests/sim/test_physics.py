@@ -14,7 +14,7 @@ def test_peg_released_above_a_hole_ends_seated_and_filled() -> None:
     hx, hy = hole_world_xy(spec0.object("board"))[(2, 1)]
     # Released 3 mm off the hole centre, 4 cm above the board: it must find the hole and stand up.
     peg = {"id": "peg", "kind": "peg", "color": "yellow", "pose": [hx + 0.003, hy - 0.002, 0.065, 0.0]}
-    world = SimWorld(parse_scene({"objects": [board, peg]}))
+    world = SimWorld(parse_scene({"objects": [board, peg]}, allow_floating=True))  # dropped on purpose
     assert world.world_state()["pegboards"]["board"]["filled"] == [[0, 0]]
     world.run_for(1.5)
     state = world.world_state()

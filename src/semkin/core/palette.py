@@ -9,6 +9,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from semkin.core.errors import ConfigError, choices
+from semkin.core.safe_yaml import short_repr
 
 PALETTE: dict[str, tuple[float, float, float]] = {
     "red": (0.85, 0.10, 0.10),
@@ -37,7 +38,7 @@ def resolve_color(color: str | Sequence[float]) -> tuple[float, float, float]:
         if key == "grey":
             key = "gray"
         if key not in PALETTE:
-            raise ConfigError(f"unknown colour {color!r}; palette: {choices(PALETTE)} (or [r, g, b] in 0..1)")
+            raise ConfigError(f"unknown colour {short_repr(color)}; palette: {choices(PALETTE)} (or [r, g, b] in 0..1)")
         return PALETTE[key]
     rgb = tuple(float(c) for c in color)
     if len(rgb) != 3 or not all(0.0 <= c <= 1.0 for c in rgb):

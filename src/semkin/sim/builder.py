@@ -13,7 +13,15 @@ import numpy as np
 
 from semkin.core.palette import HOLE_RGB, TABLE_RGB, resolve_color
 from semkin.robot.description import DEFAULT_ROBOT, RobotDescription
-from semkin.sim.scene_file import TABLE_X, TABLE_Y, GridLayout, SceneObject, SceneSpec, hole_centres
+from semkin.sim.scene_file import (
+    TABLE_X,
+    TABLE_Y,
+    GridLayout,
+    SceneObject,
+    SceneSpec,
+    hole_centres,
+    seated_peg_id,
+)
 
 #: kg/m^3 per kind (light wood/plastic); plates and containers are heavier so a push moves what is meant.
 DENSITY = {"box": 600.0, "cylinder": 600.0, "sphere": 600.0, "rod": 700.0, "peg": 700.0,
@@ -166,11 +174,6 @@ def _object_xml(o: SceneObject, spec: SceneSpec) -> tuple[str, list[str]]:
         return head + "".join(g) + "</body>" + "".join(pegs), excludes
     body = head + ("" if o.is_fixture else free) + "".join(g) + "</body>"
     return body, excludes
-
-
-def seated_peg_id(board_id: str, hole: tuple[int, ...]) -> str:
-    """Object id of a peg that a scene file seats in ``hole`` of ``board_id``."""
-    return f"{board_id}_peg_" + "_".join(str(i) for i in hole)
 
 
 def _board_geoms(o: SceneObject, g: list[str], rgba: str) -> None:
