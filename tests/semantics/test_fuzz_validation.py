@@ -15,6 +15,7 @@ from typing import Any
 
 from semkin.semantics import InstanceSchema, InstanceValidationError, Step
 from semkin.semantics.symbolic import SymbolicError, SymbolicWorld
+from semkin.semantics.vlm import labels_to_ids, points_to_marks
 from tests.semantics.scenes import demo_scene, tabletop_scene
 
 SEED = 14
@@ -126,6 +127,7 @@ def _independently_valid(data: Any, schema: InstanceSchema) -> bool:
 def test_fuzzed_instances_only_raise_validation_errors_and_none_invalid_is_accepted():
     rng = random.Random(SEED)
     schemas = {k: (InstanceSchema(scene), seeds) for k, (scene, seeds) in SEEDS_BY_SCENE.items()}
+    scenes = {id(schemas[k][0]): scene for k, (scene, _) in SEEDS_BY_SCENE.items()}
     for schema, seeds in schemas.values():
         for s in seeds:  # the seeds themselves are valid
             assert _independently_valid(s, schema), s
@@ -136,6 +138,14 @@ def test_fuzzed_instances_only_raise_validation_errors_and_none_invalid_is_accep
         data = rng.choice(seeds)
         for _ in range(rng.randint(1, 3)):
             data = _mutate(rng, data)
+        if i % 5 == 0 and isinstance(data, dict):
+            # The VLM router's own pre-passes (letter labels, points) see the same mutants first.
+            scene = scenes[id(schema)]
+            labels_to_ids(data, scene, schema)
+            try:
+                points_to_marks(data, scene, schema)
+            except InstanceValidationError:
+                pass
         try:
             inst = schema.validate(data)
         except InstanceValidationError:

@@ -24,6 +24,7 @@ from __future__ import annotations
 import base64
 import json
 import logging
+import math
 import os
 import time
 from collections.abc import Sequence
@@ -37,6 +38,7 @@ from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field
 
 from semkin.core.errors import ConfigError
+from semkin.core.safe_yaml import short_repr
 from semkin.core.secrets import configured_secrets, redact
 from semkin.perception.facts import facts_markdown
 from semkin.perception.types import Mark, PerceivedScene
@@ -338,8 +340,8 @@ def labels_to_ids(data: dict[str, Any], scene: PerceivedScene, schema: InstanceS
 
     out = dict(data)
     steps = []
-    for st in data.get("steps") or []:
-        if isinstance(st, dict) and st.get("primitive") in schema.library:
+    for st in _list(data.get("steps")):
+        if isinstance(st, dict) and isinstance(st.get("primitive"), str) and st["primitive"] in schema.library:
             t = schema.library[st["primitive"]]
             given = dict(_given_slots(st))
             for sl in t.slots.values():
@@ -347,7 +349,7 @@ def labels_to_ids(data: dict[str, Any], scene: PerceivedScene, schema: InstanceS
                     given[sl.name] = conv(given[sl.name])
             st = {"primitive": t.primitive, **given}
         steps.append(st)
-    if "steps" in data:
+    if isinstance(data.get("steps"), list):
         out["steps"] = steps
     if isinstance(data.get("candidates"), list):
         out["candidates"] = [conv(c) for c in data["candidates"]]
@@ -380,14 +382,19 @@ def mark_at(scene: PerceivedScene, xy_px: tuple[float, float], ids: Sequence[int
     return best
 
 
+def _list(v: Any) -> list[Any]:
+    """``v`` if it is a list, else empty: a value of another shape is left for validation to name."""
+    return v if isinstance(v, list) else []
+
+
 def _point(v: Any) -> tuple[float, float] | None:
     if isinstance(v, dict) and "x" in v and "y" in v:
         v = [v["x"], v["y"]]
     if isinstance(v, list | tuple) and len(v) == 2:
-        try:
+        # Numbers only (no bools, no strings), finite and of a plausible size: 1e400 or NaN is no pixel.
+        if all(type(c) in (int, float) and math.isfinite(c) and abs(c) < 1e6 for c in v):
             return float(v[0]), float(v[1])
-        except (TypeError, ValueError):
-            return None
+        return None
     return None
 
 
@@ -398,8 +405,8 @@ def points_to_marks(data: dict[str, Any], scene: PerceivedScene, schema: Instanc
     issues: list[Issue] = []
     out = dict(data)
     steps = []
-    for i, st in enumerate(data.get("steps") or [], start=1):
-        if not isinstance(st, dict) or st.get("primitive") not in schema.library:
+    for i, st in enumerate(_list(data.get("steps")), start=1):
+        if not isinstance(st, dict) or not isinstance(st.get("primitive"), str) or st["primitive"] not in schema.library:
             steps.append(st)
             continue
         t = schema.library[st["primitive"]]
@@ -409,7 +416,7 @@ def points_to_marks(data: dict[str, Any], scene: PerceivedScene, schema: Instanc
                 continue
             p = _point(given[s.name])
             if p is None:
-                issues.append(Issue(f"{given[s.name]!r} is not a point [x, y]", step=i, primitive=t.primitive,
+                issues.append(Issue(f"{short_repr(given[s.name])} is not a point [x, y] of finite numbers", step=i, primitive=t.primitive,
                                     slot=s.name, value=given[s.name]))
                 continue
             px = (p[0] * scale[0], p[1] * scale[1])
@@ -422,16 +429,18 @@ def points_to_marks(data: dict[str, Any], scene: PerceivedScene, schema: Instanc
                 continue
             given[s.name] = m.id
         steps.append({"primitive": t.primitive, **given})
-    out["steps"] = steps
+    if isinstance(data.get("steps"), list):
+        out["steps"] = steps
     cands = []
-    for c in data.get("candidates") or []:
+    for c in _list(data.get("candidates")):
         p = _point(c)
         m = mark_at(scene, (p[0] * scale[0], p[1] * scale[1]), None, snap_px) if p else None
         if m is None:
-            issues.append(Issue(f"candidate {c!r} is not a point on an object", slot="candidates", value=c))
+            issues.append(Issue(f"candidate {short_repr(c)} is not a point on an object", slot="candidates", value=c))
         else:
             cands.append(m.id)
-    out["candidates"] = cands
+    if isinstance(data.get("candidates"), list):
+        out["candidates"] = cands
     if issues:
         raise InstanceValidationError(issues, payload=data)
     return out
