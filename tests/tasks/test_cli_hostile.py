@@ -42,7 +42,7 @@ def test_scene_errors_are_one_escaped_line_exit_1_and_json_with_json(tmp_path: P
     # An `inf` size keeps its value in the message (it was eaten as markup).
     p = _scene(tmp_path, "objects:\n  - {id: a, kind: box, size: [.inf, 0.05, 0.05], pose: [0.5, 0.0, 0.0, 0.0]}\n")
     r = semkin("scene", "check", str(p))
-    assert r.returncode == 1 and "inf" in r.stderr and "size" in r.stderr, r.stderr
+    assert r.returncode == 1 and "got inf" in r.stderr and "size" in r.stderr, r.stderr
     # -v shows the traceback.
     r = semkin("-v", "scene", "check", str(p))
     assert r.returncode == 1 and "Traceback" in r.stderr

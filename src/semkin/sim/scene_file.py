@@ -269,6 +269,9 @@ def _explain(e: ValidationError, data: dict[str, Any]) -> str:
         elif err["type"] == "union_tag_invalid":
             inp = err.get("input")
             msg = f"unknown layout type {short_repr(inp.get('type') if isinstance(inp, dict) else inp)}; types: 'grid', 'circle'"
+        if "input" in err and err["type"] not in ("extra_forbidden", "literal_error", "union_tag_invalid", "missing", "value_error") \
+                and not isinstance(err["input"], dict):
+            msg += f", got {short_repr(err['input'], 40)}"  # the value itself: `inf` must not vanish from the message
         msgs.append(f"{where}: {msg}")
     return "; ".join(msgs)
 
