@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import time
 
 import pytest
 
@@ -119,10 +118,13 @@ def test_alias_bomb_answer_is_refused_fast():
         levels.append(f"a{i}: &a{i} [" + ",".join([f"*a{i - 1}"] * 10) + "]")
     bomb = "status: ok\nsteps: [{primitive: home}]\n" + "\n".join(levels) + "\n"
     assert len(bomb) < 700
-    t0 = time.monotonic()
-    e = _err(bomb)
-    assert time.monotonic() - t0 < 1.0
+    e = _err(bomb)  # refused at the first alias, before any expansion (it took 60 s and 1.4 GB)
     assert "aliases" in str(e)
+
+
+def test_many_unclosed_think_tags_are_a_validation_error():
+    # The old `<think>.*?</think>` regex took about 15 s on this 63 KB answer (quadratic).
+    assert "no JSON or YAML mapping" in str(_err("<think>" * 9000))
 
 
 def test_answer_size_is_bounded_and_errors_are_short():

@@ -10,7 +10,6 @@ from semkin.core.errors import SemkinError
 from semkin.core.safe_yaml import YAMLLoadError, load_yaml
 
 _FENCE = re.compile(r"```[ \t]*([A-Za-z0-9_-]*)[ \t]*\n(.*?)(?:```|\Z)", re.S)
-_THINK = re.compile(r"<think>.*?</think>", re.S | re.I)
 
 
 class PayloadError(SemkinError):
@@ -32,7 +31,7 @@ def extract_payload(text: str, max_bytes: int = MAX_ANSWER_BYTES) -> dict[str, A
     if size > max_bytes:
         raise PayloadError(f"the answer is {size} bytes, more than the limit of {max_bytes} bytes; "
                            "answer with one short JSON object")
-    body = _THINK.sub("", text).strip()
+    body = _strip_think(text).strip()
     if not body:
         raise PayloadError("the output is empty")
     tried: list[str] = []
@@ -52,6 +51,22 @@ def extract_payload(text: str, max_bytes: int = MAX_ANSWER_BYTES) -> dict[str, A
     detail = f" ({tried[-1]})" if tried else ""
     raise PayloadError(f"no JSON or YAML mapping in the output{detail}; answer with one object, e.g. "
                        '{"reasoning": "...", "status": "ok", "reason": "", "steps": [{"primitive": "home"}]}')
+
+
+def _strip_think(text: str) -> str:
+    """``text`` without ``<think>...</think>`` blocks (case-insensitive; an unclosed one stays). A linear
+    scan: the regex ``<think>.*?</think>`` is quadratic on thousands of unclosed ``<think>``s."""
+    low = text.lower()
+    out: list[str] = []
+    i = 0
+    while True:
+        j = low.find("<think>", i)
+        k = low.find("</think>", j) if j >= 0 else -1
+        if k < 0:
+            out.append(text[i:])
+            return "".join(out)
+        out.append(text[i:j])
+        i = k + len("</think>")
 
 
 def _load(text: str, tried: list[str], yaml_too: bool = True) -> dict[str, Any] | None:
