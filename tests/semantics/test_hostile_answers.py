@@ -95,6 +95,23 @@ def test_self_contradictions_are_refused():
     assert "already filled" in str(e3)
 
 
+def test_placing_an_object_on_what_rests_on_it_where_the_scene_tells():
+    from semkin.semantics.synthetic import ObjectSpec as O
+    from semkin.semantics.synthetic import build_scene
+
+    scene = build_scene([O("box", "blue", (0.5, 0.0), (0.06, 0.06, 0.04)),  # 1, under
+                         O("box", "red", (0.5, 0.0), (0.03, 0.03, 0.03), z_m=0.04),  # 2, resting on 1
+                         O("plate", "white", (0.65, -0.2), (0.15, 0.15, 0.01))])  # 3
+    schema = InstanceSchema(scene)
+    e = pytest.raises(InstanceValidationError, schema.validate, {"status": "ok", "steps": [
+        {"primitive": "pick_and_place", "pick_frame": 1, "place_frame": 2}]}).value
+    assert str(e.issues[0]) == "step 1 (pick_and_place): mark 2 (red box) rests on 1 (blue box)"
+    schema.validate({"status": "ok", "steps": [{"primitive": "pick_and_place", "pick_frame": 2, "place_frame": 3},
+                                               {"primitive": "pick_and_place", "pick_frame": 1, "place_frame": 2}]})
+    inst = RulesRouter().route("put the big box on the small box", scene)
+    assert inst.status == "infeasible" and "rests on" in inst.reason
+
+
 def test_rules_router_refuses_placing_the_small_cube_on_itself():
     inst = RulesRouter().route("pick the small cube and place it on the small cube", tabletop_scene())
     assert inst.status == "infeasible" and "itself" in inst.reason

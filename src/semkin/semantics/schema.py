@@ -189,13 +189,18 @@ class InstanceSchema:
         from semkin.semantics.symbolic import SymbolicError, SymbolicWorld
 
         world = SymbolicWorld.from_marks(self.marks)
+        for o, under in _stacked(self.marks):  # what the scene tells rests on what
+            if world.support.get(o) is None:
+                world.support[o] = under
         for i, st in enumerate(steps, start=1):
             try:
                 world._step(i, st)
             except SymbolicError as e:
                 if "no symbolic effect" in str(e):  # a primitive of another library: nothing to check
                     continue
-                return [Issue(str(e), step=i, primitive=st.primitive)]
+                msg = str(e)
+                head = f"step {i} ({st}): "
+                return [Issue(msg[len(head):] if msg.startswith(head) else msg, step=i, primitive=st.primitive)]
         return []
 
     def issues(self, data: Any) -> list[Issue]:
@@ -322,6 +327,37 @@ class InstanceSchema:
 
     def describe(self, ids: Iterable[int]) -> str:
         return ", ".join(f"{i} ({self._by_id[i].color} {self._by_id[i].shape})" for i in ids if i in self._by_id)
+
+
+#: An object rests on another when its centre is over that object's footprint and its bottom is
+#: within this of that object's top (containers: anywhere between its floor and its rim).
+_STACK_GAP_M = 0.015
+
+
+def _stacked(marks: Sequence[Mark]) -> list[tuple[int, int]]:
+    """(object, the mark it rests on or in) for each object the perceived geometry puts on another."""
+    out: list[tuple[int, int]] = []
+    for o in marks:
+        if o.shape in ("hole", "board"):
+            continue
+        ox, oy, otop = (float(v) for v in o.position)
+        obottom = otop - o.extents_m[2]
+        if obottom < 0.005:  # on the table
+            continue
+        best: tuple[float, int] | None = None
+        for s in marks:
+            if s.id == o.id or s.shape in ("hole", "board"):
+                continue
+            sx, sy, stop = (float(v) for v in s.position)
+            reach = min(s.extents_m[0], s.extents_m[1]) / 2
+            if (ox - sx) ** 2 + (oy - sy) ** 2 > reach ** 2:
+                continue
+            low = stop - s.extents_m[2] if s.shape in ("bowl", "tray") else stop - _STACK_GAP_M
+            if low <= obottom <= stop + _STACK_GAP_M and (best is None or stop > best[0]):
+                best = (stop, s.id)
+        if best is not None:
+            out.append((o.id, best[1]))
+    return out
 
 
 def _range(s: Slot) -> str:

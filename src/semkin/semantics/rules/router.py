@@ -113,6 +113,11 @@ class RulesRouter:
             return TaskInstance(status=r.status, reason=r.reason, reasoning=run.reasoning(),  # type: ignore[arg-type]
                                 candidates=list(r.candidates))
         inst = TaskInstance(status="ok", steps=steps, reasoning=run.reasoning())
+        # A plan that contradicts the scene (placing the box on the cube resting on it) is refused, not raised.
+        contradictions = schema.contradictions(inst.steps)
+        if contradictions:
+            log.info("rules router: infeasible: %s", contradictions[0])
+            return TaskInstance.infeasible(f"{contradictions[0]}", reasoning=run.reasoning())
         # Held to the same schema as a model's answer.
         return schema.validate(inst)
 
