@@ -123,6 +123,8 @@ def test_steps_per_instance_are_bounded():
     many = {"status": "ok", "steps": [{"primitive": "home"}] * 500}
     e = _err(many)
     assert "500 steps, more than the limit of 64" in str(e) and len(e.issues) == 1
+    e = _err({"status": "ok", "steps": [{"primitive": "fly"}] * 64})  # 64 issues: the message shows 20
+    assert len(e.issues) == 64 and "... and 44 more issues" in str(e)
     small = InstanceSchema(SCENE, limits=RouterLimits(max_steps=2))
     with pytest.raises(InstanceValidationError):
         small.validate({"status": "ok", "steps": [{"primitive": "home"}] * 3})

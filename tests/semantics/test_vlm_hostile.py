@@ -98,6 +98,11 @@ def test_api_key_repeated_by_the_model_is_redacted(monkeypatch):
         with pytest.raises(VLMRouterError) as e:
             _router(srv.url).route("press the red button", SCENE)
     assert KEY not in str(e.value) and KEY not in repr(e.value.attempts)
+    ok = json.dumps({"status": "ok", "reason": "", "reasoning": f"the key is {KEY}", "steps": [{"primitive": "home"}]})
+    with Server([answer(ok)]) as srv:
+        r = _router(srv.url)
+        inst = r.route("go home", SCENE)
+    assert inst.reasoning == "the key is [REDACTED]" and KEY not in repr(r.last_attempts)
 
 
 def test_huge_answer_is_refused_and_the_reask_sends_a_cut_copy():

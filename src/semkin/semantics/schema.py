@@ -34,6 +34,8 @@ from semkin.semantics.parsing import extract_payload
 from semkin.tasks.library import Slot, Template, load_library
 
 TOP_KEYS = ("reasoning", "status", "reason", "candidates", "steps")
+#: Issues spelled out in an InstanceValidationError's message (all are in ``issues``).
+MAX_ISSUES_SHOWN = 20
 
 
 @dataclass(frozen=True)
@@ -65,7 +67,9 @@ class InstanceValidationError(SemkinError):
     def __init__(self, issues: Sequence[Issue], payload: Any = None) -> None:
         self.issues = tuple(issues)
         self.payload = payload
-        super().__init__("invalid task instance:\n" + "\n".join(f"- {i}" for i in self.issues))
+        shown = "\n".join(f"- {i}" for i in self.issues[:MAX_ISSUES_SHOWN])
+        more = len(self.issues) - MAX_ISSUES_SHOWN
+        super().__init__("invalid task instance:\n" + shown + (f"\n- ... and {more} more issues" if more > 0 else ""))
 
 
 class InstanceSchema:

@@ -184,7 +184,9 @@ class VLMRouter:
                                 {"role": "user", "content": REASK.format(error=_cut(err, c.limits.reask_error_chars))}]
                     continue
                 attempts.append(Attempt(ask, "ok", time.monotonic() - t0, raw=raw))
-                return inst
+                # The model's own words go into reports: a key it repeats must not.
+                return inst.model_copy(update={"reasoning": redact(inst.reasoning, secrets),
+                                               "reason": redact(inst.reason, secrets)})
             raise VLMRouterError(f"no valid task instance after {c.max_reasks + 1} answers from {c.model!r}", attempts,
                                  secrets)
         finally:
