@@ -6,9 +6,12 @@ client nor the built-in parser.
 
 from __future__ import annotations
 
+import os
 from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
+
+from semkin.semantics.limits import RouterLimits
 
 
 class RulesConfig(BaseModel):
@@ -43,6 +46,15 @@ class VLMConfig(BaseModel):
     temperature: float = 0.0
     max_tokens: int = Field(default=1024, gt=0)
     point_snap_px: float = Field(default=12.0, ge=0, description="marks=False: a point this close to a mark counts as on it")
+    limits: RouterLimits = Field(default_factory=RouterLimits, description="sizes of answers, steps and re-asks")
+
+    def api_key(self) -> str | None:
+        return os.environ.get(self.api_key_env) if self.api_key_env else None
+
+    @property
+    def max_response_bytes(self) -> int:
+        """The most bytes of one HTTP response read: the answer limit, JSON-escaped, plus the envelope."""
+        return 6 * self.limits.max_answer_bytes + 65_536
 
 
 __all__ = ["RulesConfig", "VLMConfig"]
