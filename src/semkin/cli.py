@@ -159,23 +159,57 @@ def run_cmd(
     model: Annotated[str | None, typer.Option(help="openai router: model name.")] = None,
     out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("out/run"),
     video: Annotated[bool, typer.Option("--video", help="Also write video.gif of the overview camera.")] = False,
+    record: Annotated[Path | None, typer.Option("--record", help="Also write a ROS 2 record (MCAP) to this .mcap file.")] = None,
+    view: Annotated[bool, typer.Option("--view", help="Then serve the 3D browser view of the run (Ctrl-C ends it).")] = False,
+    host: Annotated[str, typer.Option("--host", help="--view: address to bind.")] = "127.0.0.1",
+    port: Annotated[int, typer.Option("--port", help="--view: port.")] = 8080,
     json_out: JsonOpt = False,
 ) -> None:
     """Observe, perceive, route, plan the whole task, execute and verify it in the simulator.
 
     Writes observation.png, som.png, scene_facts.md, marks.json, plan.yaml, stage_tree.txt,
-    trajectory.png, video.gif (--video) and report.json to OUT. Exit code: 0 succeeded, 2 refused,
-    1 failed."""
+    trajectory.png, trajectory.json, video.gif (--video) and report.json to OUT, and FILE.mcap
+    (--record). Exit code: 0 succeeded, 2 refused, 1 failed."""
     from semkin.execution.sim_session import run_in_sim
 
+    if record is not None and record.suffix != ".mcap":
+        raise SemkinError(f"--record {str(record)!r}: the file name must end in .mcap")
     r = _make_router(router, base_url, model)
     with console.status("starting") as status:
-        report = run_in_sim(scene, command, r, out, video=video, on_phase=lambda p: status.update(f"{p} ..."))
+        report = run_in_sim(scene, command, r, out, video=video, on_phase=lambda p: status.update(f"{p} ..."),
+                            record=record)
     if json_out:
         sys.stdout.write(report.model_dump_json() + "\n")
     else:
         _print_run(report, out)
+        if record is not None:
+            console.print(f"  ROS 2 record: {record}")
+    if view:
+        _serve_view(out, host, port)
     raise typer.Exit(report.exit_code)
+
+
+@app.command("view")
+def view_cmd(
+    run_dir: Annotated[Path, typer.Argument(help="A run folder written by `semkin run` (report.json, marks.json, ...).")],
+    host: Annotated[str, typer.Option("--host", help="Address to bind (127.0.0.1: this machine only).")] = "127.0.0.1",
+    port: Annotated[int, typer.Option("--port", help="Port.")] = 8080,
+) -> None:
+    """Serve a 3D browser view (viser) of a run: robot, marks, planning scene, trajectories, SoM image."""
+    _serve_view(run_dir, host, port)
+
+
+def _serve_view(run_dir: Path, host: str, port: int) -> None:
+    from semkin.app.view import serve
+
+    handle = serve(run_dir, host=host, port=port)
+    console.print(f"view of {run_dir}: http://{host}:{handle.port}/ (Ctrl-C ends it)")
+    try:
+        handle.wait()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        handle.stop()
 
 
 def _print_run(report: Any, out: Path) -> None:

@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from semkin.app.records import JOINT_LOG_DT_S, JointLog, write_record, write_trajectory_json
 from semkin.execution.sim import SimBackend
 from semkin.perception.export import write_scene
 from semkin.semantics import Router
@@ -31,11 +32,15 @@ VIDEO_FPS = 10.0
 
 
 def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path | None = None, video: bool = False,
-               options: RunOptions | None = None, on_phase: Callable[[str], None] | None = None) -> RunReport:
-    """Run ``command`` on the scene; write the run's files to ``out`` (if given); return the report."""
+               options: RunOptions | None = None, on_phase: Callable[[str], None] | None = None,
+               record: Path | None = None) -> RunReport:
+    """Run ``command`` on the scene; write the run's files to ``out`` (if given) and a ROS 2 record
+    (MCAP) to ``record`` (if given); return the report."""
     spec = load_scene(scene_file)
     world = SimWorld(spec)
     frames: list[np.ndarray] = []
+    joints = JointLog()  # what the robot reports: joint states on its clock
+    world.add_step_hook(lambda w: joints.add(w.time, w.arm_q(), w.arm_qd(), w.gripper_opening()), JOINT_LOG_DT_S)
     if video:
         world.add_step_hook(lambda w: frames.append(w.render_rgb("overview", size=VIDEO_SIZE)), 1.0 / VIDEO_FPS)
     before = world.world_state()
@@ -48,16 +53,19 @@ def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path |
     report.evaluation = {"before": before, "after": world.world_state(), "events": list(world.events)}
     if out is not None:
         try:
-            write_run_files(out, report, orch, frames)
+            write_run_files(out, report, orch, frames, joints)
         except Exception as e:  # the report must land even if a picture fails
             log.exception("writing the run's pictures failed")
             report.files.append(f"(pictures failed: {e})")
         (out / "report.json").write_text(report.model_dump_json(indent=2))
+    if record is not None:
+        write_record(record, report, orch.artifacts, orch.robot, joints)
     world.close()
     return report
 
 
-def write_run_files(out: Path, report: RunReport, orch: Orchestrator, frames: list[np.ndarray]) -> None:
+def write_run_files(out: Path, report: RunReport, orch: Orchestrator, frames: list[np.ndarray],
+                    joints: JointLog | None = None) -> None:
     out.mkdir(parents=True, exist_ok=True)
     art = orch.artifacts
     files: list[str] = []
@@ -103,6 +111,9 @@ def write_run_files(out: Path, report: RunReport, orch: Orchestrator, frames: li
         plot_trajectory(out / "trajectory.png", np.concatenate(times), np.concatenate(q), np.concatenate(qd),
                         robot.joint_names, robot.max_velocity_rps, spans)
         files.append("trajectory.png")
+    if art.executed or art.solution is not None:
+        write_trajectory_json(out / "trajectory.json", report, art, orch.robot, joints)
+        files.append("trajectory.json")
     if frames:
         p = write_video(out / "video.gif", frames, VIDEO_FPS)
         files.append(p.name)
