@@ -203,7 +203,8 @@ def _serve_view(run_dir: Path, host: str, port: int) -> None:
     from semkin.app.view import serve
 
     handle = serve(run_dir, host=host, port=port)
-    console.print(f"view of {run_dir}: http://{host}:{handle.port}/ (Ctrl-C ends it)")
+    console.print(f"view of {run_dir}: http://{host}:{handle.port}/ ({len(handle.mark_nodes())} marks, "
+                  f"{len(handle.nodes)} scene nodes; Ctrl-C ends it)")
     try:
         handle.wait()
     except KeyboardInterrupt:
