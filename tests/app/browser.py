@@ -66,7 +66,8 @@ class Browser:
         return self.call("Runtime.evaluate", expression=expression, returnByValue=True).get("result", {}).get("value")
 
     def screenshot(self, path: Path) -> Path:
-        data = self.call("Page.captureScreenshot", format="png")["data"]
+        # software WebGL on a loaded machine can take long to give a frame
+        data = self.call("Page.captureScreenshot", timeout_s=120.0, format="png")["data"]
         path.write_bytes(base64.b64decode(data))
         return path
 
