@@ -53,7 +53,7 @@ def test_record_topics_types_counts_and_time_order(recorded_run: dict[str, Any])
     js = by_topic["/joint_states"]
     sim_s = recorded_run["report"].evaluation["after"]["time"]
     assert abs(len(js) - sim_s / 0.01) <= 2
-    assert len(by_topic["/tf"]) == len(js) + 2  # robot frames per joint state + marks per observation
+    assert len(by_topic["/tf"]) == len(js)  # the robot's frames (and the marks) at every joint state
     for topic, msgs in by_topic.items():
         times = [t for t, _, _ in msgs]
         assert times == sorted(times), f"{topic}: log times not monotonic"
@@ -85,8 +85,14 @@ def test_record_decoded_values(recorded_run: dict[str, Any]) -> None:
     assert len(texts) == len(report.marks)
     assert {t.split(":")[0] for t in texts} == set(report.marks)
     assert marks.markers[0].action == 3  # DELETEALL first
-    mark_tfs = [m for _, m, _ in by_topic["/tf"] if m.transforms[0].child_frame_id.startswith("mark_")]
-    assert {tf.child_frame_id for tf in mark_tfs[0].transforms} == {f"mark_{k}" for k in report.marks}
+    first_obs = by_topic["/marks"][0][0]
+    for t, tf, _ in by_topic["/tf"]:
+        frames = {e.child_frame_id for e in tf.transforms if e.child_frame_id.startswith("mark_")}
+        if t < first_obs:
+            assert not frames  # nothing is known before the first observation
+        else:
+            assert frames == {f"mark_{k}" for k in report.marks}
+            break
     _, plan, _ = by_topic["/plan"][0]
     assert list(plan.joint_names) == list(DEFAULT_ROBOT.joint_names) and len(plan.points) > 10
     tfs = [p.time_from_start.sec + 1e-9 * p.time_from_start.nanosec for p in plan.points]
@@ -100,7 +106,7 @@ def test_record_decoded_values(recorded_run: dict[str, Any]) -> None:
 def test_record_tf_tree_is_forward_kinematics(recorded_run: dict[str, Any]) -> None:
     """Composing /tf from base_link to tool0 at a joint state gives fk(q) of that state."""
     by_topic, _, _ = _read(recorded_run["record"])
-    robot_tfs = [m for _, m, _ in by_topic["/tf"] if m.transforms[0].child_frame_id == "shoulder_link"]
+    robot_tfs = [m for _, m, _ in by_topic["/tf"]]
     for k in (0, len(robot_tfs) // 2, len(robot_tfs) - 1):
         _, js, _ = by_topic["/joint_states"][k]
         tf = robot_tfs[k]

@@ -6,7 +6,7 @@ Topics of ``semkin run --record FILE.mcap`` (stamps: the recording's start + the
 | topic | type | what |
 |---|---|---|
 | ``/tf_static`` | tf2_msgs/msg/TFMessage | ``world`` -> ``base_link``, ``tool0`` -> ``tcp``, ``tool0`` -> ``camera_color_optical_frame`` |
-| ``/tf`` | tf2_msgs/msg/TFMessage | the arm's links, ``tool0`` and the fingers from forward kinematics at every joint state; ``world`` -> ``mark_<id>`` at every observation |
+| ``/tf`` | tf2_msgs/msg/TFMessage | at every joint state: the arm's links, ``tool0`` and the fingers from forward kinematics, and ``world`` -> ``mark_<id>`` of the latest observation |
 | ``/joint_states`` | sensor_msgs/msg/JointState | six arm joints and two finger joints, as the robot reported them (``JointLog``) |
 | ``/camera/color/image_raw``, ``/camera/color/som`` | sensor_msgs/msg/Image | ``rgb8``: each observation, and its Set-of-Mark picture |
 | ``/camera/depth/image_raw`` | sensor_msgs/msg/Image | ``16UC1``, millimetres, 0 = no return (REP 118), aligned to colour |
@@ -297,8 +297,11 @@ def write_record(path: str | Path, report: RunReport, artifacts: RunArtifacts, r
               _transform(ns(0.0), "tool0", "tcp", robot.tool0_T_tcp),
               _transform(ns(0.0), "tool0", "camera_color_optical_frame", robot.tool0_T_camera)]
     msgs.append((ns(0.0), "/tf_static", {"transforms": static}))
-    # joint states and the robot's moving frames
+    # joint states and the moving frames: the robot's links, and the marks of the latest observation
+    # (re-sent with every joint state, as a perception node publishes them, so that tf lookups at
+    # any later time find them)
     names = [*robot.joint_names, *FINGER_JOINTS]
+    scenes = [s for s in (artifacts.first, artifacts.last) if s is not None]
     for t, q, qd, g in zip(joints.times_s, joints.q, joints.qd, joints.gripper_m, strict=True):
         stamp = ns(t)
         msgs.append((stamp, "/joint_states", {"header": _header(stamp, "base_link"), "name": names,
@@ -307,9 +310,11 @@ def write_record(path: str | Path, report: RunReport, artifacts: RunArtifacts, r
         poses = link_poses(q, g, robot)
         tfs = [_transform(stamp, parent, child, poses[parent].inverse() @ poses[child])
                for child, parent in PARENTS.items()]
+        seen = [s for s in scenes if s.observation.time_s <= t + 1e-9]
+        if seen:
+            tfs += [_transform(stamp, "world", m.frame, m.world_T_mark) for m in seen[-1].marks]
         msgs.append((stamp, "/tf", {"transforms": tfs}))
-    # observations: images, intrinsics, marks and their frames
-    scenes = [s for s in (artifacts.first, artifacts.last) if s is not None]
+    # observations: images, intrinsics, marks
     for scene in scenes:
         obs = scene.observation
         stamp = ns(obs.time_s)
@@ -320,9 +325,6 @@ def write_record(path: str | Path, report: RunReport, artifacts: RunArtifacts, r
         msgs.append((stamp, "/camera/depth/image_raw", _image(stamp, frame, depth_mm(obs.depth), "16UC1")))
         msgs.append((stamp, "/camera/depth/camera_info", _camera_info(stamp, frame, scene)))
         msgs.append((stamp, "/marks", marker_array(stamp, scene)))
-        if scene.marks:
-            msgs.append((stamp, "/tf", {"transforms": [_transform(stamp, "world", m.frame, m.world_T_mark)
-                                                       for m in scene.marks]}))
     # the decision: task instance, plan, report
     if report.plan is not None:
         msgs.append((ns(t_first), "/task_instance", _string(yaml.safe_dump(report.plan, sort_keys=False))))
