@@ -168,3 +168,20 @@ def test_trajectory_json_in_the_run_folder(recorded_run: dict[str, Any]) -> None
     assert len(m["times_s"]) == len(m["q"]) == len(m["gripper_m"]) > 100
     assert [o["id"] for o in data["planning_scene"]][0] == "table"
     assert "trajectory.json" in recorded_run["report"].files
+
+
+def test_record_opens_as_a_ros2_bag_with_rosbags(recorded_run: dict[str, Any]) -> None:
+    """rosbags' bag reader (rosbag2's storage and QoS metadata, no ROS) opens the file as a ROS 2 bag."""
+    from rosbags.highlevel import AnyReader
+
+    by_topic, _, _ = _read(recorded_run["record"])
+    with AnyReader([recorded_run["record"]], default_typestore=get_typestore(Stores.ROS2_HUMBLE)) as reader:
+        conns = {c.topic: c for c in reader.connections}
+        assert {t: c.msgtype for t, c in conns.items()} == TOPIC_TYPES
+        assert {t: c.msgcount for t, c in conns.items()} == {t: len(m) for t, m in by_topic.items()}
+        depth = [reader.deserialize(raw, c.msgtype)
+                 for c, _, raw in reader.messages(connections=[conns["/camera/depth/image_raw"]])]
+        assert [d.encoding for d in depth] == ["16UC1", "16UC1"]
+        js = next(reader.deserialize(raw, c.msgtype)
+                  for c, _, raw in reader.messages(connections=[conns["/joint_states"]]))
+        assert js.name[2] == "elbow_joint"
