@@ -53,7 +53,7 @@ def test_a_semkin_error_logged_during_a_run_has_no_traceback_unless_verbose() ->
     code = ("import logging, semkin.cli as c\n"
             "c._main(verbose={v})\n"
             "try:\n    raise c.SemkinError('boom [/red]')\n"
-            "except c.SemkinError:\n    logging.getLogger('semkin.tasks.orchestrator').exception('run failed')\n")
+            "except c.SemkinError:\n    logging.getLogger('semkin.app.orchestrator').exception('run failed')\n")
     quiet = subprocess.run([sys.executable, "-c", code.format(v=False)], capture_output=True, text=True, timeout=60)
     assert "run failed" in quiet.stderr and "Traceback" not in quiet.stderr
     loud = subprocess.run([sys.executable, "-c", code.format(v=True)], capture_output=True, text=True, timeout=60)

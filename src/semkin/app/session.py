@@ -16,6 +16,7 @@ import numpy as np
 
 from semkin.app.artifacts import plot_trajectory, write_video
 from semkin.app.orchestrator import Orchestrator, RunOptions
+from semkin.app.records import JOINT_LOG_DT_S, JointLog, write_record, write_trajectory_json
 from semkin.app.report import RunReport
 from semkin.execution.sim import SimBackend, SimCamera
 from semkin.library import Library
@@ -33,11 +34,14 @@ VIDEO_FPS = 10.0
 
 def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path | None = None, video: bool = False,
                options: RunOptions | None = None, on_phase: Callable[[str], None] | None = None,
-               library: Library | None = None) -> RunReport:
-    """Run ``command`` on the scene; write the run's files to ``out`` (if given); return the report."""
+               library: Library | None = None, record: Path | None = None) -> RunReport:
+    """Run ``command`` on the scene; write the run's files to ``out`` (if given) and a ROS 2 record
+    (MCAP) to ``record`` (if given); return the report."""
     spec = load_scene(scene_file)
     world = SimWorld(spec)
     frames: list[np.ndarray] = []
+    joints = JointLog()  # what the robot reports: joint states on its clock
+    world.add_step_hook(lambda w: joints.add(w.time, w.arm_q(), w.arm_qd(), w.gripper_opening()), JOINT_LOG_DT_S)
     if video:
         world.add_step_hook(lambda w: frames.append(w.render_rgb("overview", size=VIDEO_SIZE)), 1.0 / VIDEO_FPS)
     before = world.world_state()
@@ -50,16 +54,19 @@ def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path |
     report.evaluation = {"before": before, "after": world.world_state(), "events": list(world.events)}
     if out is not None:
         try:
-            write_run_files(out, report, orch, frames)
+            write_run_files(out, report, orch, frames, joints)
         except Exception as e:  # the report must land even if a picture fails
             log.exception("writing the run's pictures failed")
             report.files.append(f"(pictures failed: {e})")
         (out / "report.json").write_text(report.model_dump_json(indent=2))
+    if record is not None:
+        write_record(record, report, orch.artifacts, orch.robot, joints)
     world.close()
     return report
 
 
-def write_run_files(out: Path, report: RunReport, orch: Orchestrator, frames: list[np.ndarray]) -> None:
+def write_run_files(out: Path, report: RunReport, orch: Orchestrator, frames: list[np.ndarray],
+                    joints: JointLog | None = None) -> None:
     out.mkdir(parents=True, exist_ok=True)
     art = orch.artifacts
     files: list[str] = []
@@ -105,6 +112,9 @@ def write_run_files(out: Path, report: RunReport, orch: Orchestrator, frames: li
         plot_trajectory(out / "trajectory.png", np.concatenate(times), np.concatenate(q), np.concatenate(qd),
                         robot.joint_names, robot.max_velocity_rps, spans)
         files.append("trajectory.png")
+    if art.executed or art.solution is not None:
+        write_trajectory_json(out / "trajectory.json", report, art, orch.robot, joints)
+        files.append("trajectory.json")
     if frames:
         p = write_video(out / "video.gif", frames, VIDEO_FPS)
         files.append(p.name)

@@ -3,7 +3,7 @@
 Each family draws commands whose meaning the generator knows (it built the scene): the intended
 goal (a press, a placement, a push, pegs in exactly these holes, in this order) or the intended
 refusal (``clarify`` with these candidates, ``infeasible``). A router's plan is applied to the
-symbolic world (:mod:`semkin.semantics.symbolic`); it scores when it reaches the goal with no step
+symbolic world (:mod:`semkin.library.symbolic`); it scores when it reaches the goal with no step
 nobody asked for. Expected pegboard holes are computed here from the hole indices, independently
 of the rules router's region code.
 
