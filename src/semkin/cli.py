@@ -309,11 +309,41 @@ def bench_router(json_out: JsonOpt = False, seed: SeedOpt = 0,
                  model: Annotated[str | None, typer.Option(help="openai: model name")] = None,
                  api: Annotated[str, typer.Option(help="openai: openai | ollama")] = "openai",
                  marks: Annotated[bool, typer.Option("--marks/--no-marks", help="openai: Set-of-Mark ids, or points")] = True,
+                 corpus: Annotated[str | None, typer.Option(
+                     help="dev | held: score on the independent command corpus (simulated, perceived scenes) "
+                          "instead of generated commands")] = None,
                  ) -> None:
-    """Routers on generated commands per family: translation accuracy (symbolic goal reached), refusals, latency."""
+    """Routers on generated commands per family (or on the command corpus with --corpus): translation
+    accuracy (symbolic goal reached), refusals, wrong ok, latency."""
+    r = _make_router(router, base_url, model, api=api, marks=marks)
+    if corpus is not None:
+        from semkin.bench.corpus_bench import SPLITS, run_corpus_bench, table_rows
+
+        if corpus not in SPLITS:
+            raise SemkinError(f"--corpus {corpus!r}: splits are {', '.join(SPLITS)}")
+        res = run_corpus_bench(corpus, router=r, seed=seed)
+        if json_out:
+            emit_json(res)
+            return
+        t = Table(title=f"router {res['router']} on the {corpus} corpus ({res['entries']} entries, seed {res['seed']})")
+        for col in ("class", "n", "translation", "refusal", "exact status", "wrong ok", "perception failures",
+                    "latency ms (median / p95)"):
+            t.add_column(col)
+        for row in table_rows(res):
+            t.add_row(*row)
+        Console().print(t)
+        b = Table(title="budgets (issue 13, binding on held)")
+        for col in ("budget", "target", "measured", "met"):
+            b.add_column(col)
+        for name, v in res["budgets"].items():
+            b.add_row(name, v["budget"], json.dumps(v.get("measured", v.get("below"))), "yes" if v["met"] else "NO")
+        Console().print(b)
+        for f in res.get("failures", []):
+            Console().print(f"[bold]{f['id']}[/bold] ({f['class']}, expect {f['expect']}{', WRONG OK' if f['wrong_ok'] else ''}): "
+                            f"{f['command']!r}\n    router: {f['answer']}\n    why: {f['why']}")
+        return
     from semkin.bench.router_bench import run_router_bench
 
-    r = _make_router(router, base_url, model, api=api, marks=marks)
     res = run_router_bench(seed=seed, per_family=per_family, router=r)
     if json_out:
         emit_json(res)

@@ -224,6 +224,7 @@ class GroundTruthWorld:
             sym[mid] = SymObject(mid, KIND_SHAPE.get(o.kind, o.kind), color, pos, o.extents)
         self.world = SymbolicWorld.of(sym)
         self.world.at_home = bool(before["robot"]["at_home"])
+        self._initial_support = dict(self.world.support)
 
     def apply(self, steps: list[dict[str, Any]]) -> str | None:
         """Apply the plan's steps; the reason when one cannot be applied."""
@@ -270,6 +271,25 @@ class GroundTruthWorld:
 
     def at_home(self) -> bool:
         return self.world.at_home
+
+    # --- positions and supports (the corpus bench's conditions) ----------------------------------
+    def position(self, obj: str) -> np.ndarray:
+        """Where ``obj`` is now (world xy of its top centre, m)."""
+        return np.asarray(self.world.objects[self.by_key[obj]].position[:2], float)
+
+    def start_position(self, obj: str) -> np.ndarray:
+        """Where ``obj`` was before the plan (world xy, m)."""
+        return np.asarray(self.world.start[self.by_key[obj]][:2], float)
+
+    def resting_on(self, obj: str) -> str | None:
+        """What ``obj`` rests on now (an object id, ``'<board>#<index>'`` for a hole; None: the table)."""
+        s = self.world.support.get(self.by_key[obj])
+        return None if s is None else self.mapping.get(s)
+
+    def initial_support(self, obj: str) -> str | None:
+        """What ``obj`` rested on before the plan."""
+        s = self._initial_support.get(self.by_key[obj])
+        return None if s is None else self.mapping.get(s)
 
 
 def _translation_gate(trial: Trial, spec: Any, before: dict[str, Any], report: Any, scene: Any,

@@ -1,0 +1,669 @@
+"""``semkin bench router --corpus dev|held``: a router scored on the independent command corpus.
+
+The corpus (``semkin/bench/corpus/``, format in its README) holds commands written by people who
+never read the router, each with its scene file and its symbolic goal or expected refusal. For
+each scene the simulator builds the table, the arm goes to the observe pose and objects settle
+(as in the paper study), and the real perception pipeline sees the wrist frame; its marks are
+matched to ground truth as in the paper study's perception gate (IoU >= 0.5 against the
+simulator's segmentation, holes by position and index). Each entry is then routed against that
+perceived scene and scored:
+
+- ``expect: ok``: the router answered ok, the instance validates against the scene
+  (:class:`~semkin.semantics.InstanceSchema`), and, applied to the ground-truth symbolic world
+  (:class:`~semkin.bench.paper.GroundTruthWorld`, with the primitives' own effects), every goal
+  condition holds and nothing else changed (no object the goal does not name moved, no button the
+  goal does not name was pressed, no other hole filled). An entry whose referred objects
+  perception did not match is a *perception failure*, counted apart (not in the router's score);
+  one whose referred marks matched but whose frames are more than 1 cm off (the paper study's
+  stricter gate, which matters for execution) is scored and counted in ``frame_errors``.
+- ``expect: clarify | infeasible``: the refusal is correct when the router answers clarify or
+  infeasible; whether the exact status matched is reported beside it.
+- **wrong ok**: the router said ok and the goal is not met, or said ok where a refusal was
+  expected. The worst outcome, counted separately.
+
+Goal conditions whose primitive does not exist yet (``place_at``: at_location, at_offset,
+between, returned) are still evaluated on the symbolic state, so a router cannot pass them today:
+that is the measurement. A condition this module does not know fails its entry with "unsupported
+goal condition X"; nothing is skipped.
+
+Held entries are never printed: only aggregate figures (counts, rates per class) are reported for
+``held``; loading errors there name the file and the entry's position, never its text.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import os
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from semkin.core.directions import direction_xy
+from semkin.core.errors import SemkinError, choices
+
+log = logging.getLogger(__name__)
+
+CORPUS_DIR = Path(__file__).parent / "corpus"
+SPLITS = ("dev", "held")
+CLASSES = ("basic", "quantified", "arrangements", "positions", "filters", "repetition", "conditionals", "discourse",
+           "pegboard")
+EXPECTS = ("ok", "clarify", "infeasible")
+ENTRY_KEYS = ("id", "class", "intent", "scene", "command", "expect", "goal", "ordered", "note")
+REQUIRED_KEYS = ("id", "class", "intent", "scene", "command", "expect")
+CONDITIONS = ("on", "stacked", "pressed", "filled", "pushed", "at_location", "at_offset", "between", "returned", "home")
+#: Image directions of the corpus (up = world +x, right = world -y).
+DIRECTIONS = ("left", "right", "up", "down", "up_left", "up_right", "down_left", "down_right")
+#: Named table locations: each is one ninth of the workspace rectangle (3 x 3 cells, image rows
+#: top / middle / bottom by x, columns left / middle / right by y). A location is reached when the
+#: object ends on the table inside its cell, whichever point in it a primitive chooses.
+WORKSPACE_X_M = (0.25, 0.75)
+WORKSPACE_Y_M = (-0.40, 0.40)
+LOCATIONS: dict[str, tuple[int, int]] = {
+    "top_left": (0, 0), "top_middle": (0, 1), "top_right": (0, 2),
+    "left_middle": (1, 0), "centre": (1, 1), "right_middle": (1, 2),
+    "bottom_left": (2, 0), "bottom_middle": (2, 1), "bottom_right": (2, 2),
+}
+#: A push must end within this of the commanded displacement (m).
+PUSH_TOL_M = 0.005
+#: An object placed at an offset or between two others must end within this of the point (m).
+PLACE_TOL_M = 0.02
+#: "Put it back": within this of where it was (m).
+RETURN_TOL_M = 0.01
+#: An object the goal does not name counts as moved beyond this (m).
+MOVED_M = 0.001
+#: Issue 13's budgets (held split).
+BUDGETS = {"translation_accuracy_min": 0.95, "translation_per_class_min": 0.90, "wrong_ok_max": 0,
+           "refusal_correctness_min": 0.98, "median_latency_ms_max": 10.0}
+
+
+class CorpusError(SemkinError):
+    """A corpus file or entry is malformed (names the file, the entry and the field)."""
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One corpus entry (see the corpus README)."""
+
+    id: str
+    cls: str
+    intent: str
+    scene: str
+    command: str
+    expect: str
+    goal: tuple[dict[str, Any], ...] = ()
+    ordered: bool = False
+    note: str = ""
+    split: str = "dev"
+    source: str = ""
+
+    def referred(self) -> list[str]:
+        """Ground-truth objects the goal names (holes as ``"<board>#<index>"``), for the perception gate."""
+        out: list[str] = []
+        for cond in self.goal:
+            name, arg = _condition(cond)
+            if name == "stacked":
+                out += list(arg)
+            elif name == "filled":
+                out += [f"{arg['board']}#{','.join(str(i) for i in _hole(h))}" for h in arg["holes"]]
+            elif isinstance(arg, dict):
+                out += [str(arg[k]) for k in ("object", "target", "button", "from", "a", "b") if k in arg]
+        return list(dict.fromkeys(out))
+
+
+def _condition(cond: Mapping[Any, Any]) -> tuple[str, Any]:
+    """A goal condition's name and argument (YAML 1.1 reads a bare ``on`` key as ``True``)."""
+    (k, v), = cond.items()
+    return ("on" if k is True else str(k)), v
+
+
+def _hole(v: Any) -> tuple[int, ...]:
+    return tuple(int(i) for i in v) if isinstance(v, list | tuple) else (int(v),)
+
+
+# --- loading ----------------------------------------------------------------------------------------
+def scene_path(stem: str, root: Path = CORPUS_DIR) -> Path:
+    return root / "scenes" / f"{stem}.yaml"
+
+
+def load_corpus(split: str, root: Path = CORPUS_DIR) -> list[Entry]:
+    """Every entry of ``split`` (``dev`` or ``held``), validated (fields, goal conditions, names
+    against the scene). Errors in ``held`` name the file and the entry's position only."""
+    if split not in SPLITS:
+        raise CorpusError(f"unknown corpus split {split!r}; splits: {choices(SPLITS)}")
+    files = sorted((root / split).glob("*.yaml"))
+    if not files:
+        raise CorpusError(f"no corpus files (*.yaml) in {str(root / split)!r}")
+    from semkin.sim.scene_file import load_scene
+
+    specs: dict[str, Any] = {}
+    out: list[Entry] = []
+    seen: set[str] = set()
+    for f in files:
+        data = yaml.safe_load(f.read_text())
+        if not isinstance(data, list):
+            raise CorpusError(f"{split}/{f.name}: a corpus file is a list of entries, got {type(data).__name__}")
+        for k, raw in enumerate(data, start=1):
+            where = f"{split}/{f.name} entry {k}" + (f" ({raw.get('id')!r})" if split == "dev" and isinstance(raw, dict) else "")
+            e = _entry(raw, where, split, f.name, reveal=split == "dev")
+            if e.id in seen:
+                raise CorpusError(f"{where}: duplicate id" + (f" {e.id!r}" if split == "dev" else ""))
+            seen.add(e.id)
+            if e.scene not in specs:
+                p = scene_path(e.scene, root)
+                if not p.is_file():
+                    raise CorpusError(f"{where}: field 'scene': no scene file " + (f"{p.name!r}" if split == "dev" else "")
+                                      + f" in {str(root / 'scenes')!r}")
+                specs[e.scene] = load_scene(p)
+            _check_names(e, specs[e.scene], where, reveal=split == "dev")
+            out.append(e)
+    return out
+
+
+def _entry(raw: Any, where: str, split: str, source: str, reveal: bool) -> Entry:
+    def bad(field_: str, value: Any, valid: Sequence[str] | None = None) -> CorpusError:
+        shown = f" {str(value)[:60]!r}" if reveal else ""
+        return CorpusError(f"{where}: field {field_!r}{shown} is invalid" + (f"; valid: {choices(valid)}" if valid else ""))
+
+    if not isinstance(raw, dict):
+        raise CorpusError(f"{where}: an entry is a mapping with keys {choices(ENTRY_KEYS)}")
+    for key in raw:
+        if key not in ENTRY_KEYS:
+            raise bad(str(key), key, ENTRY_KEYS)
+    for key in REQUIRED_KEYS:
+        if not isinstance(raw.get(key), str) or not raw[key].strip():
+            raise CorpusError(f"{where}: missing or empty field {key!r}")
+    if raw["class"] not in CLASSES:
+        raise bad("class", raw["class"], CLASSES)
+    if raw["expect"] not in EXPECTS:
+        raise bad("expect", raw["expect"], EXPECTS)
+    goal = raw.get("goal")
+    if raw["expect"] == "ok":
+        if not isinstance(goal, list) or not goal:
+            raise CorpusError(f"{where}: an 'ok' entry needs a non-empty 'goal' list")
+        for cond in goal:
+            _check_condition(cond, bad)
+    elif goal:
+        raise CorpusError(f"{where}: a {raw['expect']!r} entry has no goal")
+    ordered = raw.get("ordered", False)
+    if not isinstance(ordered, bool):
+        raise bad("ordered", ordered)
+    note = raw.get("note") or ""
+    if not isinstance(note, str):
+        raise bad("note", note)
+    return Entry(raw["id"], raw["class"], raw["intent"], raw["scene"], raw["command"], raw["expect"],
+                 tuple(goal or ()), ordered, note, split, source)
+
+
+def _check_condition(cond: Any, bad: Callable[..., CorpusError]) -> None:
+    if not isinstance(cond, dict) or len(cond) != 1:
+        raise bad("goal", cond)
+    name, arg = _condition(cond)
+    if name not in CONDITIONS:
+        return  # scored as "unsupported goal condition" (a failure), never skipped
+
+    def keys(*ks: str) -> dict[str, Any]:
+        if not isinstance(arg, dict) or set(arg) != set(ks):
+            raise bad(f"goal.{name}", arg, ks)
+        return arg
+
+    def direction_distance(a: dict[str, Any]) -> None:
+        if a["direction"] not in DIRECTIONS:
+            raise bad(f"goal.{name}.direction", a["direction"], DIRECTIONS)
+        if not isinstance(a["distance_m"], int | float) or not 0 < a["distance_m"] < 1:
+            raise bad(f"goal.{name}.distance_m", a["distance_m"])
+
+    if name == "on":
+        keys("object", "target")
+    elif name == "stacked":
+        if not isinstance(arg, list) or len(arg) < 2 or not all(isinstance(a, str) for a in arg):
+            raise bad("goal.stacked", arg)
+    elif name == "pressed":
+        a = keys("button", "times")
+        if not isinstance(a["times"], int) or a["times"] < 1:
+            raise bad("goal.pressed.times", a["times"])
+    elif name == "filled":
+        a = keys("board", "holes")
+        if not isinstance(a["holes"], list) or not a["holes"]:
+            raise bad("goal.filled.holes", a["holes"])
+    elif name == "pushed":
+        direction_distance(keys("object", "direction", "distance_m"))
+    elif name == "at_location":
+        a = keys("object", "location")
+        if a["location"] not in LOCATIONS:
+            raise bad("goal.at_location.location", a["location"], tuple(LOCATIONS))
+    elif name == "at_offset":
+        direction_distance(keys("object", "from", "direction", "distance_m"))
+    elif name == "between":
+        keys("object", "a", "b")
+    elif name == "returned":
+        keys("object")
+    elif name == "home" and arg not in ("first", "last"):
+        raise bad("goal.home", arg, ("first", "last"))
+
+
+def _check_names(e: Entry, spec: Any, where: str, reveal: bool) -> None:
+    from semkin.bench.scenarios import all_objects, gt_holes
+
+    objects = {o.id for o in all_objects(spec)}
+    holes = gt_holes(spec)
+    for ref in e.referred():
+        if ref not in objects and ref not in holes:
+            raise CorpusError(f"{where}: the goal names " + (f"{ref!r}, " if reveal else "an object or hole ")
+                              + "which is not in its scene")
+
+
+# --- one scene, seen by the real pipeline --------------------------------------------------------------
+@dataclass
+class SceneTruth:
+    """A corpus scene built in the simulator and perceived once: the ground truth of that frame
+    and the marks matched to it."""
+
+    spec: Any
+    before: dict[str, Any]
+    scene: Any  # PerceivedScene
+    seg: np.ndarray
+    ids: list[str]
+    mapping: dict[int, str]
+    perceive_ms: float
+    schema: Any = None
+    _gates: dict[tuple[str, ...], str | None] = field(default_factory=dict)
+
+    def perception_why(self, referred: Sequence[str]) -> str | None:
+        """Why perception fails an entry referring to ``referred``: one of them got no matching mark
+        (None: every one has a mark, so the router can be scored)."""
+        from semkin.bench.paper import FRAME_TOL_M, IOU_MIN
+
+        matched = set(self.mapping.values())
+        for ref in referred:
+            if ref not in matched:
+                if "#" in ref:
+                    return f"hole {ref.split('#')[1]} of {ref.split('#')[0]!r} got no mark within {FRAME_TOL_M * 100:.0f} cm with its index"
+                return f"{ref!r} got no mark with IoU >= {IOU_MIN}"
+        return None
+
+    def frame_why(self, referred: Sequence[str]) -> str | None:
+        """The paper study's stricter gate: also every referred mark's frame within 1 cm of the true
+        top centre (reported beside the score, not part of it: the symbolic check reads ground truth)."""
+        from semkin.bench.paper import _perception_gate
+        from semkin.bench.scenarios import Trial
+
+        key = tuple(referred)
+        if key not in self._gates:
+            trial = Trial("corpus", 0, 0, {}, "", list(referred), [])
+            self._gates[key] = _perception_gate(trial, self.spec, self.before, self.scene, self.seg, self.ids)[1]
+        return self._gates[key]
+
+
+def observe_scene(path: Path) -> SceneTruth:
+    """Build ``path`` in the simulator, settle at the observe pose, perceive the wrist frame, and
+    match marks to ground truth (as ``semkin.bench.paper.run_trial`` does)."""
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    from semkin.bench.paper import _perception_gate
+    from semkin.bench.scenarios import Trial
+    from semkin.perception import perceive
+    from semkin.semantics import InstanceSchema
+    from semkin.sim import SimWorld, load_scene
+
+    spec = load_scene(path)
+    world = SimWorld(spec)
+    try:
+        world.reset(q=world.robot.named_pose("observe"))
+        world.run_for(0.5)  # let objects settle before the robot looks
+        seg, ids = world.segmentation()
+        before = world.world_state()
+        obs = world.observation("wrist")
+    finally:
+        world.close()
+    t0 = time.perf_counter()
+    scene = perceive(obs)
+    ms = (time.perf_counter() - t0) * 1000
+    mapping, _ = _perception_gate(Trial("corpus", 0, 0, {}, "", [], []), spec, before, scene, seg, ids)
+    return SceneTruth(spec, before, scene, seg, ids, mapping, ms, InstanceSchema(scene))
+
+
+# --- scoring a goal on the ground-truth symbolic world ----------------------------------------------------
+def _cell(xy: np.ndarray) -> tuple[int, int]:
+    (x0, x1), (y0, y1) = WORKSPACE_X_M, WORKSPACE_Y_M
+    row = min(2, max(0, int((x1 - xy[0]) / ((x1 - x0) / 3))))
+    col = min(2, max(0, int((y1 - xy[1]) / ((y1 - y0) / 3))))
+    return row, col
+
+
+def goal_why(goal: Sequence[Mapping[Any, Any]], ordered: bool, gt: Any) -> str | None:
+    """None when the plan already applied to ``gt`` (a :class:`~semkin.bench.paper.GroundTruthWorld`)
+    reaches every condition of ``goal`` (in order when ``ordered``) and changed nothing else;
+    otherwise why not."""
+    spans: list[tuple[int, int]] = []
+    movable: set[str] = set()
+    pressed: set[str] = set()
+    boards: set[str] = set()
+    for cond in goal:
+        name, arg = _condition(cond)
+        if name not in CONDITIONS:
+            return f"unsupported goal condition {name}"
+        why, span = _one(name, arg, gt, ordered, movable, pressed, boards)
+        if why:
+            return why
+        spans.append(span)
+    if ordered:
+        for k in range(1, len(spans)):
+            if spans[k][0] <= spans[k - 1][1]:
+                a, b = (_condition(goal[k - 1])[0], _condition(goal[k])[0])
+                return (f"goal condition {k + 1} ({b}) is reached at step {spans[k][0] + 1}, not after condition {k} "
+                        f"({a}, step {spans[k - 1][1] + 1})")
+    return _bystanders(gt, movable, pressed, boards)
+
+
+def _events_of(events: Sequence[Any], mid: int | None, kinds: Sequence[str] | None = None) -> list[int]:
+    return [i for i, e in enumerate(events) if (mid is None or e.object == mid) and (kinds is None or e.kind in kinds)]
+
+
+def _span(idx: list[int]) -> tuple[int, int]:
+    return (idx[0], idx[-1]) if idx else (-1, -1)
+
+
+def _one(name: str, arg: Any, gt: Any, ordered: bool, movable: set[str], pressed: set[str],
+         boards: set[str]) -> tuple[str | None, tuple[int, int]]:
+    events = gt.world.events
+    if name == "home":
+        if not events:
+            return "the plan does nothing", (-1, -1)
+        if arg == "first":
+            return (None if events[0].kind == "home" else f"the arm does not go home first (step 1 is {events[0]})"), (0, 0)
+        last = len(events) - 1
+        return (None if events[last].kind == "home" and gt.world.at_home else
+                f"the arm does not go home last (the last step is {events[last]})"), (last, last)
+    if name == "pressed":
+        b, n = arg["button"], int(arg["times"])
+        pressed.add(b)
+        got = gt.presses(b) - gt.initial_presses.get(b, 0)
+        span = _span(_events_of(events, gt.by_key.get(b), ("press",)))
+        return (None if got == n else f"{b!r} pressed {got} times, expected {n}"), span
+    if name == "filled":
+        board = arg["board"]
+        boards.add(board)
+        want = [_hole(h) for h in arg["holes"]]
+        init = gt.initial_filled.get(board, set())
+        now = gt.filled(board)
+        new, emptied = now - init, init - now
+        for key, mid in gt.by_key.items():  # pegs that went into the wanted holes may move
+            o = gt.world.objects.get(mid)
+            s = gt.world.support.get(mid)
+            if o is not None and o.shape == "peg" and s is not None and gt.mapping.get(s, "").split("#")[0] == board:
+                if _hole(gt.world.objects[s].index or ()) in want:
+                    movable.add(key)
+        if new != set(want) or emptied:
+            return (f"board {board!r}: missing {sorted(set(want) - new)}, unexpected {sorted(new - set(want))}"
+                    + (f", emptied {sorted(emptied)}" if emptied else "")), (-1, -1)
+        holes = {gt.by_key.get(f"{board}#{','.join(map(str, h))}") for h in want} - {None}
+        idx = [i for i, e in enumerate(events) if e.target in holes]
+        if ordered:
+            order = [h for h in gt.insert_order(board) if h in want]
+            if order != want:
+                return f"board {board!r}: holes filled in order {order}, expected {want}", _span(idx)
+        return None, _span(idx)
+    objs = list(arg) if name == "stacked" else [arg["object"]]
+    movable.update(objs[1:] if name == "stacked" else objs)
+    if name == "stacked":
+        mids = [gt.by_key.get(o) for o in objs]
+        span = _span(sorted(i for m in mids[1:] for i in _events_of(events, m)))
+        for lower, upper in zip(objs, objs[1:], strict=False):
+            if gt.resting_on(upper) != lower:
+                return f"{upper!r} is not on {lower!r} (it rests on {gt.resting_on(upper) or 'the table'})", span
+        movable.add(objs[0])
+        return None, span
+    o = objs[0]
+    mid = gt.by_key.get(o)
+    span = _span(_events_of(events, mid))
+    if name == "on":
+        t = arg["target"]
+        got = gt.resting_on(o)
+        return (None if got == t else f"{o!r} is not on/in {t!r} (it rests on {got or 'the table'})"), span
+    moved = gt.position(o) - gt.start_position(o)
+    if name == "returned":
+        if span[0] < 0:
+            return f"{o!r} was never moved (put back needs a move first)", span
+        d = float(np.linalg.norm(moved))
+        if d > RETURN_TOL_M or gt.resting_on(o) != gt.initial_support(o):
+            return f"{o!r} ends {d * 100:.1f} cm from where it was, on {gt.resting_on(o) or 'the table'}", span
+        return None, span
+    where = gt.resting_on(o)
+    if where is not None and name != "pushed":
+        return f"{o!r} is not on the table (it rests on {where!r})", span
+    if name == "pushed":
+        delta = direction_xy(arg["direction"]) * float(arg["distance_m"])
+        err = float(np.linalg.norm(moved - delta))
+        return (None if err <= PUSH_TOL_M and where is None else
+                f"{o!r} moved by {np.round(moved, 3).tolist()} m, expected {np.round(delta, 3).tolist()} "
+                f"({arg['direction']} {arg['distance_m']:g} m)"), span
+    pos = gt.position(o)
+    if name == "at_location":
+        cell = _cell(pos)
+        if cell != LOCATIONS[arg["location"]]:
+            got = next(k for k, v in LOCATIONS.items() if v == cell)
+            return f"{o!r} ends at {np.round(pos, 3).tolist()} ({got}), not at {arg['location']}", span
+        return None, span
+    if name == "at_offset":
+        point = gt.start_position(arg["from"]) + direction_xy(arg["direction"]) * float(arg["distance_m"])
+    else:  # between
+        point = (gt.start_position(arg["a"]) + gt.start_position(arg["b"])) / 2
+    err = float(np.linalg.norm(pos - point))
+    if err > PLACE_TOL_M:
+        return f"{o!r} ends {err * 100:.1f} cm from the {name.replace('_', ' ')} point {np.round(point, 3).tolist()}", span
+    return None, span
+
+
+def _bystanders(gt: Any, movable: set[str], pressed: set[str], boards: set[str]) -> str | None:
+    for key, mid in gt.by_key.items():
+        o = gt.world.objects.get(mid)
+        if o is None:
+            continue
+        if o.shape == "hole":
+            board = key.split("#")[0]
+            if board not in boards and bool(o.filled) != (_hole(o.index or ()) in gt.initial_filled.get(board, set())):
+                return f"hole {list(o.index or ())} of {board!r} changed though the goal does not name its board"
+            continue
+        if o.shape == "button" and key not in pressed and gt.presses(key) != gt.initial_presses.get(key, 0):
+            return f"{key!r} was pressed though the goal does not ask for it"
+        if key in movable:
+            continue
+        d = float(np.linalg.norm(gt.position(key) - gt.start_position(key)))
+        if d > MOVED_M or gt.resting_on(key) != gt.initial_support(key):
+            return f"{key!r} moved ({d * 100:.1f} cm) though the goal does not name it"
+    return None
+
+
+# --- the bench ------------------------------------------------------------------------------------------
+@dataclass
+class Outcome:
+    entry: Entry
+    status: str | None  # the router's status (None: it raised)
+    latency_ms: float
+    perception_why: str | None = None
+    frame_why: str | None = None  # a referred mark's frame > 1 cm off (reported, still scored)
+    why: str | None = None  # None: correct
+    wrong_ok: bool = False
+    category: str = "passed"
+    answer: str = ""
+
+    @property
+    def correct(self) -> bool:
+        return self.why is None and self.perception_why is None
+
+
+def score_entry(e: Entry, truth: SceneTruth, router: Any) -> Outcome:
+    """Route ``e`` against its perceived scene and score it."""
+    from semkin.bench.paper import GroundTruthWorld
+    from semkin.semantics import InstanceValidationError
+
+    t0 = time.perf_counter()
+    try:
+        inst = router.route(e.command, truth.scene)
+    except Exception as ex:  # a router that raises scores as wrong; the bench goes on
+        ms = (time.perf_counter() - t0) * 1000
+        return Outcome(e, None, ms, why=f"router raised {type(ex).__name__}: {str(ex)[:200]}", category="router_error")
+    ms = (time.perf_counter() - t0) * 1000
+    answer = _answer(inst)
+    out = Outcome(e, inst.status, ms, answer=answer)
+    if e.expect != "ok":
+        if inst.status == "ok":
+            out.why, out.wrong_ok, out.category = f"expected {e.expect}, the router answered ok", True, "wrong_ok_refusal"
+        return out
+    out.perception_why = truth.perception_why(e.referred())
+    out.frame_why = truth.frame_why(e.referred()) if out.perception_why is None else None
+    if out.perception_why is not None:
+        out.why, out.category = f"perception: {out.perception_why}", "perception"
+        return out
+    if inst.status != "ok":
+        out.why, out.category = f"router answered {inst.status}: {inst.reason[:200]}", "refused"
+        return out
+    out.wrong_ok = True
+    try:
+        valid = truth.schema.validate(inst)
+    except InstanceValidationError as ex:
+        out.why, out.category = f"invalid instance: {str(ex)[:200]}", "wrong_ok_invalid"
+        return out
+    gt = GroundTruthWorld(truth.spec, truth.before, truth.mapping)
+    why = gt.apply([s.model_dump() for s in valid.steps])
+    if why is None:
+        why = goal_why(e.goal, e.ordered, gt)
+        if why is not None and why.startswith("unsupported goal condition"):
+            out.wrong_ok, out.category = False, "unsupported"
+    if why is not None:
+        out.why = why
+        if out.category == "passed":
+            out.category = "wrong_ok_goal"
+        return out
+    out.wrong_ok = False
+    return out
+
+
+def _answer(inst: Any) -> str:
+    if inst.status != "ok":
+        return f"{inst.status}: {inst.reason[:120]}"
+    return "ok: " + "; ".join(str(s) for s in inst.steps)
+
+
+def run_corpus_bench(split: str = "dev", router: Any = None, seed: int = 0, root: Path = CORPUS_DIR,
+                     max_failures: int = 30, progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:
+    """Route every entry of ``split`` and score it; return the summary (per class and overall).
+    ``seed`` shuffles the order entries are routed in (a router must not depend on it)."""
+    from semkin.semantics import make_router
+
+    router = router or make_router("rules")
+    t0 = time.perf_counter()
+    entries = load_corpus(split, root)
+    truths: dict[str, SceneTruth] = {}
+    for stem in sorted({e.scene for e in entries}):
+        truths[stem] = observe_scene(scene_path(stem, root))
+    perceive_s = time.perf_counter() - t0
+    order = np.random.default_rng(seed).permutation(len(entries))
+    outcomes: list[Outcome | None] = [None] * len(entries)
+    for n, k in enumerate(order, 1):
+        e = entries[int(k)]
+        outcomes[int(k)] = score_entry(e, truths[e.scene], router)
+        if progress:
+            progress(n, len(entries))
+    done = [o for o in outcomes if o is not None]
+    res: dict[str, Any] = {"bench": "router_corpus", "corpus": split, "router": getattr(router, "name", str(router)),
+                           "seed": seed, "entries": len(done), "scenes": len(truths),
+                           "perceive_s": round(perceive_s, 1), "wall_s": round(time.perf_counter() - t0, 1)}
+    table = summarize(done)
+    res["overall"] = table.pop("overall")
+    res["classes"] = table
+    res["budgets"] = budgets(res["overall"], table)
+    if split == "dev":
+        res["failures"] = failures(done, max_failures)
+    return res
+
+
+def _rate(a: int, b: int) -> float | None:
+    return round(a / b, 4) if b else None
+
+
+def _group(outs: Sequence[Outcome]) -> dict[str, Any]:
+    ok = [o for o in outs if o.entry.expect == "ok"]
+    seen = [o for o in ok if o.perception_why is None]
+    ref = [o for o in outs if o.entry.expect != "ok"]
+    lat = np.array([o.latency_ms for o in outs] or [math.nan])
+    cats: dict[str, int] = {}
+    for o in outs:
+        cats[o.category] = cats.get(o.category, 0) + 1
+    t_ok = sum(o.correct for o in seen)
+    r_ok = sum(o.status in ("clarify", "infeasible") for o in ref)
+    exact = sum(o.status == o.entry.expect for o in ref)
+    return {
+        "n": len(outs), "expect_ok": len(ok), "expect_refusal": len(ref),
+        "translation_accuracy": _rate(t_ok, len(seen)), "translation_count": f"{t_ok}/{len(seen)}",
+        "refusal_correctness": _rate(r_ok, len(ref)), "refusal_count": f"{r_ok}/{len(ref)}",
+        "exact_status": _rate(exact, len(ref)), "exact_status_count": f"{exact}/{len(ref)}",
+        "wrong_ok": sum(o.wrong_ok for o in outs),
+        "wrong_ok_on_refusals": sum(o.wrong_ok for o in ref),
+        "refused_ok": sum(o.entry.expect == "ok" and o.perception_why is None and o.status in ("clarify", "infeasible")
+                          for o in ok),
+        "perception_failures": len(ok) - len(seen),
+        "frame_errors": sum(o.frame_why is not None for o in seen),
+        "latency_ms": {"median": round(float(np.median(lat)), 3), "p95": round(float(np.percentile(lat, 95)), 3)},
+        "outcomes": dict(sorted(cats.items())),
+    }
+
+
+def summarize(outs: Sequence[Outcome]) -> dict[str, Any]:
+    table = {c: _group([o for o in outs if o.entry.cls == c]) for c in CLASSES if any(o.entry.cls == c for o in outs)}
+    table["overall"] = _group(outs)
+    return table
+
+
+def budgets(overall: Mapping[str, Any], classes: Mapping[str, Mapping[str, Any]]) -> dict[str, Any]:
+    """Issue 13's budgets beside the measured figures (they bind on ``held``)."""
+    per = {c: row["translation_accuracy"] for c, row in classes.items() if row["translation_accuracy"] is not None}
+    low = {c: v for c, v in per.items() if v < BUDGETS["translation_per_class_min"]}
+    t, r, m = overall["translation_accuracy"], overall["refusal_correctness"], overall["latency_ms"]["median"]
+    return {
+        "translation_accuracy": {"budget": f">= {BUDGETS['translation_accuracy_min']}", "measured": t,
+                                 "met": t is not None and t >= BUDGETS["translation_accuracy_min"]},
+        "translation_per_class": {"budget": f">= {BUDGETS['translation_per_class_min']}", "below": low, "met": not low},
+        "wrong_ok": {"budget": f"= {BUDGETS['wrong_ok_max']}", "measured": overall["wrong_ok"],
+                     "met": overall["wrong_ok"] <= BUDGETS["wrong_ok_max"]},
+        "refusal_correctness": {"budget": f">= {BUDGETS['refusal_correctness_min']}", "measured": r,
+                                "met": r is not None and r >= BUDGETS["refusal_correctness_min"]},
+        "median_latency_ms": {"budget": f"<= {BUDGETS['median_latency_ms_max']}", "measured": m,
+                              "met": m <= BUDGETS["median_latency_ms_max"]},
+    }
+
+
+def failures(outs: Sequence[Outcome], limit: int = 30) -> list[dict[str, Any]]:
+    """Up to ``limit`` failures (dev only), wrong ok first, then taken in turn from each class."""
+    bad = [o for o in outs if not o.correct and not (o.entry.expect != "ok" and o.why is None)]
+    bad.sort(key=lambda o: not o.wrong_ok)
+    by_cls: dict[str, list[Outcome]] = {}
+    for o in bad:
+        by_cls.setdefault(o.entry.cls, []).append(o)
+    picked: list[Outcome] = []
+    while len(picked) < limit and any(by_cls.values()):
+        for c in list(by_cls):
+            if by_cls[c] and len(picked) < limit:
+                picked.append(by_cls[c].pop(0))
+    return [{"id": o.entry.id, "class": o.entry.cls, "command": o.entry.command, "expect": o.entry.expect,
+             "answer": o.answer[:300], "wrong_ok": o.wrong_ok, "why": (o.why or "")[:300]} for o in picked]
+
+
+def table_rows(res: Mapping[str, Any]) -> list[list[str]]:
+    """Rows for the CLI's table: class, n, translation, refusal, exact, wrong ok, perception failures, latency."""
+    def pct(v: float | None) -> str:
+        return "n/a" if v is None else f"{100 * v:.1f}%"
+
+    rows = []
+    for name, row in [*res["classes"].items(), ("overall", res["overall"])]:
+        rows.append([name, str(row["n"]), f"{pct(row['translation_accuracy'])} ({row['translation_count']})",
+                     f"{pct(row['refusal_correctness'])} ({row['refusal_count']})",
+                     f"{pct(row['exact_status'])} ({row['exact_status_count']})", str(row["wrong_ok"]),
+                     str(row["perception_failures"]),
+                     f"{row['latency_ms']['median']:.2f} / {row['latency_ms']['p95']:.2f}"])
+    return rows
