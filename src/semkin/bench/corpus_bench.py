@@ -141,11 +141,11 @@ def load_corpus(split: str, root: Path = CORPUS_DIR) -> list[Entry]:
         raise CorpusError(f"no corpus files (*.yaml) in {str(root / split)!r}")
     from semkin.sim.scene_file import load_scene
 
-    specs: dict[str, Any] = {}
+    specs: dict[str, set[str]] = {}
     out: list[Entry] = []
     seen: set[str] = set()
     for f in files:
-        data = yaml.safe_load(f.read_text())
+        data = yaml.load(f.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
         if not isinstance(data, list):
             raise CorpusError(f"{split}/{f.name}: a corpus file is a list of entries, got {type(data).__name__}")
         for k, raw in enumerate(data, start=1):
@@ -159,8 +159,11 @@ def load_corpus(split: str, root: Path = CORPUS_DIR) -> list[Entry]:
                 if not p.is_file():
                     raise CorpusError(f"{where}: field 'scene': no scene file " + (f"{p.name!r}" if split == "dev" else "")
                                       + f" in {str(root / 'scenes')!r}")
-                specs[e.scene] = load_scene(p)
-            _check_names(e, specs[e.scene], where, reveal=split == "dev")
+                specs[e.scene] = _names(load_scene(p))
+            for ref in e.referred():
+                if ref not in specs[e.scene]:
+                    raise CorpusError(f"{where}: the goal names " + (f"{ref!r}, " if split == "dev" else "an object or hole ")
+                                      + "which is not in its scene")
             out.append(e)
     return out
 
@@ -247,15 +250,11 @@ def _check_condition(cond: Any, bad: Callable[..., CorpusError]) -> None:
         raise bad("goal.home", arg, ("first", "last"))
 
 
-def _check_names(e: Entry, spec: Any, where: str, reveal: bool) -> None:
+def _names(spec: Any) -> set[str]:
+    """What a goal may name in a scene: object ids (seated pegs too) and holes ``"<board>#<index>"``."""
     from semkin.bench.scenarios import all_objects, gt_holes
 
-    objects = {o.id for o in all_objects(spec)}
-    holes = gt_holes(spec)
-    for ref in e.referred():
-        if ref not in objects and ref not in holes:
-            raise CorpusError(f"{where}: the goal names " + (f"{ref!r}, " if reveal else "an object or hole ")
-                              + "which is not in its scene")
+    return {o.id for o in all_objects(spec)} | set(gt_holes(spec))
 
 
 # --- one scene, seen by the real pipeline --------------------------------------------------------------
