@@ -214,8 +214,13 @@ def test_pushed_in_the_eight_image_directions(truth: Any) -> None:
         assert check(truth, goal, [push("red_cube", canonical, 0.03)]) is not None, d
     goal = [{"pushed": {"object": "red_cube", "direction": "up_left", "distance_m": 0.05}}]
     assert "expected" in check(truth, goal, [push("red_cube", "forward", 0.05)])
-    two = [{"pushed": {"object": "red_cube", "direction": "left", "distance_m": 0.08}}]
-    assert check(truth, two, [push("red_cube", "left", 0.04), push("red_cube", "left", 0.04)]) is None
+    twice = [{"pushed": {"object": "red_cube", "direction": "left", "distance_m": 0.08}}]
+    assert check(truth, twice, [push("red_cube", "left", 0.04), push("red_cube", "left", 0.04)]) is None
+    # two pushes of one object, each a condition: they add up
+    two = [{"pushed": {"object": "red_cube", "direction": "left", "distance_m": 0.05}},
+           {"pushed": {"object": "red_cube", "direction": "up", "distance_m": 0.03}}]
+    assert check(truth, two, [push("red_cube", "left", 0.05), push("red_cube", "forward", 0.03)], ordered=True) is None
+    assert "plus its other pushes" in check(truth, two, [push("red_cube", "left", 0.05)])
 
 
 def test_positions_named_offset_between(truth: Any) -> None:

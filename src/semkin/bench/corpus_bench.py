@@ -44,7 +44,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from semkin.core.directions import direction_xy
+from semkin.core.directions import canonical, direction_xy
 from semkin.core.errors import SemkinError, choices
 
 log = logging.getLogger(__name__)
@@ -342,11 +342,19 @@ def goal_why(goal: Sequence[Mapping[Any, Any]], ordered: bool, gt: Any) -> str |
     movable: set[str] = set()
     pressed: set[str] = set()
     boards: set[str] = set()
+    # Several pushes of one object add up: each condition holds when the object's whole displacement
+    # is their sum (every condition must hold at the end).
+    pushes: dict[str, np.ndarray] = {}
+    for cond in goal:
+        name, arg = _condition(cond)
+        if name == "pushed":
+            delta = direction_xy(arg["direction"]) * float(arg["distance_m"])
+            pushes[arg["object"]] = pushes.get(arg["object"], np.zeros(2)) + delta
     for cond in goal:
         name, arg = _condition(cond)
         if name not in CONDITIONS:
             return f"unsupported goal condition {name}"
-        why, span = _one(name, arg, gt, ordered, movable, pressed, boards)
+        why, span = _one(name, arg, gt, ordered, movable, pressed, boards, pushes)
         if why:
             return why
         spans.append(span)
@@ -363,12 +371,19 @@ def _events_of(events: Sequence[Any], mid: int | None, kinds: Sequence[str] | No
     return [i for i, e in enumerate(events) if (mid is None or e.object == mid) and (kinds is None or e.kind in kinds)]
 
 
+def _canonical_or_none(direction: str | None) -> str | None:
+    try:
+        return canonical(str(direction))
+    except SemkinError:
+        return None
+
+
 def _span(idx: list[int]) -> tuple[int, int]:
     return (idx[0], idx[-1]) if idx else (-1, -1)
 
 
 def _one(name: str, arg: Any, gt: Any, ordered: bool, movable: set[str], pressed: set[str],
-         boards: set[str]) -> tuple[str | None, tuple[int, int]]:
+         boards: set[str], pushes: Mapping[str, np.ndarray]) -> tuple[str | None, tuple[int, int]]:
     events = gt.world.events
     if name == "home":
         if not events:
@@ -411,7 +426,8 @@ def _one(name: str, arg: Any, gt: Any, ordered: bool, movable: set[str], pressed
     movable.update(objs[1:] if name == "stacked" else objs)
     if name == "stacked":
         mids = [gt.by_key.get(o) for o in objs]
-        span = _span(sorted(i for m in mids[1:] for i in _events_of(events, m)))
+        span = _span(sorted(i for lo, up in zip(mids, mids[1:], strict=False) for i in _events_of(events, up)
+                            if events[i].target == lo))
         for lower, upper in zip(objs, objs[1:], strict=False):
             if gt.resting_on(upper) != lower:
                 return f"{upper!r} is not on {lower!r} (it rests on {gt.resting_on(upper) or 'the table'})", span
@@ -419,9 +435,13 @@ def _one(name: str, arg: Any, gt: Any, ordered: bool, movable: set[str], pressed
         return None, span
     o = objs[0]
     mid = gt.by_key.get(o)
-    span = _span(_events_of(events, mid))
+    mine = _events_of(events, mid)
+    # When an object condition is reached: at the last event that moved the object there.
+    span = (mine[-1], mine[-1]) if mine else (-1, -1)
     if name == "on":
         t = arg["target"]
+        onto = [i for i in mine if events[i].target == gt.by_key.get(t)]
+        span = (onto[-1], onto[-1]) if onto else span
         got = gt.resting_on(o)
         return (None if got == t else f"{o!r} is not on/in {t!r} (it rests on {got or 'the table'})"), span
     moved = gt.position(o) - gt.start_position(o)
@@ -436,11 +456,15 @@ def _one(name: str, arg: Any, gt: Any, ordered: bool, movable: set[str], pressed
     if where is not None and name != "pushed":
         return f"{o!r} is not on the table (it rests on {where!r})", span
     if name == "pushed":
-        delta = direction_xy(arg["direction"]) * float(arg["distance_m"])
+        # The pushes of this condition (its direction): several conditions may push one object.
+        way = canonical(arg["direction"])
+        span = _span([i for i in mine if events[i].kind == "push" and _canonical_or_none(events[i].direction) == way])
+        delta = pushes[o]
         err = float(np.linalg.norm(moved - delta))
         return (None if err <= PUSH_TOL_M and where is None else
                 f"{o!r} moved by {np.round(moved, 3).tolist()} m, expected {np.round(delta, 3).tolist()} "
-                f"({arg['direction']} {arg['distance_m']:g} m)"), span
+                f"({arg['direction']} {arg['distance_m']:g} m"
+                f"{'' if np.allclose(delta, direction_xy(arg['direction']) * float(arg['distance_m'])) else ' plus its other pushes'})"), span
     pos = gt.position(o)
     if name == "at_location":
         cell = _cell(pos)
@@ -448,10 +472,10 @@ def _one(name: str, arg: Any, gt: Any, ordered: bool, movable: set[str], pressed
             got = next(k for k, v in LOCATIONS.items() if v == cell)
             return f"{o!r} ends at {np.round(pos, 3).tolist()} ({got}), not at {arg['location']}", span
         return None, span
-    if name == "at_offset":
+    if name == "at_offset":  # from where the reference was when the command began
         point = gt.start_position(arg["from"]) + direction_xy(arg["direction"]) * float(arg["distance_m"])
-    else:  # between
-        point = (gt.start_position(arg["a"]) + gt.start_position(arg["b"])) / 2
+    else:  # between: midway between where the two are at the end
+        point = (gt.position(arg["a"]) + gt.position(arg["b"])) / 2
     err = float(np.linalg.norm(pos - point))
     if err > PLACE_TOL_M:
         return f"{o!r} ends {err * 100:.1f} cm from the {name.replace('_', ' ')} point {np.round(point, 3).tolist()}", span
