@@ -301,6 +301,22 @@ def test_perceived_scene_matches_ground_truth_and_rules_router_scores(buttons: A
     assert refused.wrong_ok and refused.category == "wrong_ok_refusal"
 
 
+def test_perception_failures_are_counted_apart(buttons: Any) -> None:
+    import dataclasses
+
+    press_red = ({"pressed": {"button": "red_button", "times": 1}},)
+    red = next(m for m, k in buttons.mapping.items() if k == "red_button")
+    unseen = dataclasses.replace(buttons, mapping={m: k for m, k in buttons.mapping.items() if k != "red_button"},
+                                 _gates={})
+    out = score_entry(_entry("Press the red button.", goal=press_red), unseen, make_router("rules"))
+    assert out.category == "perception" and "no mark with IoU" in (out.perception_why or "") and not out.wrong_ok
+    marks = [dataclasses.replace(m, color="black") if m.id == red else m for m in buttons.scene.marks]
+    black = dataclasses.replace(buttons, scene=dataclasses.replace(buttons.scene, marks=marks), _gates={})
+    assert black.perception_why(["red_button"]) == f"'red_button' (red button) is seen as a black button (mark {red})"
+    row = summarize([out])["overall"]
+    assert row["perception_failures"] == 1 and row["translation_count"] == "0/0" and row["translation_accuracy"] is None
+
+
 def test_refusal_scoring(buttons: Any) -> None:
     red = next(m for m, k in buttons.mapping.items() if k == "red_button")
     answers = {"a": TaskInstance.clarify("which button?", [red]), "b": TaskInstance.infeasible("no juggling"),
@@ -321,17 +337,21 @@ def test_refusal_scoring(buttons: Any) -> None:
     assert row["refused_ok"] == 1 and row["perception_failures"] == 0
 
 
-def test_held_results_carry_no_entry_text(tmp_path: Path) -> None:
-    (tmp_path / "scenes").mkdir()
-    shutil.copy(scene_path("a_buttons_07"), tmp_path / "scenes")
+def _tiny_corpus(root: Path) -> None:
+    (root / "scenes").mkdir()
+    shutil.copy(scene_path("a_buttons_07"), root / "scenes")
     entries = [{"id": f"t-{k}", "class": "repetition", "intent": "secret-intent", "scene": "a_buttons_07",
                 "command": f"zzsecret press the green button {n} times", "expect": "ok",
                 "goal": [{"pressed": {"button": "green_button", "times": n}}]} for k, n in enumerate((1, 2))]
     entries.append({"id": "t-9", "class": "basic", "intent": "secret-refusal", "scene": "a_buttons_07",
                     "command": "zzsecret juggle the cubes", "expect": "infeasible"})
     for split in ("dev", "held"):
-        (tmp_path / split).mkdir()
-        (tmp_path / split / "t.yaml").write_text(yaml.safe_dump(entries))
+        (root / split).mkdir()
+        (root / split / "t.yaml").write_text(yaml.safe_dump(entries))
+
+
+def test_held_results_carry_no_entry_text(tmp_path: Path) -> None:
+    _tiny_corpus(tmp_path)
     held = run_corpus_bench("held", seed=3, root=tmp_path)
     text = json.dumps(held)
     assert "secret" not in text and "t-9" not in text and "failures" not in held
@@ -341,3 +361,22 @@ def test_held_results_carry_no_entry_text(tmp_path: Path) -> None:
     dev = run_corpus_bench("dev", seed=3, root=tmp_path)
     assert dev["overall"] == held["overall"] | {"latency_ms": dev["overall"]["latency_ms"]}
     assert all("secret" in f["command"] for f in dev["failures"])
+
+
+def test_cli_corpus_option(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from typer.testing import CliRunner
+
+    from semkin.bench import corpus_bench
+    from semkin.cli import app
+    from semkin.core.errors import SemkinError
+
+    r = CliRunner().invoke(app, ["bench", "router", "--corpus", "nope"])
+    assert isinstance(r.exception, SemkinError) and "dev, held" in str(r.exception)
+    _tiny_corpus(tmp_path)
+    monkeypatch.setattr(corpus_bench, "CORPUS_DIR", tmp_path)
+    r = CliRunner().invoke(app, ["bench", "router", "--corpus", "held", "--json", "--seed", "5"])
+    assert r.exit_code == 0, r.output
+    res = json.loads(r.stdout)
+    assert res["corpus"] == "held" and res["seed"] == 5 and res["entries"] == 3 and "secret" not in r.stdout
+    r = CliRunner().invoke(app, ["bench", "router", "--corpus", "dev"])
+    assert r.exit_code == 0 and "budgets" in r.stdout and "overall" in r.stdout

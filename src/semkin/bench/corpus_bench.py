@@ -13,7 +13,8 @@ perceived scene and scored:
   (:class:`~semkin.bench.paper.GroundTruthWorld`, with the primitives' own effects), every goal
   condition holds and nothing else changed (no object the goal does not name moved, no button the
   goal does not name was pressed, no other hole filled). An entry whose referred objects
-  perception did not match is a *perception failure*, counted apart (not in the router's score);
+  perception did not match (no mark, or a mark of the wrong shape or colour name) is a
+  *perception failure*, counted apart (not in the router's score);
   one whose referred marks matched but whose frames are more than 1 cm off (the paper study's
   stricter gate, which matters for execution) is scored and counted in ``frame_errors``.
 - ``expect: clarify | infeasible``: the refusal is correct when the router answers clarify or
@@ -274,16 +275,26 @@ class SceneTruth:
     _gates: dict[tuple[str, ...], str | None] = field(default_factory=dict)
 
     def perception_why(self, referred: Sequence[str]) -> str | None:
-        """Why perception fails an entry referring to ``referred``: one of them got no matching mark
-        (None: every one has a mark, so the router can be scored)."""
-        from semkin.bench.paper import FRAME_TOL_M, IOU_MIN
+        """Why perception fails an entry referring to ``referred``: one of them got no matching mark,
+        or its mark has the wrong shape or colour name (what a router reads it by). None: every one
+        is seen as what it is, so the router can be scored."""
+        from semkin.bench.paper import FRAME_TOL_M, IOU_MIN, KIND_SHAPE
+        from semkin.bench.scenarios import all_objects
 
-        matched = set(self.mapping.values())
+        by_object = {v: k for k, v in self.mapping.items()}
+        objects = {o.id: o for o in all_objects(self.spec)}
         for ref in referred:
-            if ref not in matched:
+            if ref not in by_object:
                 if "#" in ref:
                     return f"hole {ref.split('#')[1]} of {ref.split('#')[0]!r} got no mark within {FRAME_TOL_M * 100:.0f} cm with its index"
                 return f"{ref!r} got no mark with IoU >= {IOU_MIN}"
+            if "#" in ref:
+                continue
+            m, o = self.scene.mark(by_object[ref]), objects[ref]
+            shape = KIND_SHAPE.get(o.kind, o.kind)
+            color = o.color if isinstance(o.color, str) else m.color
+            if m.shape != shape or m.color != color:
+                return f"{ref!r} ({color} {shape}) is seen as a {m.color} {m.shape} (mark {m.id})"
         return None
 
     def frame_why(self, referred: Sequence[str]) -> str | None:
@@ -514,6 +525,7 @@ class Outcome:
     wrong_ok: bool = False
     category: str = "passed"
     answer: str = ""
+    reason: str = ""  # the router's reason when it refused
 
     @property
     def correct(self) -> bool:
@@ -533,7 +545,7 @@ def score_entry(e: Entry, truth: SceneTruth, router: Any) -> Outcome:
         return Outcome(e, None, ms, why=f"router raised {type(ex).__name__}: {str(ex)[:200]}", category="router_error")
     ms = (time.perf_counter() - t0) * 1000
     answer = _answer(inst)
-    out = Outcome(e, inst.status, ms, answer=answer)
+    out = Outcome(e, inst.status, ms, answer=answer, reason=inst.reason)
     if e.expect != "ok":
         if inst.status == "ok":
             out.why, out.wrong_ok, out.category = f"expected {e.expect}, the router answered ok", True, "wrong_ok_refusal"
@@ -573,12 +585,13 @@ def _answer(inst: Any) -> str:
     return "ok: " + "; ".join(str(s) for s in inst.steps)
 
 
-def run_corpus_bench(split: str = "dev", router: Any = None, seed: int = 0, root: Path = CORPUS_DIR,
+def run_corpus_bench(split: str = "dev", router: Any = None, seed: int = 0, root: Path | None = None,
                      max_failures: int = 30, progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:
     """Route every entry of ``split`` and score it; return the summary (per class and overall).
     ``seed`` shuffles the order entries are routed in (a router must not depend on it)."""
     from semkin.semantics import make_router
 
+    root = CORPUS_DIR if root is None else root
     router = router or make_router("rules")
     t0 = time.perf_counter()
     entries = load_corpus(split, root)
@@ -599,11 +612,44 @@ def run_corpus_bench(split: str = "dev", router: Any = None, seed: int = 0, root
                            "perceive_s": round(perceive_s, 1), "wall_s": round(time.perf_counter() - t0, 1)}
     table = summarize(done)
     res["overall"] = table.pop("overall")
+    res["overall"]["by_condition"] = by_condition(done)
     res["classes"] = table
     res["budgets"] = budgets(res["overall"], table)
     if split == "dev":
+        res["refusal_reasons"] = refusal_reasons(done)
         res["failures"] = failures(done, max_failures)
     return res
+
+
+#: Goal conditions no shipped primitive can reach yet (they need ``place_at``).
+NEEDS_PLACE_AT = ("at_location", "at_offset", "between", "returned")
+
+
+def by_condition(outs: Sequence[Outcome]) -> dict[str, Any]:
+    """Translation per goal-condition kind: of the expect-ok entries (perception passed) whose goal
+    has that kind, how many were right; ``needs_place_at``: entries with a condition only a
+    ``place_at`` primitive can reach (the ceiling a router has today is 1 minus their share)."""
+    seen = [o for o in outs if o.entry.expect == "ok" and o.perception_why is None]
+    out: dict[str, Any] = {}
+    for name in CONDITIONS:
+        group = [o for o in seen if any(_condition(c)[0] == name for c in o.entry.goal)]
+        if group:
+            out[name] = f"{sum(o.correct for o in group)}/{len(group)}"
+    out["needs_place_at"] = sum(any(_condition(c)[0] in NEEDS_PLACE_AT for c in o.entry.goal) for o in seen)
+    return out
+
+
+def refusal_reasons(outs: Sequence[Outcome], top: int = 12) -> dict[str, int]:
+    """The most common reasons the router refused an expect-ok entry (quoted words elided; dev only)."""
+    import re
+
+    counts: dict[str, int] = {}
+    for o in outs:
+        if o.category == "refused":
+            r = re.sub(r"'[^']*'", "'..'", o.reason).split(";")[0]
+            r = f"{o.status}: " + re.sub(r"\d+", "N", r).strip()[:90]
+            counts[r] = counts.get(r, 0) + 1
+    return dict(sorted(counts.items(), key=lambda kv: -kv[1])[:top])
 
 
 def _rate(a: int, b: int) -> float | None:
