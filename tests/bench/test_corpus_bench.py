@@ -356,6 +356,8 @@ def test_held_results_carry_no_entry_text(tmp_path: Path) -> None:
     text = json.dumps(held)
     assert "secret" not in text and "t-9" not in text and "failures" not in held
     assert held["seed"] == 3 and held["entries"] == 3 and held["overall"]["expect_refusal"] == 1
+    conds = held["overall"]["by_condition"]
+    assert conds["pressed"].endswith("/2") and conds["needs_place_at"] == 0 and "scorer_error" not in held["overall"]["outcomes"]
     assert set(held["budgets"]) == {"translation_accuracy", "translation_per_class", "wrong_ok", "refusal_correctness",
                                     "median_latency_ms"}
     dev = run_corpus_bench("dev", seed=3, root=tmp_path)

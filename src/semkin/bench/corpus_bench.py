@@ -564,12 +564,16 @@ def score_entry(e: Entry, truth: SceneTruth, router: Any) -> Outcome:
     except InstanceValidationError as ex:
         out.why, out.category = f"invalid instance: {str(ex)[:200]}", "wrong_ok_invalid"
         return out
-    gt = GroundTruthWorld(truth.spec, truth.before, truth.mapping)
-    why = gt.apply([s.model_dump() for s in valid.steps])
-    if why is None:
-        why = goal_why(e.goal, e.ordered, gt)
-        if why is not None and why.startswith("unsupported goal condition"):
-            out.wrong_ok, out.category = False, "unsupported"
+    try:
+        gt = GroundTruthWorld(truth.spec, truth.before, truth.mapping)
+        why = gt.apply([s.model_dump() for s in valid.steps])
+        if why is None:
+            why = goal_why(e.goal, e.ordered, gt)
+            if why is not None and why.startswith("unsupported goal condition"):
+                out.wrong_ok, out.category = False, "unsupported"
+    except Exception as ex:  # a defect of this scorer: counted in its own category, never as the router's
+        out.why, out.wrong_ok, out.category = f"scorer error {type(ex).__name__}: {str(ex)[:200]}", False, "scorer_error"
+        return out
     if why is not None:
         out.why = why
         if out.category == "passed":
@@ -709,7 +713,7 @@ def budgets(overall: Mapping[str, Any], classes: Mapping[str, Mapping[str, Any]]
 
 def failures(outs: Sequence[Outcome], limit: int = 30) -> list[dict[str, Any]]:
     """Up to ``limit`` failures (dev only), wrong ok first, then taken in turn from each class."""
-    bad = [o for o in outs if not o.correct and not (o.entry.expect != "ok" and o.why is None)]
+    bad = [o for o in outs if not o.correct]
     bad.sort(key=lambda o: not o.wrong_ok)
     by_cls: dict[str, list[Outcome]] = {}
     for o in bad:
