@@ -31,6 +31,9 @@ app.add_typer(bench_app, name="bench")
 
 console = Console(stderr=True)
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print machine-readable JSON on stdout.")]
+SensorOpt = Annotated[str | None, typer.Option(
+    "--sensor", help="Wrist camera model: ideal | realistic (a seeded D435 model); default: the scene file's, else ideal.")]
+SensorSeedOpt = Annotated[int | None, typer.Option("--sensor-seed", help="Seed of the sensor model (default: its config's, 0).")]
 
 
 def emit_json(obj: Any) -> None:
@@ -83,12 +86,18 @@ def scene_render(
     out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("out/render"),
     camera: Annotated[str, typer.Option("--camera", help="wrist | overview")] = "wrist",
     pose: Annotated[str, typer.Option("--pose", help="Named arm pose to render from.")] = "observe",
+    sensor: SensorOpt = None,
+    sensor_seed: SensorSeedOpt = None,
     json_out: JsonOpt = False,
 ) -> None:
-    """Render a scene: rgb.png, depth.png (colourised), depth.npy and state.json."""
+    """Render a scene: rgb.png, depth.png (colourised), depth.npy and state.json (the wrist camera
+    through the sensor model)."""
     from semkin.sim.render_files import render_scene_files
+    from semkin.sim.scene_file import load_scene
+    from semkin.sim.sensor import sensor_config
 
-    written = render_scene_files(file, out, camera=camera, pose=pose)
+    cfg = sensor_config(sensor if sensor is not None else load_scene(file).sensor, seed=sensor_seed)
+    written = render_scene_files(file, out, camera=camera, pose=pose, sensor=cfg)
     if json_out:
         emit_json({"out": str(out), "files": [str(p) for p in written]})
     else:
@@ -159,6 +168,8 @@ def run_cmd(
     model: Annotated[str | None, typer.Option(help="openai router: model name.")] = None,
     out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("out/run"),
     video: Annotated[bool, typer.Option("--video", help="Also write video.gif of the overview camera.")] = False,
+    sensor: SensorOpt = None,
+    sensor_seed: SensorSeedOpt = None,
     json_out: JsonOpt = False,
 ) -> None:
     """Observe, perceive, route, plan the whole task, execute and verify it in the simulator.
@@ -170,7 +181,8 @@ def run_cmd(
 
     r = _make_router(router, base_url, model)
     with console.status("starting") as status:
-        report = run_in_sim(scene, command, r, out, video=video, on_phase=lambda p: status.update(f"{p} ..."))
+        report = run_in_sim(scene, command, r, out, video=video, on_phase=lambda p: status.update(f"{p} ..."),
+                            sensor=sensor, sensor_seed=sensor_seed)
     if json_out:
         sys.stdout.write(report.model_dump_json() + "\n")
     else:
@@ -243,6 +255,8 @@ def perceive_cmd(
     labels: Annotated[str, typer.Option(help="Label style: numbers | letters.")] = "numbers",
     segmenter: Annotated[str, typer.Option(help="rgbd (embedded) | fastsam (needs the fastsam extra).")] = "rgbd",
     weights: Annotated[Path | None, typer.Option(help="fastsam: path of the weights file.")] = None,
+    sensor: SensorOpt = None,
+    sensor_seed: SensorSeedOpt = None,
     json_out: JsonOpt = False,
 ) -> None:
     """Render the observe view of a scene, perceive it, and write observation.png, som.png,
@@ -257,8 +271,10 @@ def perceive_cmd(
         cfg = PerceptionConfig(labels=labels, segmenter=segmenter, fastsam=FastSAMConfig(weights=weights))  # type: ignore[arg-type]
     except ValueError as e:
         raise SemkinError(f"perceive: {e}") from None
+    from semkin.sim.sensor import sensor_config
+
     spec = load_scene(scene)
-    world = SimWorld(spec)
+    world = SimWorld(spec, sensor=sensor_config(sensor if sensor is not None else spec.sensor, seed=sensor_seed))
     try:
         world.reset(q=world.robot.named_pose("observe"))
         world.run_for(0.3)
@@ -286,15 +302,24 @@ def perceive_cmd(
 
 # --- bench ------------------------------------------------------------------------------------
 SeedOpt = Annotated[int, typer.Option("--seed", help="Seed of every random generator.")]
+BenchSensorOpt = Annotated[str, typer.Option("--sensor", help="Wrist camera model: ideal | realistic (seeded per scene from --seed).")]
+
+
+def _sensor_name(name: str) -> str:
+    from semkin.sim.sensor import sensor_config
+
+    sensor_config(name)  # a clear error for an unknown name
+    return name
 
 
 @bench_app.command("sim")
 def bench_sim(json_out: JsonOpt = False, seed: SeedOpt = 0,
-              repeats: Annotated[int, typer.Option(help="Repetitions per measurement.")] = 20) -> None:
-    """Scene build time, wrist RGB+depth render time, physics real-time factor."""
+              repeats: Annotated[int, typer.Option(help="Repetitions per measurement.")] = 20,
+              sensor: BenchSensorOpt = "ideal") -> None:
+    """Scene build time, wrist observation (RGB + depth through the sensor model) time, physics real-time factor."""
     from semkin.bench.sim_bench import run_sim_bench
 
-    res = run_sim_bench(seed=seed, repeats=repeats)
+    res = run_sim_bench(seed=seed, repeats=repeats, sensor=_sensor_name(sensor))
     if json_out:
         emit_json(res)
     else:
@@ -339,7 +364,8 @@ def bench_motion(json_out: JsonOpt = False, seed: SeedOpt = 0,
 
 @bench_app.command("perception")
 def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
-                     scenes: Annotated[int, typer.Option(help="Random scenes besides the examples.")] = 50) -> None:
+                     scenes: Annotated[int, typer.Option(help="Random scenes besides the examples.")] = 50,
+                     sensor: BenchSensorOpt = "ideal") -> None:
     """Perception against the simulator's ground truth: detection and IoU, position and size error,
     colour and shape accuracy, hole indices, time per frame on one core; per-kind breakdowns."""
     for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
@@ -349,7 +375,7 @@ def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
     cv2.setNumThreads(1)
     from semkin.bench.perception_bench import run_perception_bench
 
-    res = run_perception_bench(seed=seed, n_random=scenes)
+    res = run_perception_bench(seed=seed, n_random=scenes, sensor=_sensor_name(sensor))
     if json_out:
         emit_json(res)
         return
@@ -384,6 +410,7 @@ def bench_paper(
     model: Annotated[str | None, typer.Option(help="openai router: model name.")] = None,
     marks: Annotated[bool, typer.Option("--marks/--no-marks", help="Ablation: send the VLM the unmarked image.")] = True,
     out: Annotated[Path, typer.Option(help="Output directory: trials.jsonl, report.md, gates.png, summary.json.")] = Path("out/bench_paper"),
+    sensor: BenchSensorOpt = "ideal",
 ) -> None:
     """The paper's study: open-world and pegboard scenarios with perception, translation and
     execution gates; prints the paper's table for this run."""
@@ -395,7 +422,7 @@ def bench_paper(
             status.update(f"bench paper: {n}/{total} trials ({rec['family']} {rec['index']}: {rec['category']})")
 
         res = run_paper(seed=seed, trials=trials, workers=workers, router=router, router_config=cfg, marks=marks,
-                        out=out, progress=progress)
+                        out=out, progress=progress, sensor=_sensor_name(sensor))
     if json_out:
         emit_json(res)
         return

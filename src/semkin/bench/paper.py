@@ -66,8 +66,9 @@ def _router(spec: dict[str, Any]) -> Any:
     return make_router(spec["name"], **cfg)
 
 
-def run_trial(trial: Trial, router_spec: dict[str, Any]) -> dict[str, Any]:
-    """Run one trial end to end; return its JSON record (gates, failure category, timings)."""
+def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str = "ideal") -> dict[str, Any]:
+    """Run one trial end to end (the wrist camera through ``sensor``, seeded per trial); return its
+    JSON record (gates, failure category, timings)."""
     os.environ.setdefault("MUJOCO_GL", "egl")
     from semkin.execution.sim import SimBackend
     from semkin.motion import seed_ompl
@@ -77,7 +78,10 @@ def run_trial(trial: Trial, router_spec: dict[str, Any]) -> dict[str, Any]:
     seed_ompl(trial.seed * 1000 + trial.index * 10 + (1 if trial.family == "open_world" else 2))
     t0 = time.perf_counter()
     spec = trial.spec()
-    world = SimWorld(spec)
+    from semkin.sim.sensor import sensor_config
+
+    sensor_seed = trial.seed * 1000 + trial.index * 10 + (1 if trial.family == "open_world" else 2)
+    world = SimWorld(spec, sensor=sensor_config(sensor, seed=sensor_seed))
     rec: dict[str, Any] = {"family": trial.family, "index": trial.index, "seed": trial.seed, "command": trial.command,
                            "tags": trial.tags, "referred": trial.referred, "goal": trial.goal}
     try:
@@ -280,7 +284,7 @@ def _translation_gate(trial: Trial, spec: Any, before: dict[str, Any], report: A
 
 def run_paper(seed: int = 0, trials: int = 30, workers: int = 2, router: str = "rules", router_config: dict[str, Any] | None = None,
               marks: bool = True, out: Path | None = None, families: tuple[str, ...] = FAMILIES,
-              progress: Any = None) -> dict[str, Any]:
+              progress: Any = None, sensor: str = "ideal") -> dict[str, Any]:
     """Generate ``trials`` per family, run them in ``workers`` processes, score, and write the outputs."""
     t0 = time.perf_counter()
     all_trials = [generate(f, i, seed) for f in families for i in range(trials)]
@@ -290,7 +294,7 @@ def run_paper(seed: int = 0, trials: int = 30, workers: int = 2, router: str = "
     records: list[dict[str, Any]] = [None] * len(all_trials)  # type: ignore[list-item]
     ctx = mp.get_context("spawn")
     with ProcessPoolExecutor(max_workers=max(1, workers), mp_context=ctx, max_tasks_per_child=1) as pool:
-        futures = {pool.submit(run_trial, t, spec): k for k, t in enumerate(all_trials)}
+        futures = {pool.submit(run_trial, t, spec, sensor): k for k, t in enumerate(all_trials)}
         for n_done, fut in enumerate(as_completed(futures), 1):
             k = futures[fut]
             records[k] = fut.result()
@@ -298,7 +302,7 @@ def run_paper(seed: int = 0, trials: int = 30, workers: int = 2, router: str = "
                 progress(n_done, len(all_trials), records[k])
     summary = summarize(records, families)
     result = {"bench": "paper", "seed": seed, "trials_per_family": trials, "workers": workers, "router": router,
-              "marks": marks, "wall_s": round(time.perf_counter() - t0, 1), **summary}
+              "marks": marks, "sensor": sensor, "wall_s": round(time.perf_counter() - t0, 1), **summary}
     if out is not None:
         write_outputs(out, result, records)
         result["out"] = str(out)

@@ -43,6 +43,7 @@ from semkin.perception import PerceptionConfig, perceive  # noqa: E402
 from semkin.perception.types import PerceivedScene  # noqa: E402
 from semkin.sim.builder import BOARD_BASE_M, BUTTON_CAP_H_M, hole_world_xy  # noqa: E402
 from semkin.sim.scene_file import CircleLayout, GridLayout, SceneSpec, footprint, load_scene  # noqa: E402
+from semkin.sim.sensor import SensorConfig, sensor_config  # noqa: E402
 from semkin.sim.world import SimWorld  # noqa: E402
 
 log = logging.getLogger(__name__)
@@ -145,10 +146,11 @@ def _layout_name(o: Any) -> str:
     return f"circle_{lay.holes}"
 
 
-def evaluate_scene(spec: SceneSpec, config: PerceptionConfig | None = None, pin_core: bool = True
-                   ) -> tuple[dict[str, Any], PerceivedScene]:
-    """Render the observe view of ``spec``, perceive it and score it against the ground truth."""
-    world = SimWorld(spec)
+def evaluate_scene(spec: SceneSpec, config: PerceptionConfig | None = None, pin_core: bool = True,
+                   sensor: SensorConfig | None = None) -> tuple[dict[str, Any], PerceivedScene]:
+    """Render the observe view of ``spec`` through ``sensor`` (default: ideal), perceive it and score
+    it against the ground truth."""
+    world = SimWorld(spec, sensor=sensor or SensorConfig())
     try:
         world.reset(q=world.robot.named_pose("observe"))
         world.run_for(settle_s(spec))
@@ -271,13 +273,15 @@ def _round(v: float | None, nd: int = 2) -> float | None:
 
 
 def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionConfig | None = None,
-                         include_examples: bool = True) -> dict[str, Any]:
+                         include_examples: bool = True, sensor: str = "ideal") -> dict[str, Any]:
+    """``sensor``: the wrist camera's model (``semkin.sim.sensor``); scene ``i`` gets its own sensor
+    seed (``seed * 1000 + i``): its own lights, calibration errors and noise."""
     t_start = time.perf_counter()
     specs: list[SceneSpec] = [load_scene(f) for f in sorted(EXAMPLES.glob("*.yaml"))] if include_examples else []
     specs += random_scenes(seed, n_random)
     results = []
-    for spec in specs:
-        res, _ = evaluate_scene(spec, config)
+    for i, spec in enumerate(specs):
+        res, _ = evaluate_scene(spec, config, sensor=sensor_config(sensor, seed=seed * 1000 + i))
         results.append(res)
         log.info("%s: %d objects, %d marks, %.1f ms", spec.name, len(res["objects"]), res["n_marks"], 1000 * res["time_s"])
     rows = [r for res in results for r in res["objects"]]
@@ -298,6 +302,7 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
     out: dict[str, Any] = {
         "bench": "perception",
         "seed": seed,
+        "sensor": sensor,
         "scenes": len(specs),
         "random_scenes": n_random,
         **overall,

@@ -25,7 +25,10 @@ def example_scene_files() -> list[Path]:
     return files
 
 
-def run_sim_bench(seed: int = 0, repeats: int = 20) -> dict[str, Any]:
+def run_sim_bench(seed: int = 0, repeats: int = 20, sensor: str = "ideal") -> dict[str, Any]:
+    """``sensor``: the wrist camera's model; ``render`` times a whole wrist observation through it."""
+    from semkin.sim.sensor import sensor_config
+
     rng = np.random.default_rng(seed)
     build, render, rtf = [], [], []
     per_scene = {}
@@ -37,15 +40,13 @@ def run_sim_bench(seed: int = 0, repeats: int = 20) -> dict[str, Any]:
             w = SimWorld(spec)
             b.append(time.perf_counter() - t)
             w.close()
-        w = SimWorld(spec)
+        w = SimWorld(spec, sensor=sensor_config(sensor, seed=seed))
         w.reset(q=w.robot.named_pose("observe"))
-        w.render_rgb()
-        w.render_depth()  # the first frame pays for shader setup
+        w.observation()  # the first frame pays for shader setup
         r = []
         for _ in range(repeats):
             t = time.perf_counter()
-            w.render_rgb()
-            w.render_depth()
+            w.observation()
             r.append(time.perf_counter() - t)
         # Physics: the arm moves through random targets, without rendering.
         sim_s = 2.0
@@ -64,6 +65,7 @@ def run_sim_bench(seed: int = 0, repeats: int = 20) -> dict[str, Any]:
     return {
         "bench": "sim",
         "seed": seed,
+        "sensor": sensor,
         "scenes": len(per_scene),
         "scene_build_s_median": round(statistics.median(build), 4),
         "render_rgbd_wrist_ms_median": round(1000 * statistics.median(render), 2),

@@ -31,10 +31,14 @@ VIDEO_FPS = 10.0
 
 
 def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path | None = None, video: bool = False,
-               options: RunOptions | None = None, on_phase: Callable[[str], None] | None = None) -> RunReport:
-    """Run ``command`` on the scene; write the run's files to ``out`` (if given); return the report."""
+               options: RunOptions | None = None, on_phase: Callable[[str], None] | None = None,
+               sensor: str | None = None, sensor_seed: int | None = None) -> RunReport:
+    """Run ``command`` on the scene; write the run's files to ``out`` (if given); return the report.
+    ``sensor``: the wrist camera's model (default: the scene file's, else ideal)."""
+    from semkin.sim.sensor import sensor_config
+
     spec = load_scene(scene_file)
-    world = SimWorld(spec)
+    world = SimWorld(spec, sensor=sensor_config(sensor if sensor is not None else spec.sensor, seed=sensor_seed))
     frames: list[np.ndarray] = []
     if video:
         world.add_step_hook(lambda w: frames.append(w.render_rgb("overview", size=VIDEO_SIZE)), 1.0 / VIDEO_FPS)

@@ -9,6 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from semkin.sim.scene_file import load_scene
+from semkin.sim.sensor import SensorConfig
 from semkin.sim.world import SimWorld
 
 
@@ -37,9 +38,10 @@ def write_png(path: Path, rgb: NDArray[np.uint8]) -> None:
 
 
 def render_scene_files(scene_file: str | Path, out: str | Path, camera: str = "wrist", pose: str = "observe",
-                       settle_s: float = 0.3) -> list[Path]:
+                       settle_s: float = 0.3, sensor: str | SensorConfig | None = None) -> list[Path]:
+    """``sensor``: the wrist camera's model (default: the scene file's, else ideal)."""
     spec = load_scene(scene_file)
-    world = SimWorld(spec)
+    world = SimWorld(spec, sensor=sensor)
     try:
         world.reset(q=world.robot.named_pose(pose))
         world.run_for(settle_s)
@@ -50,8 +52,8 @@ def render_scene_files(scene_file: str | Path, out: str | Path, camera: str = "w
 
 def write_renders(world: SimWorld, out: Path, camera: str = "wrist", prefix: str = "") -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
-    rgb = world.render_rgb(camera)
-    depth = world.render_depth(camera)
+    obs = world.observation(camera)  # through the sensor model for the wrist camera
+    rgb, depth = obs.rgb, obs.depth
     paths = [out / f"{prefix}rgb.png", out / f"{prefix}depth.png", out / f"{prefix}depth.npy", out / f"{prefix}state.json"]
     write_png(paths[0], rgb)
     write_png(paths[1], colorize_depth(depth))
@@ -59,6 +61,10 @@ def write_renders(world: SimWorld, out: Path, camera: str = "wrist", prefix: str
     world.flush_events()
     state = world.world_state()
     state["events"] = world.events
-    state["camera"] = {"name": camera, "K": world.camera_info(camera).K.tolist(), "world_T_camera": world.world_T_camera(camera).as_dict()}
+    # The reported (calibrated) K and pose, as the pipeline gets them; the true ones beside them.
+    state["camera"] = {"name": camera, "K": obs.camera.K.tolist(), "world_T_camera": obs.world_T_camera.as_dict(),
+                       "true_K": world.camera_info(camera).K.tolist(),
+                       "true_world_T_camera": world.world_T_camera(camera).as_dict(),
+                       "sensor": world.sensor.config.model_dump(mode="json")}
     paths[3].write_text(json.dumps(state, indent=2))
     return paths

@@ -156,6 +156,21 @@ class SceneSpec(_Strict):
     name: str = "scene"
     description: str = ""
     objects: list[SceneObject] = Field(default_factory=list)
+    #: The wrist camera's sensor model: a preset name (ideal | realistic) or a mapping of
+    #: ``semkin.sim.sensor.SensorConfig`` overrides (``preset`` picks the base). None = ideal.
+    sensor: str | dict[str, Any] | None = None
+
+    @field_validator("sensor")
+    @classmethod
+    def _sensor_valid(cls, v: str | dict[str, Any] | None) -> str | dict[str, Any] | None:
+        from semkin.sim.sensor import sensor_config
+
+        if v is not None:
+            try:
+                sensor_config(v)
+            except ConfigError as e:
+                raise ValueError(str(e)) from None
+        return v
 
     def object(self, object_id: str) -> SceneObject:
         for o in self.objects:

@@ -25,6 +25,7 @@ from semkin.core.se3 import SE3, rot_x  # noqa: E402
 from semkin.robot.description import DEFAULT_ROBOT, RobotDescription  # noqa: E402
 from semkin.sim.builder import BOARD_BASE_M, BUTTON_STROKE_M, build_mjcf, hole_world_xy, seated_peg_id  # noqa: E402
 from semkin.sim.scene_file import SceneObject, SceneSpec  # noqa: E402
+from semkin.sim.sensor import SensorConfig, SensorModel, sensor_config  # noqa: E402
 
 log = logging.getLogger(__name__)
 
@@ -66,15 +67,22 @@ class _Board:
 
 
 class SimWorld:
-    """A MuJoCo model of the workcell around ``scene``; the robot starts at ``home``, gripper open."""
+    """A MuJoCo model of the workcell around ``scene``; the robot starts at ``home``, gripper open.
 
-    def __init__(self, scene: SceneSpec, robot: RobotDescription = DEFAULT_ROBOT, timestep: float = 0.002) -> None:
+    ``sensor`` (a preset name, a mapping of overrides or a ``SensorConfig``; default: the scene
+    file's ``sensor``, else ``ideal``) is the wrist camera's error model, applied in ``observation()``
+    (``semkin.sim.sensor``)."""
+
+    def __init__(self, scene: SceneSpec, robot: RobotDescription = DEFAULT_ROBOT, timestep: float = 0.002,
+                 sensor: str | dict[str, Any] | SensorConfig | None = None) -> None:
         self.scene = scene
         self.robot = robot
         self.xml = build_mjcf(scene, robot, timestep)
         self.model = mujoco.MjModel.from_xml_string(self.xml)
         self.data = mujoco.MjData(self.model)
         m = self.model
+        self.sensor = SensorModel(sensor_config(sensor if sensor is not None else scene.sensor))
+        self._apply_lights()
         self._arm_qpos = np.array([m.jnt_qposadr[m.joint(j).id] for j in robot.joint_names])
         self._arm_qvel = np.array([m.jnt_dofadr[m.joint(j).id] for j in robot.joint_names])
         self._arm_act = np.array([m.actuator(j).id for j in robot.joint_names])
@@ -90,6 +98,20 @@ class SimWorld:
         self.reset()
 
     # --- setup -------------------------------------------------------------------------------
+    def _apply_lights(self) -> None:
+        """The sensor's per-run lights: key light direction and intensity, ambient, shadow map (set
+        before any renderer exists: the shadow map is sized when its context is made)."""
+        c, s, m = self.sensor.config, self.sensor, self.model
+        key = m.light("key").id
+        if c.randomize_light_direction:
+            m.light_dir[key] = s.light_dir
+        m.light_diffuse[key] *= s.light_gain
+        m.vis.headlight.ambient[:] = np.asarray(m.vis.headlight.ambient) * s.ambient_gain
+        if c.shadows:
+            m.light_castshadow[key] = 1
+            m.vis.quality.shadowsize = c.shadow_size_px
+            m.vis.map.shadowclip = 0.5  # the map spans ~1 m around the workspace, not the whole floor: no acne
+
     def _build_registry(self) -> None:
         m = self.model
         self.objects: dict[str, _Obj] = {}
@@ -410,16 +432,18 @@ class SimWorld:
         R = self.data.cam_xmat[cam].reshape(3, 3) @ rot_x(math.pi)
         return SE3(R, self.data.cam_xpos[cam])
 
-    def _update(self, camera: str, r: mujoco.Renderer) -> None:
+    def _update(self, camera: str, r: mujoco.Renderer, shadows: bool = False) -> None:
         r.update_scene(self.data, camera=self._camera_id(camera))
-        r.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+        # Shadows are most of the CPU render cost: only the realistic sensor's colour image has them.
+        r.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = shadows
         r.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
 
-    def render_rgb(self, camera: str = "wrist", size: tuple[int, int] | None = None) -> NDArray[np.uint8]:
+    def render_rgb(self, camera: str = "wrist", size: tuple[int, int] | None = None,
+                   shadows: bool = False) -> NDArray[np.uint8]:
         """RGB of ``camera`` at its own resolution, or at ``size`` = (width, height)."""
         info = self.camera_info(camera)
         r = self._renderer(*(size or (info.width, info.height)))
-        self._update(camera, r)
+        self._update(camera, r, shadows)
         return r.render().copy()
 
     def render_depth(self, camera: str = "wrist") -> NDArray[np.float32]:
@@ -453,12 +477,23 @@ class SimWorld:
         return lut[geom_ids], list(self._object_ids)
 
     def observation(self, camera: str = "wrist") -> Observation:
-        """What a real robot has: RGB-D, intrinsics, camera pose, joint and gripper state."""
+        """What a real robot has: RGB-D, intrinsics, camera pose, joint and gripper state. The wrist
+        camera's frames pass through the sensor model: noisy RGB-D, the *reported* (calibrated, not
+        true) intrinsics and camera pose."""
+        info, pose = self.camera_info(camera), self.world_T_camera(camera)
+        if camera != "wrist" or self.sensor.config.ideal:
+            rgb, depth = self.render_rgb(camera), self.render_depth(camera)
+        else:
+            s = self.sensor
+            clean = self.render_rgb(camera, shadows=s.config.shadows)
+            depth = s.depth(self.render_depth(camera), clean, info.fx)
+            rgb = s.rgb(clean)
+            info, pose = s.reported_info(info), s.reported_pose(pose)
         return Observation(
-            rgb=self.render_rgb(camera),
-            depth=self.render_depth(camera),
-            camera=self.camera_info(camera),
-            world_T_camera=self.world_T_camera(camera),
+            rgb=rgb,
+            depth=depth,
+            camera=info,
+            world_T_camera=pose,
             joint_positions=self.arm_q(),
             gripper_opening_m=self.gripper_opening(),
             time_s=self.time,
