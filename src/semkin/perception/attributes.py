@@ -100,6 +100,13 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
     """The region's footprint and height; heights (``height``, the points' z) count from ``base``,
     the top of what the object rests on (0: the table), so a pen on a plate is as tall as a pen."""
     rows, cols = region.pixels()
+    trimmed = False
+    if geometry.reliable is not None:
+        # Off depth edges only: mixed depths there land far outside the object's footprint.
+        keep = geometry.reliable[rows, cols]
+        if keep.sum() >= max(8, len(rows) // 4):
+            trimmed = not keep.all()
+            rows, cols = rows[keep], cols[keep]
     if len(rows) > MAX_POINTS:
         stride = int(math.ceil(len(rows) / MAX_POINTS))
         rows, cols = rows[::stride], cols[::stride]
@@ -112,6 +119,11 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
         pts[:, 2] = np.maximum(pts[:, 2] - base, 0.0)
     centre, yaw, long, short = footprint(pts[:, :2])
     height = quantile(pts[:, 2], 0.99)
+    if trimmed:
+        # The edge pixels left out are about one pixel on every side: give them back.
+        cam_h = float(table_T_world.apply(geometry.camera.world_T_camera.t[None])[0, 2])
+        gsd = max(cam_h - base - height, 0.05) / geometry.camera.info.fx
+        long, short = long + 2 * gsd, short + 2 * gsd
     return Measurement(centre, yaw, long, short, height, int(ok.sum()), pts, base)
 
 

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 from numpy.typing import NDArray
 
 from semkin.core.errors import SemkinError
 from semkin.core.observation import Observation
+from semkin.core.se3 import SE3
 from semkin.perception.camera import PinholeCamera, pixel_grid
 from semkin.perception.config import PerceptionConfig
 
@@ -43,7 +45,7 @@ class SceneGeometry:
 
     ``xyz`` is three (H, W) float32 images of world x, y, z in metres (NaN where depth is invalid);
     ``height`` (H, W) metres above the table plane (NaN invalid); ``roi`` (H, W) inside the region
-    of interest."""
+    of interest; ``reliable`` (H, W) off depth edges."""
 
     camera: PinholeCamera
     xyz: tuple[NDArray[np.float32], NDArray[np.float32], NDArray[np.float32]]
@@ -51,6 +53,8 @@ class SceneGeometry:
     plane: Plane
     height: NDArray[np.float32]
     roi: NDArray[np.bool_]
+    #: (H, W) depth away from depth edges (see ``filter_depth``): the pixels to measure from.
+    reliable: NDArray[np.bool_] | None = None
 
     def points(self, rows: NDArray[np.intp], cols: NDArray[np.intp]) -> NDArray[np.float64]:
         """World points (N, 3) of the given pixels."""
@@ -77,17 +81,75 @@ def compute_geometry(obs: Observation, config: PerceptionConfig) -> SceneGeometr
     h, w = obs.depth.shape
     if (w, h) != (obs.camera.width, obs.camera.height):
         raise SemkinError(f"depth image is {w}x{h} but the camera info says {obs.camera.width}x{obs.camera.height}")
-    depth = obs.depth.astype(np.float32, copy=False)
+    depth, reliable = filter_depth(obs.depth, config.depth_median_px, config.edge_range_m)
     valid = np.isfinite(depth) & (depth > 0)
     dirs = _world_rays(obs.camera.K.tobytes(), obs.world_T_camera.R.tobytes(), w, h, config.pixel_offset_px)
     t = obs.world_T_camera.t.astype(np.float32)
     d = np.where(valid, depth, np.float32(np.nan))
     xyz = tuple(d * dirs[i] + t[i] for i in range(3))
     plane = fit_table_plane(xyz, valid, config.plane_inlier_m)
+    if config.level_table:
+        # The table is the world plane z = 0: the fitted plane's tilt and height are the camera
+        # pose's error (hand-eye, principal point). Turn and shift the camera about its own centre
+        # so the plane becomes z = 0; only the yaw and x, y errors remain.
+        corr = _levelling(plane, obs.world_T_camera.t)
+        if corr is not None:
+            cam = cam.__class__(obs.camera, corr @ obs.world_T_camera, config.pixel_offset_px)
+            Rc = corr.R.astype(np.float32)
+            tc = corr.t.astype(np.float32)
+            xyz = tuple(Rc[i, 0] * xyz[0] + Rc[i, 1] * xyz[1] + Rc[i, 2] * xyz[2] + tc[i] for i in range(3))
+            plane = Plane(np.array([0.0, 0.0, 1.0]), 0.0)
     n = plane.normal.astype(np.float32)
     height = (n[0] * xyz[0] + n[1] * xyz[1] + n[2] * xyz[2] - np.float32(plane.offset)).astype(np.float32)
     roi = _roi_mask(xyz, height, valid, config)
-    return SceneGeometry(cam, xyz, valid, plane, height, roi)  # type: ignore[arg-type]
+    return SceneGeometry(cam, xyz, valid, plane, height, roi, reliable)  # type: ignore[arg-type]
+
+
+def filter_depth(depth: NDArray[np.floating], ksize: int, edge_range_m: float
+                 ) -> tuple[NDArray[np.float32], NDArray[np.bool_]]:
+    """Depth after a ``ksize`` x ``ksize`` median (3 or 5; 0 or 1: none) that also fills small holes,
+    and where it is *reliable* (its 3x3 neighbourhood spans less than ``edge_range_m``: not on a
+    depth edge, where stereo gives mixed "flying" depths). The median cuts depth noise (a D435's
+    ~1.3 mm RMS at 0.6 m) by about the window's square root and keeps edges sharp. Runs on 0.1 mm
+    integers (uint16, invalid = 0), exact for depths up to 6.5 m."""
+    d = np.asarray(depth, dtype=np.float32)
+    with np.errstate(invalid="ignore"):
+        mm = np.where(np.isfinite(d) & (d > 0) & (d < 6.5), d * np.float32(1e4), 0).astype(np.uint16)
+    if ksize > 1:
+        med = cv2.medianBlur(mm, ksize)
+        # Where half the window or more was invalid the median is 0: keep the pixel's own value.
+        mm = np.where(med > 0, med, mm)
+    k3 = np.ones((3, 3), np.uint8)
+    hi = cv2.dilate(mm, k3)
+    lo = cv2.erode(mm, k3)
+    reliable = (lo > 0) & ((hi - lo) < np.uint16(min(edge_range_m * 1e4, 65535)))
+    out = mm.astype(np.float32) * np.float32(1e-4)
+    out[mm == 0] = np.nan
+    return out, reliable
+
+
+def _levelling(plane: Plane, camera_xyz: F64, max_tilt_rad: float = 0.05) -> SE3 | None:
+    """The small rigid motion, about the camera centre, that maps ``plane`` onto z = 0 (None if the
+    plane is already level or too tilted to be a calibration error)."""
+    n = plane.normal
+    tilt = float(np.arccos(np.clip(n[2], -1.0, 1.0)))
+    if tilt > max_tilt_rad:
+        return None
+    axis = np.cross(n, [0.0, 0.0, 1.0])
+    s = float(np.linalg.norm(axis))
+    if s < 1e-12:
+        R = np.eye(3)
+    else:
+        k = axis / s
+        K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+        R = np.eye(3) + np.sin(tilt) * K + (1 - np.cos(tilt)) * K @ K
+    # p' = R (p - c) + c, then shift so the plane's points land at z = 0.
+    c = np.asarray(camera_xyz, dtype=float)
+    t = c - R @ c
+    # A point on the plane: the foot of the camera centre.
+    foot = c - (c @ n - plane.offset) * n
+    t[2] -= (R @ foot + t)[2]
+    return SE3(R, t)
 
 
 _RAYS: dict[tuple[bytes, bytes, int, int, float], tuple[NDArray[np.float32], ...]] = {}

@@ -335,6 +335,8 @@ def split_by_footprint(regions: list[Region], geometry: SceneGeometry, min_px: i
         rows, cols = reg.pixels()
         x, y = geometry.xyz[0][rows, cols], geometry.xyz[1][rows, cols]
         ok = np.isfinite(x) & np.isfinite(y)
+        if geometry.reliable is not None:
+            ok &= geometry.reliable[rows, cols]  # edge pixels (mixed depths) go with the main piece
         if ok.sum() < min_px:
             out.append(reg)
             continue
