@@ -60,6 +60,19 @@ GATES = {
     "shape_accuracy": (">=", 0.95),
     "hole_index_accuracy": (">=", 1.0),
     "time_per_frame_median_ms": ("<=", 80.0),
+    "first_call_ratio": ("<=", 2.0),
+}
+#: The issue's budgets under the realistic sensor (issue 11).
+GATES_REALISTIC = {
+    "detected_frac": (">=", 0.97),
+    "mean_iou": (">=", 0.85),
+    "position_error_median_mm": ("<=", 5.0),
+    "position_error_p90_mm": ("<=", 10.0),
+    "color_accuracy": (">=", 0.95),
+    "shape_accuracy": (">=", 0.95),
+    "hole_index_accuracy": (">=", 0.99),
+    "time_per_frame_median_ms": ("<=", 33.0),
+    "first_call_ratio": ("<=", 2.0),
 }
 
 
@@ -235,6 +248,48 @@ def _score_holes(spec: SceneSpec, scene: PerceivedScene, matched: dict[int, str]
     return out
 
 
+_FIRST_CALL = """
+import json, sys, time
+t0 = time.perf_counter()
+import cv2
+import numpy as np
+cv2.setNumThreads(1)
+from semkin.core.observation import CameraInfo, Observation
+from semkin.core.se3 import SE3
+from semkin.perception import perceive
+t1 = time.perf_counter()
+z = np.load(sys.argv[1])
+obs = Observation(z["rgb"], z["depth"], CameraInfo(int(z["wh"][0]), int(z["wh"][1]), z["K"]), SE3(z["R"], z["t"]),
+                  z["q"], float(z["g"]))
+c = time.thread_time(); perceive(obs); first = time.thread_time() - c
+warm = []
+for _ in range(5):
+    c = time.thread_time(); perceive(obs); warm.append(time.thread_time() - c)
+print(json.dumps({"import_ms": 1000 * (t1 - t0), "first_ms": 1000 * first, "warm_ms": 1000 * sorted(warm)[2]}))
+"""
+
+
+def first_call(obs: Any) -> dict[str, float]:
+    """A fresh Python process's first ``perceive`` of ``obs`` against the median of the next five
+    in that process (CPU time of the calling thread, ms), and the process's import time (wall)."""
+    import json
+    import subprocess
+    import sys
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as d:
+        path = Path(d) / "obs.npz"
+        np.savez(path, rgb=obs.rgb, depth=obs.depth, K=obs.camera.K, wh=[obs.camera.width, obs.camera.height],
+                 R=obs.world_T_camera.R, t=obs.world_T_camera.t, q=obs.joint_positions, g=obs.gripper_opening_m)
+        env = {**os.environ, "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+        out = subprocess.run([sys.executable, "-c", _FIRST_CALL, str(path)], capture_output=True, text=True,
+                             env=env, check=True, timeout=120)
+    r = json.loads(out.stdout.strip().splitlines()[-1])
+    return {"first_call_ms": round(r["first_ms"], 2), "warm_call_median_ms": round(r["warm_ms"], 2),
+            "first_call_ratio": round(r["first_ms"] / max(r["warm_ms"], 1e-6), 2),
+            "import_s": round(r["import_ms"] / 1000, 2)}
+
+
 def _time_by_family(results: list[dict[str, Any]]) -> dict[str, float]:
     fam: dict[str, list[float]] = defaultdict(list)
     for res in results:
@@ -280,8 +335,11 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
     specs: list[SceneSpec] = [load_scene(f) for f in sorted(EXAMPLES.glob("*.yaml"))] if include_examples else []
     specs += random_scenes(seed, n_random)
     results = []
+    first: dict[str, float] = {}
     for i, spec in enumerate(specs):
-        res, _ = evaluate_scene(spec, config, sensor=sensor_config(sensor, seed=seed * 1000 + i))
+        res, scene = evaluate_scene(spec, config, sensor=sensor_config(sensor, seed=seed * 1000 + i))
+        if i == 0:
+            first = first_call(scene.observation)
         results.append(res)
         log.info("%s: %d objects, %d marks, %.1f ms", spec.name, len(res["objects"]), res["n_marks"], 1000 * res["time_s"])
     rows = [r for res in results for r in res["objects"]]
@@ -313,6 +371,7 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
         "time_per_frame_median_ms": round(statistics.median(times), 2) if times else None,
         "time_per_frame_p90_ms": round(float(np.percentile(times, 90)), 2) if times else None,
         "wall_time_per_frame_median_ms": round(statistics.median(walls), 2) if walls else None,
+        **first,
         "time_per_frame_kind_median_ms": _time_by_family(results),
         "timings_ms_median": stage,
         "per_kind": {k: _summary(v) for k, v in sorted(by_kind.items())},
@@ -331,12 +390,12 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
         },
     }
     gates = {}
-    for k, (op, lim) in GATES.items():
+    for k, (op, lim) in (GATES_REALISTIC if sensor == "realistic" else GATES).items():
         v = out.get(k)
         gates[k] = v is not None and (v >= lim if op == ">=" else v <= lim)
     if hole_by_layout:
         for k, v in out["holes_per_layout"].items():
-            gates[f"hole_index_accuracy_{k}"] = v["index_accuracy"] >= 1.0
+            gates[f"hole_index_accuracy_{k}"] = v["index_accuracy"] >= (0.99 if sensor == "realistic" else 1.0)
     out["gates"] = gates
     out["pass"] = all(gates.values())
     out["bench_wall_s"] = round(time.perf_counter() - t_start, 1)

@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from semkin.core.se3 import SE3
-from semkin.perception.colors import ColorModel
+from semkin.perception.colors import ColorModel, name_by_reflectance, table_light
 from semkin.perception.config import PerceptionConfig
 from semkin.perception.geometry import SceneGeometry, quantile
 from semkin.perception.segment import Region
@@ -100,13 +100,6 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
     """The region's footprint and height; heights (``height``, the points' z) count from ``base``,
     the top of what the object rests on (0: the table), so a pen on a plate is as tall as a pen."""
     rows, cols = region.pixels()
-    trimmed = False
-    if geometry.reliable is not None:
-        # Off depth edges only: mixed depths there land far outside the object's footprint.
-        keep = geometry.reliable[rows, cols]
-        if keep.sum() >= max(8, len(rows) // 4):
-            trimmed = not keep.all()
-            rows, cols = rows[keep], cols[keep]
     if len(rows) > MAX_POINTS:
         stride = int(math.ceil(len(rows) / MAX_POINTS))
         rows, cols = rows[::stride], cols[::stride]
@@ -117,13 +110,23 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
     pts = table_T_world.apply(world[ok])
     if base:
         pts[:, 2] = np.maximum(pts[:, 2] - base, 0.0)
-    centre, yaw, long, short = footprint(pts[:, :2])
-    height = quantile(pts[:, 2], 0.99)
+    # The footprint and height from pixels off depth edges only: mixed depths there land far
+    # outside the object. The shape features keep every point (a rod's round sides are steep).
+    sel = pts
+    trimmed = False
+    if geometry.reliable is not None:
+        keep = geometry.reliable[rows[ok], cols[ok]]
+        if keep.sum() >= max(8, len(keep) // 4) and not keep.all():
+            sel, trimmed = pts[keep], True
+    centre, yaw, long, short = footprint(sel[:, :2])
+    height = quantile(sel[:, 2], 0.99)
     if trimmed:
-        # The edge pixels left out are about one pixel on every side: give them back.
+        # The edge pixels left out are about one pixel on every side: give them back, but never
+        # beyond the footprint of all the points (which flying pixels can only make larger).
         cam_h = float(table_T_world.apply(geometry.camera.world_T_camera.t[None])[0, 2])
         gsd = max(cam_h - base - height, 0.05) / geometry.camera.info.fx
-        long, short = long + 2 * gsd, short + 2 * gsd
+        _, _, long_all, short_all = footprint(pts[:, :2])
+        long, short = min(long + 2 * gsd, long_all), min(short + 2 * gsd, short_all)
     return Measurement(centre, yaw, long, short, height, int(ok.sum()), pts, base)
 
 
@@ -196,9 +199,11 @@ def button_cap(region: Region, geometry: SceneGeometry, m: Measurement) -> NDArr
 
 
 def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rgb: NDArray[np.uint8],
-                 part: NDArray[np.bool_] | None = None) -> str:
-    """Palette name of the up-facing pixels of ``part`` (a crop-sized mask; default: a button's
-    cap if the segmenter found one, else the whole region)."""
+                 part: NDArray[np.bool_] | None = None, naming: str = "reflectance") -> tuple[str, float]:
+    """(palette name, confidence) of the up-facing pixels of ``part`` (a crop-sized mask; default: a
+    button's cap if the segmenter found one, else the whole region). ``naming``: "reflectance"
+    (against the light measured on the table round the region, ``colors.name_by_reflectance``) or
+    "calibrated" (nearest calibrated rendered colour; confidence 1)."""
     crop = part if part is not None else (region.cap if region.cap is not None else region.crop)
     inner = cv2.erode(crop.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
     if inner.sum() >= 10:
@@ -214,7 +219,40 @@ def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rg
         # No flat top seen: the brightest fifth is the best lit, closest to the top-face calibration.
         lum = px.astype(np.float64).sum(axis=1)
         px = px[lum >= quantile(lum, 0.8)]
-    return colors.name(np.median(px, axis=0))
+    med = np.median(px, axis=0)
+    if naming == "reflectance":
+        light = _ring_light(region, geometry, rgb)
+        if light is not None:
+            return name_by_reflectance(med, light)
+    return colors.name(med), 1.0
+
+
+def _ring_light(region: Region, geometry: SceneGeometry, rgb: NDArray[np.uint8], inner_px: int = 4,
+                outer_px: int = 14) -> NDArray[np.float64] | None:
+    """The light on the table in a ring round the region (``colors.table_light``); the whole visible
+    table if the ring has too little of it."""
+    H, W = geometry.height.shape
+    r0, c0, r1, c1 = region.box
+    box = (max(r0 - outer_px, 0), max(c0 - outer_px, 0), min(r1 + outer_px, H), min(c1 + outer_px, W))
+    m = region.in_box(box).astype(np.uint8)
+    ring = cv2.dilate(m, np.ones((2 * outer_px + 1,) * 2, np.uint8)) & ~cv2.dilate(m, np.ones((2 * inner_px + 1,) * 2, np.uint8))
+    sl = (slice(box[0], box[2]), slice(box[1], box[3]))
+    with np.errstate(invalid="ignore"):
+        table = ring.astype(bool) & (np.abs(geometry.height[sl]) < 0.002)
+    rr, cc = np.nonzero(table)
+    light = table_light(rgb, rr + box[0], cc + box[1])
+    if light is None:
+        rr, cc = np.nonzero(_table_pixels(geometry))
+        light = table_light(rgb, rr, cc)
+    return light
+
+
+def _table_pixels(geometry: SceneGeometry, stride: int = 8) -> NDArray[np.bool_]:
+    """A subsample of the pixels on the table plane, full-size mask."""
+    m = np.zeros(geometry.height.shape, dtype=bool)
+    with np.errstate(invalid="ignore"):
+        m[::stride, ::stride] = (np.abs(geometry.height[::stride, ::stride]) < 0.002) & geometry.roi[::stride, ::stride]
+    return m
 
 
 def classify_shape(m: Measurement, hint: str | None, config: PerceptionConfig) -> str:

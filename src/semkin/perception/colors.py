@@ -1,10 +1,23 @@
-"""Colour: per-pixel colour classes (to split touching objects) and colour names (CIELAB nearest
-palette entry).
+"""Colour: per-pixel colour classes (to split touching objects) and colour names.
 
-Both come from a calibration table shipped as data (``data/palette_calibration.json``): how each
-palette colour of ``semkin.core.palette`` looks under the workcell lights. Perception never asks the
-simulator; the bench package's ``palette_calibration`` module regenerates the table (run it as a
-module with ``python -m``).
+**Names** (default ``PerceptionConfig.color_naming = "reflectance"``, no calibration to the
+renderer or the scene): the table's colour is known (``semkin.core.palette.TABLE_RGB``, a workcell
+constant), so the table around an object measures the light falling there, times exposure and
+white balance, per channel: ``light = table_pixel / TABLE_RGB`` (a local, table-referenced white
+balance: an upper quantile of the table ring round the object, so shadows cast by the arm count and
+the object's own shadow does not). Each palette colour ``p`` would then look like
+``clip(p * light, 0, 255)`` (saturation included); the name is the palette entry nearest to the
+object's median up-facing pixel in CIELAB with lightness weighted by one half (like CMC l:c = 2:1:
+shading changes lightness far more than hue and chroma). ``name_confidence = 1 - d1 / d2`` (nearest
+and second-nearest distances): 1 on a palette colour, 0 half way between two. Any RGB gets the
+nearest documented name.
+
+**Classes** (to split touching objects by colour) and the optional ``"calibrated"`` naming come from
+a calibration table shipped as data (``data/palette_calibration.json``): how each palette colour of
+``semkin.core.palette`` looks under the workcell's default lights. Pixels are white balanced to the
+calibration's table colour first (``table_gains``), so exposure and white-balance drift do not move
+them across classes. Perception never asks the simulator; the bench package's
+``palette_calibration`` module regenerates the table (run it as a module with ``python -m``).
 """
 
 from __future__ import annotations
@@ -19,7 +32,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from semkin.core.errors import ConfigError
-from semkin.core.palette import PALETTE
+from semkin.core.palette import PALETTE, TABLE_RGB
 
 CALIBRATION_FILE = Path(__file__).with_name("data") / "palette_calibration.json"
 #: The per-pixel lookup built from it, cached next to it (rebuilt when the calibration changes).
@@ -54,10 +67,18 @@ class ColorModel:
     lut: NDArray[np.uint8]
     group: NDArray[np.uint8]
     top_lab: NDArray[np.float64]
+    #: The table's median rendered colour in the calibration (0..255): the white-balance reference.
+    table_rgb: NDArray[np.float64] | None = None
 
-    def classify(self, rgb: NDArray[np.uint8]) -> NDArray[np.uint8]:
-        """Colour class index per pixel of an (H, W, 3) uint8 image."""
-        r, g, b = (rgb[..., k].astype(np.uint16) >> 3 for k in range(3))
+    def classify(self, rgb: NDArray[np.uint8], gains: NDArray[np.floating] | None = None) -> NDArray[np.uint8]:
+        """Colour class index per pixel of an (H, W, 3) uint8 image (white balanced by ``gains``
+        per channel first, if given)."""
+        if gains is None:
+            r, g, b = (rgb[..., k].astype(np.uint16) >> 3 for k in range(3))
+        else:
+            # One 256-entry lookup per channel: gain, clip and the >> 3 of the class lookup at once.
+            lut = [np.clip(np.arange(256) * float(gains[k]), 0, 255).astype(np.uint16) >> 3 for k in range(3)]
+            r, g, b = (lut[k][rgb[..., k]] for k in range(3))
         return self.lut.reshape(-1)[(r << 10) | (g << 5) | b]
 
     def name(self, rgb: ArrayLike) -> str:
@@ -96,7 +117,41 @@ def color_model(path: str = str(CALIBRATION_FILE)) -> ColorModel:
     neutral_group = len(names)
     group = np.array([neutral_group if n in NEUTRAL else i for i, n in enumerate(names)], dtype=np.uint8)
     top = np.array([colors[n]["top_rgb"] for n in PALETTE], dtype=np.float64)
-    return ColorModel(tuple(names), lut, group, srgb_to_lab(top))
+    t = np.asarray(colors["table"]["samples"], dtype=np.float64)
+    table = ((t[:, :3] + 0.5) * int(data["bin"]) * t[:, 3:4]).sum(axis=0) / t[:, 3].sum()
+    return ColorModel(tuple(names), lut, group, srgb_to_lab(top), table)
+
+
+_PALETTE_LIN = np.array(list(PALETTE.values()), dtype=np.float64)
+_PALETTE_NAMES = tuple(PALETTE)
+_LAB_WEIGHT = np.array([0.5, 1.0, 1.0])
+
+
+def name_by_reflectance(pixel_rgb: ArrayLike, light_rgb: ArrayLike) -> tuple[str, float]:
+    """(palette name, confidence) of a surface whose median pixel is ``pixel_rgb`` (0..255) under
+    ``light_rgb`` = table pixel / table colour per channel (see the module doc)."""
+    light = np.maximum(np.asarray(light_rgb, dtype=np.float64), 1e-3)
+    predicted = np.clip(_PALETTE_LIN * light, 0, 255)
+    lab = srgb_to_lab(np.asarray(pixel_rgb, dtype=np.float64))
+    d = np.linalg.norm((srgb_to_lab(predicted) - lab) * _LAB_WEIGHT, axis=1)
+    order = np.argsort(d)
+    d1, d2 = float(d[order[0]]), float(d[order[1]])
+    return _PALETTE_NAMES[int(order[0])], (1.0 - d1 / d2) if d2 > 0 else 1.0
+
+
+def table_light(rgb: NDArray[np.uint8], rows: NDArray[np.intp], cols: NDArray[np.intp], q: float = 0.7
+                ) -> NDArray[np.float64] | None:
+    """The light on the table at the given (table) pixels: an upper quantile per channel of their
+    colour over the table's known colour. None with fewer than 20 pixels."""
+    if len(rows) < 20:
+        return None
+    px = rgb[rows, cols].astype(np.float64)
+    lum = px.sum(axis=1)
+    k = min(max(int(round(q * (len(lum) - 1))), 0), len(lum) - 1)
+    ref = px[np.argpartition(lum, k)[k]]  # one pixel: its channels stay together
+    top = px[lum >= lum[np.argpartition(lum, k)[k]]]
+    ref = np.median(top, axis=0) if len(top) >= 5 else ref
+    return ref / np.array(TABLE_RGB)
 
 
 def write_lut(path: str | Path = CALIBRATION_FILE) -> Path:

@@ -46,13 +46,19 @@ class PerceptionConfig(_Strict):
     labels: Literal["numbers", "letters"] = Field(default="numbers", description="how SoM labels are written")
     pixel_offset_px: float = Field(default=0.5, description="pixel-centre offset of K (0.5 OpenGL/sim, 0 OpenCV)")
     # --- depth and table plane ---
-    depth_median_px: int = Field(default=5, ge=0, le=5, description="median filter of depth, px (3 or 5; 0 = none)")
+    depth_median_px: int = Field(default=3, ge=0, le=5, description="median filter of depth, px (3 or 5; 0 = none)")
     edge_range_m: float = Field(default=0.008, gt=0, description="depth spread in 3x3 above which a pixel is on an "
                                 "edge: segmented but not measured (flying pixels), m")
     level_table: bool = Field(default=True, description="the table is the world plane z = 0: correct the camera "
                               "pose's tilt and height by the fitted plane (absorbs hand-eye tilt error)")
     plane_inlier_m: float = Field(default=0.003, gt=0, description="RANSAC inlier distance to the table plane, m")
     min_height_m: float = Field(default=0.0025, gt=0, description="foreground: height above the table plane, m")
+    # --- colour ---
+    color_naming: Literal["reflectance", "calibrated"] = Field(
+        default="reflectance", description="reflectance: palette colour under the light measured on the table "
+        "(no calibration); calibrated: nearest colour of the shipped renderer calibration")
+    white_balance: bool = Field(default=True, description="white-balance pixels to the calibration's table "
+                                "colour before colour classes (exposure and white-balance drift)")
     # --- regions ---
     min_object_px: int = Field(default=60, ge=1, description="smallest region kept as an object, px")
     fragment_px: int = Field(default=40, ge=1, description="colour fragments smaller than this merge into a neighbour, px")

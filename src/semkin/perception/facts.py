@@ -8,11 +8,13 @@ from semkin.perception.types import Mark, PerceivedScene
 
 
 def mark_facts(m: Mark) -> dict[str, Any]:
-    """One row: id, shape, colour, size (cm), position (m, world), and board/hole facts."""
+    """One row: id, shape, colour and its confidence (0..1), size (cm), position (m, world), and
+    board/hole facts."""
     row: dict[str, Any] = {
         "id": m.id,
         "shape": m.shape,
         "color": m.color,
+        "color_confidence": round(float(m.color_confidence), 2),
         "size_cm": [round(v * 100, 1) for v in m.extents_m],
         "position_m": [round(float(v), 3) for v in m.world_T_mark.t],
     }
@@ -32,8 +34,8 @@ def scene_facts(scene: PerceivedScene) -> list[dict[str, Any]]:
 def facts_markdown(scene: PerceivedScene) -> str:
     """A markdown table, one mark per row (holes list board, index and filled)."""
     lines = [
-        "| id | shape | colour | size (cm) | position (m) | board | index | filled |",
-        "|---:|---|---|---|---|---:|---|---|",
+        "| id | shape | colour | size (cm) | position (m) | board | index | filled | colour confidence |",
+        "|---:|---|---|---|---|---:|---|---|---:|",
     ]
     for r in scene_facts(scene):
         size = " x ".join(f"{v:g}" for v in r["size_cm"])
@@ -42,7 +44,7 @@ def facts_markdown(scene: PerceivedScene) -> str:
         shape = r["shape"] + (f" ({_layout(extra)})" if extra else "")
         lines.append(
             f"| {r['id']} | {shape} | {r['color']} | {size} | {pos} | {r.get('board', '') or ''} | "
-            f"{r.get('index', '') or ''} | {'' if 'filled' not in r else ('yes' if r['filled'] else 'no')} |"
+            f"{r.get('index', '') or ''} | {'' if 'filled' not in r else ('yes' if r['filled'] else 'no')} | {r['color_confidence']:.2f} |"
         )
     return "\n".join(lines) + "\n"
 

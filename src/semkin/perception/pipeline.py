@@ -43,6 +43,18 @@ log = logging.getLogger(__name__)
 ROW_BAND_PX = 48
 
 
+def warm_up() -> None:
+    """Pay the one-time costs at import, not in the first ``perceive``: numpy's lazily imported
+    ``random`` and ``ma`` (the table plane's RANSAC, ``np.load``) and the shipped colour tables."""
+    import numpy.ma  # noqa: F401
+    import numpy.random  # noqa: F401
+
+    color_model()
+
+
+warm_up()
+
+
 def make_segmenter(config: PerceptionConfig) -> Segmenter:
     """The segmenter ``config.segmenter`` names ('rgbd' or 'fastsam')."""
     if config.segmenter == "rgbd":
@@ -64,6 +76,7 @@ class _Draft:
     extents_m: tuple[float, float, float]
     color: str
     shape: str
+    color_confidence: float = 1.0
     board: int | None = None  # draft index of the board (holes)
     index: tuple[int, ...] | None = None
     filled: bool | None = None
@@ -144,22 +157,22 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
             ext = (d, d, max(m.height - (b.top - b.hole_depth), 0.0))
             pose = world_T_table @ SE3.from_xyz_yaw(float(cx), float(cy), m.height, 0.0)
         part = button_cap(r, geom, m) if shape == "button" and r.cap is None else None
-        color = region_color(r, geom, colors, obs.rgb, part)
-        drafts.append(_Draft(r.crop, (r.box[0], r.box[1]), pose, ext, color, shape))
+        color, conf = region_color(r, geom, colors, obs.rgb, part, cfg.color_naming)
+        drafts.append(_Draft(r.crop, (r.box[0], r.box[1]), pose, ext, color, shape, conf))
     for b in boards:
-        drafts.extend(_board_drafts(b, regions, meas, geom, world_T_table, obs, len(drafts)))
+        drafts.extend(_board_drafts(b, regions, meas, geom, world_T_table, obs, len(drafts), cfg))
     return drafts
 
 
 def _board_drafts(b: Board, regions: list[Region], meas: list[Measurement | None], geom: SceneGeometry,
-                  world_T_table: SE3, obs: Observation, offset: int) -> list[_Draft]:
+                  world_T_table: SE3, obs: Observation, offset: int, cfg: PerceptionConfig) -> list[_Draft]:
     colors = color_model()
     assert b.mask is not None
     reg = Region.from_mask(b.mask)
     board_region = regions[b.region]
-    color = region_color(board_region, geom, colors, obs.rgb)
+    color, conf = region_color(board_region, geom, colors, obs.rgb, naming=cfg.color_naming)
     pose = world_T_table @ SE3.from_xyz_yaw(float(b.centre_xy[0]), float(b.centre_xy[1]), b.top, b.yaw)
-    out = [_Draft(reg.crop, (reg.box[0], reg.box[1]), pose, (b.long, b.short, b.top), color, "board",
+    out = [_Draft(reg.crop, (reg.box[0], reg.box[1]), pose, (b.long, b.short, b.top), color, "board", conf,
                   layout=dict(b.layout))]
     board_idx = offset
     s = b.hole_size / 2
@@ -231,7 +244,7 @@ def _number_and_place(drafts: list[_Draft], obs: Observation, cfg: PerceptionCon
         marks.append(Mark(
             id=mid, mask=full, box_xyxy=box, label_xy=pl.point, world_T_mark=d.world_T_mark,
             extents_m=tuple(float(v) for v in d.extents_m),  # type: ignore[arg-type]
-            color=d.color, shape=d.shape, board=ids[d.board] if d.board is not None else None,
+            color=d.color, color_confidence=round(float(d.color_confidence), 3), shape=d.shape, board=ids[d.board] if d.board is not None else None,
             index=d.index, filled=d.filled, layout=d.layout,
         ))
         boxes[mid] = pl.box

@@ -31,7 +31,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from semkin.core.observation import Observation
-from semkin.perception.colors import color_model
+from semkin.perception.colors import ColorModel, color_model
 from semkin.perception.config import PerceptionConfig
 from semkin.perception.geometry import SceneGeometry, quantile
 
@@ -130,7 +130,8 @@ class RGBDSegmenter:
             return []
         r0, r1, c0, c1 = int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
         fg = fg_full[r0:r1, c0:c1]
-        cls = self.colors.classify(observation.rgb[r0:r1, c0:c1])
+        gains = table_gains(observation.rgb, geometry, self.colors) if cfg.white_balance else None
+        cls = self.colors.classify(observation.rgb[r0:r1, c0:c1], gains)
         grp = self.colors.group[cls]
         labels, n = _split_by_group(fg, grp, geometry.height[r0:r1, c0:c1])
         if n == 0:
@@ -144,6 +145,21 @@ class RGBDSegmenter:
 
 
 # --- steps ------------------------------------------------------------------------------------
+
+
+def table_gains(rgb: NDArray[np.uint8], geometry: SceneGeometry, colors: ColorModel,
+                stride: int = 6) -> NDArray[np.float64] | None:
+    """Per-channel gains that bring the table's median colour in this frame to its colour in the
+    calibration (exposure and white balance, referenced to the table); None if too little table."""
+    if colors.table_rgb is None:
+        return None
+    h = geometry.height[::stride, ::stride]
+    with np.errstate(invalid="ignore"):
+        on = (np.abs(h) < 0.0015) & geometry.roi[::stride, ::stride]
+    if on.sum() < 50:
+        return None
+    med = np.median(rgb[::stride, ::stride][on].astype(np.float64), axis=0)
+    return np.asarray(colors.table_rgb / np.maximum(med, 1.0), dtype=np.float64)
 
 
 def _split_by_group(fg: NDArray[np.bool_], grp: NDArray[np.uint8],
@@ -251,12 +267,10 @@ def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int) -> tup
 def _regions(labels: NDArray[np.int32], n: int, cls: NDArray[np.uint8], min_px: int,
              origin: tuple[int, int] = (0, 0), shape: tuple[int, ...] | None = None) -> list[Region]:
     """Regions of a label image cut from a larger image at ``origin`` (row, col) of ``shape``."""
-    from scipy.ndimage import find_objects
-
     full = tuple(shape) if shape is not None else labels.shape
     out = []
     n_cls = int(cls.max()) + 1
-    for i, sl in enumerate(find_objects(labels, max_label=n), start=1):
+    for i, sl in enumerate(bounding_slices(labels, n), start=1):
         if sl is None:
             continue
         crop = labels[sl] == i
@@ -265,6 +279,28 @@ def _regions(labels: NDArray[np.int32], n: int, cls: NDArray[np.uint8], min_px: 
         counts = np.bincount(cls[sl][crop], minlength=n_cls)
         box = (sl[0].start + origin[0], sl[1].start + origin[1], sl[0].stop + origin[0], sl[1].stop + origin[1])
         out.append(Region(box, crop, full, color_class=int(np.argmax(counts))))  # type: ignore[arg-type]
+    return out
+
+
+def bounding_slices(labels: NDArray[np.int32], n: int) -> list[tuple[slice, slice] | None]:
+    """The bounding box of labels 1..n as (row, col) slices, None for an absent label: what
+    ``scipy.ndimage.find_objects`` gives, without importing scipy.ndimage (a third of a second in
+    a fresh process: the first perception would pay it)."""
+    r, c = np.nonzero(labels)
+    lab = labels[r, c]
+    big = np.iinfo(np.int64).max
+    rmin, cmin = np.full(n + 1, big, np.int64), np.full(n + 1, big, np.int64)
+    rmax, cmax = np.full(n + 1, -1, np.int64), np.full(n + 1, -1, np.int64)
+    np.minimum.at(rmin, lab, r)
+    np.maximum.at(rmax, lab, r)
+    np.minimum.at(cmin, lab, c)
+    np.maximum.at(cmax, lab, c)
+    out: list[tuple[slice, slice] | None] = []
+    for i in range(1, n + 1):
+        if rmax[i] < 0:
+            out.append(None)
+        else:
+            out.append((slice(int(rmin[i]), int(rmax[i]) + 1), slice(int(cmin[i]), int(cmax[i]) + 1)))
     return out
 
 

@@ -44,6 +44,8 @@ class Mark:
     filled: bool | None = None
     #: For boards: {"type": "grid", "rows": R, "cols": C} or {"type": "circle", "holes": N}.
     layout: dict[str, Any] | None = None
+    #: How sure the colour name is, 0..1 (``semkin.perception.colors``: 1 - nearest / second distance).
+    color_confidence: float = 1.0
 
     @property
     def frame(self) -> str:

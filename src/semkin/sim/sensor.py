@@ -84,7 +84,7 @@ class SensorConfig(BaseModel):
     wb_jitter: float = Field(default=0.0, ge=0, lt=1, description="red and blue gains U(1 -/+ this) per frame")
     # --- lights ---
     shadows: bool = Field(default=False, description="shadows on in the wrist colour image")
-    shadow_size_px: int = Field(default=2048, ge=0, description="shadow map size, px")
+    shadow_size_px: int = Field(default=4096, ge=0, description="shadow map size, px")
     light_jitter: float = Field(default=0.0, ge=0, lt=1, description="key and ambient light intensity U(1 -/+ this) per run")
     randomize_light_direction: bool = False
     light_elevation_deg: tuple[float, float] = Field(default=(50.0, 85.0), description="key light elevation range, deg")

@@ -110,7 +110,7 @@ class SimWorld:
         if c.shadows:
             m.light_castshadow[key] = 1
             m.vis.quality.shadowsize = c.shadow_size_px
-            m.vis.map.shadowclip = 0.5  # the map spans ~1 m around the workspace, not the whole floor: no acne
+            m.vis.map.shadowclip = 0.35  # a 4096 map over ~1.5 m round the workcell, not the whole floor: no shadow acne
 
     def _build_registry(self) -> None:
         m = self.model
