@@ -7,7 +7,7 @@ the plane normal, x along world x projected onto the plane. From the points:
 - height: 99th percentile of height above the plane, or above the top of what the object rests on
   (``semkin.perception.support``: a pen on a plate, a cube in a bowl);
 - shape features on a small height grid over the footprint: ``flat`` (share of cells within 15% of
-  the top: boxes, cylinders ~1, rods ~0.7, spheres ~0.5), ``hollow`` (share of the central cells far
+  the top: boxes, cylinders ~1, rods ~0.7-0.9 (their lower sides are not all seen), spheres ~0.5), ``hollow`` (share of the central cells far
   below the top: bowls, trays), ``corners`` (share of the rectangle's corners occupied: ~0 for round
   footprints, ~1 for rectangles);
 - ``cap_step``: how far the middle stands above a flat ring near the edges (a button's cap: 12 mm);
@@ -60,6 +60,8 @@ class Measurement:
     points: F64  # (N, 3) table-frame points (subsampled), for later refinements; z above ``base``
     base: float = 0.0  # height of the surface the object rests on (0 = the table), table frame
     _features: tuple[float, float, float, float, float] | None = None
+    #: Which of ``points`` lie off depth edges (None: all): the footprint's corners are judged on these.
+    reliable: NDArray[np.bool_] | None = None
 
     @property
     def elongation(self) -> float:
@@ -69,8 +71,10 @@ class Measurement:
         # Shape features are computed on first use: regions that turn out to be parts of a board
         # never need them.
         if self._features is None:
-            sub = self.points[:: max(len(self.points) // 1500, 1)]
-            self._features = _shape_features(sub, self.centre_xy, self.yaw, self.long, self.short, self.height)
+            k = max(len(self.points) // 1500, 1)
+            rel = None if self.reliable is None else self.reliable[::k]
+            self._features = _shape_features(self.points[::k], self.centre_xy, self.yaw, self.long, self.short,
+                                             self.height, rel)
         return self._features
 
     @property
@@ -114,6 +118,7 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
     # outside the object. The shape features keep every point (a rod's round sides are steep).
     sel = pts
     trimmed = False
+    keep = None
     if geometry.reliable is not None:
         keep = geometry.reliable[rows[ok], cols[ok]]
         if keep.sum() >= max(8, len(keep) // 4) and not keep.all():
@@ -127,7 +132,8 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
         gsd = max(cam_h - base - height, 0.05) / geometry.camera.info.fx
         _, _, long_all, short_all = footprint(pts[:, :2])
         long, short = min(long + 2 * gsd, long_all), min(short + 2 * gsd, short_all)
-    return Measurement(centre, yaw, long, short, height, int(ok.sum()), pts, base)
+    return Measurement(centre, yaw, long, short, height, int(ok.sum()), pts, base,
+                       reliable=keep if trimmed else None)
 
 
 def footprint(xy: F64) -> tuple[F64, float, float, float]:
@@ -152,8 +158,8 @@ def axis_nearest_x(yaw: float, square: bool) -> float:
     return (yaw + step / 2) % step - step / 2
 
 
-def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float,
-                    height: float) -> tuple[float, float, float, float, float]:
+def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float, height: float,
+                    reliable: NDArray[np.bool_] | None = None) -> tuple[float, float, float, float, float]:
     c, s = math.cos(yaw), math.sin(yaw)
     d = pts[:, :2] - centre
     u = c * d[:, 0] + s * d[:, 1]
@@ -177,7 +183,13 @@ def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float
     gv = ((np.arange(nv) + 0.5) * cell - short / 2) / (short / 2)
     r2 = gu[:, None] ** 2 + gv[None, :] ** 2
     corner = r2 > 1.25
-    corners = float(occ[corner].sum()) / max(int(corner.sum()), 1) if corner.any() else 1.0
+    occ_c = occ
+    if reliable is not None and reliable.sum() >= 8:
+        # Corners from points off depth edges only: stray edge depths would fill a round footprint's.
+        occ_c = np.zeros(nu * nv, dtype=bool)
+        occ_c[cell_id[reliable]] = True
+        occ_c = occ_c.reshape(nu, nv)
+    corners = float(occ_c[corner].sum()) / max(int(corner.sum()), 1) if corner.any() else 1.0
     central = (np.abs(gu)[:, None] < 0.5) & (np.abs(gv)[None, :] < 0.5) & occ
     hollow = float((hmax[central] < 0.5 * height).sum()) / max(int(central.sum()), 1)
     inner = (r2 < 0.16) & occ
@@ -228,22 +240,25 @@ def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rg
 
 
 def _ring_light(region: Region, geometry: SceneGeometry, rgb: NDArray[np.uint8], inner_px: int = 4,
-                outer_px: int = 14) -> NDArray[np.float64] | None:
-    """The light on the table in a ring round the region (``colors.table_light``); the whole visible
-    table if the ring has too little of it."""
+                outer_px: int = 14, stride: int = 2) -> NDArray[np.float64] | None:
+    """The light on the table round the region (``colors.table_light``): table pixels in a frame
+    between the region's box grown by ``inner_px`` and by ``outer_px``; the whole visible table if
+    that frame holds too little of it (the region fills the view, or stands in clutter)."""
     H, W = geometry.height.shape
     r0, c0, r1, c1 = region.box
-    box = (max(r0 - outer_px, 0), max(c0 - outer_px, 0), min(r1 + outer_px, H), min(c1 + outer_px, W))
-    m = region.in_box(box).astype(np.uint8)
-    ring = cv2.dilate(m, np.ones((2 * outer_px + 1,) * 2, np.uint8)) & ~cv2.dilate(m, np.ones((2 * inner_px + 1,) * 2, np.uint8))
-    sl = (slice(box[0], box[2]), slice(box[1], box[3]))
+    R0, C0, R1, C1 = max(r0 - outer_px, 0), max(c0 - outer_px, 0), min(r1 + outer_px, H), min(c1 + outer_px, W)
+    hb = geometry.height[R0:R1:stride, C0:C1:stride]
+    rr, cc = np.mgrid[R0:R1:stride, C0:C1:stride]
     with np.errstate(invalid="ignore"):
-        table = ring.astype(bool) & (np.abs(geometry.height[sl]) < 0.002)
-    rr, cc = np.nonzero(table)
-    light = table_light(rgb, rr + box[0], cc + box[1])
+        table = np.abs(hb) < 0.002
+    table &= ~((rr >= r0 - inner_px) & (rr < r1 + inner_px) & (cc >= c0 - inner_px) & (cc < c1 + inner_px))
+    light = table_light(rgb, rr[table], cc[table])
     if light is None:
-        rr, cc = np.nonzero(_table_pixels(geometry))
-        light = table_light(rgb, rr, cc)
+        # Once per frame (kept on the geometry, which belongs to this frame only).
+        if "_table_light" not in geometry.__dict__:
+            rr, cc = np.nonzero(_table_pixels(geometry))
+            geometry.__dict__["_table_light"] = table_light(rgb, rr, cc)
+        light = geometry.__dict__["_table_light"]
     return light
 
 
@@ -261,7 +276,7 @@ def classify_shape(m: Measurement, hint: str | None, config: PerceptionConfig) -
     if hint is not None:
         return hint
     round_ = m.corners < 0.4 and m.elongation < 1.3
-    if m.elongation > 2.2 and m.flat < 0.85 and m.hollow < 0.3 and abs(m.height - m.short) < 0.4 * m.short:
+    if m.elongation > 2.2 and m.flat < 0.93 and m.hollow < 0.3 and abs(m.height - m.short) < 0.4 * m.short:
         return "rod"
     if m.height <= config.plate_max_height_m and m.long >= 3 * m.height:
         return "plate"

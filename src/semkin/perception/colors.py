@@ -73,13 +73,14 @@ class ColorModel:
     def classify(self, rgb: NDArray[np.uint8], gains: NDArray[np.floating] | None = None) -> NDArray[np.uint8]:
         """Colour class index per pixel of an (H, W, 3) uint8 image (white balanced by ``gains``
         per channel first, if given)."""
-        if gains is None:
-            r, g, b = (rgb[..., k].astype(np.uint16) >> 3 for k in range(3))
-        else:
-            # One 256-entry lookup per channel: gain, clip and the >> 3 of the class lookup at once.
-            lut = [np.clip(np.arange(256) * float(gains[k]), 0, 255).astype(np.uint16) >> 3 for k in range(3)]
-            r, g, b = (lut[k][rgb[..., k]] for k in range(3))
-        return self.lut.reshape(-1)[(r << 10) | (g << 5) | b]
+        lut = self.lut.reshape(-1)
+        if gains is not None:
+            # The white balance folded into the class lookup: each 8-level bin's centre, scaled.
+            centre = np.arange(32) * 8 + 4
+            q = [np.clip(centre * float(gains[k]), 0, 255).astype(np.intp) >> 3 for k in range(3)]
+            lut = lut[((q[0][:, None, None] << 10) | (q[1][None, :, None] << 5) | q[2][None, None, :]).reshape(-1)]
+        r, g, b = (rgb[..., k].astype(np.uint16) >> 3 for k in range(3))
+        return lut[(r << 10) | (g << 5) | b]
 
     def name(self, rgb: ArrayLike) -> str:
         """The palette name nearest (CIELAB) to a rendered up-facing surface colour (0..255)."""

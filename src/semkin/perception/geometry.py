@@ -82,25 +82,32 @@ def compute_geometry(obs: Observation, config: PerceptionConfig) -> SceneGeometr
     if (w, h) != (obs.camera.width, obs.camera.height):
         raise SemkinError(f"depth image is {w}x{h} but the camera info says {obs.camera.width}x{obs.camera.height}")
     depth, reliable = filter_depth(obs.depth, config.depth_median_px, config.edge_range_m)
-    valid = np.isfinite(depth) & (depth > 0)
-    dirs = _world_rays(obs.camera.K.tobytes(), obs.world_T_camera.R.tobytes(), w, h, config.pixel_offset_px)
-    t = obs.world_T_camera.t.astype(np.float32)
-    d = np.where(valid, depth, np.float32(np.nan))
-    xyz = tuple(d * dirs[i] + t[i] for i in range(3))
-    plane = fit_table_plane(xyz, valid, config.plane_inlier_m)
+    valid = np.isfinite(depth)
+    rx, ry = _camera_rays(obs.camera.K.tobytes(), w, h, config.pixel_offset_px)
+    world_T_camera = obs.world_T_camera
+    # The table plane from a subsample first, so the camera pose can be corrected before the
+    # full point image is computed (once).
+    stride = 12
+    ds = depth[::stride, ::stride]
+    sub = _to_world(world_T_camera, ds * rx[::stride, ::stride], ds * ry[::stride, ::stride], ds)
+    plane = fit_table_plane(sub, valid[::stride, ::stride], config.plane_inlier_m, stride=1)
+    levelled = False
     if config.level_table:
         # The table is the world plane z = 0: the fitted plane's tilt and height are the camera
         # pose's error (hand-eye, principal point). Turn and shift the camera about its own centre
         # so the plane becomes z = 0; only the yaw and x, y errors remain.
-        corr = _levelling(plane, obs.world_T_camera.t)
+        corr = _levelling(plane, world_T_camera.t)
         if corr is not None:
-            cam = cam.__class__(obs.camera, corr @ obs.world_T_camera, config.pixel_offset_px)
-            Rc = corr.R.astype(np.float32)
-            tc = corr.t.astype(np.float32)
-            xyz = tuple(Rc[i, 0] * xyz[0] + Rc[i, 1] * xyz[1] + Rc[i, 2] * xyz[2] + tc[i] for i in range(3))
+            world_T_camera = corr @ world_T_camera
+            cam = PinholeCamera(obs.camera, world_T_camera, config.pixel_offset_px)
             plane = Plane(np.array([0.0, 0.0, 1.0]), 0.0)
-    n = plane.normal.astype(np.float32)
-    height = (n[0] * xyz[0] + n[1] * xyz[1] + n[2] * xyz[2] - np.float32(plane.offset)).astype(np.float32)
+            levelled = True
+    xyz = _to_world(world_T_camera, depth * rx, depth * ry, depth)
+    if levelled:
+        height = xyz[2]
+    else:
+        n = plane.normal.astype(np.float32)
+        height = (n[0] * xyz[0] + n[1] * xyz[1] + n[2] * xyz[2] - np.float32(plane.offset)).astype(np.float32)
     roi = _roi_mask(xyz, height, valid, config)
     return SceneGeometry(cam, xyz, valid, plane, height, roi, reliable)  # type: ignore[arg-type]
 
@@ -152,24 +159,36 @@ def _levelling(plane: Plane, camera_xyz: F64, max_tilt_rad: float = 0.05) -> SE3
     return SE3(R, t)
 
 
-_RAYS: dict[tuple[bytes, bytes, int, int, float], tuple[NDArray[np.float32], ...]] = {}
+_RAYS: dict[tuple[bytes, int, int, float], tuple[NDArray[np.float32], NDArray[np.float32]]] = {}
 
 
-def _world_rays(K_bytes: bytes, R_bytes: bytes, w: int, h: int, offset: float) -> tuple[NDArray[np.float32], ...]:
-    """World x, y, z of every pixel's ray (camera z = 1), cached per intrinsics and orientation:
-    a camera observing from a fixed pose pays for them once."""
-    key = (K_bytes, R_bytes, w, h, offset)
+def _camera_rays(K_bytes: bytes, w: int, h: int, offset: float) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
+    """x / z and y / z of every pixel's ray in the camera frame, cached per intrinsics."""
+    key = (K_bytes, w, h, offset)
     if key not in _RAYS:
         K = np.frombuffer(K_bytes, dtype=np.float64).reshape(3, 3)
-        R = np.frombuffer(R_bytes, dtype=np.float64).reshape(3, 3)
         u, v = pixel_grid(w, h)
-        rx = ((u + offset - K[0, 2]) / K[0, 0]).astype(np.float32)
-        ry = ((v + offset - K[1, 2]) / K[1, 1]).astype(np.float32)
         if len(_RAYS) > 4:
             _RAYS.clear()
-        _RAYS[key] = tuple((np.float32(R[i, 0]) * rx + np.float32(R[i, 1]) * ry + np.float32(R[i, 2])).astype(np.float32)
-                           for i in range(3))
+        _RAYS[key] = (((u + offset - K[0, 2]) / K[0, 0]).astype(np.float32),
+                      ((v + offset - K[1, 2]) / K[1, 1]).astype(np.float32))
     return _RAYS[key]
+
+
+def _to_world(world_T_camera: SE3, x: NDArray[np.float32], y: NDArray[np.float32], z: NDArray[np.float32]
+              ) -> tuple[NDArray[np.float32], NDArray[np.float32], NDArray[np.float32]]:
+    """World x, y, z images of camera-frame point images (float32, in place where it can)."""
+    R = world_T_camera.R.astype(np.float32)
+    t = world_T_camera.t.astype(np.float32)
+    out = []
+    tmp = np.empty_like(x)
+    for i in range(3):
+        o = np.multiply(x, R[i, 0])
+        o += np.multiply(y, R[i, 1], out=tmp)
+        o += np.multiply(z, R[i, 2], out=tmp)
+        o += t[i]
+        out.append(o)
+    return out[0], out[1], out[2]
 
 
 def fit_table_plane(xyz: tuple[NDArray[np.float32], ...], valid: NDArray[np.bool_], inlier_m: float,

@@ -131,7 +131,9 @@ class RGBDSegmenter:
         r0, r1, c0, c1 = int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
         fg = fg_full[r0:r1, c0:c1]
         gains = table_gains(observation.rgb, geometry, self.colors) if cfg.white_balance else None
-        cls = self.colors.classify(observation.rgb[r0:r1, c0:c1], gains)
+        # A 3x3 median first: sensor noise would otherwise flip pixels near a colour-class boundary
+        # into specks (each a fragment to merge); edges between objects stay where they are.
+        cls = self.colors.classify(cv2.medianBlur(np.ascontiguousarray(observation.rgb[r0:r1, c0:c1]), 3), gains)
         grp = self.colors.group[cls]
         labels, n = _split_by_group(fg, grp, geometry.height[r0:r1, c0:c1])
         if n == 0:
