@@ -383,10 +383,10 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
                              for k, v in sorted(hole_by_layout.items())},
         "failures": {
             "missed": [f"{r['scene']}:{r['object']} ({r['kind']}{' ' + r['placement'] if r.get('placement') else ''}, "
-                       f"iou {r['iou']:.2f})" for r in rows if not r["found"]][:30],
-            "shape": [f"{r['scene']}:{r['object']} {r['kind']} -> {r['shape']}" for r in rows if r["found"] and not r["shape_ok"]][:30],
-            "color": [f"{r['scene']}:{r['object']} -> {r['color']}" for r in rows if r["found"] and r["color_ok"] is False][:30],
-            "holes": [f"{h['scene']}:{h['board']} {h['index']} -> {h.get('got_index')}" for h in holes if not h["ok"]][:30],
+                       f"iou {r['iou']:.2f})" for r in rows if not r["found"]],
+            "shape": [f"{r['scene']}:{r['object']} {r['kind']} -> {r['shape']}" for r in rows if r["found"] and not r["shape_ok"]],
+            "color": [f"{r['scene']}:{r['object']} -> {r['color']}" for r in rows if r["found"] and r["color_ok"] is False],
+            "holes": [f"{h['scene']}:{h['board']} {h['index']} -> {h.get('got_index')}" for h in holes if not h["ok"]],
         },
     }
     gates = {}

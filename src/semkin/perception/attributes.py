@@ -231,6 +231,11 @@ def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rg
         # No flat top seen: the brightest fifth is the best lit, closest to the top-face calibration.
         lum = px.astype(np.float64).sum(axis=1)
         px = px[lum >= quantile(lum, 0.8)]
+    if naming == "reflectance" and len(px) >= 10:
+        # The better-lit half: a bowl's floor or a corner in a shadow the ring does not share
+        # would make a white thing grey.
+        lum = px.astype(np.int32).sum(axis=1)
+        px = px[lum >= np.median(lum)]
     med = np.median(px, axis=0)
     if naming == "reflectance":
         light = _ring_light(region, geometry, rgb)

@@ -8,7 +8,8 @@ balance: an upper quantile of the table ring round the object, so shadows cast b
 the object's own shadow does not). Each palette colour ``p`` would then look like
 ``clip(p * light, 0, 255)`` (saturation included); the name is the palette entry nearest to the
 object's median up-facing pixel in CIELAB with lightness weighted by one half (like CMC l:c = 2:1:
-shading changes lightness far more than hue and chroma). ``name_confidence = 1 - d1 / d2`` (nearest
+shading changes lightness far more than hue and chroma), allowing each palette colour a shading
+factor against the table ring at a small cost (``name_by_reflectance``). ``name_confidence = 1 - d1 / d2`` (nearest
 and second-nearest distances): 1 on a palette colour, 0 half way between two. Any RGB gets the
 nearest documented name.
 
@@ -128,13 +129,22 @@ _PALETTE_NAMES = tuple(PALETTE)
 _LAB_WEIGHT = np.array([0.5, 1.0, 1.0])
 
 
+#: Shading factors a surface may have against the table beside it (its own tilt, a shadow on it
+#: but not on the ring, a highlight) and the cost of each in Lab units per unit of |ln s|.
+_SHADING = np.exp(np.linspace(np.log(0.4), np.log(1.25), 13))
+_SHADING_COST = 10.0
+
+
 def name_by_reflectance(pixel_rgb: ArrayLike, light_rgb: ArrayLike) -> tuple[str, float]:
     """(palette name, confidence) of a surface whose median pixel is ``pixel_rgb`` (0..255) under
-    ``light_rgb`` = table pixel / table colour per channel (see the module doc)."""
+    ``light_rgb`` = table pixel / table colour per channel (see the module doc). Each palette colour
+    may be seen under a shading factor ``s`` (0.4..1.25) at a cost of 10 Lab units per unit |ln s|:
+    a yellow peg in a shadow the table ring does not share stays yellow, not olive or orange."""
     light = np.maximum(np.asarray(light_rgb, dtype=np.float64), 1e-3)
-    predicted = np.clip(_PALETTE_LIN * light, 0, 255)
+    predicted = np.clip(_PALETTE_LIN[:, None, :] * light * _SHADING[None, :, None], 0, 255)  # (names, s, 3)
     lab = srgb_to_lab(np.asarray(pixel_rgb, dtype=np.float64))
-    d = np.linalg.norm((srgb_to_lab(predicted) - lab) * _LAB_WEIGHT, axis=1)
+    dist = np.linalg.norm((srgb_to_lab(predicted) - lab) * _LAB_WEIGHT, axis=2) + _SHADING_COST * np.abs(np.log(_SHADING))
+    d = dist.min(axis=1)
     order = np.argsort(d)
     d1, d2 = float(d[order[0]]), float(d[order[1]])
     return _PALETTE_NAMES[int(order[0])], (1.0 - d1 / d2) if d2 > 0 else 1.0

@@ -63,8 +63,10 @@ class SceneGeometry:
     def up_facing(self, rows: NDArray[np.intp], cols: NDArray[np.intp], min_cos: float = 0.9) -> NDArray[np.bool_]:
         """Whether the surface at each pixel faces up (normal within acos(min_cos) of the plane's)."""
         h, w = self.height.shape
-        r0, r1 = np.clip(rows - 1, 0, h - 1), np.clip(rows + 1, 0, h - 1)
-        c0, c1 = np.clip(cols - 1, 0, w - 1), np.clip(cols + 1, 0, w - 1)
+        # Differences over 4 pixels: over 2, a D435's depth noise alone tilts a flat top's normal
+        # past the threshold.
+        r0, r1 = np.clip(rows - 2, 0, h - 1), np.clip(rows + 2, 0, h - 1)
+        c0, c1 = np.clip(cols - 2, 0, w - 1), np.clip(cols + 2, 0, w - 1)
         X, Y, Z = self.xyz
         ax, ay, az = X[rows, c1] - X[rows, c0], Y[rows, c1] - Y[rows, c0], Z[rows, c1] - Z[rows, c0]
         bx, by, bz = X[r1, cols] - X[r0, cols], Y[r1, cols] - Y[r0, cols], Z[r1, cols] - Z[r0, cols]

@@ -128,6 +128,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     areas = st_low[1:, cv2.CC_STAT_AREA]
     # Several pits, none of them most of the outline (a tray's or bowl's inside is one big pit).
     if int((areas >= 15).sum()) < 2 or areas.max() > 0.3 * float(outline.sum()):
+        log.debug("region %d: no board (pits %s of outline %d)", i, sorted(areas.tolist())[-4:], int(outline.sum()))
         return None
     rows, cols = reg.pixels()
     step = max(len(rows) // 4000, 1)
@@ -136,6 +137,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     up = geometry.up_facing(rows_s, cols_s)
     tops = hr[up & (hr > 0.5 * m.height)]
     if len(tops) < 50 or float(up.mean()) < 0.25:  # a board's top is mostly flat plate, unlike a tray's rim
+        log.debug("region %d: no board (top not flat: %d points, %.2f up-facing)", i, len(tops), float(up.mean()))
         return None
     top = quantile(tops, 0.5)
     # Pegs and other objects rising above the board are not pits; regions lying low inside are.
@@ -160,6 +162,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     table_T_world = world_T_table.inverse()
     big = [k for k in range(1, n) if stats[k, cv2.CC_STAT_AREA] >= 15]
     if not big:
+        log.debug("region %d: no board (no pit of 15 px)", i)
         return None
     # Rays through a pit meet the top plane inside the hole's opening (all pits in one go).
     pr, pc = np.nonzero(pit)
@@ -228,6 +231,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
         dp_med = float(np.median([peg_cand[qi][4] for qi in set(ring_of.values())]))
         size = max(float(np.median(ext)) + px_m, dp_med + 2 * px_m)
     if not 0.006 < size < 0.08:
+        log.debug("region %d: no board (hole size %.4f m)", i, size)
         return None
     peg_uv: list[tuple[int, F64]] = []
     pegs: dict[int, tuple[F64, float]] = {}
@@ -240,6 +244,8 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     # standing on a plain top are no evidence of holes.
     ringed = {peg_cand[qi][0] for qi in ring_of.values()}
     if len(ok) + len([j for j, _ in peg_uv if j in ringed]) < 2:
+        log.debug("region %d: no board (%d pits of the hole size %.4f, sizes %s)", i, len(ok), size,
+                  [round(sizes[k], 4) for k in free_k])
         return None
     pit_uv = [pit_uv[k] for k in ok]
     # Pieces of one hole merge: centres closer than a hole.
@@ -296,13 +302,18 @@ def _fit_layout(cand: F64, w: F64) -> tuple[dict[str, Any] | None, list[tuple[tu
     d = np.linalg.norm(cand[:, None] - cand[None], axis=-1)
     np.fill_diagonal(d, np.inf)
     pitch = float(np.median(d.min(axis=1)))
-    grid = _fit_grid(cand, w, pitch)
-    circle = _fit_circle(cand, w, pitch)
-    if grid is not None and (circle is None or grid[2] <= circle[2]):
-        return grid[0], grid[1]
-    if circle is not None:
-        return circle[0], circle[1]
-    return None, []
+    fits = [f for f in (_fit_grid(cand, w, pitch), _fit_circle(cand, w, pitch)) if f is not None]
+    if not fits and len(cand) >= 5:
+        # One spurious candidate (a pit of invalid depth beside a peg, a stray piece) must not hide
+        # the board: leave each out in turn, keep the best fit.
+        for k in range(len(cand)):
+            keep = np.arange(len(cand)) != k
+            fits += [f for f in (_fit_grid(cand[keep], w[keep], pitch), _fit_circle(cand[keep], w[keep], pitch))
+                     if f is not None]
+    if not fits:
+        return None, []
+    best = min(fits, key=lambda f: f[2])
+    return best[0], best[1]
 
 
 def _fit_grid(cand: F64, w: F64, pitch: float) -> tuple[dict[str, Any], list, float] | None:
