@@ -145,6 +145,10 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
     for i, (r, m) in enumerate(zip(regions, meas, strict=True)):
         if i in in_board or m is None:
             continue
+        if m.short < cfg.min_object_width_m and i not in seated:
+            # A sliver (a shadowed strip of a wall split off by its colour, flying pixels at an
+            # edge) is no object.
+            continue
         shape = classify_shape(m, r.hint, cfg)
         ext = extents(m, shape)
         pose = mark_pose(m, shape, world_T_table)
