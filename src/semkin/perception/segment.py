@@ -133,7 +133,8 @@ class RGBDSegmenter:
         gains = table_gains(observation.rgb, geometry, self.colors) if cfg.white_balance else None
         # A 3x3 median first: sensor noise would otherwise flip pixels near a colour-class boundary
         # into specks (each a fragment to merge); edges between objects stay where they are.
-        cls = self.colors.classify(cv2.medianBlur(np.ascontiguousarray(observation.rgb[r0:r1, c0:c1]), 3), gains)
+        smooth = np.asarray(cv2.medianBlur(np.ascontiguousarray(observation.rgb[r0:r1, c0:c1]), 3), dtype=np.uint8)
+        cls = self.colors.classify(smooth, gains)
         grp = self.colors.group[cls]
         labels, n = _split_by_group(fg, grp, geometry.height[r0:r1, c0:c1])
         if n == 0:

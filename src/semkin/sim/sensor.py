@@ -187,7 +187,7 @@ class SensorModel:
                        self.rng.uniform(1 - c.wb_jitter, 1 + c.wb_jitter)], dtype=np.float32)
         out = rgb.astype(np.float32) * (np.float32(g) * wb)
         if c.rgb_noise_dn > 0:
-            out += self.rng.normal(0.0, c.rgb_noise_dn, size=out.shape).astype(np.float32)
+            out += np.asarray(self.rng.normal(0.0, c.rgb_noise_dn, size=out.shape), dtype=np.float32)
         return np.clip(np.rint(out), 0, 255).astype(np.uint8)
 
     def depth(self, depth: NDArray[np.float32], rgb: NDArray[np.uint8], focal_px: float) -> NDArray[np.float32]:
