@@ -42,6 +42,9 @@ console = Console(stderr=True)
 SCENE_HELP = f"Scene file (YAML), or the name of a shipped scene: {', '.join(scene_names())}."
 ROUTER_HELP = f"The router. {ROUTERS.help()}."
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print machine-readable JSON on stdout.")]
+SensorOpt = Annotated[str | None, typer.Option(
+    "--sensor", help="Wrist camera model: ideal | realistic (a seeded D435 model); default: the scene file's, else ideal.")]
+SensorSeedOpt = Annotated[int | None, typer.Option("--sensor-seed", help="Seed of the sensor model (default: its config's, 0).")]
 
 
 _VERBOSE = False
@@ -128,12 +131,19 @@ def scene_render(
     out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("out/render"),
     camera: Annotated[str, typer.Option("--camera", help="wrist | overview")] = "wrist",
     pose: Annotated[str, typer.Option("--pose", help="Named arm pose to render from.")] = "observe",
+    sensor: SensorOpt = None,
+    sensor_seed: SensorSeedOpt = None,
     json_out: JsonOpt = False,
 ) -> None:
-    """Render a scene: rgb.png, depth.png (colourised), depth.npy and state.json."""
+    """Render a scene: rgb.png, depth.png (colourised), depth.npy and state.json (the wrist camera
+    through the sensor model)."""
     from semkin.sim.render_files import render_scene_files
+    from semkin.sim.scene_file import load_scene
+    from semkin.sim.sensor import sensor_config
 
-    written = render_scene_files(resolve_scene(file), out, camera=camera, pose=pose)
+    scene_file = resolve_scene(file)
+    cfg = sensor_config(sensor if sensor is not None else load_scene(scene_file).sensor, seed=sensor_seed)
+    written = render_scene_files(scene_file, out, camera=camera, pose=pose, sensor=cfg)
     if json_out:
         emit_json({"out": str(out), "files": [str(p) for p in written]})
     else:
@@ -212,6 +222,8 @@ def run_cmd(
     view: Annotated[bool, typer.Option("--view", help="Then serve the 3D browser view of the run (Ctrl-C ends it).")] = False,
     host: Annotated[str, typer.Option("--host", help="--view: address to bind.")] = "127.0.0.1",
     port: Annotated[int, typer.Option("--port", help="--view: port.")] = 8080,
+    sensor: SensorOpt = None,
+    sensor_seed: SensorSeedOpt = None,
     json_out: JsonOpt = False,
 ) -> None:
     """Observe, perceive, route, plan the whole task, execute and verify it in the simulator.
@@ -232,7 +244,7 @@ def run_cmd(
     r = _make_router(router, base_url, model, deadline_s=deadline_s)
     with console.status("starting") as status:
         report = run_in_sim(scene_file, command, r, out, video=video, on_phase=lambda p: status.update(f"{p} ..."),
-                            record=record)
+                            record=record, sensor=sensor, sensor_seed=sensor_seed)
     if json_out:
         sys.stdout.write(redact(report.model_dump_json()) + "\n")
     else:
@@ -332,6 +344,8 @@ def perceive_cmd(
     labels: Annotated[str, typer.Option(help="Label style: numbers | letters.")] = "numbers",
     segmenter: Annotated[str, typer.Option(help=f"The segmenter. {SEGMENTERS.help()}.")] = SEGMENTERS.names()[0],
     weights: Annotated[Path | None, typer.Option(help="fastsam: path of the weights file.")] = None,
+    sensor: SensorOpt = None,
+    sensor_seed: SensorSeedOpt = None,
     json_out: JsonOpt = False,
 ) -> None:
     """Render the observe view of a scene, perceive it, and write observation.png, som.png,
@@ -347,8 +361,10 @@ def perceive_cmd(
         cfg = PerceptionConfig(labels=labels, segmenter=segmenter, fastsam=FastSAMConfig(weights=weights))  # type: ignore[arg-type]
     except ValueError as e:
         raise SemkinError(f"perceive: {e}") from None
+    from semkin.sim.sensor import sensor_config
+
     spec = load_scene(resolve_scene(scene))
-    world = SimWorld(spec)
+    world = SimWorld(spec, sensor=sensor_config(sensor if sensor is not None else spec.sensor, seed=sensor_seed))
     try:
         world.reset(q=world.robot.named_pose("observe"))
         world.run_for(0.3)
@@ -376,15 +392,24 @@ def perceive_cmd(
 
 # --- bench ------------------------------------------------------------------------------------
 SeedOpt = Annotated[int, typer.Option("--seed", help="Seed of every random generator.")]
+BenchSensorOpt = Annotated[str, typer.Option("--sensor", help="Wrist camera model: ideal | realistic (seeded per scene from --seed).")]
+
+
+def _sensor_name(name: str) -> str:
+    from semkin.sim.sensor import sensor_config
+
+    sensor_config(name)  # a clear error for an unknown name
+    return name
 
 
 @bench_app.command("sim")
 def bench_sim(json_out: JsonOpt = False, seed: SeedOpt = 0,
-              repeats: Annotated[int, typer.Option(help="Repetitions per measurement.")] = 20) -> None:
-    """Scene build time, wrist RGB+depth render time, physics real-time factor."""
+              repeats: Annotated[int, typer.Option(help="Repetitions per measurement.")] = 20,
+              sensor: BenchSensorOpt = "ideal") -> None:
+    """Scene build time, wrist observation (RGB + depth through the sensor model) time, physics real-time factor."""
     from semkin.bench.sim_bench import run_sim_bench
 
-    res = run_sim_bench(seed=seed, repeats=repeats)
+    res = run_sim_bench(seed=seed, repeats=repeats, sensor=_sensor_name(sensor))
     if json_out:
         emit_json(res)
     else:
@@ -459,7 +484,8 @@ def bench_motion(json_out: JsonOpt = False, seed: SeedOpt = 0,
 
 @bench_app.command("perception")
 def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
-                     scenes: Annotated[int, typer.Option(help="Random scenes besides the examples.")] = 50) -> None:
+                     scenes: Annotated[int, typer.Option(help="Random scenes besides the examples.")] = 50,
+                     sensor: BenchSensorOpt = "ideal") -> None:
     """Perception against the simulator's ground truth: detection and IoU, position and size error,
     colour and shape accuracy, hole indices, time per frame on one core; per-kind breakdowns."""
     for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
@@ -469,7 +495,7 @@ def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
     cv2.setNumThreads(1)
     from semkin.bench.perception_bench import run_perception_bench
 
-    res = run_perception_bench(seed=seed, n_random=scenes)
+    res = run_perception_bench(seed=seed, n_random=scenes, sensor=_sensor_name(sensor))
     if json_out:
         emit_json(res)
         return
@@ -504,6 +530,7 @@ def bench_paper(
     model: Annotated[str | None, typer.Option(help="openai router: model name.")] = None,
     marks: Annotated[bool, typer.Option("--marks/--no-marks", help="Ablation: send the VLM the unmarked image.")] = True,
     out: Annotated[Path, typer.Option(help="Output directory: trials.jsonl, report.md, gates.png, summary.json.")] = Path("out/bench_paper"),
+    sensor: BenchSensorOpt = "ideal",
 ) -> None:
     """The paper's study: open-world and pegboard scenarios with perception, translation and
     execution gates; prints the paper's table for this run."""
@@ -516,7 +543,7 @@ def bench_paper(
             status.update(f"bench paper: {n}/{total} trials ({rec['family']} {rec['index']}: {rec['category']})")
 
         res = run_paper(seed=seed, trials=trials, workers=workers, router=router, router_config=cfg, marks=marks,
-                        out=out, progress=progress)
+                        out=out, progress=progress, sensor=_sensor_name(sensor))
     if json_out:
         emit_json(res)
         return

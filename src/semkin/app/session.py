@@ -34,11 +34,15 @@ VIDEO_FPS = 10.0
 
 def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path | None = None, video: bool = False,
                options: RunOptions | None = None, on_phase: Callable[[str], None] | None = None,
-               library: Library | None = None, record: Path | None = None) -> RunReport:
+               library: Library | None = None, record: Path | None = None, sensor: str | None = None,
+               sensor_seed: int | None = None) -> RunReport:
     """Run ``command`` on the scene; write the run's files to ``out`` (if given) and a ROS 2 record
-    (MCAP) to ``record`` (if given); return the report."""
+    (MCAP) to ``record`` (if given); return the report. ``sensor``: the wrist camera's model (default:
+    the scene file's, else ideal)."""
+    from semkin.sim.sensor import sensor_config
+
     spec = load_scene(scene_file)
-    world = SimWorld(spec)
+    world = SimWorld(spec, sensor=sensor_config(sensor if sensor is not None else spec.sensor, seed=sensor_seed))
     frames: list[np.ndarray] = []
     joints = JointLog()  # what the robot reports: joint states on its clock
     world.add_step_hook(lambda w: joints.add(w.time, w.arm_q(), w.arm_qd(), w.gripper_opening()), JOINT_LOG_DT_S)

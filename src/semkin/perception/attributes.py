@@ -7,7 +7,7 @@ the plane normal, x along world x projected onto the plane. From the points:
 - height: 99th percentile of height above the plane, or above the top of what the object rests on
   (``semkin.perception.support``: a pen on a plate, a cube in a bowl);
 - shape features on a small height grid over the footprint: ``flat`` (share of cells within 15% of
-  the top: boxes, cylinders ~1, rods ~0.7, spheres ~0.5), ``hollow`` (share of the central cells far
+  the top: boxes, cylinders ~1, rods ~0.7-0.9 (their lower sides are not all seen), spheres ~0.5), ``hollow`` (share of the central cells far
   below the top: bowls, trays), ``corners`` (share of the rectangle's corners occupied: ~0 for round
   footprints, ~1 for rectangles);
 - ``cap_step``: how far the middle stands above a flat ring near the edges (a button's cap: 12 mm);
@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from semkin.core.se3 import SE3
-from semkin.perception.colors import ColorModel
+from semkin.perception.colors import ColorModel, name_by_reflectance, table_light
 from semkin.perception.config import PerceptionConfig
 from semkin.perception.geometry import SceneGeometry, quantile
 from semkin.perception.segment import Region
@@ -60,6 +60,8 @@ class Measurement:
     points: F64  # (N, 3) table-frame points (subsampled), for later refinements; z above ``base``
     base: float = 0.0  # height of the surface the object rests on (0 = the table), table frame
     _features: tuple[float, float, float, float, float] | None = None
+    #: Which of ``points`` lie off depth edges (None: all): the footprint's corners are judged on these.
+    reliable: NDArray[np.bool_] | None = None
 
     @property
     def elongation(self) -> float:
@@ -69,8 +71,10 @@ class Measurement:
         # Shape features are computed on first use: regions that turn out to be parts of a board
         # never need them.
         if self._features is None:
-            sub = self.points[:: max(len(self.points) // 1500, 1)]
-            self._features = _shape_features(sub, self.centre_xy, self.yaw, self.long, self.short, self.height)
+            k = max(len(self.points) // 1500, 1)
+            rel = None if self.reliable is None else self.reliable[::k]
+            self._features = _shape_features(self.points[::k], self.centre_xy, self.yaw, self.long, self.short,
+                                             self.height, rel)
         return self._features
 
     @property
@@ -110,9 +114,26 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
     pts = table_T_world.apply(world[ok])
     if base:
         pts[:, 2] = np.maximum(pts[:, 2] - base, 0.0)
-    centre, yaw, long, short = footprint(pts[:, :2])
-    height = quantile(pts[:, 2], 0.99)
-    return Measurement(centre, yaw, long, short, height, int(ok.sum()), pts, base)
+    # The footprint and height from pixels off depth edges only: mixed depths there land far
+    # outside the object. The shape features keep every point (a rod's round sides are steep).
+    sel = pts
+    trimmed = False
+    keep = None
+    if geometry.reliable is not None:
+        keep = geometry.reliable[rows[ok], cols[ok]]
+        if keep.sum() >= max(8, len(keep) // 4) and not keep.all():
+            sel, trimmed = pts[keep], True
+    centre, yaw, long, short = footprint(sel[:, :2])
+    height = quantile(sel[:, 2], 0.99)
+    if trimmed:
+        # The edge pixels left out are about one pixel on every side: give them back, but never
+        # beyond the footprint of all the points (which flying pixels can only make larger).
+        cam_h = float(table_T_world.apply(geometry.camera.world_T_camera.t[None])[0, 2])
+        gsd = max(cam_h - base - height, 0.05) / geometry.camera.info.fx
+        _, _, long_all, short_all = footprint(pts[:, :2])
+        long, short = min(long + 2 * gsd, long_all), min(short + 2 * gsd, short_all)
+    return Measurement(centre, yaw, long, short, height, int(ok.sum()), pts, base,
+                       reliable=keep if trimmed else None)
 
 
 def footprint(xy: F64) -> tuple[F64, float, float, float]:
@@ -137,8 +158,8 @@ def axis_nearest_x(yaw: float, square: bool) -> float:
     return (yaw + step / 2) % step - step / 2
 
 
-def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float,
-                    height: float) -> tuple[float, float, float, float, float]:
+def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float, height: float,
+                    reliable: NDArray[np.bool_] | None = None) -> tuple[float, float, float, float, float]:
     c, s = math.cos(yaw), math.sin(yaw)
     d = pts[:, :2] - centre
     u = c * d[:, 0] + s * d[:, 1]
@@ -162,7 +183,13 @@ def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float
     gv = ((np.arange(nv) + 0.5) * cell - short / 2) / (short / 2)
     r2 = gu[:, None] ** 2 + gv[None, :] ** 2
     corner = r2 > 1.25
-    corners = float(occ[corner].sum()) / max(int(corner.sum()), 1) if corner.any() else 1.0
+    occ_c = occ
+    if reliable is not None and reliable.sum() >= 8:
+        # Corners from points off depth edges only: stray edge depths would fill a round footprint's.
+        occ_c = np.zeros(nu * nv, dtype=bool)
+        occ_c[cell_id[reliable]] = True
+        occ_c = occ_c.reshape(nu, nv)
+    corners = float(occ_c[corner].sum()) / max(int(corner.sum()), 1) if corner.any() else 1.0
     central = (np.abs(gu)[:, None] < 0.5) & (np.abs(gv)[None, :] < 0.5) & occ
     hollow = float((hmax[central] < 0.5 * height).sum()) / max(int(central.sum()), 1)
     inner = (r2 < 0.16) & occ
@@ -184,9 +211,11 @@ def button_cap(region: Region, geometry: SceneGeometry, m: Measurement) -> NDArr
 
 
 def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rgb: NDArray[np.uint8],
-                 part: NDArray[np.bool_] | None = None) -> str:
-    """Palette name of the up-facing pixels of ``part`` (a crop-sized mask; default: a button's
-    cap if the segmenter found one, else the whole region)."""
+                 part: NDArray[np.bool_] | None = None, naming: str = "reflectance") -> tuple[str, float]:
+    """(palette name, confidence) of the up-facing pixels of ``part`` (a crop-sized mask; default: a
+    button's cap if the segmenter found one, else the whole region). ``naming``: "reflectance"
+    (against the light measured on the table round the region, ``colors.name_by_reflectance``) or
+    "calibrated" (nearest calibrated rendered colour; confidence 1)."""
     crop = part if part is not None else (region.cap if region.cap is not None else region.crop)
     inner = cv2.erode(crop.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
     if inner.sum() >= 10:
@@ -202,7 +231,48 @@ def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rg
         # No flat top seen: the brightest fifth is the best lit, closest to the top-face calibration.
         lum = px.astype(np.float64).sum(axis=1)
         px = px[lum >= quantile(lum, 0.8)]
-    return colors.name(np.median(px, axis=0))
+    if naming == "reflectance" and len(px) >= 10:
+        # The better-lit half: a bowl's floor or a corner in a shadow the ring does not share
+        # would make a white thing grey.
+        lum = px.astype(np.int32).sum(axis=1)
+        px = px[lum >= np.median(lum)]
+    med = np.median(px, axis=0)
+    if naming == "reflectance":
+        light = _ring_light(region, geometry, rgb)
+        if light is not None:
+            return name_by_reflectance(med, light)
+    return colors.name(med), 1.0
+
+
+def _ring_light(region: Region, geometry: SceneGeometry, rgb: NDArray[np.uint8], inner_px: int = 4,
+                outer_px: int = 14, stride: int = 2) -> NDArray[np.float64] | None:
+    """The light on the table round the region (``colors.table_light``): table pixels in a frame
+    between the region's box grown by ``inner_px`` and by ``outer_px``; the whole visible table if
+    that frame holds too little of it (the region fills the view, or stands in clutter)."""
+    H, W = geometry.height.shape
+    r0, c0, r1, c1 = region.box
+    R0, C0, R1, C1 = max(r0 - outer_px, 0), max(c0 - outer_px, 0), min(r1 + outer_px, H), min(c1 + outer_px, W)
+    hb = geometry.height[R0:R1:stride, C0:C1:stride]
+    rr, cc = np.mgrid[R0:R1:stride, C0:C1:stride]
+    with np.errstate(invalid="ignore"):
+        table = np.abs(hb) < 0.002
+    table &= ~((rr >= r0 - inner_px) & (rr < r1 + inner_px) & (cc >= c0 - inner_px) & (cc < c1 + inner_px))
+    light = table_light(rgb, rr[table], cc[table])
+    if light is None:
+        # Once per frame (kept on the geometry, which belongs to this frame only).
+        if "_table_light" not in geometry.__dict__:
+            rr, cc = np.nonzero(_table_pixels(geometry))
+            geometry.__dict__["_table_light"] = table_light(rgb, rr, cc)
+        light = geometry.__dict__["_table_light"]
+    return light
+
+
+def _table_pixels(geometry: SceneGeometry, stride: int = 8) -> NDArray[np.bool_]:
+    """A subsample of the pixels on the table plane, full-size mask."""
+    m = np.zeros(geometry.height.shape, dtype=bool)
+    with np.errstate(invalid="ignore"):
+        m[::stride, ::stride] = (np.abs(geometry.height[::stride, ::stride]) < 0.002) & geometry.roi[::stride, ::stride]
+    return m
 
 
 def classify_shape(m: Measurement, hint: str | None, config: PerceptionConfig) -> str:
@@ -211,7 +281,7 @@ def classify_shape(m: Measurement, hint: str | None, config: PerceptionConfig) -
     if hint is not None:
         return hint
     round_ = m.corners < 0.4 and m.elongation < 1.3
-    if m.elongation > 2.2 and m.flat < 0.85 and m.hollow < 0.3 and abs(m.height - m.short) < 0.4 * m.short:
+    if m.elongation > 2.2 and m.flat < 0.93 and m.hollow < 0.3 and abs(m.height - m.short) < 0.4 * m.short:
         return "rod"
     if m.height <= config.plate_max_height_m and m.long >= 3 * m.height:
         return "plate"

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 from numpy.typing import NDArray
 
 from semkin.core.errors import SemkinError
 from semkin.core.observation import Observation
+from semkin.core.se3 import SE3
 from semkin.perception.camera import PinholeCamera, pixel_grid
 from semkin.perception.config import PerceptionConfig
 
@@ -43,7 +45,7 @@ class SceneGeometry:
 
     ``xyz`` is three (H, W) float32 images of world x, y, z in metres (NaN where depth is invalid);
     ``height`` (H, W) metres above the table plane (NaN invalid); ``roi`` (H, W) inside the region
-    of interest."""
+    of interest; ``reliable`` (H, W) off depth edges."""
 
     camera: PinholeCamera
     xyz: tuple[NDArray[np.float32], NDArray[np.float32], NDArray[np.float32]]
@@ -51,6 +53,8 @@ class SceneGeometry:
     plane: Plane
     height: NDArray[np.float32]
     roi: NDArray[np.bool_]
+    #: (H, W) depth away from depth edges (see ``filter_depth``): the pixels to measure from.
+    reliable: NDArray[np.bool_] | None = None
 
     def points(self, rows: NDArray[np.intp], cols: NDArray[np.intp]) -> NDArray[np.float64]:
         """World points (N, 3) of the given pixels."""
@@ -59,8 +63,10 @@ class SceneGeometry:
     def up_facing(self, rows: NDArray[np.intp], cols: NDArray[np.intp], min_cos: float = 0.9) -> NDArray[np.bool_]:
         """Whether the surface at each pixel faces up (normal within acos(min_cos) of the plane's)."""
         h, w = self.height.shape
-        r0, r1 = np.clip(rows - 1, 0, h - 1), np.clip(rows + 1, 0, h - 1)
-        c0, c1 = np.clip(cols - 1, 0, w - 1), np.clip(cols + 1, 0, w - 1)
+        # Differences over 4 pixels: over 2, a D435's depth noise alone tilts a flat top's normal
+        # past the threshold.
+        r0, r1 = np.clip(rows - 2, 0, h - 1), np.clip(rows + 2, 0, h - 1)
+        c0, c1 = np.clip(cols - 2, 0, w - 1), np.clip(cols + 2, 0, w - 1)
         X, Y, Z = self.xyz
         ax, ay, az = X[rows, c1] - X[rows, c0], Y[rows, c1] - Y[rows, c0], Z[rows, c1] - Z[rows, c0]
         bx, by, bz = X[r1, cols] - X[r0, cols], Y[r1, cols] - Y[r0, cols], Z[r1, cols] - Z[r0, cols]
@@ -77,37 +83,114 @@ def compute_geometry(obs: Observation, config: PerceptionConfig) -> SceneGeometr
     h, w = obs.depth.shape
     if (w, h) != (obs.camera.width, obs.camera.height):
         raise SemkinError(f"depth image is {w}x{h} but the camera info says {obs.camera.width}x{obs.camera.height}")
-    depth = obs.depth.astype(np.float32, copy=False)
-    valid = np.isfinite(depth) & (depth > 0)
-    dirs = _world_rays(obs.camera.K.tobytes(), obs.world_T_camera.R.tobytes(), w, h, config.pixel_offset_px)
-    t = obs.world_T_camera.t.astype(np.float32)
-    d = np.where(valid, depth, np.float32(np.nan))
-    xyz = tuple(d * dirs[i] + t[i] for i in range(3))
-    plane = fit_table_plane(xyz, valid, config.plane_inlier_m)
-    n = plane.normal.astype(np.float32)
-    height = (n[0] * xyz[0] + n[1] * xyz[1] + n[2] * xyz[2] - np.float32(plane.offset)).astype(np.float32)
+    depth, reliable = filter_depth(obs.depth, config.depth_median_px, config.edge_range_m)
+    valid = np.isfinite(depth)
+    rx, ry = _camera_rays(obs.camera.K.tobytes(), w, h, config.pixel_offset_px)
+    world_T_camera = obs.world_T_camera
+    # The table plane from a subsample first, so the camera pose can be corrected before the
+    # full point image is computed (once).
+    stride = 12
+    ds = depth[::stride, ::stride]
+    sub = _to_world(world_T_camera, ds * rx[::stride, ::stride], ds * ry[::stride, ::stride], ds)
+    plane = fit_table_plane(sub, valid[::stride, ::stride], config.plane_inlier_m, stride=1)
+    levelled = False
+    if config.level_table:
+        # The table is the world plane z = 0: the fitted plane's tilt and height are the camera
+        # pose's error (hand-eye, principal point). Turn and shift the camera about its own centre
+        # so the plane becomes z = 0; only the yaw and x, y errors remain.
+        corr = _levelling(plane, world_T_camera.t)
+        if corr is not None:
+            world_T_camera = corr @ world_T_camera
+            cam = PinholeCamera(obs.camera, world_T_camera, config.pixel_offset_px)
+            plane = Plane(np.array([0.0, 0.0, 1.0]), 0.0)
+            levelled = True
+    xyz = _to_world(world_T_camera, depth * rx, depth * ry, depth)
+    if levelled:
+        height = xyz[2]
+    else:
+        n = plane.normal.astype(np.float32)
+        height = (n[0] * xyz[0] + n[1] * xyz[1] + n[2] * xyz[2] - np.float32(plane.offset)).astype(np.float32)
     roi = _roi_mask(xyz, height, valid, config)
-    return SceneGeometry(cam, xyz, valid, plane, height, roi)  # type: ignore[arg-type]
+    return SceneGeometry(cam, xyz, valid, plane, height, roi, reliable)  # type: ignore[arg-type]
 
 
-_RAYS: dict[tuple[bytes, bytes, int, int, float], tuple[NDArray[np.float32], ...]] = {}
+def filter_depth(depth: NDArray[np.floating], ksize: int, edge_range_m: float
+                 ) -> tuple[NDArray[np.float32], NDArray[np.bool_]]:
+    """Depth after a ``ksize`` x ``ksize`` median (3 or 5; 0 or 1: none) that also fills small holes,
+    and where it is *reliable* (its 3x3 neighbourhood spans less than ``edge_range_m``: not on a
+    depth edge, where stereo gives mixed "flying" depths). The median cuts depth noise (a D435's
+    ~1.3 mm RMS at 0.6 m) by about the window's square root and keeps edges sharp. Runs on 0.1 mm
+    integers (uint16, invalid = 0), exact for depths up to 6.5 m."""
+    d = np.asarray(depth, dtype=np.float32)
+    with np.errstate(invalid="ignore"):
+        mm = np.where(np.isfinite(d) & (d > 0) & (d < 6.5), d * np.float32(1e4), 0).astype(np.uint16)
+    if ksize > 1:
+        med = cv2.medianBlur(mm, ksize)
+        # Where half the window or more was invalid the median is 0: keep the pixel's own value.
+        mm = np.where(med > 0, med, mm)
+    k3 = np.ones((3, 3), np.uint8)
+    hi = cv2.dilate(mm, k3)
+    lo = cv2.erode(mm, k3)
+    reliable = (lo > 0) & ((hi - lo) < np.uint16(min(edge_range_m * 1e4, 65535)))
+    out = mm.astype(np.float32) * np.float32(1e-4)
+    out[mm == 0] = np.nan
+    return out, reliable
 
 
-def _world_rays(K_bytes: bytes, R_bytes: bytes, w: int, h: int, offset: float) -> tuple[NDArray[np.float32], ...]:
-    """World x, y, z of every pixel's ray (camera z = 1), cached per intrinsics and orientation:
-    a camera observing from a fixed pose pays for them once."""
-    key = (K_bytes, R_bytes, w, h, offset)
+def _levelling(plane: Plane, camera_xyz: F64, max_tilt_rad: float = 0.05) -> SE3 | None:
+    """The small rigid motion, about the camera centre, that maps ``plane`` onto z = 0 (None if the
+    plane is already level or too tilted to be a calibration error)."""
+    n = plane.normal
+    tilt = float(np.arccos(np.clip(n[2], -1.0, 1.0)))
+    if tilt > max_tilt_rad:
+        return None
+    axis = np.cross(n, [0.0, 0.0, 1.0])
+    s = float(np.linalg.norm(axis))
+    if s < 1e-12:
+        R = np.eye(3)
+    else:
+        k = axis / s
+        K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+        R = np.eye(3) + np.sin(tilt) * K + (1 - np.cos(tilt)) * K @ K
+    # p' = R (p - c) + c, then shift so the plane's points land at z = 0.
+    c = np.asarray(camera_xyz, dtype=float)
+    t = c - R @ c
+    # A point on the plane: the foot of the camera centre.
+    foot = c - (c @ n - plane.offset) * n
+    t[2] -= (R @ foot + t)[2]
+    return SE3(R, t)
+
+
+_RAYS: dict[tuple[bytes, int, int, float], tuple[NDArray[np.float32], NDArray[np.float32]]] = {}
+
+
+def _camera_rays(K_bytes: bytes, w: int, h: int, offset: float) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
+    """x / z and y / z of every pixel's ray in the camera frame, cached per intrinsics."""
+    key = (K_bytes, w, h, offset)
     if key not in _RAYS:
         K = np.frombuffer(K_bytes, dtype=np.float64).reshape(3, 3)
-        R = np.frombuffer(R_bytes, dtype=np.float64).reshape(3, 3)
         u, v = pixel_grid(w, h)
-        rx = ((u + offset - K[0, 2]) / K[0, 0]).astype(np.float32)
-        ry = ((v + offset - K[1, 2]) / K[1, 1]).astype(np.float32)
         if len(_RAYS) > 4:
             _RAYS.clear()
-        _RAYS[key] = tuple((np.float32(R[i, 0]) * rx + np.float32(R[i, 1]) * ry + np.float32(R[i, 2])).astype(np.float32)
-                           for i in range(3))
+        _RAYS[key] = (((u + offset - K[0, 2]) / K[0, 0]).astype(np.float32),
+                      ((v + offset - K[1, 2]) / K[1, 1]).astype(np.float32))
     return _RAYS[key]
+
+
+def _to_world(world_T_camera: SE3, x: NDArray[np.float32], y: NDArray[np.float32], z: NDArray[np.float32]
+              ) -> tuple[NDArray[np.float32], NDArray[np.float32], NDArray[np.float32]]:
+    """World x, y, z images of camera-frame point images (float32, in place where it can)."""
+    R = world_T_camera.R.astype(np.float32)
+    t = world_T_camera.t.astype(np.float32)
+    out = []
+    tmp = np.empty_like(x)
+    for i in range(3):
+        o = np.multiply(x, R[i, 0])
+        o += np.multiply(y, R[i, 1], out=tmp)
+        o += np.multiply(z, R[i, 2], out=tmp)
+        o += t[i]
+        out.append(o)
+    return out[0], out[1], out[2]
 
 
 def fit_table_plane(xyz: tuple[NDArray[np.float32], ...], valid: NDArray[np.bool_], inlier_m: float,
