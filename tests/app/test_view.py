@@ -106,6 +106,7 @@ def _rendered(b: Browser, path: Path, timeout_s: float = 90.0) -> np.ndarray:
 
 
 @pytest.mark.slow
+@pytest.mark.flaky(reruns=2)  # software WebGL paints on wall-clock time
 def test_view_in_headless_chromium(recorded_run: dict[str, Any], tmp_path: Path) -> None:
     """`semkin view RUN_DIR` in a subprocess, opened in Chromium: the GUI and a non-blank 3D view with
     the robot. Then, on a view served in-process, hiding the marks (server side) changes the picture

@@ -130,7 +130,7 @@ def test_outside_primitive_runs_end_to_end_and_in_the_ground_truth_check(tmp_pat
     scene_file.write_text(SCENE)
     report = run_in_sim(scene_file, "wave at the red cube", RulesRouter(lib), library=lib)
     assert report.status == "succeeded", report.failure
-    assert [e["type"] for e in report.events] == ["wave"]
+    assert [e.type for e in report.events] == ["wave"]
     assert report.steps[0].verified and "1 wave motion(s) executed" in report.steps[0].message
     # The benchmark's ground-truth check applies the same plan with the same effect.
     mark = report.plan["steps"][0]["target"]

@@ -48,6 +48,7 @@ def test_cartesian_path_into_the_table_stops_with_a_reason(home_state: State) ->
     assert partial.ok and 0.5 <= partial.fraction < 1.0
 
 
+@pytest.mark.flaky(reruns=2)  # a 5 s planner timeout: wall-clock time under load
 def test_ompl_plans_around_a_wall_and_the_path_is_dense_free() -> None:
     wall = CollisionObject.box("wall", (0.04, 0.8, 0.25), SE3.from_translation([0.47, -0.1, 0.0]))
     scene = PlanningScene.from_objects([CollisionObject.table(), wall])

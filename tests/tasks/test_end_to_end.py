@@ -27,7 +27,7 @@ def test_multi_step_open_world_command(tmp_path: Path) -> None:
     releases = [e for e in ev["events"] if e["type"] == "release" and e["object"] == "pen"]
     assert releases and releases[-1]["on"] == "white_board"
     assert ev["after"]["robot"]["at_home"] is True
-    assert [e["type"] for e in r.events] == ["home", "press", "grasp", "release", "home"]
+    assert [e.type for e in r.events] == ["home", "press", "grasp", "release", "home"]
     for f in ("observation.png", "som.png", "scene_facts.md", "plan.yaml", "stage_tree.txt", "trajectory.png", "report.json"):
         assert (tmp_path / f).is_file(), f
 

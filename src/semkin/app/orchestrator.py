@@ -161,8 +161,7 @@ class Orchestrator:
             self.artifacts.executed += [(step.index, f"{step.index}: {step.primitive}", p) for p in parts
                                         if p.trajectory is not None]
             rec.executed = ex.success
-            report.events += [e.as_dict() for e in
-                              _pipeline_events(self.library[step.primitive], step, ex, before, declared.get(step.index, {}))]
+            report.events += _pipeline_events(self.library[step.primitive], step, ex, before, declared.get(step.index, {}))
             if not ex.success:
                 rec.message = ex.message
                 report.fail("execution", f"step {step.index} ({step.primitive}): {ex.message}")

@@ -25,6 +25,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from semkin.library.events import PipelineEvent
+
 Gate = Literal["perception", "translation", "planning", "execution", "verification"]
 Status = Literal["succeeded", "refused", "failed"]
 
@@ -54,7 +56,7 @@ class RunReport(BaseModel):
     plan: dict[str, Any] | None = None
     marks: dict[str, Any] = Field(default_factory=dict)
     timings_ms: dict[str, float] = Field(default_factory=dict)
-    events: list[dict[str, Any]] = Field(default_factory=list)
+    events: list[PipelineEvent] = Field(default_factory=list)
     steps: list[StepRecord] = Field(default_factory=list)
     planning: dict[str, Any] = Field(default_factory=dict)
     files: list[str] = Field(default_factory=list)

@@ -13,7 +13,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, SerializerFunctionWrapHandler, model_serializer
 
 from semkin.perception.types import PerceivedScene
 
@@ -35,8 +35,11 @@ class PipelineEvent(BaseModel):
     #: A primitive's own values (for primitives added outside the package).
     details: dict[str, Any] = Field(default_factory=dict)
 
-    def as_dict(self) -> dict[str, Any]:
-        return self.model_dump(exclude_none=True, exclude_defaults=False, exclude={"details"} if not self.details else None)
+    @model_serializer(mode="wrap")
+    def _compact(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
+        """In reports, only the fields that apply: no nulls, no empty ``details``."""
+        data: dict[str, Any] = handler(self)
+        return {k: v for k, v in data.items() if v is not None and not (k == "details" and not v)}
 
 
 @dataclass(frozen=True)
