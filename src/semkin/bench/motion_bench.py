@@ -1,5 +1,5 @@
 """`semkin bench motion`: (a) joint-space queries in a cluttered scene, (b) pick-and-place planned
-as one task and executed in physics.
+as one task and executed in physics, (c) time parameterization of multi-waypoint paths.
 
 The bench is the caller: it knows the ground truth and hands the planner the objects it would
 otherwise get from perception. Every trajectory it plans is re-checked densely for collisions
@@ -139,6 +139,77 @@ def run_queries(rng: np.random.Generator, n: int) -> dict[str, Any]:
     }
 
 
+# --- (c) time parameterization ------------------------------------------------------------------
+def _rest_to_rest_optimum(path: Array, vel: Array, acc: Array) -> float:
+    """Time-optimal duration (s) of a polyline that stops at every waypoint (bang-bang per segment)."""
+    total = 0.0
+    for dq in np.abs(np.diff(path, axis=0)):
+        nz = dq > 1e-12
+        if not nz.any():
+            continue
+        v, a = float(np.min(vel[nz] / dq[nz])), float(np.min(acc[nz] / dq[nz]))
+        total += 2.0 * math.sqrt(1.0 / a) if v * v >= a else 1.0 / v + v / a
+    return total
+
+
+def run_time_parameterization(rng: np.random.Generator, n_paths: int, queries_per_scene: int = 10
+                              ) -> dict[str, Any]:
+    """Multi-waypoint OMPL paths (random queries in cluttered scenes, direct lines skipped, paths that
+    simplify to one segment dropped) timed two ways on the same path: today's rest-to-rest ruckig
+    segments (``time_linear``) and what the planner now executes (``time_waypoints``: TOPP-RA on a
+    smoothed path, or rest-to-rest when every smoothing collides). The optimum is TOPP-RA (1000
+    grid points, exact limits) on the path actually executed: the chosen spline, or for a fallback
+    the bang-bang optimum of the polyline. Every executed trajectory is checked for collisions
+    twice as densely as the planner checks it (0.005 rad between its samples) and its samples and
+    finite differences for the velocity and acceleration limits.
+    """
+    from semkin.motion.solvers import smoothed_timing
+    from semkin.motion.trajectory import toppra_duration
+
+    planner = SamplingPlanner(timeout_s=2.0, try_direct=False)
+    vs_rest: list[float] = []
+    vs_opt: list[float] = []
+    time_ms: list[float] = []
+    fallbacks = collisions = violations = attempts = 0
+    fallback_reasons: list[str] = []
+    scene = cluttered_scene(rng)
+    while len(vs_rest) < n_paths and attempts < 20 * n_paths:
+        if attempts and attempts % queries_per_scene == 0:
+            scene = cluttered_scene(rng)
+        attempts += 1
+        start = State(random_free_q(rng, scene), OPEN_M, scene)
+        path, _ = planner.plan_path(start, random_free_q(rng, scene))
+        if path is None or len(path) < 3:
+            continue
+        limits = limits_for(start, 1.0)
+        rest = time_linear(path, limits).duration
+        t0 = time.perf_counter()
+        smooth, spline, how = smoothed_timing(start, path, limits)
+        traj = smooth if smooth is not None else time_linear(path, limits)  # what time_waypoints returns
+        time_ms.append((time.perf_counter() - t0) * 1000)
+        if spline is not None:
+            opt = toppra_duration(spline, limits, gridpoints=1000)
+        else:
+            fallbacks += 1
+            fallback_reasons.append(how)
+            opt = _rest_to_rest_optimum(path, limits.velocity, limits.acceleration)
+        vs_rest.append(traj.duration / rest)
+        vs_opt.append(traj.duration / opt)
+        collisions += first_collision(checker_for(scene), traj.q, OPEN_M, 0.005) is not None
+        fd = np.abs(np.diff(traj.q, axis=0)) / np.diff(traj.times)[:, None]
+        tol = 1 + 1e-6
+        violations += bool((np.abs(traj.qd) > limits.velocity * tol).any() or (fd > limits.velocity * tol).any()
+                           or (np.abs(traj.qdd) > limits.acceleration * tol).any())
+    return {
+        "paths": len(vs_rest), "queries": attempts,
+        "duration_vs_rest_to_rest": _stats(vs_rest, 4), "duration_vs_toppra_optimum": _stats(vs_opt, 4),
+        "timing_ms": _stats(time_ms, 1), "fallbacks_rest_to_rest": fallbacks,
+        "dense_check_failures": collisions, "limit_violations": violations,
+        "fallback_reasons": fallback_reasons[:5],
+        "budget": {"vs_rest_to_rest_median_max": 0.8, "vs_optimum_median_max": 1.1},
+    }
+
+
 # --- (b) pick and place -------------------------------------------------------------------------
 def _footprint_r(size: tuple[float, float, float]) -> float:
     return 0.5 * math.hypot(size[0], size[1])
@@ -250,17 +321,24 @@ def run_pick_place(rng: np.random.Generator, trials: int, execute: bool = True) 
     }
 
 
-def run_motion_bench(seed: int = 0, queries: int = 200, trials: int = 50, execute: bool = True) -> dict[str, Any]:
+def run_motion_bench(seed: int = 0, queries: int = 200, trials: int = 50, execute: bool = True,
+                     paths: int = 40) -> dict[str, Any]:
     seed_ompl(seed)
     t0 = time.perf_counter()
     rng = np.random.default_rng(seed)
     a = run_queries(rng, queries)
     t_a = time.perf_counter() - t0
     b = run_pick_place(np.random.default_rng(seed + 1), trials, execute)
+    t_b = time.perf_counter() - t0
+    c = run_time_parameterization(np.random.default_rng(seed + 2), paths)
     total = time.perf_counter() - t0
     passed = (a["success_rate"] >= 0.99 and a["plan_ms"]["median"] <= 50 and a["dense_check_failures"] == 0
               and a["speed_limit_violations"] == 0 and b["planning_success_rate_reachable"] >= 0.98
               and b["plan_ms"]["median"] <= 300 and b["dense_check_failures"] == 0 and b["speed_limit_violations"] == 0
-              and (not execute or (b["execution_success_rate"] or 0) >= 0.95))
+              and (not execute or (b["execution_success_rate"] or 0) >= 0.95)
+              and c["duration_vs_rest_to_rest"]["median"] <= 0.8 and c["duration_vs_toppra_optimum"]["median"] <= 1.1
+              and c["dense_check_failures"] == 0 and c["limit_violations"] == 0)
     return {"bench": "motion", "seed": seed, "passed": passed, "joint_queries": a, "pick_place": b,
-            "time_s": {"joint_queries": round(t_a, 2), "pick_place": round(total - t_a, 2), "total": round(total, 2)}}
+            "time_parameterization": c,
+            "time_s": {"joint_queries": round(t_a, 2), "pick_place": round(t_b - t_a, 2),
+                       "time_parameterization": round(total - t_b, 2), "total": round(total, 2)}}

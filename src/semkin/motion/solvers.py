@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.interpolate import CubicSpline
 
 from semkin.core.errors import choices
 from semkin.core.se3 import SE3, exp_so3, log_so3
@@ -24,7 +25,17 @@ from semkin.motion.collision import CollisionChecker, checker_for
 from semkin.motion.errors import PlanningError
 from semkin.motion.ik import IKSolver, nearest_equivalent, ur_ik
 from semkin.motion.solution import State
-from semkin.motion.trajectory import JointTrajectory, Limits, time_linear, time_smooth
+from semkin.motion.trajectory import (
+    JointTrajectory,
+    Limits,
+    blended_waypoints,
+    smooth_path,
+    spline_samples,
+    time_linear,
+    time_optimal,
+    time_smooth,
+    toppra_duration,
+)
 
 log = logging.getLogger(__name__)
 Array = NDArray[np.float64]
@@ -77,6 +88,69 @@ def collision_text(chk: CollisionChecker, q: Array, gripper_m: float) -> str:
         return "in collision"
     names = list(dict.fromkeys(str(c) for c in cs))
     return "collision " + ", ".join(names[:3])
+
+
+#: Corner blends tried besides the plain spline (fraction of the shorter adjacent segment).
+BLENDS = (0.5, 0.25)
+
+
+def smoothed_timing(start: State, path: Array, limits: Limits, check_step_rad: float = CHECK_STEP_RAD
+                    ) -> tuple[JointTrajectory | None, CubicSpline | None, str]:
+    """The fastest collision-free time-optimal timing of a smoothed joint path (M >= 3, dof).
+
+    Candidates: a cubic spline through the waypoints and the polyline with its corners blended
+    (``BLENDS``), ranked by their TOPP-RA duration. The first whose spline stays within the joint
+    limits and whose timed samples are densely collision free (the samples as executed, with
+    ``check_step_rad`` between checks) wins: (trajectory, spline, its name), or (None, None, why not).
+    """
+    P = np.asarray(path, dtype=float)
+    g = start.gripper_m
+    robot = start.scene.robot
+    candidates = [("a cubic spline", smooth_path(P))]
+    candidates += [(f"blended corners ({b:.0%})", smooth_path(blended_waypoints(P, b))) for b in BLENDS]
+    ranked = []
+    for name, spline in candidates:
+        try:
+            ranked.append((toppra_duration(spline, limits, gridpoints=100), name, spline))
+        except PlanningError as e:
+            log.debug("%s: %s", name, e)
+    ranked.sort(key=lambda c: c[0])
+    why = "has no TOPP-RA parameterization"
+    chk = checker_for(start.scene)
+    for _, name, spline in ranked:
+        dense = spline_samples(spline, check_step_rad)
+        if np.any(dense < robot.lower - 1e-9) or np.any(dense > robot.upper + 1e-9):
+            why = "leaves the joint limits"
+            continue
+        try:
+            traj = time_optimal(spline, limits)
+        except PlanningError as e:
+            why = str(e)
+            continue
+        hit = first_collision(chk, traj.q, g, check_step_rad)
+        if hit is not None:
+            why = f"is in {collision_text(chk, hit[1], g)}"
+            continue
+        return traj, spline, name
+    return None, None, why
+
+
+def time_waypoints(start: State, path: Array, limits: Limits, check_step_rad: float = CHECK_STEP_RAD
+                   ) -> tuple[JointTrajectory, str]:
+    """Time a collision-free joint path (M, dof) and say how (a comment to append).
+
+    Two waypoints: a rest-to-rest ruckig profile. More: TOPP-RA on a smoothed path
+    (``smoothed_timing``), without stopping at the waypoints; when no smoothing is collision free,
+    rest-to-rest ruckig segments that stop at every waypoint (and the comment says why).
+    """
+    P = np.asarray(path, dtype=float)
+    if len(P) <= 2:
+        return time_linear(P, limits), ""
+    traj, _, how = smoothed_timing(start, P, limits, check_step_rad)
+    if traj is not None:
+        return traj, f"; TOPP-RA on {how} through {len(P)} waypoints"
+    log.debug("smoothed paths through %d waypoints: %s; stopping at every waypoint", len(P), how)
+    return time_linear(P, limits), f"; rest-to-rest at {len(P)} waypoints (the smoothed path {how})"
 
 
 # --- joint interpolation ----------------------------------------------------------------------
@@ -215,7 +289,8 @@ class SamplingPlanner:
         path, comment = self.plan_path(start, np.asarray(goal_q, float), timeout_s)
         if path is None:
             return SolverResult(None, comment)
-        return SolverResult(time_linear(path, limits), comment, end_q=path[-1])
+        traj, how = time_waypoints(start, path, limits, self.check_step_rad)
+        return SolverResult(traj, comment + how, end_q=path[-1])
 
     def plan_path(self, start: State, goal_q: Array, timeout_s: float | None = None) -> tuple[Array | None, str]:
         chk = checker_for(start.scene)

@@ -1,4 +1,4 @@
-"""Timed joint trajectories and their time parameterization with ruckig.
+"""Timed joint trajectories and their time parameterization: ruckig (rest to rest) and TOPP-RA.
 
 Every path is timed along its own geometry: a one-dimensional rest-to-rest ruckig profile for
 the path parameter ``s`` (ruckig's waypoint mode needs a cloud service, so it is never used),
@@ -9,10 +9,17 @@ and acceleration limit exactly:
   waypoint; ``q(t) = q_k + s(t) (q_{k+1} - q_k)``, so ``|q'| = |dq| s'`` and ``|q''| = |dq| s''``.
 * ``smooth``: a dense path (a Cartesian line solved by IK) is a cubic spline ``q(s)``; with
   ``|q'(s)| <= D1`` and ``|q''(s)| <= D2`` per joint, ``s' <= v/D1`` and ``D2 s'^2 + D1 s'' <= a``.
+* ``optimal`` (multi-waypoint paths, e.g. OMPL's): a cubic spline through the waypoints
+  (``smooth_path``), timed by TOPP-RA (``toppra``) without stopping at the waypoints. TOPP-RA
+  enforces the limits at its grid points only, so it runs with a small margin and the sampled
+  trajectory is then slowed uniformly (``t -> k t``) until every sample is within the limits.
+  The caller checks the spline for collisions (it leaves the checked polyline) and falls back to
+  ``linear`` when it collides. No jerk limit: the acceleration is piecewise constant in ``s''``.
 """
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -28,6 +35,8 @@ Array = NDArray[np.float64]
 SAMPLE_DT_S = 0.005
 #: Jerk limit of the path parameter relative to its acceleration limit (1/s): a short S-curve.
 JERK_RATIO = 40.0
+#: TOPP-RA runs on limits scaled by this; the sampled result is then slowed until exactly within.
+TOPPRA_MARGIN = 0.98
 
 
 @dataclass(frozen=True, eq=False)
@@ -204,3 +213,121 @@ def time_smooth(path: ArrayLike, limits: Limits, dt: float = SAMPLE_DT_S,
     qd = spline(s, 1) * sd[:, None]
     qdd = spline(s, 2) * (sd * sd)[:, None] + spline(s, 1) * sdd[:, None]
     return JointTrajectory(ts, q, qd, qdd)
+
+
+def smooth_path(waypoints: ArrayLike) -> CubicSpline:
+    """A cubic spline ``q(s)`` through ``waypoints`` (M, dof), ``s`` the cumulative chord length (rad).
+
+    Repeated waypoints are dropped; ``not-a-knot`` ends (two waypoints give the straight line,
+    three one parabola).
+    """
+    W = np.asarray(waypoints, dtype=float)
+    if W.ndim != 2 or len(W) < 2:
+        raise PlanningError(f"smooth path: waypoints must be (M >= 2, dof), got shape {W.shape}")
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(W, axis=0), axis=1) > 1e-9])
+    W = W[keep]
+    if len(W) < 2:
+        raise PlanningError("smooth path: all waypoints coincide")
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(W, axis=0), axis=1))])
+    return CubicSpline(s, W, axis=0, bc_type="not-a-knot")
+
+
+def blended_waypoints(waypoints: ArrayLike, blend: float, step_rad: float = 0.15, blend_points: int = 7) -> Array:
+    """The polyline ``waypoints`` (M, dof) with each corner cut by a quadratic blend, densely sampled.
+
+    The blend at waypoint k starts and ends ``blend`` (in (0, 0.5]) of the shorter adjacent segment
+    away from it, tangent to both segments; straight parts are sampled every ``step_rad`` so a
+    spline through the result hugs the lines (shortcut + blend).
+    """
+    W = np.asarray(waypoints, dtype=float)
+    if not 0 < blend <= 0.5:
+        raise PlanningError(f"blended waypoints: blend {blend} must be in (0, 0.5]")
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(W, axis=0), axis=1) > 1e-9])
+    W = W[keep]
+    if len(W) < 3:
+        return W
+    seg = np.diff(W, axis=0)
+    lens = np.linalg.norm(seg, axis=1)
+    u = seg / lens[:, None]
+    pts = [W[0]]
+
+    def line_to(p: Array) -> None:
+        d = float(np.linalg.norm(p - pts[-1]))
+        n = int(np.ceil(d / step_rad))
+        pts.extend(pts[-1] + (p - pts[-1]) * (i / n) for i in range(1, n + 1)) if d > 1e-9 else None
+
+    for k in range(1, len(W) - 1):
+        r = blend * min(lens[k - 1], lens[k])
+        a, b = W[k] - r * u[k - 1], W[k] + r * u[k]
+        line_to(a)
+        for i in range(1, blend_points + 1):
+            v = i / blend_points
+            pts.append((1 - v) ** 2 * a + 2 * v * (1 - v) * W[k] + v * v * b)
+    line_to(W[-1])
+    return np.asarray(pts)
+
+
+def spline_samples(spline: CubicSpline, step_rad: float) -> Array:
+    """Points of ``spline`` with at most ``step_rad`` per joint between neighbours (for a dense check)."""
+    L = float(spline.x[-1])
+    grid = np.linspace(0.0, L, max(2, int(np.ceil(L / step_rad)) * 2 + 1))
+    q = spline(grid)
+    dmax = float(np.abs(np.diff(q, axis=0)).max()) if len(q) > 1 else 0.0
+    if dmax > step_rad:
+        grid = np.linspace(0.0, L, int(np.ceil((len(grid) - 1) * dmax / step_rad)) + 1)
+        q = spline(grid)
+    return np.asarray(q, dtype=float)
+
+
+def _toppra(spline: CubicSpline, velocity: Array, acceleration: Array, gridpoints: int) -> Any:
+    import toppra
+    import toppra.algorithm as algo
+    import toppra.constraint as constraint
+
+    # Its failures are ours to report (as PlanningError), not warnings on the terminal.
+    logging.getLogger("toppra").setLevel(logging.ERROR)
+    path = toppra.SplineInterpolator(spline.x, spline(spline.x), bc_type="not-a-knot")
+    pc_v = constraint.JointVelocityConstraint(np.stack([-velocity, velocity], axis=1))
+    pc_a = constraint.JointAccelerationConstraint(np.stack([-acceleration, acceleration], axis=1),
+                                                  discretization_scheme=constraint.DiscretizationType.Interpolation)
+    grid = np.linspace(0.0, float(spline.x[-1]), max(gridpoints, 10 * len(spline.x)))
+    inst = algo.TOPPRA([pc_v, pc_a], path, gridpoints=grid, parametrizer="ParametrizeConstAccel")
+    traj = inst.compute_trajectory(0.0, 0.0)
+    if traj is None:
+        raise PlanningError(f"time parameterization: TOPP-RA found no parameterization of a path through "
+                            f"{len(spline.x)} waypoints")
+    return traj
+
+
+def toppra_duration(spline: CubicSpline, limits: Limits, gridpoints: int = 1000) -> float:
+    """TOPP-RA's time-optimal duration (s) of ``spline`` under the exact limits (the reference optimum)."""
+    return float(_toppra(spline, limits.velocity, limits.acceleration, gridpoints).duration)
+
+
+def time_optimal(spline: CubicSpline, limits: Limits, dt: float = SAMPLE_DT_S, gridpoints: int = 200
+                 ) -> JointTrajectory:
+    """``spline`` (from ``smooth_path``) timed by TOPP-RA, rest to rest, never exceeding ``limits``.
+
+    Samples every ``dt`` s; every sample's velocity and acceleration are within the limits exactly
+    (after a uniform slow-down of the few percent TOPP-RA's grid leaves between its points).
+    """
+    vel, acc = limits.velocity, limits.acceleration
+    traj = _toppra(spline, vel * TOPPRA_MARGIN, acc * TOPPRA_MARGIN, gridpoints)
+    T0 = float(traj.duration)
+    k = 1.0
+    for _ in range(6):
+        n = max(2, int(np.ceil(k * T0 / dt)) + 1)
+        ts = np.linspace(0.0, k * T0, n)
+        tau = np.clip(ts / k, 0.0, T0)
+        q = np.asarray(traj(tau), dtype=float)
+        qd = np.asarray(traj(tau, 1), dtype=float) / k
+        qdd = np.asarray(traj(tau, 2), dtype=float) / (k * k)
+        qd[0] = qd[-1] = 0.0
+        fd = np.abs(np.diff(q, axis=0)) / np.diff(ts)[:, None]
+        ratio = max(float((np.abs(qd) / vel).max()), float((fd / vel).max()),
+                    float(np.sqrt((np.abs(qdd) / acc).max())))
+        if ratio <= 1.0:
+            q[0], q[-1] = spline(spline.x[0]), spline(spline.x[-1])
+            return JointTrajectory(ts, q, qd, qdd)
+        k *= ratio * (1 + 1e-9)
+    raise PlanningError(f"time parameterization: TOPP-RA's samples stay above the limits (ratio {ratio:.4f})")
