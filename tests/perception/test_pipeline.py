@@ -6,13 +6,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from semkin.core.errors import ConfigError
+from semkin.core.errors import ConfigError, SemkinError
 from semkin.core.frames import FrameTree
 from semkin.core.palette import PALETTE
 from semkin.core.se3 import SE3
 from semkin.perception import PerceptionConfig, facts_markdown, perceive, publish_marks
 from semkin.perception.colors import color_model
-from semkin.perception.export import mask_from_rle, mask_to_rle, write_scene
+from semkin.perception.export import mask_from_rle, mask_to_rle, rle_counts, write_scene
 from semkin.perception.pipeline import make_segmenter
 
 SRC = Path(__file__).resolve().parents[2] / "src" / "semkin" / "perception"
@@ -90,3 +90,33 @@ def test_shipped_colour_lookup_matches_the_calibration():
     from semkin.perception.colors import CALIBRATION_FILE, build_lut
 
     assert np.array_equal(build_lut(json.loads(CALIBRATION_FILE.read_text())), color_model().lut)
+
+
+@pytest.mark.filterwarnings("ignore::DeprecationWarning")  # pycocotools and numpy 2's copy keyword
+def test_rle_is_what_pycocotools_reads() -> None:
+    """COCO's own decoder reads our masks (column-major runs, compressed counts), both forms."""
+    from pycocotools import mask as coco
+
+    rng = np.random.default_rng(0)
+    for shape in [(3, 4), (1, 1), (48, 64), (37, 5)]:
+        for p in (0.0, 0.05, 0.5, 1.0):
+            m = rng.random(shape) < p
+            m[0, 0] = p >= 0.5  # masks starting with a 1 need a leading zero run
+            rle = mask_to_rle(m)
+            assert isinstance(rle["counts"], str) and rle["size"] == list(shape)
+            ours = {"size": rle["size"], "counts": rle["counts"].encode()}
+            assert np.array_equal(coco.decode(ours).astype(bool), m)
+            assert coco.area(ours) == m.sum()
+            theirs = coco.encode(np.asfortranarray(m.astype(np.uint8)))
+            assert theirs["counts"].decode() == rle["counts"]
+            uncompressed = {"size": list(shape), "counts": rle_counts(m)}
+            assert np.array_equal(coco.decode(coco.frPyObjects(uncompressed, *shape)).astype(bool), m)
+            assert np.array_equal(mask_from_rle(uncompressed), m)
+            assert np.array_equal(mask_from_rle(theirs), m)
+
+
+def test_bad_rle_is_refused() -> None:
+    with pytest.raises(SemkinError, match="counts cover 5 pixels, size 2x3"):
+        mask_from_rle({"size": [2, 3], "counts": [2, 3]})
+    with pytest.raises(SemkinError, match="expected"):
+        mask_from_rle({"counts": [6]})

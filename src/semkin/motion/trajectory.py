@@ -232,7 +232,7 @@ def smooth_path(waypoints: ArrayLike) -> CubicSpline:
     return CubicSpline(s, W, axis=0, bc_type="not-a-knot")
 
 
-def blended_waypoints(waypoints: ArrayLike, blend: float, step_rad: float = 0.15, blend_points: int = 7) -> Array:
+def blended_waypoints(waypoints: ArrayLike, blend: float, step_rad: float = 0.25, blend_points: int = 6) -> Array:
     """The polyline ``waypoints`` (M, dof) with each corner cut by a quadratic blend, densely sampled.
 
     The blend at waypoint k starts and ends ``blend`` (in (0, 0.5]) of the shorter adjacent segment
@@ -290,7 +290,7 @@ def _toppra(spline: CubicSpline, velocity: Array, acceleration: Array, gridpoint
     pc_v = constraint.JointVelocityConstraint(np.stack([-velocity, velocity], axis=1))
     pc_a = constraint.JointAccelerationConstraint(np.stack([-acceleration, acceleration], axis=1),
                                                   discretization_scheme=constraint.DiscretizationType.Interpolation)
-    grid = np.linspace(0.0, float(spline.x[-1]), max(gridpoints, 10 * len(spline.x)))
+    grid = np.linspace(0.0, float(spline.x[-1]), max(gridpoints, 2))
     inst = algo.TOPPRA([pc_v, pc_a], path, gridpoints=grid, parametrizer="ParametrizeConstAccel")
     traj = inst.compute_trajectory(0.0, 0.0)
     if traj is None:

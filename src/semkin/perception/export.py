@@ -2,8 +2,10 @@
 
 ``marks.json`` keeps the mark map with the image: per mark its id and label, attributes, pose
 (position, quaternion w x y z), mask bounding box and label point/box (pixels, end-exclusive), and
-the mask as an uncompressed run-length code (``mask_rle``: row-major runs of 0s then 1s, starting
-with 0s; decode with ``mask_from_rle``).
+the mask as a COCO run-length code (``mask_rle``: ``{"size": [h, w], "counts": str}``, COCO's
+compressed string of the column-major (Fortran order) runs of 0s then 1s, starting with 0s), as
+``pycocotools.mask.decode`` reads it; ``mask_from_rle`` decodes it, and COCO's uncompressed form
+(``counts`` a list of ints) too.
 """
 
 from __future__ import annotations
@@ -19,21 +21,76 @@ from semkin.perception.facts import facts_markdown, mark_facts
 from semkin.perception.types import PerceivedScene
 
 
-def mask_to_rle(mask: NDArray[np.bool_]) -> dict[str, Any]:
-    flat = mask.reshape(-1).astype(np.int8)
+def rle_counts(mask: NDArray[np.bool_]) -> list[int]:
+    """COCO's run lengths of ``mask`` (h, w): column-major, alternating 0s and 1s, starting with 0s."""
+    flat = np.asarray(mask, dtype=bool).reshape(-1, order="F").astype(np.int8)
     change = np.nonzero(np.diff(flat))[0] + 1
     bounds = np.concatenate([[0], change, [flat.size]])
-    counts = np.diff(bounds).tolist()
+    counts = [int(c) for c in np.diff(bounds)] if flat.size else []
     if flat.size and flat[0] == 1:
         counts = [0, *counts]
-    return {"size": list(mask.shape), "counts": counts}
+    return counts
+
+
+def counts_to_string(counts: list[int]) -> str:
+    """COCO's compressed counts (``rleToString`` in maskApi.c): each count, less the one two before it
+    from the third on, in 5-bit little-endian groups, 0x20 marking "more", offset by 48."""
+    out = []
+    for i, c in enumerate(counts):
+        x = c - counts[i - 2] if i > 2 else c
+        more = True
+        while more:
+            ch = x & 0x1F
+            x >>= 5
+            more = (x != -1) if ch & 0x10 else (x != 0)
+            if more:
+                ch |= 0x20
+            out.append(chr(ch + 48))
+    return "".join(out)
+
+
+def counts_from_string(s: str) -> list[int]:
+    """The inverse of ``counts_to_string`` (``rleFrString`` in maskApi.c)."""
+    counts: list[int] = []
+    p = 0
+    while p < len(s):
+        x = k = 0
+        more = True
+        while more:
+            c = ord(s[p]) - 48
+            x |= (c & 0x1F) << (5 * k)
+            more = bool(c & 0x20)
+            p += 1
+            k += 1
+            if not more and c & 0x10:
+                x |= -1 << (5 * k)
+        if len(counts) > 2:
+            x += counts[-2]
+        counts.append(x)
+    return counts
+
+
+def mask_to_rle(mask: NDArray[np.bool_]) -> dict[str, Any]:
+    """``mask`` (h, w) as COCO's compressed RLE: ``{"size": [h, w], "counts": str}``."""
+    return {"size": [int(v) for v in mask.shape], "counts": counts_to_string(rle_counts(mask))}
 
 
 def mask_from_rle(rle: dict[str, Any]) -> NDArray[np.bool_]:
-    h, w = rle["size"]
-    vals = np.zeros(len(rle["counts"]), dtype=bool)
+    """A COCO RLE (``counts`` compressed string or uncompressed list, ``size`` [h, w]) as a mask (h, w)."""
+    from semkin.core.errors import SemkinError
+
+    try:
+        h, w = (int(v) for v in rle["size"])
+        raw = rle["counts"]
+    except (KeyError, TypeError, ValueError) as e:
+        raise SemkinError(f"mask RLE: expected {{'size': [h, w], 'counts': str | list}}, got {rle!r:.80}") from e
+    counts = counts_from_string(raw.decode() if isinstance(raw, bytes) else raw) if isinstance(raw, str | bytes) \
+        else [int(c) for c in raw]
+    if sum(counts) != h * w or any(c < 0 for c in counts):
+        raise SemkinError(f"mask RLE: counts cover {sum(counts)} pixels, size {h}x{w} has {h * w}")
+    vals = np.zeros(len(counts), dtype=bool)
     vals[1::2] = True
-    return np.repeat(vals, rle["counts"]).reshape(h, w)
+    return np.repeat(vals, counts).reshape((h, w), order="F")
 
 
 def marks_json(scene: PerceivedScene, with_masks: bool = True) -> dict[str, Any]:
