@@ -111,7 +111,7 @@ def smoothed_timing(start: State, path: Array, limits: Limits, check_step_rad: f
     ranked = []
     for name, spline in candidates:
         try:
-            ranked.append((toppra_duration(spline, limits, gridpoints=60), name, spline))
+            ranked.append((toppra_duration(spline, limits, gridpoints=40, knots_per_span=1), name, spline))
         except PlanningError as e:
             log.debug("%s: %s", name, e)
     ranked.sort(key=lambda c: c[0])

@@ -279,7 +279,8 @@ def spline_samples(spline: CubicSpline, step_rad: float) -> Array:
     return np.asarray(q, dtype=float)
 
 
-def _toppra(spline: CubicSpline, velocity: Array, acceleration: Array, gridpoints: int) -> Any:
+def _toppra(spline: CubicSpline, velocity: Array, acceleration: Array, gridpoints: int, knots_per_span: int = 1
+            ) -> Any:
     import toppra
     import toppra.algorithm as algo
     import toppra.constraint as constraint
@@ -290,7 +291,13 @@ def _toppra(spline: CubicSpline, velocity: Array, acceleration: Array, gridpoint
     pc_v = constraint.JointVelocityConstraint(np.stack([-velocity, velocity], axis=1))
     pc_a = constraint.JointAccelerationConstraint(np.stack([-acceleration, acceleration], axis=1),
                                                   discretization_scheme=constraint.DiscretizationType.Interpolation)
-    grid = np.linspace(0.0, float(spline.x[-1]), max(gridpoints, 2))
+    # An even grid plus every knot and (``knots_per_span`` > 1) points between: the limits hold at
+    # grid points only, and a blend between close knots is where they bind.
+    x = np.asarray(spline.x, dtype=float)
+    inner = [x[:-1] + (x[1:] - x[:-1]) * (i / knots_per_span) for i in range(1, knots_per_span)]
+    grid = np.unique(np.concatenate([np.linspace(0.0, float(x[-1]), max(gridpoints, 2)), x, *inner]))
+    grid = grid[np.concatenate([[True], np.diff(grid) > 1e-9 * max(1.0, float(x[-1]))])]
+    grid[-1] = x[-1]
     inst = algo.TOPPRA([pc_v, pc_a], path, gridpoints=grid, parametrizer="ParametrizeConstAccel")
     traj = inst.compute_trajectory(0.0, 0.0)
     if traj is None:
@@ -299,9 +306,9 @@ def _toppra(spline: CubicSpline, velocity: Array, acceleration: Array, gridpoint
     return traj
 
 
-def toppra_duration(spline: CubicSpline, limits: Limits, gridpoints: int = 1000) -> float:
+def toppra_duration(spline: CubicSpline, limits: Limits, gridpoints: int = 1000, knots_per_span: int = 4) -> float:
     """TOPP-RA's time-optimal duration (s) of ``spline`` under the exact limits (the reference optimum)."""
-    return float(_toppra(spline, limits.velocity, limits.acceleration, gridpoints).duration)
+    return float(_toppra(spline, limits.velocity, limits.acceleration, gridpoints, knots_per_span).duration)
 
 
 def time_optimal(spline: CubicSpline, limits: Limits, dt: float = SAMPLE_DT_S, gridpoints: int = 200
@@ -312,7 +319,7 @@ def time_optimal(spline: CubicSpline, limits: Limits, dt: float = SAMPLE_DT_S, g
     (after a uniform slow-down of the few percent TOPP-RA's grid leaves between its points).
     """
     vel, acc = limits.velocity, limits.acceleration
-    traj = _toppra(spline, vel * TOPPRA_MARGIN, acc * TOPPRA_MARGIN, gridpoints)
+    traj = _toppra(spline, vel * TOPPRA_MARGIN, acc * TOPPRA_MARGIN, gridpoints, knots_per_span=3)
     T0 = float(traj.duration)
     k = 1.0
     for _ in range(6):
