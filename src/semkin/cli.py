@@ -164,8 +164,8 @@ def run_cmd(
     """Observe, perceive, route, plan the whole task, execute and verify it in the simulator.
 
     Writes observation.png, som.png, scene_facts.md, marks.json, plan.yaml, stage_tree.txt,
-    trajectory.png, video.gif (--video) and report.json to OUT. Exit code: 0 succeeded, 2 refused,
-    1 failed."""
+    trajectory.png, video.gif (--video) and report.json to OUT. Exit code: 0 succeeded, 1 failed,
+    3 refused (2 is a usage error)."""
     from semkin.execution.sim_session import run_in_sim
 
     r = _make_router(router, base_url, model)

@@ -21,9 +21,18 @@ def test_run_writes_its_files_and_exits_0(tmp_path: Path) -> None:
     assert json.loads((tmp_path / "report.json").read_text())["command"] == "press the blue button"
 
 
-def test_refusal_exits_2_and_unknown_router_is_a_clear_error(tmp_path: Path) -> None:
+def test_refusal_exits_3_and_unknown_router_is_a_clear_error(tmp_path: Path) -> None:
     r = CliRunner().invoke(app, ["run", "--scene", str(SCENE), "--out", str(tmp_path), "--json", "press the paint brush"])
-    assert r.exit_code == 2, r.output
+    assert r.exit_code == 3, r.output
     assert json.loads(r.stdout)["plan"]["status"] in ("infeasible", "clarify")
     r = CliRunner().invoke(app, ["run", "--scene", str(SCENE), "--router", "gpt", "go home"])
     assert r.exit_code != 0 and "unknown router 'gpt'; routers: 'rules', 'openai'" in str(r.exception or r.output)
+
+
+def test_exit_codes_are_distinct_from_the_usage_error() -> None:
+    from semkin.tasks.report import EXIT_CODES
+
+    r = CliRunner().invoke(app, ["run", "--no-such-option", "go home"])
+    assert r.exit_code == 2  # click's usage error
+    assert EXIT_CODES == {"succeeded": 0, "failed": 1, "refused": 3}
+    assert 2 not in EXIT_CODES.values()

@@ -42,7 +42,7 @@ def test_fill_the_middle_row_fills_exactly_that_row() -> None:
 
 def test_ambiguous_command_is_refused_and_nothing_moves() -> None:
     r = run_in_sim(SCENES / "open_world.yaml", "put the cube in the bowl", RulesRouter())
-    assert r.status == "refused" and r.exit_code == 2
+    assert r.status == "refused" and r.exit_code == 3
     assert r.plan is not None and r.plan["status"] == "clarify" and len(r.plan["candidates"]) == 3
     assert not any(s.executed for s in r.steps)
     assert r.evaluation["events"] == [] and _objects_unmoved(r)

@@ -44,6 +44,11 @@ class StepRecord(BaseModel):
     message: str = ""
 
 
+#: The process exit code per run status. 2 is the CLI framework's usage error (a bad option), so a
+#: refusal (the router asked to clarify or declared the command infeasible) is 3.
+EXIT_CODES = {"succeeded": 0, "failed": 1, "refused": 3}
+
+
 class RunReport(BaseModel):
     model_config = ConfigDict(extra="forbid")
     command: str
@@ -67,4 +72,4 @@ class RunReport(BaseModel):
 
     @property
     def exit_code(self) -> int:
-        return {"succeeded": 0, "refused": 2, "failed": 1}[self.status]
+        return EXIT_CODES[self.status]
