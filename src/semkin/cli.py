@@ -129,6 +129,21 @@ def robot_poses(json_out: JsonOpt = False) -> None:
             console.print(f"{k}: {v}")
 
 
+@robot_app.command("urdf")
+def robot_urdf_cmd(out: Annotated[Path | None, typer.Option("--out", help="Write the URDF here (default: stdout).")] = None
+                   ) -> None:
+    """The arm and gripper as URDF (ROS's UR frame and joint names; forward kinematics equals ours)."""
+    from semkin.robot.urdf import robot_urdf
+
+    text = robot_urdf()
+    if out is None:
+        sys.stdout.write(text)
+        return
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(text)
+    console.print(f"[green]wrote[/green] {out}")
+
+
 # --- run and demo ------------------------------------------------------------------------------
 DEFAULT_SCENE = Path(__file__).resolve().parents[2] / "examples" / "scenes" / "open_world.yaml"
 DEMO_COMMANDS = (

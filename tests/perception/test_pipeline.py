@@ -31,15 +31,15 @@ def test_publish_marks_into_the_frame_tree(render):
     obs, _ = render("pegboard_3x3")
     scene = perceive(obs)
     tree = FrameTree()
-    tree.set("base_link", "world", SE3.from_translation([0.0, 0.0, 0.0]))
+    tree.set("base", "world", SE3.identity())
     names = publish_marks(tree, scene)
     assert names == [f"mark_{m.id}" for m in scene.marks]
     for m in scene.marks:
         T = tree.lookup("world", m.frame)
         assert np.allclose(T.matrix(), m.world_T_mark.matrix(), atol=1e-9)
-    publish_marks(tree, scene, parent="base_link")  # replaces the earlier marks
+    publish_marks(tree, scene, parent="base")  # replaces the earlier marks
     assert sum(f.startswith("mark_") for f in tree.frames()) == len(scene.marks)
-    assert tree.parent("mark_1") == "base_link"
+    assert tree.parent("mark_1") == "base"
 
 
 def test_write_scene_and_rle_round_trip(render, tmp_path):

@@ -4,9 +4,19 @@ Like a ROS ``robot_description``, it is shared by the planner (``semkin.motion``
 simulator (``semkin.sim``); neither sees the other's world. The MJCF is generated from the DH
 parameters, so forward kinematics of the model equals the DH model exactly.
 
-Frames (all fixed to the arm): ``base_link`` (= world), ``tool0`` (flange, z out of it),
-``tcp`` (between the fingertips, 10 mm inside them), ``camera_color_optical_frame``
-(z forward, x right, y down; here parallel to tool0).
+Frames, named as in ROS's UR description (``ur_description``):
+
+* ``base``: the DH base frame (= the UR controller's base, = ``world`` in the embedded workcell);
+* ``base_link``: the root link, turned 180 deg about z from ``base`` (``base_T_base_link``);
+* ``flange``: the flange, x out of it (the ROS-Industrial convention), y = tool0's x;
+* ``tool0``: DH frame 6, z out of the flange (what the controller reports with no tcp offset);
+* ``tcp`` (between the fingertips, 10 mm inside them) and ``camera_color_optical_frame``
+  (z forward, x right, y down; here parallel to tool0): semkin's own.
+
+Where they differ from ``ur_description``: the arm's link frames (``shoulder_link`` ..
+``wrist_3_link``) are the DH frames 0..5, each turning about its own z, not ur_description's link
+frames (its meshes' frames). The joint names and ``base``, ``base_link``, ``flange`` and ``tool0``
+agree with it. ``semkin robot urdf`` writes this description as URDF.
 """
 
 from __future__ import annotations
@@ -17,7 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from semkin.core.errors import ConfigError, choices
-from semkin.core.se3 import SE3
+from semkin.core.se3 import SE3, matrix_to_quat, rot_z
 from semkin.robot.kinematics import DH_A, DH_ALPHA, DH_D, JOINT_NAMES
 
 #: Link bodies of the arm in MJCF, base to flange.
@@ -122,6 +132,16 @@ class RobotDescription:
         return SE3.from_translation([0.0, 0.0, self.gripper.tcp_offset_m])
 
     @property
+    def base_T_base_link(self) -> SE3:
+        """base -> base_link: 180 deg about z (ur_description's ``base_link-base_fixed_joint``)."""
+        return SE3(rot_z(np.pi), np.zeros(3))
+
+    @property
+    def tool0_T_flange(self) -> SE3:
+        """tool0 -> flange: flange x = tool0 z, flange y = tool0 x (ur_description's ``flange-tool0``)."""
+        return SE3(np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]]), np.zeros(3))
+
+    @property
     def tool0_T_camera(self) -> SE3:
         """tool0 -> camera_color_optical_frame."""
         return SE3.from_translation(self.camera_offset_m)
@@ -167,13 +187,14 @@ class RobotDescription:
                     )
             return "\n".join(out)
 
-        # base_link: welded to the world.
+        # base_link: welded to the world, turned 180 deg about z from base (= world), as in ROS.
         body_xml.append(
-            '<body name="base_link" childclass="robot">'
+            '<body name="base_link" quat="0 0 0 1" childclass="robot">'
+            '<site name="base" quat="0 0 0 1" size="0.005" group="4"/>'
             '<geom name="base_link_c0" type="cylinder" pos="0 0 0.04" size="0.075 0.04" rgba="0.3 0.3 0.32 1"/>'
         )
         close = ["</body>"]
-        parent_pos, parent_quat = (0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0)
+        parent_pos, parent_quat = (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0)
         for i, link in enumerate(LINK_NAMES):
             body_xml.append(
                 f'<body name="{link}" pos="{_f(parent_pos)}" quat="{_f(parent_quat)}" gravcomp="1">'
@@ -202,6 +223,7 @@ class RobotDescription:
         body_xml.append(
             f'<body name="tool0" pos="0 0 {DH_D[5]:.4f}" gravcomp="1">'
             '<site name="tool0" size="0.005" group="4"/>'
+            f'<site name="flange" quat="{_f(matrix_to_quat(self.tool0_T_flange.R))}" size="0.005" group="4"/>'
             f'<inertial pos="0 0 0.05" mass="0.9" diaginertia="0.002 0.002 0.001"/>'
             f'<geom name="gripper_coupling" type="cylinder" pos="0 0 0.006" size="0.04 0.006" rgba="0.2 0.2 0.2 1"/>'
             f'<geom name="gripper_palm" type="box" pos="0 0 {0.012 + (palm - 0.012) / 2:.4f}" '

@@ -1,7 +1,8 @@
 """UR5e kinematics from the vendor's standard DH parameters.
 
 Frame i is reached from frame i-1 by ``Rz(q_i) Tz(d_i) Tx(a_i) Rx(alpha_i)``. Frame 0 is
-``base_link`` (= ``world`` in the embedded workcell), frame 6 is ``tool0`` (the flange).
+``base`` (= ``world`` in the embedded workcell; ROS's ``base_link`` is turned 180 deg about z from
+it), frame 6 is ``tool0`` (z out of the flange).
 """
 
 from __future__ import annotations
