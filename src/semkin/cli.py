@@ -85,7 +85,8 @@ def scene_render(
     pose: Annotated[str, typer.Option("--pose", help="Named arm pose to render from.")] = "observe",
     json_out: JsonOpt = False,
 ) -> None:
-    """Render a scene: rgb.png, depth.png (colourised), depth.npy and state.json."""
+    """Render a scene: rgb.png, depth.png (colourised), depth.npy, state.json, and depth_mm.png,
+    intrinsics.yaml, camera_pose.yaml (what `semkin perceive --rgb ...` reads)."""
     from semkin.sim.render_files import render_scene_files
 
     written = render_scene_files(file, out, camera=camera, pose=pose)
@@ -253,42 +254,66 @@ def demo(
 # --- perception -------------------------------------------------------------------------------
 @app.command("perceive")
 def perceive_cmd(
-    scene: Annotated[Path, typer.Option("--scene", help="Scene file (YAML).")],
+    scene: Annotated[Path | None, typer.Option("--scene", help="Scene file (YAML): render its observe view.")] = None,
+    rgb: Annotated[Path | None, typer.Option("--rgb", help="Colour image (8-bit PNG/JPEG) instead of a scene.")] = None,
+    depth: Annotated[Path | None, typer.Option("--depth", help="Depth registered to --rgb: 16-bit PNG in mm or float32 .npy in m.")] = None,
+    intrinsics: Annotated[Path | None, typer.Option("--intrinsics", help="Intrinsics YAML/JSON (width, height, fx, fy, cx, cy, pixel_centers).")] = None,
+    camera_pose: Annotated[Path | None, typer.Option("--camera-pose", help="world_T_camera YAML/JSON (position, quaternion w x y z).")] = None,
     out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("out/perceive"),
     labels: Annotated[str, typer.Option(help="Label style: numbers | letters.")] = "numbers",
     segmenter: Annotated[str, typer.Option(help="rgbd (embedded) | fastsam (needs the fastsam extra).")] = "rgbd",
     weights: Annotated[Path | None, typer.Option(help="fastsam: path of the weights file.")] = None,
     json_out: JsonOpt = False,
 ) -> None:
-    """Render the observe view of a scene, perceive it, and write observation.png, som.png,
-    marks.json and scene_facts.md."""
+    """Perceive one RGB-D frame and write observation.png, som.png, marks.json and scene_facts.md.
+
+    The frame is the observe view of a scene (--scene) rendered in the simulator, or your own
+    camera's: --rgb, --depth, --intrinsics and --camera-pose together (formats in the README)."""
     from semkin.perception import PerceptionConfig, perceive
     from semkin.perception.config import FastSAMConfig
     from semkin.perception.export import marks_json, write_scene
-    from semkin.sim.scene_file import load_scene
-    from semkin.sim.world import SimWorld
 
     try:
         cfg = PerceptionConfig(labels=labels, segmenter=segmenter, fastsam=FastSAMConfig(weights=weights))  # type: ignore[arg-type]
     except ValueError as e:
         raise SemkinError(f"perceive: {e}") from None
-    spec = load_scene(scene)
-    world = SimWorld(spec)
-    try:
-        world.reset(q=world.robot.named_pose("observe"))
-        world.run_for(0.3)
-        obs = world.observation()
-    finally:
-        world.close()
+    files = {"--rgb": rgb, "--depth": depth, "--intrinsics": intrinsics, "--camera-pose": camera_pose}
+    given = [k for k, v in files.items() if v is not None]
+    if scene is not None and given:
+        raise SemkinError(f"perceive: --scene or the RGB-D files, not both (got --scene and {', '.join(given)})")
+    if scene is None and len(given) != len(files):
+        missing = [k for k, v in files.items() if v is None]
+        raise SemkinError(f"perceive: give --scene FILE, or all of --rgb, --depth, --intrinsics, --camera-pose "
+                          f"(missing {', '.join(missing)})")
+    if scene is None:
+        from semkin.execution.cameras import FileCamera
+
+        assert rgb is not None and depth is not None and intrinsics is not None and camera_pose is not None
+        with FileCamera(rgb, depth, intrinsics, camera_pose) as cam:
+            obs = cam.observe()
+        name = rgb.parent.name or rgb.stem
+    else:
+        from semkin.sim.scene_file import load_scene
+        from semkin.sim.world import SimWorld
+
+        spec = load_scene(scene)
+        name = spec.name
+        world = SimWorld(spec)
+        try:
+            world.reset(q=world.robot.named_pose("observe"))
+            world.run_for(0.3)
+            obs = world.observation()
+        finally:
+            world.close()
     result = perceive(obs, cfg)
     paths = write_scene(result, out)
     if json_out:
-        emit_json({"scene": spec.name, "out": str(out), "files": [str(p) for p in paths],
+        emit_json({"scene": name, "out": str(out), "files": [str(p) for p in paths],
                    **marks_json(result, with_masks=False)})
         return
     from semkin.perception.facts import scene_facts
 
-    t = Table(title=f"{spec.name}: {len(result.marks)} marks in {1000 * result.timings_s['total']:.0f} ms")
+    t = Table(title=f"{name}: {len(result.marks)} marks in {1000 * result.timings_s['total']:.0f} ms")
     for col in ("id", "shape", "colour", "size (cm)", "position (m)", "board", "index", "filled"):
         t.add_column(col)
     for r in scene_facts(result):

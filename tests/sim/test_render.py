@@ -49,7 +49,8 @@ def test_scene_cli(tmp_path: Path) -> None:
     assert json.loads(r.stdout)["valid"] is True
     r = runner.invoke(app, ["scene", "render", str(EXAMPLES[0]), "--out", str(tmp_path), "--camera", "overview"])
     assert r.exit_code == 0, r.output
-    assert {p.name for p in tmp_path.iterdir()} == {"rgb.png", "depth.png", "depth.npy", "state.json"}
+    assert {p.name for p in tmp_path.iterdir()} == {"rgb.png", "depth.png", "depth.npy", "state.json", "depth_mm.png",
+                                                    "intrinsics.yaml", "camera_pose.yaml"}
     assert np.load(tmp_path / "depth.npy").shape == (720, 960)
     r = runner.invoke(app, ["robot", "fk", "0", "-1.57", "1.57", "-1.57", "-1.57", "0", "--json"])
     assert r.exit_code == 0, r.output

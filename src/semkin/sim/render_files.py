@@ -1,4 +1,5 @@
-"""Write a scene's renders to disk: rgb.png, depth.png (colourised), depth.npy, state.json."""
+"""Write a scene's renders to disk: rgb.png, depth.png (colourised), depth.npy, state.json, and the
+RGB-D files ``semkin perceive --rgb ...`` reads: depth_mm.png, intrinsics.yaml, camera_pose.yaml."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from semkin.core.rgbd_files import write_camera_pose, write_depth_png, write_intrinsics
 from semkin.sim.scene_file import load_scene
 from semkin.sim.world import SimWorld
 
@@ -61,4 +63,9 @@ def write_renders(world: SimWorld, out: Path, camera: str = "wrist", prefix: str
     state["events"] = world.events
     state["camera"] = {"name": camera, "K": world.camera_info(camera).K.tolist(), "world_T_camera": world.world_T_camera(camera).as_dict()}
     paths[3].write_text(json.dumps(state, indent=2))
+    paths.append(write_depth_png(out / f"{prefix}depth_mm.png", depth))
+    paths.append(write_intrinsics(out / f"{prefix}intrinsics.yaml", world.camera_info(camera)))
+    q = world.arm_q() if camera == "wrist" else None
+    paths.append(write_camera_pose(out / f"{prefix}camera_pose.yaml", world.world_T_camera(camera), q,
+                                   world.gripper_opening() if camera == "wrist" else None))
     return paths
