@@ -71,3 +71,27 @@ def test_ompl_plans_around_a_wall_and_the_path_is_dense_free() -> None:
 def test_unknown_planner_lists_the_valid_ones() -> None:
     with pytest.raises(PlanningError, match="unknown OMPL planner 'RRT\\*'.*'RRTConnect'"):
         SamplingPlanner(planner="RRT*")
+
+
+def test_multi_waypoint_paths_are_smoothed_or_fall_back_to_stopping(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The spline through these waypoints overshoots the base joint's 2 pi limit: a blended path is
+    timed by TOPP-RA instead; with no blends to try, it stops at every waypoint and says why."""
+    import semkin.motion.solvers as solvers
+    from semkin.motion import PlanningScene
+    from semkin.motion.solvers import time_waypoints
+    from semkin.motion.trajectory import smooth_path, spline_samples, time_linear
+
+    W = np.tile(HOME, (4, 1))
+    W[:, 0] = [0.5, 6.28, 6.28, 0.5]
+    W[2:, 5] += 1.0
+    assert spline_samples(smooth_path(W), 0.01)[:, 0].max() > 2 * np.pi
+    start = State(W[0], OPEN, PlanningScene.from_objects([CollisionObject.table()]))
+    lim = limits_for(start, 1.0)
+    rest = time_linear(W, lim)
+    tr, how = time_waypoints(start, W, lim)
+    assert how.startswith("; TOPP-RA on blended corners") and tr.duration < 0.9 * rest.duration
+    assert tr.q[:, 0].max() <= 2 * np.pi and np.all(np.abs(tr.qd) <= lim.velocity)
+    monkeypatch.setattr(solvers, "BLENDS", ())
+    tr, how = time_waypoints(start, W, lim)
+    assert how == "; rest-to-rest at 4 waypoints (the smoothed path leaves the joint limits)"
+    assert tr.duration == pytest.approx(rest.duration)
