@@ -152,8 +152,8 @@ def _rest_to_rest_optimum(path: Array, vel: Array, acc: Array) -> float:
     return total
 
 
-def run_time_parameterization(rng: np.random.Generator, n_paths: int, queries_per_scene: int = 10
-                              ) -> dict[str, Any]:
+def run_time_parameterization(rng: np.random.Generator, n_paths: int, queries_per_scene: int = 10,
+                              n_track: int = 10) -> dict[str, Any]:
     """Multi-waypoint OMPL paths (random queries in cluttered scenes, direct lines skipped, paths that
     simplify to one segment dropped) timed two ways on the same path: today's rest-to-rest ruckig
     segments (``time_linear``) and what the planner now executes (``time_waypoints``: TOPP-RA on a
@@ -161,7 +161,9 @@ def run_time_parameterization(rng: np.random.Generator, n_paths: int, queries_pe
     grid points, exact limits) on the path actually executed: the chosen spline, or for a fallback
     the bang-bang optimum of the polyline. Every executed trajectory is checked for collisions
     twice as densely as the planner checks it (0.005 rad between its samples) and its samples and
-    finite differences for the velocity and acceleration limits.
+    finite differences for the velocity and acceleration limits. The first ``n_track`` smoothed
+    trajectories and their rest-to-rest timings are tracked in physics (the arm alone on the table:
+    the boxes are planning-scene only) and their largest joint tracking errors compared.
     """
     from semkin.motion.solvers import smoothed_timing
     from semkin.motion.trajectory import toppra_duration
@@ -172,6 +174,8 @@ def run_time_parameterization(rng: np.random.Generator, n_paths: int, queries_pe
     time_ms: list[float] = []
     fallbacks = collisions = violations = attempts = 0
     fallback_reasons: list[str] = []
+    track: dict[str, list[float]] = {"toppra": [], "rest_to_rest": []}
+    world = None
     scene = cluttered_scene(rng)
     while len(vs_rest) < n_paths and attempts < 20 * n_paths:
         if attempts and attempts % queries_per_scene == 0:
@@ -196,16 +200,26 @@ def run_time_parameterization(rng: np.random.Generator, n_paths: int, queries_pe
         vs_rest.append(traj.duration / rest)
         vs_opt.append(traj.duration / opt)
         collisions += first_collision(checker_for(scene), traj.q, OPEN_M, 0.005) is not None
+        if smooth is not None and len(track["toppra"]) < n_track:
+            from semkin.sim import SimWorld, parse_scene
+
+            world = world or SimWorld(parse_scene({"name": "time_parameterization", "objects": []}))
+            for key, tr in (("toppra", smooth), ("rest_to_rest", time_linear(path, limits))):
+                world.reset(q=tr.q[0])
+                track[key].append(world.follow(tr.times, tr.q, tr.qd, settle_s=0.0))
         fd = np.abs(np.diff(traj.q, axis=0)) / np.diff(traj.times)[:, None]
         tol = 1 + 1e-6
         violations += bool((np.abs(traj.qd) > limits.velocity * tol).any() or (fd > limits.velocity * tol).any()
                            or (np.abs(traj.qdd) > limits.acceleration * tol).any())
+    if world is not None:
+        world.close()
     return {
         "paths": len(vs_rest), "queries": attempts,
         "duration_vs_rest_to_rest": _stats(vs_rest, 4), "duration_vs_toppra_optimum": _stats(vs_opt, 4),
         "timing_ms": _stats(time_ms, 1), "fallbacks_rest_to_rest": fallbacks,
         "dense_check_failures": collisions, "limit_violations": violations,
         "fallback_reasons": fallback_reasons[:5],
+        "tracking_error_rad": {k: _stats(v, 5) for k, v in track.items()}, "tracked": len(track["toppra"]),
         "budget": {"vs_rest_to_rest_median_max": 0.8, "vs_optimum_median_max": 1.1},
     }
 
