@@ -160,7 +160,8 @@ def run_time_parameterization(rng: np.random.Generator, n_paths: int, queries_pe
     smoothed path, or rest-to-rest when every smoothing collides). The optimum is TOPP-RA (1000
     grid points, exact limits) on the path actually executed: the chosen spline, or for a fallback
     the bang-bang optimum of the polyline. Every executed trajectory is checked for collisions
-    twice as densely as the planner checks it (0.005 rad between its samples) and its samples and
+    twice as densely as the planner accepts it (0.0025 rad between its samples; the planner checks
+    the polyline at 0.01 and the smoothed samples at 0.005) and its samples and
     finite differences for the velocity and acceleration limits. The first ``n_track`` smoothed
     trajectories and their rest-to-rest timings are tracked in physics (the arm alone on the table:
     the boxes are planning-scene only) and their largest joint tracking errors compared.
@@ -199,7 +200,7 @@ def run_time_parameterization(rng: np.random.Generator, n_paths: int, queries_pe
             opt = _rest_to_rest_optimum(path, limits.velocity, limits.acceleration)
         vs_rest.append(traj.duration / rest)
         vs_opt.append(traj.duration / opt)
-        collisions += first_collision(checker_for(scene), traj.q, OPEN_M, 0.005) is not None
+        collisions += first_collision(checker_for(scene), traj.q, OPEN_M, 0.0025) is not None
         if smooth is not None and len(track["toppra"]) < n_track:
             from semkin.sim import SimWorld, parse_scene
 

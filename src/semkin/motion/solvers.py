@@ -101,7 +101,7 @@ def smoothed_timing(start: State, path: Array, limits: Limits, check_step_rad: f
     Candidates: a cubic spline through the waypoints and the polyline with its corners blended
     (``BLENDS``), ranked by their TOPP-RA duration. The first whose spline stays within the joint
     limits and whose timed samples are densely collision free (the samples as executed, with
-    ``check_step_rad`` between checks) wins: (trajectory, spline, its name), or (None, None, why not).
+    ``check_step_rad / 2`` between checks) wins: (trajectory, spline, its name), or (None, None, why not).
     """
     P = np.asarray(path, dtype=float)
     g = start.gripper_m
@@ -127,7 +127,8 @@ def smoothed_timing(start: State, path: Array, limits: Limits, check_step_rad: f
         except PlanningError as e:
             why = str(e)
             continue
-        hit = first_collision(chk, traj.q, g, check_step_rad)
+        # Twice as dense as the polyline was checked: the smoothed path is new geometry.
+        hit = first_collision(chk, traj.q, g, check_step_rad / 2)
         if hit is not None:
             why = f"is in {collision_text(chk, hit[1], g)}"
             continue

@@ -36,7 +36,7 @@ SAMPLE_DT_S = 0.005
 #: Jerk limit of the path parameter relative to its acceleration limit (1/s): a short S-curve.
 JERK_RATIO = 40.0
 #: TOPP-RA runs on limits scaled by this; the sampled result is then slowed until exactly within.
-TOPPRA_MARGIN = 0.98
+TOPPRA_MARGIN = 0.995
 
 
 @dataclass(frozen=True, eq=False)
