@@ -253,8 +253,11 @@ def blended_waypoints(waypoints: ArrayLike, blend: float, step_rad: float = 0.25
 
     def line_to(p: Array) -> None:
         d = float(np.linalg.norm(p - pts[-1]))
+        if d <= 1e-9:
+            return
         n = int(np.ceil(d / step_rad))
-        pts.extend(pts[-1] + (p - pts[-1]) * (i / n) for i in range(1, n + 1)) if d > 1e-9 else None
+        start = pts[-1]
+        pts.extend(start + (p - start) * (i / n) for i in range(1, n + 1))
 
     for k in range(1, len(W) - 1):
         r = blend * min(lens[k - 1], lens[k])
