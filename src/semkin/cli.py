@@ -135,8 +135,9 @@ def scene_render(
     sensor_seed: SensorSeedOpt = None,
     json_out: JsonOpt = False,
 ) -> None:
-    """Render a scene: rgb.png, depth.png (colourised), depth.npy and state.json (the wrist camera
-    through the sensor model)."""
+    """Render a scene: rgb.png, depth.png (colourised), depth.npy, state.json (the wrist camera
+    through the sensor model), and depth_mm.png, intrinsics.yaml, camera_pose.yaml (what
+    `semkin perceive --rgb ...` reads)."""
     from semkin.sim.render_files import render_scene_files
     from semkin.sim.scene_file import load_scene
     from semkin.sim.sensor import sensor_config
@@ -182,6 +183,21 @@ def robot_poses(json_out: JsonOpt = False) -> None:
     else:
         for k, v in poses.items():
             console.print(f"{k}: {v}")
+
+
+@robot_app.command("urdf")
+def robot_urdf_cmd(out: Annotated[Path | None, typer.Option("--out", help="Write the URDF here (default: stdout).")] = None
+                   ) -> None:
+    """The arm and gripper as URDF (ROS's UR frame and joint names; forward kinematics equals ours)."""
+    from semkin.robot.urdf import robot_urdf
+
+    text = robot_urdf()
+    if out is None:
+        sys.stdout.write(text)
+        return
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(text)
+    console.print(f"[green]wrote[/green] {out}")
 
 
 # --- run and demo ------------------------------------------------------------------------------
@@ -230,7 +246,7 @@ def run_cmd(
 
     Writes observation.png, som.png, scene_facts.md, marks.json, plan.yaml, stage_tree.txt,
     trajectory.png, trajectory.json, video.gif (--video) and report.json to OUT, and FILE.mcap
-    (--record). Exit code: 0 succeeded, 2 refused, 1 failed."""
+    (--record). Exit code: 0 succeeded, 1 failed, 3 refused (2 is a usage error)."""
     from semkin.app.session import run_in_sim
 
     BACKENDS.entry(backend)  # a typo lists the backends
@@ -339,7 +355,11 @@ def demo(
 # --- perception -------------------------------------------------------------------------------
 @app.command("perceive")
 def perceive_cmd(
-    scene: Annotated[str, typer.Option("--scene", help=SCENE_HELP)],
+    scene: Annotated[str | None, typer.Option("--scene", help=SCENE_HELP + " Or give the four RGB-D files.")] = None,
+    rgb: Annotated[Path | None, typer.Option("--rgb", help="Colour image (8-bit PNG/JPEG) instead of a scene.")] = None,
+    depth: Annotated[Path | None, typer.Option("--depth", help="Depth registered to --rgb: 16-bit PNG in mm or float32 .npy in m.")] = None,
+    intrinsics: Annotated[Path | None, typer.Option("--intrinsics", help="Intrinsics YAML/JSON (width, height, fx, fy, cx, cy, pixel_centers).")] = None,
+    camera_pose: Annotated[Path | None, typer.Option("--camera-pose", help="world_T_camera YAML/JSON (position, quaternion w x y z).")] = None,
     out: Annotated[Path, typer.Option("--out", help="Output directory.")] = Path("out/perceive"),
     labels: Annotated[str, typer.Option(help="Label style: numbers | letters.")] = "numbers",
     segmenter: Annotated[str, typer.Option(help=f"The segmenter. {SEGMENTERS.help()}.")] = SEGMENTERS.names()[0],
@@ -348,38 +368,57 @@ def perceive_cmd(
     sensor_seed: SensorSeedOpt = None,
     json_out: JsonOpt = False,
 ) -> None:
-    """Render the observe view of a scene, perceive it, and write observation.png, som.png,
-    marks.json and scene_facts.md."""
+    """Perceive one RGB-D frame and write observation.png, som.png, marks.json and scene_facts.md.
+
+    The frame is the observe view of a scene (--scene) rendered in the simulator, or your own
+    camera's: --rgb, --depth, --intrinsics and --camera-pose together (formats in the README)."""
     from semkin.perception import PerceptionConfig, perceive
     from semkin.perception.config import FastSAMConfig
     from semkin.perception.export import marks_json, write_scene
-    from semkin.sim.scene_file import load_scene
-    from semkin.sim.world import SimWorld
 
     SEGMENTERS.entry(segmenter)  # a typo lists the segmenters
     try:
         cfg = PerceptionConfig(labels=labels, segmenter=segmenter, fastsam=FastSAMConfig(weights=weights))  # type: ignore[arg-type]
     except ValueError as e:
         raise SemkinError(f"perceive: {e}") from None
-    from semkin.sim.sensor import sensor_config
+    files = {"--rgb": rgb, "--depth": depth, "--intrinsics": intrinsics, "--camera-pose": camera_pose}
+    given = [k for k, v in files.items() if v is not None]
+    if scene is not None and given:
+        raise SemkinError(f"perceive: --scene or the RGB-D files, not both (got --scene and {', '.join(given)})")
+    if scene is None and len(given) != len(files):
+        missing = [k for k, v in files.items() if v is None]
+        raise SemkinError(f"perceive: give --scene FILE|NAME, or all of --rgb, --depth, --intrinsics, --camera-pose "
+                          f"(missing {', '.join(missing)})")
+    if scene is None:
+        from semkin.execution.cameras import FileCamera
 
-    spec = load_scene(resolve_scene(scene))
-    world = SimWorld(spec, sensor=sensor_config(sensor if sensor is not None else spec.sensor, seed=sensor_seed))
-    try:
-        world.reset(q=world.robot.named_pose("observe"))
-        world.run_for(0.3)
-        obs = world.observation()
-    finally:
-        world.close()
+        assert rgb is not None and depth is not None and intrinsics is not None and camera_pose is not None
+        with FileCamera(rgb, depth, intrinsics, camera_pose) as cam:
+            obs = cam.observe()
+        name = rgb.parent.name or rgb.stem
+    else:
+        from semkin.sim.scene_file import load_scene
+        from semkin.sim.sensor import sensor_config
+        from semkin.sim.world import SimWorld
+
+        spec = load_scene(resolve_scene(scene))
+        name = spec.name
+        world = SimWorld(spec, sensor=sensor_config(sensor if sensor is not None else spec.sensor, seed=sensor_seed))
+        try:
+            world.reset(q=world.robot.named_pose("observe"))
+            world.run_for(0.3)
+            obs = world.observation()
+        finally:
+            world.close()
     result = perceive(obs, cfg)
     paths = write_scene(result, out)
     if json_out:
-        emit_json({"scene": spec.name, "out": str(out), "files": [str(p) for p in paths],
+        emit_json({"scene": name, "out": str(out), "files": [str(p) for p in paths],
                    **marks_json(result, with_masks=False)})
         return
     from semkin.perception.facts import scene_facts
 
-    t = Table(title=f"{_t(spec.name)}: {len(result.marks)} marks in {1000 * result.timings_s['total']:.0f} ms")
+    t = Table(title=f"{_t(name)}: {len(result.marks)} marks in {1000 * result.timings_s['total']:.0f} ms")
     for col in ("id", "shape", "colour", "size (cm)", "position (m)", "board", "index", "filled"):
         t.add_column(col)
     for r in scene_facts(result):

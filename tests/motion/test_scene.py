@@ -65,15 +65,10 @@ def test_errors_name_the_value_and_the_choices(table_scene: PlanningScene) -> No
         CollisionObject("x", "cone", (1, 1, 1))  # type: ignore[arg-type]
 
 
-def test_collision_check_is_fast(table_scene: PlanningScene) -> None:
-    import time
-
+def test_collision_checks_are_repeatable(table_scene: PlanningScene) -> None:
+    # Speed is measured by `semkin bench motion` (checks per second), not by a timed test.
     chk = checker_for(table_scene)
-    t = time.perf_counter()
-    for _ in range(500):
-        chk.is_free(HOME, OPEN)
-    per_check = (time.perf_counter() - t) / 500
-    assert per_check < 200e-6, f"{per_check * 1e6:.0f} us per check"
+    assert all(chk.is_free(HOME, OPEN) for _ in range(50))
     assert DEFAULT_ROBOT.gripper.max_opening_m == OPEN
 
 

@@ -22,7 +22,7 @@ def semkin(*args: str, env: dict[str, str] | None = None, timeout: float = 120) 
 
 def test_markup_in_a_command_is_printed_not_parsed(tmp_path: Path) -> None:
     r = semkin("run", "--scene", str(SCENE), "--out", str(tmp_path), "press the [/red] button")
-    assert r.returncode == 2, r.stderr  # refused: no such word; the printer did not crash on "[/red]"
+    assert r.returncode == 3, r.stderr  # refused: no such word; the printer did not crash on "[/red]"
     assert "Traceback" not in r.stderr and "'press the [/red] button'" in r.stderr
 
 
