@@ -570,6 +570,7 @@ def bench_paper(
     marks: Annotated[bool, typer.Option("--marks/--no-marks", help="Ablation: send the VLM the unmarked image.")] = True,
     out: Annotated[Path, typer.Option(help="Output directory: trials.jsonl, report.md, gates.png, summary.json.")] = Path("out/bench_paper"),
     sensor: BenchSensorOpt = "ideal",
+    record: Annotated[bool, typer.Option("--record", help="Failed trials also write a ROS 2 record (MCAP) to OUT/records/.")] = False,
 ) -> None:
     """The paper's study: open-world and pegboard scenarios with perception, translation and
     execution gates; prints the paper's table for this run."""
@@ -582,7 +583,7 @@ def bench_paper(
             status.update(f"bench paper: {n}/{total} trials ({rec['family']} {rec['index']}: {rec['category']})")
 
         res = run_paper(seed=seed, trials=trials, workers=workers, router=router, router_config=cfg, marks=marks,
-                        out=out, progress=progress, sensor=_sensor_name(sensor))
+                        out=out, progress=progress, sensor=_sensor_name(sensor), record=record)
     if json_out:
         emit_json(res)
         return

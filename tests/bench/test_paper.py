@@ -97,11 +97,17 @@ def test_perception_gate_fails_for_an_object_out_of_view() -> None:
     assert "far_cube" in r["perception_why"] and "IoU" in r["perception_why"]
 
 
-def test_translation_gate_fails_when_the_plan_misses_the_goal() -> None:
+def test_translation_gate_fails_when_the_plan_misses_the_goal(tmp_path) -> None:  # noqa: ANN001
     r = run_trial(_trial([RED, BLUE], "press the blue button", ["red_button"],
-                         [{"type": "pressed", "button": "red_button", "count": 1}]), RULES)
+                         [{"type": "pressed", "button": "red_button", "count": 1}]), RULES, record_dir=tmp_path)
     assert r["perception"] and r["category"] == "translation"
     assert "pressed 0 times, expected 1" in r["translation_why"]
+    # A failed trial leaves its ROS 2 record (read back with the mcap reader).
+    from mcap.reader import make_reader
+
+    with open(tmp_path / r["record"], "rb") as f:
+        topics = {c.topic for c in make_reader(f).get_summary().channels.values()}
+    assert {"/joint_states", "/tf", "/report", "/task_instance"} <= topics
 
 
 def test_execution_gate_fails_when_physics_does_not_reach_the_goal() -> None:

@@ -66,9 +66,11 @@ def _router(spec: dict[str, Any]) -> Any:
     return make_router(spec["name"], **cfg)
 
 
-def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str = "ideal") -> dict[str, Any]:
+def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str = "ideal",
+              record_dir: Path | None = None) -> dict[str, Any]:
     """Run one trial end to end (the wrist camera through ``sensor``, seeded per trial); return its
-    JSON record (gates, failure category, timings)."""
+    JSON record (gates, failure category, timings). With ``record_dir``, a trial that does not pass
+    end to end also leaves its ROS 2 record there (``<family>_<index>.mcap``)."""
     os.environ.setdefault("MUJOCO_GL", "egl")
     from semkin.app.orchestrator import Orchestrator
     from semkin.execution.sim import SimBackend, SimCamera
@@ -89,6 +91,12 @@ def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str = "ideal") 
         world.run_for(0.5)  # let objects settle before the robot looks
         seg, ids = world.segmentation()  # ground truth of the frame the pipeline is about to see
         before = world.world_state()
+        joints = None
+        if record_dir is not None:
+            from semkin.app.records import JOINT_LOG_DT_S, JointLog
+
+            log_ = joints = JointLog()
+            world.add_step_hook(lambda w: log_.add(w.time, w.arm_q(), w.arm_qd(), w.gripper_opening()), JOINT_LOG_DT_S)
         backend, camera = SimBackend(world), SimCamera(world)
         orch = Orchestrator(backend, camera, _router(router_spec))
         with backend, camera:
@@ -123,6 +131,16 @@ def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str = "ideal") 
         world.close()
     rec["end_to_end"] = bool(rec.get("perception") and rec.get("translation") and rec.get("execution"))
     rec["category"] = _category(rec)
+    if record_dir is not None and not rec["end_to_end"] and "report" in locals():
+        from semkin.app.records import write_record
+
+        try:
+            path = write_record(Path(record_dir) / f"{trial.family}_{trial.index}.mcap", report, orch.artifacts,
+                                orch.robot, joints)
+            rec["record"] = path.name
+        except Exception as e:  # the trial's figures stand even when its record cannot be written
+            log.exception("writing the trial's record failed")
+            rec["record_error"] = f"{type(e).__name__}: {e}"
     rec["wall_s"] = round(time.perf_counter() - t0, 2)
     return rec
 
@@ -318,17 +336,24 @@ def _translation_gate(trial: Trial, spec: Any, before: dict[str, Any], report: A
 
 def run_paper(seed: int = 0, trials: int = 30, workers: int = 2, router: str = "rules", router_config: dict[str, Any] | None = None,
               marks: bool = True, out: Path | None = None, families: tuple[str, ...] = FAMILIES,
-              progress: Any = None, sensor: str = "ideal") -> dict[str, Any]:
-    """Generate ``trials`` per family, run them in ``workers`` processes, score, and write the outputs."""
+              progress: Any = None, sensor: str = "ideal", record: bool = False) -> dict[str, Any]:
+    """Generate ``trials`` per family, run them in ``workers`` processes, score, and write the outputs.
+    ``record``: failed trials also write a ROS 2 record (MCAP) under ``out/records/``."""
     t0 = time.perf_counter()
     all_trials = [generate(f, i, seed) for f in families for i in range(trials)]
     spec = {"name": router, "config": router_config or {}, "marks": marks}
     if not marks and router != "openai":
         raise ConfigError("--no-marks is an ablation of the VLM router: use it with --router openai")
     records: list[dict[str, Any]] = [None] * len(all_trials)  # type: ignore[list-item]
+    if record and out is None:
+        raise ConfigError("bench paper --record needs --out (the records go to OUT/records/)")
+    record_dir = None
+    if record and out is not None:
+        record_dir = out / "records"
+        record_dir.mkdir(parents=True, exist_ok=True)
     ctx = mp.get_context("spawn")
     with ProcessPoolExecutor(max_workers=max(1, workers), mp_context=ctx, max_tasks_per_child=1) as pool:
-        futures = {pool.submit(run_trial, t, spec, sensor): k for k, t in enumerate(all_trials)}
+        futures = {pool.submit(run_trial, t, spec, sensor, record_dir): k for k, t in enumerate(all_trials)}
         for n_done, fut in enumerate(as_completed(futures), 1):
             k = futures[fut]
             records[k] = fut.result()
