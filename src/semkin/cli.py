@@ -230,7 +230,8 @@ def run_cmd(
 
     Writes observation.png, som.png, scene_facts.md, marks.json, plan.yaml, stage_tree.txt,
     trajectory.png, trajectory.json, video.gif (--video) and report.json to OUT, and FILE.mcap
-    (--record). Exit code: 0 succeeded, 2 refused, 1 failed."""
+    (--record). report.json exists from the start and is rewritten at every phase and step.
+    Exit code: 0 succeeded, 2 refused, 1 failed, 130 SIGINT, 143 SIGTERM (the arm is stopped first)."""
     from semkin.app.session import run_in_sim
 
     BACKENDS.entry(backend)  # a typo lists the backends
@@ -242,15 +243,25 @@ def run_cmd(
     if record is not None and record.suffix != ".mcap":
         raise SemkinError(f"--record {str(record)!r}: the file name must end in .mcap")
     r = _make_router(router, base_url, model, deadline_s=deadline_s)
-    with console.status("starting") as status:
-        report = run_in_sim(scene_file, command, r, out, video=video, on_phase=lambda p: status.update(f"{p} ..."),
-                            record=record, sensor=sensor, sensor_seed=sensor_seed)
+    from semkin.app.interrupts import RunInterrupted
+
+    interrupted: RunInterrupted | None = None
+    try:
+        with console.status("starting") as status:
+            report = run_in_sim(scene_file, command, r, out, video=video, on_phase=lambda p: status.update(f"{p} ..."),
+                                record=record, sensor=sensor, sensor_seed=sensor_seed)
+    except RunInterrupted as e:  # the arm was stopped and report.json finalised; say so and exit 130 / 143
+        if e.report is None:
+            raise
+        interrupted, report = e, e.report
     if json_out:
         sys.stdout.write(redact(report.model_dump_json()) + "\n")
     else:
         _print_run(report, out)
         if record is not None:
             console.print(f"  ROS 2 record: {record}")
+    if interrupted is not None:
+        raise typer.Exit(interrupted.exit_code)
     if view:
         _serve_view(out, host, port)
     raise typer.Exit(report.exit_code)
@@ -281,7 +292,7 @@ def _serve_view(run_dir: Path, host: str, port: int) -> None:
 
 
 def _print_run(report: Any, out: Path) -> None:
-    colour = {"succeeded": "green", "refused": "yellow", "failed": "red"}[report.status]
+    colour = {"succeeded": "green", "refused": "yellow", "failed": "red"}.get(report.status, "yellow")
     console.print(f"[bold {colour}]{report.status}[/bold {colour}]: {_t(repr(report.command))}")
     if report.failure:
         console.print(f"  failed at [bold]{_t(report.failure.gate)}[/bold]: {_t(report.failure.message)}")
@@ -290,6 +301,8 @@ def _print_run(report: Any, out: Path) -> None:
     for i, s in enumerate(report.steps, 1):
         slots = ", ".join(f"{k}={v}" for k, v in s.slots.items())
         mark = "[green]ok[/green]" if s.verified else ("[red]x[/red]" if s.verified is False else "-")
+        if s.execution == "partial":
+            mark = "[yellow]partly executed[/yellow]"
         console.print(f"  {i}. {_t(s.primitive)}({_t(slots)}) {mark} {_t(s.message)}")
     t = ", ".join(f"{k} {v:.0f} ms" for k, v in report.timings_ms.items())
     console.print(f"  timings: {_t(t)}")
@@ -570,8 +583,13 @@ def _print_bench(res: dict[str, Any]) -> None:
 def main() -> None:
     """Entry point. A SemkinError is one line on stderr (``-v``: with the traceback), JSON on stdout
     under ``--json``, and exit code 1."""
+    from semkin.app.interrupts import RunInterrupted
+
     try:
         app()
+    except RunInterrupted as e:  # e.g. Ctrl-C in `semkin demo`: the arm was stopped, the run recorded
+        console.print(f"[red]interrupted[/red] by {e.signal.name}", soft_wrap=True)
+        raise SystemExit(e.exit_code) from None
     except SemkinError as e:
         msg = redact(str(e))
         if "--json" in sys.argv[1:]:

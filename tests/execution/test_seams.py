@@ -47,6 +47,9 @@ class Recorder(Backend):
         self.calls.append("execute")
         return ExecutionReport(True)
 
+    def _stop(self) -> None:
+        self.calls.append("stop")
+
 
 def test_backend_guard_names_the_backend_and_the_verb() -> None:
     b = Recorder()

@@ -2,7 +2,13 @@
 task -> execute step by step -> verify each step. Nothing moves unless the whole task planned.
 
 It talks to the world only through the backend and camera seams (what a real robot offers), so
-the same code drives the simulator and, later, a UR. Every decision lands in the ``RunReport``.
+the same code drives the simulator and, later, a UR. Every decision lands in the ``RunReport``,
+which is handed to ``on_update`` (the run session writes it atomically) at the start, at every
+phase and after every executed step. Execution stops at the first fault: the step is recorded as
+partly executed (the segments that ran, the faulted one with its tracking error) and the events of
+the segments that ran are reported. With :class:`~semkin.app.interrupts.StopSignals`, SIGINT and
+SIGTERM stop the arm at once and end the run with ``failure.gate: interrupted``; an unexpected
+exception stops the arm too (``failure.gate: internal``) and goes on up.
 """
 
 from __future__ import annotations
@@ -16,7 +22,8 @@ from typing import Any
 
 import numpy as np
 
-from semkin.app.report import RunReport, StepRecord
+from semkin.app.interrupts import RunInterrupted, StopSignals
+from semkin.app.report import RunReport, SegmentFault, StepRecord
 from semkin.core.errors import SemkinError
 from semkin.execution.base import Backend, Camera, ExecutionReport
 from semkin.library import EventContext, PipelineEvent, Primitive, StepCheck, as_library
@@ -56,7 +63,8 @@ class RunArtifacts:
 class Orchestrator:
     def __init__(self, backend: Backend, camera: Camera, router: Router, robot: RobotDescription = DEFAULT_ROBOT,
                  library: Mapping[str, Primitive] | None = None, options: RunOptions | None = None,
-                 on_phase: Callable[[str], None] | None = None) -> None:
+                 on_phase: Callable[[str], None] | None = None,
+                 on_update: Callable[[RunReport], None] | None = None, signals: StopSignals | None = None) -> None:
         self.backend = backend
         self.camera = camera
         self.router = router
@@ -64,11 +72,29 @@ class Orchestrator:
         self.library = as_library(library)
         self.options = options or RunOptions()
         self.on_phase = on_phase or (lambda _p: None)
+        self.on_update = on_update
+        #: Signals stop the arm first (the backend's stop() is registered), then end the run.
+        self.signals = signals or StopSignals()
+        self.signals.add_stop(backend.stop)
         self.artifacts = RunArtifacts()
 
     # --- helpers ------------------------------------------------------------------------------
+    def _update(self, report: RunReport, check: bool = True) -> None:
+        """Hand the report on (it is written at once); a signal does not cut the write."""
+        if self.on_update is not None:
+            with self.signals.deferred(check=check):
+                self.on_update(report)
+
+    def _stop_arm(self) -> None:
+        try:
+            self.backend.stop()
+        except Exception:
+            log.exception("stopping the arm failed")
+
     def _timed(self, report: RunReport, phase: str, fn: Callable[[], Any]) -> Any:
         self.on_phase(phase)
+        report.phase = phase
+        self._update(report)
         t = time.perf_counter()
         try:
             return fn()
@@ -93,19 +119,44 @@ class Orchestrator:
         return self.backend.execute(sol)
 
     # --- the run ------------------------------------------------------------------------------
-    def run(self, command: str) -> RunReport:
-        report = RunReport(command=command, router=getattr(self.router, "name", type(self.router).__name__))
+    def run(self, command: str, report: RunReport | None = None) -> RunReport:
+        """Run ``command``; fill ``report`` (a new one if None) and return it. A signal raises
+        :class:`RunInterrupted` (with the report recorded and attached) after the arm stopped."""
+        if report is None:
+            report = RunReport(command=command, router=getattr(self.router, "name", type(self.router).__name__))
+        report.status, report.failure = "running", None
+        self._update(report)
         try:
             self._run(command, report)
         except SemkinError as e:
             log.exception("run failed")
+            self._stop_arm()
             if report.failure is None:
                 report.fail("execution", f"{type(e).__name__}: {e}")
+        except RunInterrupted as e:
+            self._stop_arm()
+            where = f"during {report.phase}" if report.phase else "before the first phase"
+            report.interrupt(e.signal, f"interrupted by {e.signal.name} {where}; the arm was stopped")
+            e.report = report
+            self._update(report, check=False)
+            raise
+        except Exception as e:
+            self._stop_arm()
+            report.fail("internal", f"{type(e).__name__}: {e}")
+            self._update(report, check=False)
+            raise
+        if report.status == "running":
+            report.fail("internal", "the run ended without a verdict")
+        self._update(report)
         return report
 
     def _run(self, command: str, report: RunReport) -> None:
         # observe + perceive
-        self._timed(report, "observe", self._move_to_observe)
+        with self.signals.deferred():  # a signal stops the arm at once; the move's report comes back first
+            ex0: ExecutionReport | None = self._timed(report, "observe", self._move_to_observe)
+        if ex0 is not None and not ex0.success:
+            report.fail("execution", f"going to the observe pose: {ex0.message}; the arm is held")
+            return
         scene = self._timed(report, "perceive", self._perceive)
         self.artifacts.first = scene
         report.marks = {str(f["id"]): f for f in scene_facts(scene)}
@@ -157,15 +208,12 @@ class Orchestrator:
         per_step = split_by_step(sol, len(steps))
         before = scene
         for step, parts, rec, inst_step in zip(steps, per_step, report.steps, instance.steps, strict=True):
-            ex: ExecutionReport = self._timed(report, "execute", partial(self.backend.execute, Solution.of(parts)))
-            self.artifacts.executed += [(step.index, f"{step.index}: {step.primitive}", p) for p in parts
-                                        if p.trajectory is not None]
-            rec.executed = ex.success
-            report.events += [e.as_dict() for e in
-                              _pipeline_events(self.library[step.primitive], step, ex, before, declared.get(step.index, {}))]
+            with self.signals.deferred():  # a signal stops the arm at once but lets this step be recorded
+                ex: ExecutionReport = self._timed(report, "execute", partial(self.backend.execute, Solution.of(parts)))
+                self._record_execution(report, step, parts, rec, ex, before, declared.get(step.index, {}))
+                self._update(report)
             if not ex.success:
-                rec.message = ex.message
-                report.fail("execution", f"step {step.index} ({step.primitive}): {ex.message}")
+                report.fail("execution", f"step {step.index} ({step.primitive}): {rec.message}")
                 return
             if not self.options.verify:
                 continue
@@ -182,7 +230,37 @@ class Orchestrator:
             if not verdict.ok:
                 report.fail("verification", f"step {step.index} ({step.primitive}): {verdict.message}")
                 return
+            self._update(report)
         report.status = "succeeded"
+
+    def _record_execution(self, report: RunReport, step: BoundStep, parts: list[SubSolution], rec: StepRecord,
+                          ex: ExecutionReport, before: PerceivedScene, declared: Mapping[str, str]) -> None:
+        """What of the step ran, as the backend reports it: the segments that ran in full, the one a
+        fault cut (with its tracking error), the pipeline events of the segments that ran."""
+        done = len(parts) if ex.success else min(ex.parts_done or 0, len(parts))
+        self.artifacts.executed += [(step.index, f"{step.index}: {step.primitive}", p) for p in parts[:done]
+                                    if p.trajectory is not None]
+        rec.executed = ex.success
+        rec.segments = [s.stage for s in ex.segments]
+        moved = bool(ex.segments) or (ex.fault is not None and ex.fault.duration_s > 0)
+        rec.execution = "full" if ex.success else ("partial" if moved else "none")
+        if ex.segments or ex.fault is not None:
+            rec.max_tracking_error_rad = _finite(ex.max_tracking_error_rad)
+        if ex.fault is not None:
+            f = ex.fault
+            rec.fault = SegmentFault(stage=f.stage, kind=f.kind, reason=ex.fault_kind or "exception",
+                                     duration_s=round(f.duration_s, 4), max_tracking_error_rad=_finite(f.max_tracking_error_rad),
+                                     note=f.note)
+        if not ex.success:
+            ran = ", ".join(repr(s) for s in rec.segments[-3:])
+            rec.message = (f"{ex.message}; the arm is held; {len(rec.segments)} segment(s) ran in full"
+                           + (f" (the last: {ran})" if ran else "") + f", {len(ex.skipped)} did not start")
+        report.events += [e.as_dict() for e in _pipeline_events(self.library[step.primitive], step, ex, before, declared)]
+
+
+def _finite(v: float) -> float | None:
+    """A tracking error for the report: rounded; None when it is not finite (physics blew up)."""
+    return round(float(v), 5) if np.isfinite(v) else None
 
 
 def _pipeline_events(prim: Primitive, step: BoundStep, ex: ExecutionReport, scene: PerceivedScene,

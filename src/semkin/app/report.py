@@ -4,15 +4,23 @@ the simulator knows.
 Schema (all times in ms unless named ``t``, which is simulated seconds since the run began):
 
 - ``command`` (str), ``router`` (str), ``scene`` (str | null: the scene file, simulation only)
-- ``status``: ``succeeded`` | ``refused`` (the router answered clarify/infeasible) | ``failed``
-- ``failure``: null, or ``{"gate": perception | translation | planning | execution | verification,
-  "message": str}``
+- ``status``: ``running`` (the run is under way, or was killed past any handler) | ``succeeded`` |
+  ``refused`` (the router answered clarify/infeasible) | ``failed``
+- ``phase``: the phase under way or last begun (observe, perceive, route, bind, plan, execute,
+  verify, write: the pictures are being written), null before the first
+- ``failure``: null, or ``{"gate": perception | translation | planning | execution | verification |
+  interrupted (SIGINT / SIGTERM; ``signal`` names it) | internal (an unexpected exception),
+  "message": str, "signal": str | null}``
 - ``plan``: the task instance (status, reason, reasoning, steps) or null
 - ``marks``: {id: {shape, color, size_cm, position_m, quaternion, board, index, filled}}
 - ``timings_ms``: {phase: ms} for observe, perceive, route, bind, plan, execute, verify
 - ``events``: time-ordered grasp / release / press / insert / home as the pipeline saw them
   (from its own commands and the robot's joint and gripper state), each ``{"t", "type", ...}``
-- ``steps``: per primitive: {"primitive", "slots", "executed", "verified", "message"}
+- ``steps``: per primitive: {"primitive", "slots", "executed" (every segment ran), "execution"
+  (``none`` | ``partial`` | ``full``), "segments" (the stages that ran in full), "fault" (null, or
+  the segment a fault or a stop cut: {"stage", "kind", "reason": tracking | start_state |
+  exception | stopped, "duration_s", "max_tracking_error_rad", "note"}), "max_tracking_error_rad",
+  "verified", "message"}
 - ``planning``: {"solutions", "cost", "stage_tree"} (the stage tree as text)
 - ``files``: names of the pictures written next to the report
 - ``evaluation``: simulation only, never read by the pipeline: {"before", "after"} world states
@@ -21,25 +29,48 @@ Schema (all times in ms unless named ``t``, which is simulated seconds since the
 
 from __future__ import annotations
 
+import os
+import signal
+from pathlib import Path
 from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-Gate = Literal["perception", "translation", "planning", "execution", "verification"]
-Status = Literal["succeeded", "refused", "failed"]
+Gate = Literal["perception", "translation", "planning", "execution", "verification", "interrupted", "internal"]
+Status = Literal["running", "succeeded", "refused", "failed"]
 
 
 class Failure(BaseModel):
     model_config = ConfigDict(extra="forbid")
     gate: Gate
     message: str
+    #: The signal that ended the run (gate ``interrupted``): "SIGINT" or "SIGTERM".
+    signal: str | None = None
+
+
+class SegmentFault(BaseModel):
+    """The segment a fault or a stop cut short (it ran ``duration_s`` of its length)."""
+
+    model_config = ConfigDict(extra="forbid")
+    stage: str
+    kind: str
+    reason: Literal["tracking", "start_state", "exception", "stopped"]
+    duration_s: float
+    max_tracking_error_rad: float | None
+    note: str = ""
 
 
 class StepRecord(BaseModel):
     model_config = ConfigDict(extra="forbid")
     primitive: str
     slots: dict[str, Any] = Field(default_factory=dict)
+    #: True when every segment of the step ran.
     executed: bool = False
+    execution: Literal["none", "partial", "full"] = "none"
+    #: The stages that ran in full, in order.
+    segments: list[str] = Field(default_factory=list)
+    fault: SegmentFault | None = None
+    max_tracking_error_rad: float | None = None
     verified: bool | None = None
     message: str = ""
 
@@ -50,6 +81,7 @@ class RunReport(BaseModel):
     router: str
     scene: str | None = None
     status: Status = "failed"
+    phase: str | None = None
     failure: Failure | None = None
     plan: dict[str, Any] | None = None
     marks: dict[str, Any] = Field(default_factory=dict)
@@ -65,6 +97,57 @@ class RunReport(BaseModel):
         self.failure = Failure(gate=gate, message=message)
         return self
 
+    def interrupt(self, sig: signal.Signals, message: str) -> RunReport:
+        """The run was ended by ``sig`` (the arm was stopped first)."""
+        self.status = "failed"
+        self.failure = Failure(gate="interrupted", message=message, signal=sig.name)
+        return self
+
     @property
     def exit_code(self) -> int:
-        return {"succeeded": 0, "refused": 2, "failed": 1}[self.status]
+        """0 succeeded, 2 refused, 1 failed; 130 (SIGINT) or 143 (SIGTERM) when a signal ended the run."""
+        if self.failure is not None and self.failure.gate == "interrupted" and self.failure.signal:
+            try:
+                return 128 + int(signal.Signals[self.failure.signal])
+            except KeyError:
+                return 1
+        return {"succeeded": 0, "refused": 2, "failed": 1, "running": 1}[self.status]
+
+
+def write_atomic(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` so that a reader sees the old file or the new one, never a part:
+    a temporary file in the same folder, flushed and fsynced, then renamed over ``path``."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        with open(tmp, "w", encoding="utf-8") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+    try:  # make the rename itself durable
+        fd = os.open(path.parent, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+class ReportFile:
+    """``report.json`` of a run folder, rewritten atomically at every update."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.writes = 0
+
+    def write(self, report: RunReport) -> None:
+        write_atomic(self.path, report.model_dump_json(indent=2))
+        self.writes += 1

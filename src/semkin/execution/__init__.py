@@ -18,6 +18,7 @@ from semkin.execution.base import (
     Camera,
     ExecutionError,
     ExecutionReport,
+    FaultKind,
     NotConnectedError,
     RobotState,
     SegmentReport,
@@ -25,7 +26,7 @@ from semkin.execution.base import (
 from semkin.execution.config import SimBackendConfig
 from semkin.execution.registry import BACKENDS
 
-__all__ = ["BACKENDS", "Backend", "Camera", "ExecutionError", "ExecutionReport", "NotConnectedError", "RobotState",
+__all__ = ["BACKENDS", "Backend", "Camera", "ExecutionError", "ExecutionReport", "FaultKind", "NotConnectedError", "RobotState",
            "SegmentReport", "SimBackend", "SimBackendConfig", "SimCamera"]
 
 

@@ -9,9 +9,15 @@ and the "call connect() first" guard; a subclass writes only the verbs that talk
         def _disconnect(self) -> None: ...
         def _state(self) -> RobotState: ...
         def _execute(self, solution: Solution) -> ExecutionReport: ...
+        def _stop(self) -> None: ...              # stop the arm now (called from a signal handler too)
 
 ``connect`` and ``disconnect`` are idempotent; ``state``, ``execute`` and ``observe`` raise
-:class:`NotConnectedError` until ``connect`` succeeded. The simulator provides both seams
+:class:`NotConnectedError` until ``connect`` succeeded. ``stop()`` latches: ``_stop`` stops the
+arm (the sim holds it where it is, a real arm decelerates), a running ``execute`` returns early
+with ``fault_kind="stopped"`` and what ran, and every later ``execute`` moves nothing until the
+next ``connect``. A backend stops at the first fault (tracking error beyond tolerance, a
+segment that does not start where the arm is, an exception), holds the arm and reports exactly
+which segments ran (:class:`ExecutionReport`). The simulator provides both seams
 (:mod:`semkin.execution.sim`); a real robot and a real camera are separate objects.
 """
 
@@ -20,7 +26,7 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 from types import TracebackType
-from typing import TYPE_CHECKING, Any, ClassVar, Self
+from typing import TYPE_CHECKING, Any, ClassVar, Literal, Self
 
 from semkin.core.errors import SemkinError
 from semkin.core.observation import Observation, RobotState
@@ -51,31 +57,56 @@ class SegmentReport:
     end_time_s: float = 0.0
     gripper_opening_m: float = 0.0
 
+    def as_dict(self) -> dict[str, Any]:
+        return {"stage": self.stage, "kind": self.kind, "duration_s": round(self.duration_s, 4),
+                "max_tracking_error_rad": round(self.max_tracking_error_rad, 5), "note": self.note,
+                "end_time_s": round(self.end_time_s, 4), "gripper_opening_m": round(self.gripper_opening_m, 5)}
+
+
+#: Why a backend stopped before the end of a solution.
+FaultKind = Literal["tracking", "start_state", "exception", "stopped"]
+
 
 @dataclass
 class ExecutionReport:
     """What happened, as the robot reports it: per-segment tracking and gripper state, the final state.
 
-    Nothing here comes from simulator ground truth: a real robot's backend can fill every field.
+    ``segments`` are the segments that ran in full, in order. On a fault the backend stops at once
+    and holds the arm: ``fault_kind`` says why (``tracking``: error beyond tolerance, ``start_state``:
+    a segment did not start where the arm was, ``exception``, ``stopped``: ``stop()`` was called),
+    ``fault`` is the segment it hit, partly run (``duration_s``: how long it ran, with its tracking
+    error; None when the stop came between segments), ``parts_done`` how many of the solution's
+    parts ran in full (planning-only parts count; None: not reported) and ``skipped`` the stages
+    that never started. Nothing here comes from simulator ground truth: a real robot's backend can
+    fill every field.
     """
 
     success: bool
     segments: list[SegmentReport] = field(default_factory=list)
     final: RobotState | None = None
     message: str = ""
+    fault: SegmentReport | None = None
+    fault_kind: FaultKind | None = None
+    parts_done: int | None = None
+    skipped: list[str] = field(default_factory=list)
+
+    @property
+    def stopped(self) -> bool:
+        """True when ``stop()`` ended the execution."""
+        return self.fault_kind == "stopped"
 
     @property
     def max_tracking_error_rad(self) -> float:
-        return max((s.max_tracking_error_rad for s in self.segments), default=0.0)
+        segs = [*self.segments, *([self.fault] if self.fault is not None else [])]
+        return max((s.max_tracking_error_rad for s in segs), default=0.0)
 
     def as_dict(self) -> dict[str, Any]:
         return {
             "success": self.success, "message": self.message,
             "max_tracking_error_rad": round(self.max_tracking_error_rad, 5),
-            "segments": [{"stage": s.stage, "kind": s.kind, "duration_s": round(s.duration_s, 4),
-                          "max_tracking_error_rad": round(s.max_tracking_error_rad, 5), "note": s.note,
-                          "end_time_s": round(s.end_time_s, 4), "gripper_opening_m": round(s.gripper_opening_m, 5)}
-                         for s in self.segments],
+            "segments": [s.as_dict() for s in self.segments],
+            "fault_kind": self.fault_kind, "fault": None if self.fault is None else self.fault.as_dict(),
+            "parts_done": self.parts_done, "skipped": list(self.skipped),
             "final": None if self.final is None else {"q": [round(float(v), 5) for v in self.final.q],
                                                       "gripper_m": round(self.final.gripper_m, 5),
                                                       "time_s": round(self.final.time_s, 4)},
@@ -134,10 +165,33 @@ class _Device(ABC):
 
 
 class Backend(_Device):
-    """The robot: reports its state and executes planned solutions. Subclasses implement
-    ``_connect``, ``_disconnect``, ``_state`` and ``_execute``; the public verbs guard them."""
+    """The robot: reports its state, executes planned solutions and stops. Subclasses implement
+    ``_connect``, ``_disconnect``, ``_state``, ``_execute`` and ``_stop``; the public verbs guard them.
+
+    ``_execute`` polls :attr:`stop_requested` while the arm moves and returns early when it is set."""
 
     kind = "backend"
+    _stop_requested: bool = False
+
+    @property
+    def stop_requested(self) -> bool:
+        """True from ``stop()`` until the next fresh ``connect()``."""
+        return self._stop_requested
+
+    def connect(self) -> None:
+        """Open the device (a fresh connection clears a latched ``stop()``)."""
+        if not self._connected:
+            self._stop_requested = False
+        super().connect()
+
+    def stop(self) -> None:
+        """Stop the arm now, and move nothing more until the next ``connect()``.
+
+        Safe at any time, from a signal handler too: a running ``execute`` returns early (its report
+        says what ran, ``fault_kind="stopped"``); a backend that is not connected has nothing to stop."""
+        self._stop_requested = True
+        if self._connected:
+            self._stop()
 
     def state(self) -> RobotState:
         """Arm joints, gripper opening and backend time, as the robot reports them."""
@@ -145,8 +199,12 @@ class Backend(_Device):
         return self._state()
 
     def execute(self, solution: Solution) -> ExecutionReport:
-        """Run ``solution`` (it must start where the arm is) and report what the robot saw."""
+        """Run ``solution`` (it must start where the arm is) and report what the robot saw; after
+        ``stop()`` nothing moves and the report says so."""
         self._require_connected("execute")
+        if self._stop_requested:
+            return ExecutionReport(False, [], self._state(), "stopped: stop() was called; nothing executed",
+                                   fault_kind="stopped", parts_done=0, skipped=[p.stage for p in solution.parts])
         return self._execute(solution)
 
     @abstractmethod
@@ -154,6 +212,11 @@ class Backend(_Device):
 
     @abstractmethod
     def _execute(self, solution: Solution) -> ExecutionReport: ...
+
+    @abstractmethod
+    def _stop(self) -> None:
+        """Stop the arm now (hold or decelerate); it may run inside a signal handler, so it must
+        only command the controller, never wait on it."""
 
 
 class Camera(_Device):
