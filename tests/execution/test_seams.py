@@ -133,3 +133,16 @@ def test_sim_backend_from_the_registry(world: SimWorld) -> None:
         s = backend.state()
     np.testing.assert_allclose(s.q, world.arm_q())
     assert s.time_s == world.time
+
+
+def test_stop_latches_until_the_next_connect() -> None:
+    b = Recorder()
+    b.stop()  # not connected: nothing to stop, but it latches
+    assert b.calls == [] and b.stop_requested
+    with b:
+        assert not b.stop_requested  # a fresh connection clears it
+        b.stop()
+        assert b.calls == ["connect", "stop"]
+        rep = b.execute(Solution(()))
+        assert "execute" not in b.calls  # nothing reaches the device after stop()
+        assert rep.stopped and not rep.success and rep.parts_done == 0

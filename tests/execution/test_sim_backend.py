@@ -68,3 +68,72 @@ def test_guards(world: SimWorld) -> None:
     world.reset(q=HOME + 0.2)
     with backend, pytest.raises(ExecutionError, match="rad from the solution's start"):
         backend.execute(sol)
+
+
+def _weaken(world: SimWorld, joint: str, factor: float) -> None:
+    """Real physics fault: scale one position actuator's stiffness and damping (its PD gains)."""
+    a = world.model.actuator(joint).id
+    world.model.actuator_gainprm[a, 0] *= factor
+    world.model.actuator_biasprm[a, 1:3] *= factor
+
+
+def test_a_tracking_fault_stops_at_once_and_holds_the_arm() -> None:
+    """A weak shoulder (1/200 of its gains) sags under gravity: the first arm motion faults, nothing
+    after it runs (the gripper never closes, nothing is grasped), and the arm is held at rest."""
+    world = SimWorld(parse_scene({"name": "exec_fault", "objects": OBJECTS}))
+    try:
+        task = pick_and_place_task("cube", SE3.from_xyz_yaw(0.38, 0.22, 0.0, 0.0), home=True)
+        sol = task.plan(State(world.arm_q(), OPEN, _planning_scene()), timeout_s=10.0)[0]
+        _weaken(world, "shoulder_lift_joint", 0.005)
+        with SimBackend(world) as robot:
+            report = robot.execute(sol)
+        assert not report.success and report.fault_kind == "tracking"
+        assert report.fault is not None and report.fault.max_tracking_error_rad > 0.05
+        assert report.fault.duration_s < sol.parts[report.parts_done].duration  # cut inside the segment
+        assert report.max_tracking_error_rad == report.fault.max_tracking_error_rad
+        assert "tracking error" in report.message and report.fault.stage in report.message
+        # exactly what ran: the parts before the fault; the rest never started
+        ran = [p.stage for p in sol.parts[:report.parts_done] if p.trajectory is not None or p.gripper is not None]
+        assert [s.stage for s in report.segments] == ran
+        assert report.skipped == [p.stage for p in sol.parts[report.parts_done + 1:]]
+        assert "close" in report.skipped and "release" in report.skipped
+        world.flush_events()
+        assert not [e for e in world.events if e["type"] == "grasp"]  # ground truth: nothing was picked
+        assert world.gripper_opening() > OPEN - 0.005  # the gripper was never closed
+        assert float(np.abs(world.arm_qd()).max()) < 0.05  # held, at rest
+        assert world.time < sol.duration / 2
+        d = report.as_dict()
+        assert d["fault_kind"] == "tracking" and d["fault"]["stage"] == report.fault.stage and d["skipped"]
+    finally:
+        world.close()
+
+
+def test_stop_holds_the_arm_where_it_is_and_latches(world: SimWorld) -> None:
+    """stop() in the middle of a motion (as a signal handler calls it): the segment is cut, the arm
+    holds near where it was, the rest never runs, and nothing moves until the next connect()."""
+    world.reset()
+    task = pick_and_place_task("cube", SE3.from_xyz_yaw(0.38, 0.22, 0.0, 0.0), home=True)
+    sol = task.plan(State(world.arm_q(), OPEN, _planning_scene()), timeout_s=10.0)[0]
+    backend = SimBackend(world)
+    at_stop: list[np.ndarray] = []
+
+    def stop_once(w: SimWorld) -> None:
+        if not at_stop and w.time > 0.3:
+            at_stop.append(w.arm_q())
+            backend.stop()
+
+    world.add_step_hook(stop_once, 0.01)
+    try:
+        with backend:
+            report = backend.execute(sol)
+            assert not report.success and report.stopped and report.fault is not None
+            assert "stopped" in report.fault.note and report.skipped
+            assert float(np.abs(world.arm_q() - at_stop[0]).max()) < 0.02  # held where it was
+            assert float(np.abs(world.arm_qd()).max()) < 0.05
+            t = world.time
+            again = backend.execute(sol)  # latched: nothing moves
+            assert again.stopped and again.parts_done == 0 and not again.segments and world.time == t
+        with backend:  # a fresh connection clears the stop
+            assert not backend.stop_requested
+    finally:
+        world.step_hooks.clear()
