@@ -48,3 +48,30 @@ def test_report_file_is_replaced_whole(tmp_path: Path) -> None:
     back = RunReport.model_validate_json(f.path.read_text())
     assert back.failure is not None and back.failure.gate == "interrupted" and back.exit_code == 130
     assert sorted(p.name for p in f.path.parent.iterdir()) == ["report.json"]  # no temporary file left
+
+
+class _SignalWhileRouting:
+    """A router that receives SIGINT while it thinks (as a user's Ctrl-C lands during a VLM call)."""
+
+    name = "rules"
+
+    def route(self, command: str, scene: object) -> object:
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(5)  # cut short by the handler
+        raise AssertionError("not interrupted")
+
+
+def test_a_signal_while_routing_ends_the_run_with_its_record(tmp_path: Path) -> None:
+    from semkin.app.session import run_in_sim
+    from semkin.examples import scene_path
+
+    old = signal.getsignal(signal.SIGINT)
+    with pytest.raises(RunInterrupted) as e:
+        run_in_sim(scene_path("open_world"), "press the red button", _SignalWhileRouting(), tmp_path)  # type: ignore[arg-type]
+    assert signal.getsignal(signal.SIGINT) is old and e.value.exit_code == 130
+    report = RunReport.model_validate_json((tmp_path / "report.json").read_text())
+    assert e.value.report is not None and e.value.report.failure == report.failure
+    assert report.failure is not None and report.failure.gate == "interrupted" and report.failure.signal == "SIGINT"
+    assert "during route" in report.failure.message and report.exit_code == 130
+    assert report.steps == [] and report.marks and report.evaluation["after"]  # perceived, nothing planned
+    assert {"observation.png", "som.png", "report.json"} <= {p.name for p in tmp_path.iterdir()}

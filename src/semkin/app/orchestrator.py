@@ -128,9 +128,8 @@ class Orchestrator:
         self._update(report)
         try:
             self._run(command, report)
-        except SemkinError as e:
+        except SemkinError as e:  # the backend reports faults in motion; nothing moves when one of these is raised
             log.exception("run failed")
-            self._stop_arm()
             if report.failure is None:
                 report.fail("execution", f"{type(e).__name__}: {e}")
         except RunInterrupted as e:

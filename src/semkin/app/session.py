@@ -86,8 +86,10 @@ def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path |
                 orch.run(command, report)
         except RunInterrupted as e:
             ended = e
-            if report.failure is None or report.failure.gate != "interrupted":  # cut before the orchestrator ran
-                report.interrupt(e.signal, f"interrupted by {e.signal.name} while starting; nothing moved")
+            if report.failure is None or report.failure.gate != "interrupted":  # cut outside the orchestrator's run
+                report.interrupt(e.signal, f"interrupted by {e.signal.name} " + (
+                    "while starting; nothing moved" if orch is None else
+                    f"during {report.phase or 'the start'}; the arm was stopped"))
         except BaseException as e:
             ended = e
             if report.failure is None or report.status == "running":
