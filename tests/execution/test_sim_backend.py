@@ -137,3 +137,35 @@ def test_stop_holds_the_arm_where_it_is_and_latches(world: SimWorld) -> None:
             assert not backend.stop_requested
     finally:
         world.step_hooks.clear()
+
+
+def test_a_segment_off_the_arm_or_a_raising_command_stops_there(world: SimWorld) -> None:
+    """The other faults: a segment that does not start where the arm is (a stale plan, 0.1 rad off)
+    does not start; a gripper command the hardware refuses (1 m opening) is an exception fault."""
+    from dataclasses import replace
+
+    from semkin.motion.solution import GripperCommand, Solution
+    from semkin.motion.trajectory import JointTrajectory
+
+    world.reset()
+    task = pick_and_place_task("cube", SE3.from_xyz_yaw(0.38, 0.22, 0.0, 0.0), home=True)
+    sol = task.plan(State(world.arm_q(), OPEN, _planning_scene()), timeout_s=10.0)[0]
+    moves = [i for i, p in enumerate(sol.parts) if p.trajectory is not None and p.trajectory.duration > 0]
+    k = moves[1]
+    tr = sol.parts[k].trajectory
+    assert tr is not None
+    stale = replace(sol.parts[k], trajectory=JointTrajectory(tr.times, tr.q + 0.1, tr.qd, tr.qdd))
+    with SimBackend(world) as robot:
+        report = robot.execute(Solution.of([*sol.parts[:k], stale, *sol.parts[k + 1:]]))
+    assert report.fault_kind == "start_state" and report.parts_done == k and report.fault is not None
+    assert report.fault.stage == sol.parts[k].stage and report.fault.duration_s == 0.0
+    assert report.skipped == [p.stage for p in sol.parts[k + 1:]]
+
+    world.reset()
+    g = next(i for i, p in enumerate(sol.parts) if p.gripper is not None)
+    bad = replace(sol.parts[g], gripper=GripperCommand(1.0, 60.0, 0.5))
+    with SimBackend(world) as robot:
+        report = robot.execute(Solution.of([*sol.parts[:g], bad, *sol.parts[g + 1:]]))
+    assert report.fault_kind == "exception" and report.parts_done == g and report.fault is not None
+    assert "ConfigError" in report.fault.note and "out of range" in report.message
+    assert float(np.abs(world.arm_qd()).max()) < 0.05
