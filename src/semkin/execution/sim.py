@@ -62,7 +62,8 @@ class SimBackend(Backend):
         return RobotState(w.arm_q(), w.gripper_opening(), w.time)
 
     def _stop(self) -> None:
-        """Hold the arm where it is (the position target becomes the current joints). Only sets the
+        """Hold the arm where it is (the position target becomes the current joints; the gripper keeps
+        its last command, so a held object stays held). Only sets the
         controller's target, so it is safe inside a signal handler; a running ``execute`` sees
         :attr:`stop_requested` after the current physics step, lets the arm settle and returns."""
         self.world.set_arm_target(self.world.arm_q())
