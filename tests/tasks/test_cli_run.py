@@ -35,5 +35,5 @@ def test_exit_codes_are_distinct_from_the_usage_error() -> None:
 
     r = CliRunner().invoke(app, ["run", "--no-such-option", "go home"])
     assert r.exit_code == 2  # click's usage error
-    assert EXIT_CODES == {"succeeded": 0, "failed": 1, "refused": 3}
+    assert EXIT_CODES == {"succeeded": 0, "failed": 1, "refused": 3, "running": 1}
     assert 2 not in EXIT_CODES.values()
