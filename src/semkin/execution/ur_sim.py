@@ -1,0 +1,579 @@
+"""A loopback UR controller: the real protocols on 127.0.0.1, the robot from the MuJoCo arm.
+
+For tests and for trying the ``ur`` backend without an arm. :class:`LoopbackController` serves
+
+* **RTDE** (protocol version 2, :mod:`semkin.execution.rtde`): version negotiation, URControl
+  version, text messages, output recipes at a requested rate (actual_q, actual_qd, target_q,
+  actual_TCP_pose, timestamp, robot_mode, safety_mode, runtime_state, speed_scaling,
+  output_int/double_register_N, input_*_register_N), input recipes (input_int/double_register_N;
+  a register another connection holds answers ``IN_USE``), start and pause;
+* the **script port** (secondary interface, 30002 on a robot): it accepts the backend's
+  register-servo program (:func:`semkin.execution.ur.servo_script`) and runs what that program
+  does each cycle (servoj to the register targets, stopj with the register deceleration, sync,
+  the counter echo); any other program is refused with a text message, as it cannot interpret
+  URScript in general;
+* the **Hand-E** URCap socket (:class:`HandEServer`): SET/GET ACT, GTO, POS, SPE, FOR, OBJ, STA.
+
+The controller steps the SimWorld every ``period_s`` of controller time (2 ms, the e-series
+500 Hz), ``time_factor`` times faster than the wall clock (1.0: real time). ``protective_stop()``
+injects a protective stop: the arm holds where it is, the program stops, safety mode becomes
+PROTECTIVE_STOP until ``unlock_protective_stop()``.
+"""
+
+from __future__ import annotations
+
+import logging
+import re
+import socket
+import struct
+import threading
+import time
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from semkin.core.se3 import log_so3
+from semkin.execution import rtde
+from semkin.execution.hande import (
+    HANDE_PORT,
+    OBJ_AT_POSITION,
+    OBJ_CONTACT_CLOSING,
+    OBJ_CONTACT_OPENING,
+    OBJ_MOVING,
+    STA_ACTIVE,
+    HandECalibration,
+)
+from semkin.execution.ur import MODE_SERVO, MODE_STOP, PROGRAM_NAME, REG
+from semkin.sim.world import SimWorld
+
+log = logging.getLogger(__name__)
+
+CONTROLLER_VERSION = (5, 15, 0, 0)  # a PolyScope 5 e-series controller
+N_REGISTERS = 48
+_REG_RE = re.compile(r"^(input|output)_(int|double)_register_(\d+)$")
+
+
+def _listen(port: int) -> socket.socket:
+    s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    s.bind(("127.0.0.1", port))
+    s.listen(4)
+    s.settimeout(0.2)
+    return s
+
+
+@dataclass
+class _RtdeConn:
+    sock: socket.socket
+    out_names: list[str] = field(default_factory=list)
+    out_types: list[str] = field(default_factory=list)
+    out_period_s: float = 0.002
+    next_send_s: float = 0.0
+    in_names: list[str] = field(default_factory=list)
+    in_types: list[str] = field(default_factory=list)
+    running: bool = False
+    alive: bool = True
+    wlock: threading.Lock = field(default_factory=threading.Lock)
+
+
+@dataclass
+class _Program:
+    dt_s: float
+    lookahead_s: float
+    gain: float
+
+
+class LoopbackController:
+    """RTDE + script port + Hand-E on 127.0.0.1 (port 0 = any free port; read ``.ports`` after
+    ``start()``). Use as a context manager or call ``start()`` / ``close()``."""
+
+    def __init__(self, world: SimWorld, rtde_port: int = 0, script_port: int = 0, gripper_port: int = 0,
+                 time_factor: float = 1.0, period_s: float = 0.002) -> None:
+        self.world = world
+        self.time_factor = time_factor
+        self.period_s = period_s
+        self.lock = threading.RLock()
+        self.in_int = [0] * N_REGISTERS
+        self.in_double = [0.0] * N_REGISTERS
+        self.out_int = [0] * N_REGISTERS
+        self.out_double = [0.0] * N_REGISTERS
+        self.robot_mode = rtde.ROBOT_MODE_RUNNING
+        self.safety_mode = rtde.SAFETY_NORMAL
+        self.program: _Program | None = None
+        self.time_s = 0.0
+        self.messages: list[str] = []  # text messages received and sent (the controller's log)
+        self._target = world.arm_q()
+        self._target_prev = self._target.copy()
+        self._stop_v: np.ndarray | None = None
+        self._conns: list[_RtdeConn] = []
+        self._in_owner: dict[str, _RtdeConn] = {}
+        self._closing = False
+        self._threads: list[threading.Thread] = []
+        self._socks = {"rtde": _listen(rtde_port), "script": _listen(script_port)}
+        self.hande = HandEServer(world=world, lock=self.lock, port=gripper_port, clock=lambda: self.time_s)
+        self._stop_at_s: float | None = None
+
+    @property
+    def ports(self) -> dict[str, int]:
+        return {"rtde": self._socks["rtde"].getsockname()[1], "script": self._socks["script"].getsockname()[1],
+                "gripper": self.hande.port}
+
+    # --- life ---------------------------------------------------------------------------------
+    def start(self) -> LoopbackController:
+        self.hande.start()
+        for name, fn in (("ctrl", self._control_loop), ("rtde-accept", self._accept_rtde),
+                         ("script-accept", self._accept_script)):
+            t = threading.Thread(target=fn, name=f"loopback-{name}", daemon=True)
+            t.start()
+            self._threads.append(t)
+        return self
+
+    def close(self) -> None:
+        self._closing = True
+        for t in self._threads:
+            t.join(timeout=2.0)
+        for c in list(self._conns):
+            self._drop(c)
+        for s in self._socks.values():
+            s.close()
+        self.hande.close()
+
+    def __enter__(self) -> LoopbackController:
+        return self.start()
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # --- faults -------------------------------------------------------------------------------
+    def protective_stop(self) -> None:
+        """The arm holds where it is, the program stops, safety mode PROTECTIVE_STOP."""
+        with self.lock:
+            self.safety_mode = rtde.SAFETY_PROTECTIVE_STOP
+            self.program = None
+            self._target = self.world.arm_q()
+            self._target_prev = self._target.copy()
+            self.world.set_arm_target(self._target)
+            self.messages.append("PROTECTIVE_STOP")
+
+    def protective_stop_at(self, time_s: float) -> None:
+        """Inject a protective stop when the controller clock reaches ``time_s``."""
+        self._stop_at_s = time_s
+
+    def unlock_protective_stop(self) -> None:
+        with self.lock:
+            self.safety_mode = rtde.SAFETY_NORMAL
+
+    # --- the control loop -----------------------------------------------------------------------
+    def _control_loop(self) -> None:
+        wall0 = time.monotonic()
+        sim0 = self.time_s
+        steps = max(1, round(self.period_s / self.world.model.opt.timestep))
+        while not self._closing:
+            with self.lock:
+                if self._stop_at_s is not None and self.time_s >= self._stop_at_s:
+                    self._stop_at_s = None
+                    self.protective_stop()
+                self._program_cycle()
+                self.world.step(steps)
+                self.time_s += self.period_s
+                self.hande.tick(self.time_s)
+                due = [c for c in self._conns if c.running and c.alive and c.next_send_s <= self.time_s + 1e-9]
+                packets = [(c, self._data_package(c)) for c in due]
+                for c in due:
+                    c.next_send_s += c.out_period_s
+            for c, data in packets:
+                self._send(c, data)
+            ahead = (self.time_s - sim0) / self.time_factor - (time.monotonic() - wall0)
+            if ahead > 0:
+                time.sleep(ahead)
+
+    def _program_cycle(self) -> None:
+        """One controller cycle of the register-servo program (what its URScript loop does)."""
+        w = self.world
+        if self.program is None:
+            w.set_arm_target(self._target)
+            return
+        mode = self.in_int[REG]
+        if mode == MODE_SERVO:
+            q = np.array(self.in_double[REG:REG + 6])
+            if np.abs(q - self._target).max() > 1e-12:
+                self._target_prev, self._target = self._target, q
+            # servoj: position target; the lookahead's smoothing acts like a velocity feed-forward
+            qd = (self._target - self._target_prev) / self.program.dt_s
+            w.set_arm_target(self._target, qd)
+            self._stop_v = None
+        elif mode == MODE_STOP:
+            a = max(1e-3, self.in_double[REG + 6])
+            if self._stop_v is None:
+                self._stop_v = w.arm_qd()
+            v = self._stop_v
+            speed = float(np.abs(v).max())
+            if speed > 0:
+                v = v * max(0.0, speed - a * self.period_s) / speed
+            self._stop_v = v
+            self._target = w.arm_q() + v * self.period_s
+            self._target_prev = self._target.copy()
+            w.set_arm_target(self._target, v)
+        else:  # sync(): hold
+            self._target_prev = self._target.copy()
+            w.set_arm_target(self._target)
+            self._stop_v = None
+        self.out_int[REG] = self.in_int[REG + 1]
+
+    # --- RTDE ---------------------------------------------------------------------------------
+    def _field(self, name: str) -> tuple[str, Any]:
+        """(type, value) of an output field, or ('NOT_FOUND', None)."""
+        w = self.world
+        m = _REG_RE.match(name)
+        if m:
+            io, kind, idx = m.group(1), m.group(2), int(m.group(3))
+            if idx >= N_REGISTERS:
+                return "NOT_FOUND", None
+            bank = {("input", "int"): self.in_int, ("input", "double"): self.in_double,
+                    ("output", "int"): self.out_int, ("output", "double"): self.out_double}[(io, kind)]
+            return ("INT32" if kind == "int" else "DOUBLE"), bank[idx]
+        if name == "timestamp":
+            return "DOUBLE", self.time_s
+        if name == "actual_q":
+            return "VECTOR6D", w.arm_q().tolist()
+        if name == "actual_qd":
+            return "VECTOR6D", w.arm_qd().tolist()
+        if name == "target_q":
+            return "VECTOR6D", self._target.tolist()
+        if name == "actual_TCP_pose":
+            p = w.tcp_pose()
+            return "VECTOR6D", [*p.t.tolist(), *log_so3(p.R).tolist()]
+        if name == "robot_mode":
+            return "INT32", self.robot_mode
+        if name == "safety_mode":
+            return "INT32", self.safety_mode
+        if name == "runtime_state":
+            return "UINT32", 2 if self.program is not None else 1
+        if name == "speed_scaling":
+            return "DOUBLE", 1.0
+        return "NOT_FOUND", None
+
+    def _data_package(self, c: _RtdeConn) -> bytes:
+        values = [self._field(n)[1] for n in c.out_names]
+        return rtde.pack(rtde.DATA_PACKAGE, bytes([1]) + rtde.pack_fields(c.out_types, values))
+
+    def _send(self, c: _RtdeConn, data: bytes) -> None:
+        try:
+            with c.wlock:
+                c.sock.sendall(data)
+        except OSError:
+            self._drop(c)
+
+    def _drop(self, c: _RtdeConn) -> None:
+        c.alive = False
+        with self.lock:
+            if c in self._conns:
+                self._conns.remove(c)
+            for k in [k for k, v in self._in_owner.items() if v is c]:
+                del self._in_owner[k]
+        try:
+            c.sock.close()
+        except OSError:
+            pass
+
+    def _accept(self, name: str, handler: Any) -> None:
+        s = self._socks[name]
+        while not self._closing:
+            try:
+                conn, _ = s.accept()
+            except (TimeoutError, OSError):
+                continue
+            t = threading.Thread(target=handler, args=(conn,), name=f"loopback-{name}-conn", daemon=True)
+            t.start()
+
+    def _accept_rtde(self) -> None:
+        self._accept("rtde", self._serve_rtde)
+
+    def _accept_script(self) -> None:
+        self._accept("script", self._serve_script)
+
+    def _serve_rtde(self, sock: socket.socket) -> None:
+        sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+        sock.settimeout(0.5)
+        c = _RtdeConn(sock)
+        with self.lock:
+            self._conns.append(c)
+        try:
+            while c.alive and not self._closing:
+                try:
+                    ptype, data = rtde.read_package(sock)
+                except TimeoutError:
+                    continue
+                reply = self._handle(c, ptype, data)
+                if reply is not None:
+                    self._send(c, rtde.pack(ptype, reply))
+        except (rtde.RtdeError, OSError):
+            pass
+        finally:
+            self._drop(c)
+
+    def _handle(self, c: _RtdeConn, ptype: int, data: bytes) -> bytes | None:
+        if ptype == rtde.REQUEST_PROTOCOL_VERSION:
+            (v,) = struct.unpack(">H", data[:2])
+            return bytes([1 if v == rtde.PROTOCOL_VERSION else 0])
+        if ptype == rtde.GET_URCONTROL_VERSION:
+            return struct.pack(">IIII", *CONTROLLER_VERSION)
+        if ptype == rtde.TEXT_MESSAGE:
+            n = data[0]
+            self.messages.append(data[1:1 + n].decode(errors="replace"))
+            return None
+        if ptype == rtde.SETUP_OUTPUTS:
+            (freq,) = struct.unpack(">d", data[:8])
+            names = data[8:].decode().split(",")
+            types = [self._field(n)[0] for n in names]
+            ok = "NOT_FOUND" not in types and 0 < freq <= 500 and not c.running
+            if ok:
+                with self.lock:
+                    c.out_names, c.out_types = names, types
+                    c.out_period_s = 1.0 / freq
+            return bytes([1 if ok else 0]) + ",".join(types).encode()
+        if ptype == rtde.SETUP_INPUTS:
+            names = data.decode().split(",")
+            types: list[str] = []
+            with self.lock:
+                for n in names:
+                    m = _REG_RE.match(n)
+                    if not m or m.group(1) != "input" or int(m.group(3)) >= N_REGISTERS:
+                        types.append("NOT_FOUND")
+                    elif self._in_owner.get(n, c) is not c:
+                        types.append("IN_USE")
+                    else:
+                        types.append("INT32" if m.group(2) == "int" else "DOUBLE")
+                ok = all(t in ("INT32", "DOUBLE") for t in types) and not c.running
+                if ok:
+                    c.in_names, c.in_types = names, types
+                    for n in names:
+                        self._in_owner[n] = c
+            return bytes([2 if ok else 0]) + ",".join(types).encode()
+        if ptype == rtde.START:
+            ok = bool(c.out_names)
+            with self.lock:
+                c.running = ok
+                c.next_send_s = self.time_s
+            return bytes([1 if ok else 0])
+        if ptype == rtde.PAUSE:
+            c.running = False
+            return bytes([1])
+        if ptype == rtde.DATA_PACKAGE:
+            if data and data[0] == 2 and c.in_names:
+                values = rtde.unpack_fields(c.in_types, data[1:])
+                with self.lock:
+                    for n, v in zip(c.in_names, values, strict=True):
+                        m = _REG_RE.match(n)
+                        assert m is not None
+                        bank = self.in_int if m.group(2) == "int" else self.in_double
+                        bank[int(m.group(3))] = v
+            return None
+        return None
+
+    # --- the script port ------------------------------------------------------------------------
+    def _serve_script(self, sock: socket.socket) -> None:
+        sock.settimeout(0.3)
+        buf = b""
+        try:
+            while True:
+                try:
+                    chunk = sock.recv(65536)
+                except TimeoutError:
+                    break
+                if not chunk:
+                    break
+                buf += chunk
+        finally:
+            sock.close()
+        self.run_script(buf.decode(errors="replace"))
+
+    def run_script(self, text: str) -> None:
+        """Run a program sent to the script port: only the register-servo program is understood."""
+        m = re.search(r"servoj\(\[[^\]]*\], 0, 0, ([0-9.]+), ([0-9.]+), ([0-9.]+)\)", text)
+        if f"def {PROGRAM_NAME}():" not in text or m is None:
+            self.messages.append("loopback controller: program refused (only the semkin register-servo program runs)")
+            log.warning("loopback controller: refused a program it cannot interpret")
+            return
+        with self.lock:
+            if self.safety_mode != rtde.SAFETY_NORMAL:
+                self.messages.append("loopback controller: program refused in a protective stop")
+                return
+            self.out_int[REG] = -1
+            self._target = self.world.arm_q()
+            self._target_prev = self._target.copy()
+            self.in_int[REG] = 0
+            self.program = _Program(float(m.group(1)), float(m.group(2)), float(m.group(3)))
+            self.messages.append("semkin: register servo started")
+
+
+class HandEServer:
+    """The Robotiq URCap's gripper socket on 127.0.0.1. With a ``world`` the MuJoCo fingers move
+    (the controller's lock and clock are shared); without one the fingers follow the requested
+    position at the SPE speed (150 mm/s at 255) and stop on an object ``object_width_m`` wide."""
+
+    def __init__(self, world: SimWorld | None = None, lock: threading.RLock | None = None, port: int = HANDE_PORT,
+                 clock: Any = None, calibration: HandECalibration | None = None,
+                 object_width_m: float | None = None) -> None:
+        self.world = world
+        self.lock = lock or threading.RLock()
+        self.cal = calibration or HandECalibration()
+        self.object_width_m = object_width_m
+        self.clock = clock or time.monotonic
+        self.regs = {"ACT": 0, "GTO": 0, "POS": 0, "SPE": 255, "FOR": 128, "STA": 0}
+        self._act_at: float | None = None
+        self._moved_at = 0.0
+        self._width = world.gripper_opening() if world is not None else self.cal.open_m
+        self._t_last = self.clock()
+        self._hist: deque[tuple[float, float]] = deque(maxlen=64)
+        self.log: list[str] = []  # every line received
+        self._sock = _listen(port)
+        self.port: int = self._sock.getsockname()[1]
+        self._closing = False
+        self._thread: threading.Thread | None = None
+
+    def start(self) -> HandEServer:
+        self._thread = threading.Thread(target=self._accept, name="loopback-hande", daemon=True)
+        self._thread.start()
+        return self
+
+    def close(self) -> None:
+        self._closing = True
+        if self._thread is not None:
+            self._thread.join(timeout=2.0)
+        self._sock.close()
+
+    def __enter__(self) -> HandEServer:
+        return self.start()
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # --- the fingers ----------------------------------------------------------------------------
+    def tick(self, t: float) -> None:
+        """Record the opening (the controller calls this every cycle when MuJoCo drives the fingers)."""
+        if self.world is not None:
+            self._hist.append((t, self.world.gripper_opening()))
+
+    def _advance(self) -> None:
+        """Without a world: move the fingers toward the request at the SPE speed."""
+        now = self.clock()
+        dt, self._t_last = now - self._t_last, now
+        if self.world is not None or not self.regs["GTO"] or self.regs["STA"] != STA_ACTIVE:
+            return
+        goal = self.cal.pos_to_width(self.regs["POS"])
+        if self.object_width_m is not None and goal < self.object_width_m <= self._width:
+            goal = self.object_width_m
+        step = self.cal.reg_to_speed(self.regs["SPE"]) * dt
+        self._width += float(np.clip(goal - self._width, -step, step))
+
+    def opening_m(self) -> float:
+        with self.lock:
+            self._advance()
+            return self.world.gripper_opening() if self.world is not None else self._width
+
+    def obj(self) -> int:
+        with self.lock:
+            self._advance()
+            if not self.regs["GTO"]:
+                return OBJ_AT_POSITION
+            goal = self.cal.pos_to_width(self.regs["POS"])
+            closing = goal < self.opening_m()
+            if self.world is None:
+                if abs(self._width - goal) < 1e-4:
+                    return OBJ_AT_POSITION
+                if self.object_width_m is not None and abs(self._width - self.object_width_m) < 1e-4:
+                    return OBJ_CONTACT_CLOSING
+                return OBJ_MOVING
+            w = self.world.gripper_opening()
+            if abs(w - goal) < 0.0015:
+                return OBJ_AT_POSITION
+            now = self.clock()
+            recent = [o for t, o in self._hist if t >= now - 0.06]
+            # the MuJoCo fingers' command ramps at the gripper's speed from where it last was: a
+            # stall counts only after a full stroke's time
+            stroke_s = self.cal.open_m / self.world.robot.gripper.speed_mps + 0.02
+            if now - self._moved_at < stroke_s or len(recent) < 2 or max(recent) - min(recent) > 0.0003:
+                return OBJ_MOVING
+            return OBJ_CONTACT_CLOSING if closing or w > goal else OBJ_CONTACT_OPENING
+
+    def _apply(self) -> None:
+        with self.lock:
+            r = self.regs
+            if r["ACT"] and r["STA"] == 0:
+                r["STA"] = 1
+                self._act_at = self.clock()
+            if not r["ACT"]:
+                r["STA"] = 0
+                r["GTO"] = 0
+            if r["GTO"] and r["STA"] == STA_ACTIVE:
+                self._moved_at = self.clock()
+                if self.world is not None:
+                    force = min(self.world.robot.gripper.max_force_n, self.cal.reg_to_force(r["FOR"]))
+                    self.world.set_gripper(self.cal.pos_to_width(r["POS"]), force)
+
+    def _status(self) -> int:
+        with self.lock:
+            if self.regs["STA"] == 1 and self._act_at is not None and self.clock() - self._act_at > 0.05:
+                self.regs["STA"] = STA_ACTIVE
+            return self.regs["STA"]
+
+    # --- the socket -----------------------------------------------------------------------------
+    def answer(self, line: str) -> str:
+        self.log.append(line)
+        parts = line.strip().split()
+        if len(parts) >= 3 and parts[0] == "SET" and len(parts) % 2 == 1:
+            pairs = list(zip(parts[1::2], parts[2::2], strict=True))
+            if not all(k in ("ACT", "GTO", "POS", "SPE", "FOR") and v.isdigit() and 0 <= int(v) <= 255
+                       for k, v in pairs):
+                return "?"
+            with self.lock:
+                self._advance()
+                for k, v in pairs:
+                    self.regs[k] = int(v)
+                self._apply()
+            return "ack"
+        if len(parts) == 2 and parts[0] == "GET":
+            var = parts[1]
+            if var == "POS":
+                return f"POS {self.cal.width_to_pos(min(self.cal.open_m, max(self.cal.closed_m, self.opening_m())))}"
+            if var == "OBJ":
+                return f"OBJ {self.obj()}"
+            if var == "STA":
+                return f"STA {self._status()}"
+            if var in self.regs:
+                return f"{var} {self.regs[var]}"
+        return "?"
+
+    def _accept(self) -> None:
+        while not self._closing:
+            try:
+                conn, _ = self._sock.accept()
+            except (TimeoutError, OSError):
+                continue
+            threading.Thread(target=self._serve, args=(conn,), name="loopback-hande-conn", daemon=True).start()
+
+    def _serve(self, sock: socket.socket) -> None:
+        sock.settimeout(0.5)
+        buf = b""
+        try:
+            while not self._closing:
+                try:
+                    chunk = sock.recv(256)
+                except TimeoutError:
+                    continue
+                if not chunk:
+                    return
+                buf += chunk
+                while b"\n" in buf:
+                    line, _, buf = buf.partition(b"\n")
+                    sock.sendall(self.answer(line.decode(errors="replace")).encode() + b"\n")
+        except OSError:
+            pass
+        finally:
+            sock.close()
+
+
+__all__ = ["HandEServer", "LoopbackController"]
