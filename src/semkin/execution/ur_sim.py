@@ -231,8 +231,10 @@ class LoopbackController:
             io, kind, idx = m.group(1), m.group(2), int(m.group(3))
             if idx >= N_REGISTERS:
                 return "NOT_FOUND", None
-            bank = {("input", "int"): self.in_int, ("input", "double"): self.in_double,
-                    ("output", "int"): self.out_int, ("output", "double"): self.out_double}[(io, kind)]
+            banks: dict[tuple[str, str], list[Any]] = {("input", "int"): self.in_int, ("input", "double"): self.in_double,
+                                ("output", "int"): self.out_int,
+                                ("output", "double"): self.out_double}
+            bank = banks[(io, kind)]
             return ("INT32" if kind == "int" else "DOUBLE"), bank[idx]
         if name == "timestamp":
             return "DOUBLE", self.time_s
@@ -321,21 +323,21 @@ class LoopbackController:
         if ptype == rtde.GET_URCONTROL_VERSION:
             return struct.pack(">IIII", *CONTROLLER_VERSION)
         if ptype == rtde.TEXT_MESSAGE:
-            n = data[0]
-            self.messages.append(data[1:1 + n].decode(errors="replace"))
+            length = data[0]
+            self.messages.append(data[1:1 + length].decode(errors="replace"))
             return None
         if ptype == rtde.SETUP_OUTPUTS:
             (freq,) = struct.unpack(">d", data[:8])
-            names = data[8:].decode().split(",")
-            types = [self._field(n)[0] for n in names]
-            ok = "NOT_FOUND" not in types and 0 < freq <= 500 and not c.running
+            names = [n for n in data[8:].decode().split(",") if n]  # ur_rtde ends the list with a comma
+            out_types = [self._field(n)[0] for n in names]
+            ok = "NOT_FOUND" not in out_types and 0 < freq <= 500 and not c.running
             if ok:
                 with self.lock:
-                    c.out_names, c.out_types = names, types
+                    c.out_names, c.out_types = names, out_types
                     c.out_period_s = 1.0 / freq
-            return bytes([1 if ok else 0]) + ",".join(types).encode()
+            return bytes([1 if ok else 0]) + ",".join(out_types).encode()
         if ptype == rtde.SETUP_INPUTS:
-            names = data.decode().split(",")
+            names = [n for n in data.decode().split(",") if n]
             types: list[str] = []
             with self.lock:
                 for n in names:
