@@ -186,8 +186,9 @@ class LoopbackController:
             for c, data in packets:
                 self._send(c, data)
             ahead = (self.time_s - sim0) / self.time_factor - (time.monotonic() - wall0)
-            if ahead > 0:
-                time.sleep(ahead)
+            # always yield: the RTDE connection threads (and an in-process client) need the GIL
+            # every cycle, as a real client gets its packages every cycle
+            time.sleep(max(0.0, ahead))
 
     def _program_cycle(self) -> None:
         """One controller cycle of the register-servo program (what its URScript loop does)."""
