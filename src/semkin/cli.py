@@ -220,23 +220,49 @@ def run_cmd(
     video: Annotated[bool, typer.Option("--video", help="Also write video.gif of the overview camera.")] = False,
     record: Annotated[Path | None, typer.Option("--record", help="Also write a ROS 2 record (MCAP) to this .mcap file.")] = None,
     view: Annotated[bool, typer.Option("--view", help="Then serve the 3D browser view of the run (Ctrl-C ends it).")] = False,
-    host: Annotated[str, typer.Option("--host", help="--view: address to bind.")] = "127.0.0.1",
+    host: Annotated[str, typer.Option("--host", help="--backend ur: the controller's address, or 'loopback' (the "
+                                      "scene's simulated arm behind a local RTDE + Hand-E controller); "
+                                      "--view: address to bind (127.0.0.1 with --backend ur).")] = "127.0.0.1",
     port: Annotated[int, typer.Option("--port", help="--view: port.")] = 8080,
+    dry_run: Annotated[bool, typer.Option("--dry-run", help="--backend ur: check everything and write the commands "
+                                          "to OUT/backend.json; nothing moves.")] = False,
+    confirm: Annotated[bool, typer.Option("--confirm", help="--backend ur: ask before each step moves.")] = False,
+    speed_scale: Annotated[float, typer.Option("--speed-scale", help="--backend ur: fraction of the planned speed "
+                                               "(0 < s <= 1).")] = 0.25,
     sensor: SensorOpt = None,
     sensor_seed: SensorSeedOpt = None,
     json_out: JsonOpt = False,
 ) -> None:
-    """Observe, perceive, route, plan the whole task, execute and verify it in the simulator.
+    """Observe, perceive, route, plan the whole task, execute and verify it in the simulator
+    (or on a UR5e + Hand-E: --backend ur --host ADDR).
 
     Writes observation.png, som.png, scene_facts.md, marks.json, plan.yaml, stage_tree.txt,
-    trajectory.png, trajectory.json, video.gif (--video) and report.json to OUT, and FILE.mcap
-    (--record). Exit code: 0 succeeded, 2 refused, 1 failed."""
+    trajectory.png, trajectory.json, video.gif (--video), backend.json (--backend ur) and
+    report.json to OUT, and FILE.mcap (--record). Exit code: 0 succeeded, 2 refused, 1 failed."""
     from semkin.app.session import run_in_sim
 
     BACKENDS.entry(backend)  # a typo lists the backends
-    if backend != "sim":  # every registered backend needs its run session; only the simulator has one yet
-        raise SemkinError(f"--backend {backend!r}: semkin run has a session for the 'sim' backend only")
+    if backend not in ("sim", "ur"):  # every registered backend needs its run session
+        raise SemkinError(f"--backend {backend!r}: semkin run has sessions for 'sim' and 'ur' only")
+    if backend == "sim" and (dry_run or confirm or speed_scale != 0.25):
+        raise SemkinError("--dry-run, --confirm and --speed-scale are options of --backend ur")
     scene_file = resolve_scene(scene)
+    if backend == "ur":
+        if video or record is not None or sensor is not None or sensor_seed is not None:
+            raise SemkinError("--video, --record, --sensor and --sensor-seed are options of --backend sim")
+        r = _make_router(router, base_url, model, deadline_s=deadline_s)
+        cfg = BACKENDS.config("ur", host="127.0.0.1" if host == "loopback" else host, speed_scale=speed_scale,
+                              dry_run=dry_run)
+        with console.status("starting") as status:
+            report = _run_on_ur(scene_file, command, r, out, cfg, loopback=host == "loopback", confirm=confirm,
+                                on_phase=lambda p: status.update(f"{p} ..."), pause=status)
+        if json_out:
+            sys.stdout.write(redact(report.model_dump_json()) + "\n")
+        else:
+            _print_run(report, out)
+        if view:
+            _serve_view(out, "127.0.0.1", port)
+        raise typer.Exit(report.exit_code)
     if deadline_s is not None and not (0 < deadline_s < float("inf")):
         raise SemkinError(f"--deadline-s must be a positive number of seconds, got {deadline_s}")
     if record is not None and record.suffix != ".mcap":
@@ -254,6 +280,86 @@ def run_cmd(
     if view:
         _serve_view(out, host, port)
     raise typer.Exit(report.exit_code)
+
+
+def _run_on_ur(scene_file: Path, command: str, router: Any, out: Path, cfg: Any, loopback: bool, confirm: bool,
+               on_phase: Any, pause: Any) -> Any:
+    """One run with the ``ur`` backend. The camera: semkin has no real-camera seam yet, so the scene
+    file's simulated wrist camera stands in, posed at the arm's reported joints (in a dry run: where
+    the arm would be). ``loopback``: the scene's SimWorld runs behind a local RTDE + script + Hand-E
+    controller (real time) and, unless a dry run, the camera sees that same world. A real
+    controller runs only with --dry-run or --confirm."""
+    import numpy as np
+
+    from semkin.app.orchestrator import Orchestrator, RunOptions
+    from semkin.app.session import write_run_files
+    from semkin.execution.base import Camera
+    from semkin.execution.sim import SimCamera
+    from semkin.sim.scene_file import load_scene
+    from semkin.sim.world import SimWorld
+
+    if not loopback and not (cfg.dry_run or confirm):
+        raise SemkinError(f"--host {cfg.host!r}: a real arm runs only with --dry-run or --confirm (the camera is "
+                          "the scene file's stand-in until a real camera seam exists); see README, 'A real UR5e'")
+    spec = load_scene(scene_file)
+    world = SimWorld(spec)  # the camera's world (in a dry run, posed where the arm would be)
+    ctrl = None
+    if loopback:
+        from semkin.execution.ur_sim import LoopbackController
+
+        ctrl = LoopbackController(world if not cfg.dry_run else SimWorld(spec)).start()
+        cfg = cfg.model_copy(update={"rtde_port": ctrl.ports["rtde"], "script_port": ctrl.ports["script"],
+                                     "gripper_port": ctrl.ports["gripper"]})
+
+    def ask(summary: str) -> bool:
+        pause.stop()
+        try:
+            return bool(typer.confirm(f"next step: {summary}. Move?", default=False, err=True))
+        finally:
+            pause.start()
+
+    robot = BACKENDS.create("ur", cfg, confirm=ask if confirm else None)
+
+    class _StandIn(Camera):
+        """The scene's wrist camera at the arm's reported joints (nothing in the scene moves)."""
+
+        name = "scene-stand-in"
+
+        def _connect(self) -> None: ...
+
+        def _disconnect(self) -> None: ...
+
+        def _observe(self) -> Any:
+            q = robot.state().q
+            if float(np.abs(world.arm_q() - q).max()) > 1e-6:
+                world.reset(q=q)
+            return world.observation()
+
+    camera: Camera = SimCamera(world) if loopback and not cfg.dry_run else _StandIn()
+    orch = Orchestrator(robot, camera, router, options=RunOptions(verify=not cfg.dry_run), on_phase=on_phase)
+    try:
+        with robot, camera:
+            report = orch.run(command)
+    finally:
+        if ctrl is not None:
+            ctrl.close()
+            if ctrl.world is not world:
+                ctrl.world.close()
+        world.close()
+    report.scene = str(scene_file)
+    out.mkdir(parents=True, exist_ok=True)
+    try:
+        write_run_files(out, report, orch, [])
+    except Exception as e:  # the report must land even if a picture fails
+        report.files.append(f"(pictures failed: {e})")
+    ur = robot  # the UrBackend: what it sent (or would have sent) and what the controller reported
+    (out / "backend.json").write_text(json.dumps({
+        "backend": "ur", "host": "loopback" if loopback else cfg.host, "dry_run": cfg.dry_run,
+        "speed_scale": cfg.speed_scale, "commands": getattr(ur, "commands", []),
+        "executions": [r.as_dict() for r in getattr(ur, "reports", [])]}, indent=2))
+    report.files.append("backend.json")
+    (out / "report.json").write_text(report.model_dump_json(indent=2))
+    return report
 
 
 @app.command("view")

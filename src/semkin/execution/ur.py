@@ -187,6 +187,8 @@ class UrBackend(Backend):
         self._seen = 0
         self._virtual_q: NDArray[np.float64] | None = None  # dry run: where the arm would be
         self._virtual_gripper_m: float | None = None
+        #: The report of every execute() call, in order.
+        self.reports: list[ExecutionReport] = []
 
     # --- connection ---------------------------------------------------------------------------
     def _connect(self) -> None:
@@ -260,12 +262,12 @@ class UrBackend(Backend):
         return self._next()
 
     def _state(self) -> RobotState:
+        """In a dry run: where the arm and gripper would be after the commands not sent."""
         s = self._next()
         if self.config.dry_run:
             g = self._virtual_gripper_m if self._virtual_gripper_m is not None else self.robot.gripper.max_opening_m
-        else:
-            g = self.gripper.width_m()
-        return RobotState(s.q, g, s.time_s)
+            return RobotState(s.q if self._virtual_q is None else self._virtual_q.copy(), g, s.time_s)
+        return RobotState(s.q, self.gripper.width_m(), s.time_s)
 
     # --- commands -----------------------------------------------------------------------------
     def _send(self, mode: int, q: NDArray[np.float64], decel: float = 0.0) -> None:
@@ -328,6 +330,11 @@ class UrBackend(Backend):
 
     # --- execution ----------------------------------------------------------------------------
     def _execute(self, solution: Solution) -> ExecutionReport:
+        report = self._run(solution)
+        self.reports.append(report)
+        return report
+
+    def _run(self, solution: Solution) -> ExecutionReport:
         self.check(solution)
         if self.confirm is not None and not self.confirm(self.summary(solution)):
             return ExecutionReport(False, [], self._state(), "declined by the operator; nothing was sent")
