@@ -22,7 +22,8 @@ SRC = Path(semkin.__file__).parent
 # examples: the shipped scene files (package data) and their lookup; it imports only core.
 LAYER = {"core": 0, "robot": 1, "examples": 1, "perception": 2, "motion": 2, "sim": 2, "library": 3, "execution": 3,
          "semantics": 4, "tasks": 5, "app": 6, "bench": 7, "cli": 8}
-SIM_ALLOWED = ("semkin.execution.sim", "semkin.app.session", "semkin.bench", "semkin.cli")
+# execution.ur_sim: the loopback UR controller, a simulated robot behind the real protocols (a sim adapter)
+SIM_ALLOWED = ("semkin.execution.sim", "semkin.execution.ur_sim", "semkin.app.session", "semkin.bench", "semkin.cli")
 PIPELINE = ("perception", "motion", "library", "semantics", "tasks")
 
 

@@ -90,7 +90,7 @@ def test_the_shipped_registries() -> None:
 
     assert SEGMENTERS.names() == ("rgbd", "fastsam") and SEGMENTERS.entry("fastsam").config_cls is FastSAMConfig
     assert ROUTERS.names() == ("rules", "openai") and ROUTERS.entry("openai").config_cls is VLMConfig
-    assert BACKENDS.names() == ("sim",) and BACKENDS.entry("sim").config_cls is SimBackendConfig
-    with pytest.raises(ConfigError, match=r"unknown backend 'ur5'; backends: 'sim'"):
+    assert BACKENDS.names() == ("sim", "ur") and BACKENDS.entry("sim").config_cls is SimBackendConfig
+    with pytest.raises(ConfigError, match=r"unknown backend 'ur5' \(did you mean 'ur'\?\); backends: 'sim', 'ur'"):
         BACKENDS.entry("ur5")
     assert BACKENDS.config("sim", settle_s=0.5).settle_s == 0.5  # type: ignore[attr-defined]

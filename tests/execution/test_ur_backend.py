@@ -21,7 +21,10 @@ HOME = DEFAULT_ROBOT.named_pose("home")
 OPEN = DEFAULT_ROBOT.gripper.max_opening_m
 CUBE = {"id": "cube", "kind": "box", "color": "red", "size": [0.04, 0.04, 0.04], "pose": [0.5, 0.05, 0.0, 0.4]}
 TARGET = (0.38, 0.22)
-FAST = 3.0  # the loopback controller runs 3x faster than the wall clock
+FAST = 2.0  # the loopback controller runs 2x faster than the wall clock
+#: The loopback controller shares this process (and the GIL, on loaded cores) with the client; in
+#: lockstep it waits for each answer while streaming, so a target is late by at most a cycle.
+LOOPBACK_TRACKING_RAD = 0.05
 
 
 def _world() -> SimWorld:
@@ -50,14 +53,14 @@ def test_pick_and_place_ends_where_the_sim_backend_puts_it(solution: Solution) -
     with SimBackend(ref) as sim:
         assert sim.execute(solution).success
     world = _world()
-    with LoopbackController(world, time_factor=FAST) as ctrl:
-        robot = BACKENDS.create("ur", _config(ctrl))
+    with LoopbackController(world, time_factor=FAST, lockstep=True) as ctrl:
+        robot = BACKENDS.create("ur", _config(ctrl, tracking_tolerance_rad=LOOPBACK_TRACKING_RAD))
         assert isinstance(robot, UrBackend)
         with robot:
             report = robot.execute(solution)
             state = robot.ur_state()
     assert report.success, report.message
-    assert report.max_tracking_error_rad < 0.05
+    assert report.max_tracking_error_rad < LOOPBACK_TRACKING_RAD
     assert np.abs(world.arm_q() - ref.arm_q()).max() < 0.01
     assert np.abs(state.q - HOME).max() < 0.01 and state.safety_mode == 1
     pose, ref_pose = world.object_pose("cube"), ref.object_pose("cube")
@@ -75,8 +78,8 @@ def test_pick_and_place_ends_where_the_sim_backend_puts_it(solution: Solution) -
 
 def test_protective_stop_mid_trajectory_stops_the_run(solution: Solution) -> None:
     world = _world()
-    with LoopbackController(world, time_factor=FAST) as ctrl:
-        with UrBackend(_config(ctrl)) as robot:
+    with LoopbackController(world, time_factor=FAST, lockstep=True) as ctrl:
+        with UrBackend(_config(ctrl, tracking_tolerance_rad=LOOPBACK_TRACKING_RAD)) as robot:
             ctrl.protective_stop_at(ctrl.time_s + 0.5)
             report = robot.execute(solution)
             with pytest.raises(ExecutionError, match="PROTECTIVE_STOP"):
@@ -94,7 +97,7 @@ def test_protective_stop_mid_trajectory_stops_the_run(solution: Solution) -> Non
 
 def test_checks_before_anything_moves(solution: Solution) -> None:
     world = _world()
-    with LoopbackController(world, time_factor=FAST) as ctrl:
+    with LoopbackController(world, time_factor=FAST, lockstep=True) as ctrl:
         with UrBackend(_config(ctrl, speed_scale=1.0)) as robot:
             fast = Solution.of([p if p.trajectory is None else
                                 type(p)(p.stage, p.kind, p.start, p.end,
@@ -111,7 +114,7 @@ def test_checks_before_anything_moves(solution: Solution) -> None:
 
 def test_dry_run_moves_nothing_and_writes_the_commands(solution: Solution) -> None:
     world = _world()
-    with LoopbackController(world, time_factor=FAST) as ctrl:
+    with LoopbackController(world, time_factor=FAST, lockstep=True) as ctrl:
         q0 = world.arm_q()
         with UrBackend(_config(ctrl, dry_run=True, speed_scale=0.25)) as robot:
             report = robot.execute(solution)

@@ -128,9 +128,16 @@ def test_a_lost_connection_ends_the_run_with_its_report(world: SimWorld) -> None
     world.reset()
     sol = _to_observe()
     ctrl = LoopbackController(world, time_factor=1.0).start()
-    robot = UrBackend(_config(ctrl, timeout_s=0.5))
+    robot = UrBackend(_config(ctrl, timeout_s=0.5, tracking_tolerance_rad=0.5))
     robot.connect()
-    threading.Timer(0.3, ctrl.close).start()
+
+    def cut_when_streaming() -> None:  # the controller goes away 0.2 s into the first motion
+        while ctrl.in_int[24] != 1:
+            time.sleep(0.005)
+        time.sleep(0.2)
+        ctrl.close()
+
+    threading.Thread(target=cut_when_streaming, daemon=True).start()
     report = robot.execute(sol)
     robot.disconnect()
-    assert not report.success and "connection" in report.message
+    assert not report.success and "connection lost" in report.message

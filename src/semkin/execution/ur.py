@@ -83,6 +83,7 @@ def servo_script(frequency_hz: float = 125.0, lookahead_s: float = 0.1, gain: fl
       servoj([{q}], 0, 0, {dt:.6f}, {lookahead_s:.3f}, {gain:.1f})
     elif mode == {MODE_STOP}:
       stopj(read_input_float_register({REG + 6}))
+      sync()
     else:
       sync()
     end

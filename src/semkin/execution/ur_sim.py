@@ -90,9 +90,14 @@ class LoopbackController:
     ``start()``). Use as a context manager or call ``start()`` / ``close()``."""
 
     def __init__(self, world: SimWorld, rtde_port: int = 0, script_port: int = 0, gripper_port: int = 0,
-                 time_factor: float = 1.0, period_s: float = 0.002) -> None:
+                 time_factor: float = 1.0, period_s: float = 0.002, lockstep: bool = False) -> None:
         self.world = world
         self.time_factor = time_factor
+        #: While the program servos, wait (up to 0.1 s of wall time) for the client's answer to each
+        #: data package before the clock goes on: for tests on loaded machines, where the client
+        #: shares this process; the protocol is the same, only the timing waits for the client.
+        self.lockstep = lockstep
+        self._answered = threading.Event()
         self.period_s = period_s
         self.lock = threading.RLock()
         self.in_int = [0] * N_REGISTERS
@@ -185,6 +190,10 @@ class LoopbackController:
                     c.next_send_s += c.out_period_s
             for c, data in packets:
                 self._send(c, data)
+            if self.lockstep and packets and self.program is not None and self.in_int[REG] == MODE_SERVO \
+                    and any(c.in_names for c, _ in packets):
+                self._answered.wait(timeout=0.1)
+            self._answered.clear()
             ahead = (self.time_s - sim0) / self.time_factor - (time.monotonic() - wall0)
             # always yield: the RTDE connection threads (and an in-process client) need the GIL
             # every cycle, as a real client gets its packages every cycle
@@ -373,6 +382,7 @@ class LoopbackController:
                         assert m is not None
                         bank = self.in_int if m.group(2) == "int" else self.in_double
                         bank[int(m.group(3))] = v
+                self._answered.set()
             return None
         return None
 
