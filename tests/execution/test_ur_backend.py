@@ -4,6 +4,8 @@ stop mid-trajectory, the checks before anything moves, a dry run."""
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import pytest
 
@@ -59,6 +61,9 @@ def test_pick_and_place_ends_where_the_sim_backend_puts_it(solution: Solution) -
         with robot:
             report = robot.execute(solution)
             state = robot.ur_state()
+        deadline = time.monotonic() + 2.0
+        while ctrl.program is not None and time.monotonic() < deadline:  # disconnect ends the program
+            time.sleep(0.01)
     assert report.success, report.message
     assert report.max_tracking_error_rad < LOOPBACK_TRACKING_RAD
     assert np.abs(world.arm_q() - ref.arm_q()).max() < 0.01
@@ -71,7 +76,7 @@ def test_pick_and_place_ends_where_the_sim_backend_puts_it(solution: Solution) -
     assert segs["release"].gripper_opening_m > 0.045
     hande = ctrl.hande.log
     assert "SET ACT 1" in hande and any(line.startswith("SET POS ") for line in hande) and "SET GTO 1" in hande
-    assert "semkin: register servo started" in ctrl.messages
+    assert "semkin: register servo started" in ctrl.messages and "semkin_servo ended" in ctrl.messages
     world.close()
     ref.close()
 

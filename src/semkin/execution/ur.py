@@ -10,7 +10,7 @@ range 24..47 that fieldbus adapters leave free):
 =========================  ============================================================
 register                   meaning
 =========================  ============================================================
-input_int_register_24      mode: 0 hold (sync), 1 servoJ to the target, 2 stopJ
+input_int_register_24      mode: 0 hold (sync), 1 servoJ to the target, 2 stopJ, 3 end the program
 input_int_register_25      command counter (echoed on output_int_register_24)
 input_double_register_24+  the six joint targets, rad
 input_double_register_30   stopJ deceleration, rad/s^2
@@ -60,7 +60,7 @@ from semkin.robot.description import DEFAULT_ROBOT, RobotDescription
 log = logging.getLogger(__name__)
 
 REG = 24  # first register of the upper range
-MODE_HOLD, MODE_SERVO, MODE_STOP = 0, 1, 2
+MODE_HOLD, MODE_SERVO, MODE_STOP, MODE_EXIT = 0, 1, 2, 3
 PROGRAM_NAME = "semkin_servo"
 RUNTIME_PLAYING = 2
 
@@ -84,6 +84,8 @@ def servo_script(frequency_hz: float = 125.0, lookahead_s: float = 0.1, gain: fl
     elif mode == {MODE_STOP}:
       stopj(read_input_float_register({REG + 6}))
       sync()
+    elif mode == {MODE_EXIT}:
+      break
     else:
       sync()
     end
@@ -238,7 +240,8 @@ class UrBackend(Backend):
     def _disconnect(self) -> None:
         try:
             if self.receiver is not None and not self.config.dry_run and self.receiver.error is None:
-                self._send(MODE_HOLD, self.ur_state().q)
+                self._send(MODE_EXIT, self.ur_state().q)  # the arm is at rest: the program ends
+                self.commands.append(f"end {PROGRAM_NAME}")
         finally:
             self._close()
 

@@ -45,7 +45,7 @@ from semkin.execution.hande import (
     STA_ACTIVE,
     HandECalibration,
 )
-from semkin.execution.ur import MODE_SERVO, MODE_STOP, PROGRAM_NAME, REG
+from semkin.execution.ur import MODE_EXIT, MODE_SERVO, MODE_STOP, PROGRAM_NAME, REG
 from semkin.sim.world import SimWorld
 
 log = logging.getLogger(__name__)
@@ -206,6 +206,12 @@ class LoopbackController:
             w.set_arm_target(self._target)
             return
         mode = self.in_int[REG]
+        if mode == MODE_EXIT:  # break: the program ends, the arm holds where it is
+            self._target = w.arm_q()
+            w.set_arm_target(self._target)
+            self.program = None
+            self.messages.append(f"{PROGRAM_NAME} ended")
+            return
         if mode == MODE_SERVO:
             q = np.array(self.in_double[REG:REG + 6])
             if np.abs(q - self._target).max() > 1e-12:
