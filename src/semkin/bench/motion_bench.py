@@ -159,7 +159,7 @@ def _spot(rng: np.random.Generator, taken: list[tuple[float, float, float]], r: 
 
 def random_pick_place(rng: np.random.Generator, n_distractors: int = 2) -> dict[str, Any]:
     """A scene with one object to move (a box or cylinder that fits the gripper: at most 42 mm wide
-    for its 44 mm usable opening), distractor boxes and a free target spot."""
+    for its 46 mm usable opening), distractor boxes and a free target spot."""
     objs: list[dict[str, Any]] = []
     taken: list[tuple[float, float, float]] = []
     kind = "box" if rng.random() < 0.6 else "cylinder"

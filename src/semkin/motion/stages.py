@@ -180,15 +180,17 @@ class GenerateGraspPose(PoseGenerator):
 
     The tcp sits on the object's axis at ``grasp_depth_m`` below its top (default: half its height,
     at most 3 cm, fingertips at least ``fingertip_clearance_m`` above its bottom, so that a low lying
-rod is held below its axis). Boxes are grasped across a face whose
-    width fits the gripper (four rotations); cylinders and spheres at every ``angle_delta_rad``.
+    rod is held below its axis). Boxes are grasped across a face whose width fits the gripper's usable
+    opening (four rotations); cylinders and spheres at every ``angle_delta_rad``. The usable opening is
+    the gripper's ``usable_opening_m`` (its stroke less ``side_clearance_m`` a side), or the full
+    opening less ``width_margin_m`` when that is given.
     """
 
     type_name = "GenerateGraspPose"
     what = "grasp poses"
 
     def __init__(self, name: str | None = None, object: str = "", angle_delta_rad: float = math.pi / 4,
-                 grasp_depth_m: float | None = None, width_margin_m: float = 0.006,
+                 grasp_depth_m: float | None = None, width_margin_m: float | None = None,
                  fingertip_clearance_m: float = 0.004,
                  properties: Mapping[str, Any] | None = None) -> None:
         super().__init__(name, properties)
@@ -218,7 +220,7 @@ rod is held below its axis). Boxes are grasped across a face whose
         R_obj = obj.world_T_object.R
         obj_yaw = math.atan2(R_obj[1, 0], R_obj[0, 0])
         centre = obj.world_T_object.apply([0.0, 0.0, tcp_z])
-        fits = grip.max_opening_m - self.width_margin_m
+        fits = grip.usable_opening_m if self.width_margin_m is None else grip.max_opening_m - self.width_margin_m
         yaws: list[tuple[float, float]] = []
         if obj.shape == "box":
             # yaw = obj_yaw closes along the object's y extent; + pi/2 along its x extent.

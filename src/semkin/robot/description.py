@@ -80,6 +80,13 @@ class GripperSpec:
     palm_length_m: float = 0.100
     #: tool0 -> tcp along z: palm + finger length - 10 mm.
     tcp_offset_m: float = 0.135
+    #: Clearance kept on each side of a grasped object when the fingers approach or let go (m).
+    side_clearance_m: float = 0.002
+
+    @property
+    def usable_opening_m(self) -> float:
+        """The widest object the gripper takes: the full opening less the clearance on both sides (m)."""
+        return self.max_opening_m - 2 * self.side_clearance_m
 
 
 @dataclass(frozen=True)

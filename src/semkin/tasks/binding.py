@@ -255,11 +255,12 @@ def _moved(b: Binder, e: Mapping[str, Any]) -> CollisionObject:
 
 
 def _pregrasp_width(b: Binder, e: Mapping[str, Any]) -> float:
-    """Open only as wide as the object needs (its widest graspable side + 16 mm): full opening
-    would hit neighbours standing close by."""
+    """Open only as wide as the object needs (its widest graspable side + 16 mm, at most the full
+    opening: a 46 mm object is approached with 2 mm a side): full opening would hit neighbours
+    standing close by."""
     m = b.mark(b._slot_name(e["pregrasp_width"]))
     g = b.template_robot.gripper
-    sides = [s for s in (m.extents_m[0], m.extents_m[1]) if s <= g.max_opening_m - 0.006] or [min(m.extents_m[:2])]
+    sides = [s for s in (m.extents_m[0], m.extents_m[1]) if s <= g.usable_opening_m] or [min(m.extents_m[:2])]
     return float(min(g.max_opening_m, max(sides) + 0.016))
 
 
@@ -269,7 +270,7 @@ def _release_width(b: Binder, e: Mapping[str, Any]) -> float:
     neighbouring holes or the walls of a container."""
     m = b.mark(b._slot_name(e["release_width"]))
     g = b.template_robot.gripper
-    sides = [s for s in m.extents_m[:2] if s <= g.max_opening_m - 0.006] or [min(m.extents_m[:2])]
+    sides = [s for s in m.extents_m[:2] if s <= g.usable_opening_m] or [min(m.extents_m[:2])]
     return float(min(g.max_opening_m, max(sides) + float(e.get("margin_m", 0.014))))
 
 
