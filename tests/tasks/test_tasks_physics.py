@@ -54,3 +54,52 @@ def test_a_46_mm_cylinder_goes_into_a_tray_and_a_49_mm_box_is_refused_at_plannin
     assert r.status == "failed" and r.failure is not None and r.failure.gate == "planning"
     assert "usable opening 0.046 m" in r.failure.message
     assert r.evaluation["events"] == []
+
+
+def _in_bowl(obj: dict, centre: tuple[float, float], inner_radius_m: float) -> bool:
+    x, y, z = obj["position"]
+    return bool(np.hypot(x - centre[0], y - centre[1]) < inner_radius_m and z < 0.012 and _upright(obj["quaternion"]))
+
+
+def test_a_second_and_a_third_object_go_into_a_bowl_that_holds_one(tmp_path: Path) -> None:
+    # The green cube starts above the rim and drops into the bowl before the first observation.
+    scene = _scene(tmp_path,
+                   "{id: bowl, kind: bowl, color: white, size: [0.16, 0.16, 0.05], pose: [0.52, -0.12, 0.0, 0.0]}",
+                   "{id: inside, kind: box, color: green, size: [0.04, 0.04, 0.03], pose: [0.52, -0.12, 0.053, 0.0]}",
+                   "{id: red, kind: box, color: red, size: [0.035, 0.035, 0.035], pose: [0.40, 0.10, 0.0, 0.2]}",
+                   "{id: can, kind: cylinder, color: yellow, size: [0.035, 0.035, 0.05], pose: [0.56, 0.14, 0.0, 0.0]}")
+    r = run_in_sim(scene, "put the red box in the white bowl, then put the yellow cylinder in the white bowl",
+                   RulesRouter())
+    assert r.status == "succeeded", r.failure
+    after = r.evaluation["after"]["objects"]
+    for name in ("inside", "red", "can"):
+        assert _in_bowl(after[name], (0.52, -0.12), 0.074), (name, after[name])
+    xy = {n: np.array(after[n]["position"][:2]) for n in ("inside", "red", "can")}
+    assert min(np.linalg.norm(xy[a] - xy[b]) for a, b in (("inside", "red"), ("inside", "can"), ("red", "can"))) > 0.035
+    assert all(s.verified for s in r.steps)
+
+
+def test_a_full_bowl_gives_no_room_and_nothing_moves(tmp_path: Path) -> None:
+    scene = _scene(tmp_path,
+                   "{id: bowl, kind: bowl, color: white, size: [0.12, 0.12, 0.05], pose: [0.52, -0.12, 0.0, 0.0]}",
+                   "{id: in1, kind: box, color: green, size: [0.04, 0.04, 0.03], pose: [0.545, -0.12, 0.053, 0.0]}",
+                   "{id: in2, kind: box, color: purple, size: [0.04, 0.04, 0.03], pose: [0.495, -0.12, 0.053, 0.0]}",
+                   "{id: red, kind: box, color: red, size: [0.035, 0.035, 0.035], pose: [0.40, 0.10, 0.0, 0.2]}")
+    r = run_in_sim(scene, "put the red box in the white bowl", RulesRouter())
+    assert r.status == "failed" and r.failure is not None
+    bowl = next(k for k, m in r.marks.items() if m["shape"] == "bowl")
+    assert f"no room in mark {bowl} (white bowl) for the red box" in r.failure.message, r.failure.message
+    assert r.evaluation["events"] == []
+
+
+def test_what_earlier_steps_put_in_a_bowl_counts_for_the_later_ones(tmp_path: Path) -> None:
+    # A 12 cm bowl holds one 3.5 cm cube at its centre and no second one beside it.
+    scene = _scene(tmp_path,
+                   "{id: bowl, kind: bowl, color: white, size: [0.12, 0.12, 0.05], pose: [0.52, -0.12, 0.0, 0.0]}",
+                   "{id: red, kind: box, color: red, size: [0.035, 0.035, 0.035], pose: [0.40, 0.10, 0.0, 0.2]}",
+                   "{id: blue, kind: box, color: blue, size: [0.035, 0.035, 0.035], pose: [0.50, 0.15, 0.0, 0.0]}")
+    r = run_in_sim(scene, "put the red box in the white bowl, then put the blue box in the white bowl", RulesRouter())
+    assert r.status == "failed" and r.failure is not None
+    assert "step 2" in r.failure.message and "no room in mark" in r.failure.message, r.failure.message
+    assert "for the blue box" in r.failure.message
+    assert r.evaluation["events"] == [], "nothing moves unless the whole task binds and plans"

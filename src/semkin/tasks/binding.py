@@ -6,8 +6,9 @@ the simulator. Expressions a template may use (each a one-key mapping):
 
 - ``$slot``: a mark slot -> the planning-scene object ``mark_<id>``; enum and number slots -> value
 - ``{above: $slot, fingertips_m: h}``: tcp pointing down, fingertips ``h`` above the mark's top
-- ``{place_on: $slot}``: the carried object's bottom-centre pose at the target (on a surface at
-  its perceived height; 1 cm above a container's rim at its centre; 2 mm above a hole's board top)
+- ``{place_on: $slot, object: $slot}``: the carried object's bottom-centre pose at the target, at
+  the free spot nearest its centre (``free_spot``: on a surface at its perceived height; 1 cm above
+  a container's rim; 2 mm above a hole's board top); a ``NoRoom`` binding error when nothing fits
 - ``{board_of: $slot}``: the board a hole belongs to, as a planning-scene object
 - ``{push_start: $slot, direction: $dir, gap_m: g}``: tcp behind the object, fingertips 6 mm up
 - ``{direction_vector: $dir}``: the world vector of an image direction
@@ -23,7 +24,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -108,6 +109,9 @@ class Binder:
     tree: FrameTree
     where: str
     template_robot: RobotDescription = DEFAULT_ROBOT
+    #: Where earlier steps of the same task put objects (mark id -> Placed), shared by the task's
+    #: binders and filled as they bind, so that a later step sees a target as it will be then.
+    planned: dict[int, Placed] = field(default_factory=dict)
 
     def mark(self, slot: str) -> Mark:
         v = self.slots.get(slot)
@@ -166,47 +170,118 @@ def _place_on(b: Binder, e: Mapping[str, Any]) -> SE3:
         top = board.world_T_mark.t[2]
         return SE3(rot_z(yaw_of(board.world_T_mark)), np.array([T.t[0], T.t[1], top + 0.002]))
     carried = b.mark(b._slot_name(e["object"])) if "object" in e else None
-    xy = free_spot(b.scene, m, carried)
+    try:
+        xy = free_spot(b.scene, m, carried, planned=b.planned)
+    except NoRoom as err:
+        raise BindingError(f"{b.where}: {err}") from None
+    if carried is not None:
+        b.planned[carried.id] = Placed(xy.copy(), float(max(carried.extents_m[:2])), m.id)
     if m.shape in CONTAINERS:
         return SE3(rot_z(yaw), np.array([xy[0], xy[1], T.t[2] + 0.010]))
     return SE3(rot_z(yaw), np.array([xy[0], xy[1], T.t[2] + 0.001]))
 
 
-def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m: float = 0.01) -> np.ndarray:
-    """Where on ``target`` to put ``carried``: the point nearest the target's centre whose distance to
-    every other object resting on the target leaves room for the carried object (+ 1.5 cm); the
-    centre when nothing else is there (or no point has room)."""
+class NoRoom(BindingError):
+    """No spot on or in a target leaves room for the carried object."""
+
+
+@dataclass(frozen=True)
+class Placed:
+    """Where an earlier step of the same task puts an object: its centre (world xy, m), the side of
+    the square (aligned with the target) its footprint takes in any of its place rotations, and the
+    mark it goes on or into."""
+
+    xy: np.ndarray
+    side_m: float
+    on: int
+
+
+#: ``Placed.on`` of an object an earlier step leaves on the table (pushed).
+TABLE_ON = -1
+
+#: Room (m) between a placed object's footprint and its neighbours'. Inside a container objects may
+#: nearly touch: the carried object is let go above the rim and drops in, so a perceived neighbour
+#: needs only a margin for perception's error, and one that an earlier step of the task puts there
+#: (which the planning scene holds where it was let go, above the rim) the planning scene's 5 mm
+#: padding. On a surface the fingers come down beside the object: a finger (12 mm) and its clearance
+#: on every side.
+CONTAINER_GAP_M = 0.003
+PLANNED_GAP_M = 0.006
+SURFACE_GAP_M = 0.015
+#: Wall thickness assumed for containers (perception sees the rim, not the wall), m.
+CONTAINER_WALL_M = 0.007
+#: Spacing of the candidate spots searched on a target, m.
+SPOT_STEP_M = 0.0025
+
+
+def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m: float = SPOT_STEP_M,
+              planned: Mapping[int, Placed] | None = None) -> np.ndarray:
+    """Where on or in ``target`` to put ``carried`` (world xy): the candidate nearest the target's
+    centre where the carried object's footprint, in one of the two orientations its place rotations
+    give it (its axes along the target's), keeps ``CONTAINER_GAP_M`` (inside a bowl or tray) or
+    ``SURFACE_GAP_M`` (on a plate, board, box or cylinder) from every other object on the target.
+
+    The others are the marks perceived on the target (less those an earlier step of the task moves
+    away) and the objects earlier steps put there (``planned``). Inside a container the footprint must
+    clear the walls (``CONTAINER_WALL_M``; a bowl is round); on a surface its centre stays on the
+    surface with at most a fifth of it overhanging. The centre when nothing else is there; ``NoRoom``
+    naming the target when nothing fits."""
+    planned = planned or {}
     T = target.world_T_mark
     centre = np.asarray(T.t[:2], dtype=float)
-    half = 0.5 * (max(carried.extents_m[:2]) if carried is not None else 0.03)
+    yaw = yaw_of(T)
     R2 = T.R[:2, :2]
     hx, hy = target.extents_m[0] / 2, target.extents_m[1] / 2
+    carried_id = getattr(carried, "id", None)
+    size = np.asarray(carried.extents_m[:2], float) if carried is not None else np.array([0.06, 0.06])
+    round_ = carried is not None and carried.shape in ("cylinder", "peg", "sphere")
+    contained = target.shape in CONTAINERS
 
-    def inside(p: np.ndarray, pad: float) -> bool:
+    def on_target(p: np.ndarray, pad: float) -> bool:
         loc = R2.T @ (p - centre)
         return bool(abs(loc[0]) <= hx - pad and abs(loc[1]) <= hy - pad)
 
-    others = [m for m in scene.marks if m.id not in (target.id, getattr(carried, "id", None))
-              and m.shape not in ("hole", "board") and inside(np.asarray(m.position[:2]), -0.005)]
+    others: list[tuple[np.ndarray, float]] = []  # footprint, room to keep from it
+    gap = CONTAINER_GAP_M if contained else SURFACE_GAP_M
+    for m in scene.marks:
+        if m.id in (target.id, carried_id) or m.shape in ("hole", "board") or m.id in planned:
+            continue
+        if on_target(np.asarray(m.position[:2]), -0.005):
+            others.append((_footprint(m, 0.0), gap))
+    for mid, pl in planned.items():
+        if pl.on == target.id and mid != carried_id:
+            others.append((rectangle(pl.xy[0], pl.xy[1], yaw, pl.side_m, pl.side_m), max(gap, PLANNED_GAP_M)))
     if not others:
         return centre
-    rects = [(np.asarray(m.position[:2]), m.world_T_mark.R[:2, :2], np.asarray(m.extents_m[:2]) / 2) for m in others]
+    shapes = [(size[0], size[1])] if round_ or abs(size[0] - size[1]) < 1e-3 else [(size[0], size[1]), (size[1], size[0])]
 
-    def room(p: np.ndarray) -> float:
-        """Distance from ``p`` to the nearest other object's footprint rectangle."""
-        return min(float(np.linalg.norm(np.maximum(np.abs(Rm.T @ (p - c)) - h, 0.0))) for c, Rm, h in rects)
-
-    need = half * math.sqrt(2) + 0.015
-    best: tuple[float, np.ndarray] | None = None
-    for u in np.arange(-hx, hx + 1e-9, step_m):
-        for v in np.arange(-hy, hy + 1e-9, step_m):
-            p = centre + R2 @ np.array([u, v])
-            if not inside(p, half * 0.8) or room(p) < need:
+    def fits(p: np.ndarray) -> bool:
+        loc = R2.T @ (p - centre)
+        for sx, sy in shapes:
+            if contained:
+                if target.shape == "bowl":
+                    reach = float(np.hypot(*loc)) + sx / 2 if round_ else math.hypot(abs(loc[0]) + sx / 2,
+                                                                                     abs(loc[1]) + sy / 2)
+                    if reach > min(hx, hy) - CONTAINER_WALL_M:
+                        continue
+                elif abs(loc[0]) + sx / 2 > hx - CONTAINER_WALL_M or abs(loc[1]) + sy / 2 > hy - CONTAINER_WALL_M:
+                    continue
+            elif not on_target(p, 0.4 * min(sx, sy)):
                 continue
-            d = float(np.hypot(u, v))
-            if best is None or d < best[0]:
-                best = (d, p)
-    return centre if best is None else best[1]
+            if all(penetration(rectangle(p[0], p[1], yaw, sx + 2 * g, sy + 2 * g), o) <= 0 for o, g in others):
+                return True
+        return False
+
+    uu, vv = np.meshgrid(np.arange(-hx, hx + 1e-9, step_m), np.arange(-hy, hy + 1e-9, step_m), indexing="ij")
+    order = np.argsort(np.hypot(uu, vv), axis=None, kind="stable")
+    for k in order:
+        p = centre + R2 @ np.array([uu.flat[k], vv.flat[k]])
+        if fits(p):
+            return p
+    what = f"the {carried.color} {carried.shape} (mark {carried.id})" if carried is not None else "an object"
+    prep = "in" if contained else "on"
+    raise NoRoom(f"no room {prep} mark {target.id} ({target.color} {target.shape}) for {what}: the "
+                 f"{len(others)} object(s) already there or put there by earlier steps leave no spot for it")
 
 
 def _board(b: Binder, hole: Mark) -> Mark:
@@ -251,6 +326,7 @@ def _moved(b: Binder, e: Mapping[str, Any]) -> CollisionObject:
     dist = float(b.resolve(e["distance_m"]))
     o = collision_object(m)
     assert o is not None
+    b.planned[m.id] = Placed(np.asarray(m.position[:2], float) + d[:2] * dist, float(max(m.extents_m[:2])), TABLE_ON)
     return CollisionObject(o.id, o.shape, o.size, SE3.from_translation(d * dist) @ o.world_T_object)
 
 

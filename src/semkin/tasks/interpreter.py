@@ -27,7 +27,7 @@ from semkin.library.stages import build_stage, declared_events
 from semkin.motion import CurrentState, ModifyPlanningScene, MoveTo, Solution, Stage, Task
 from semkin.motion.solution import SubSolution
 from semkin.perception.types import PerceivedScene
-from semkin.tasks.binding import Binder, frame_tree
+from semkin.tasks.binding import Binder, Placed, frame_tree
 
 
 @dataclass(frozen=True)
@@ -49,13 +49,14 @@ def interpret(steps: Sequence[BoundStep], scene: PerceivedScene, library: Mappin
     filled with each step's declared events (``{step index: {stage name: event}}``) for the stages
     the bound templates kept."""
     tree = frame_tree(scene)
+    planned: dict[int, Placed] = {}  # what earlier steps put where, for the free spots of later ones
     stages: list[Stage] = [CurrentState("current state")]
     for step in steps:
         if step.primitive not in library:
             raise ConfigError(f"step {step.index}: unknown primitive {step.primitive!r}; primitives: {choices(library)}")
         t = library[step.primitive]
         where = f"step {step.index} ({t.primitive}, {t.source})"
-        binder = Binder(scene, t, step.slots, tree, where)
+        binder = Binder(scene, t, step.slots, tree, where, planned=planned)
         if events is not None:
             events[step.index] = declared_events(t.template, binder)
         stages += [c for c in (build_stage(s, binder, where) for s in t.stages) if c is not None]

@@ -18,10 +18,12 @@ from semkin.library.verification import (
     interior_points,
     xy,
 )
-from semkin.perception.types import CONTAINERS
+from semkin.perception.types import CONTAINERS, Mark
 
 #: A gripper that closed to less than this (m) holds nothing.
 EMPTY_GRASP_M = 0.002
+#: A mark seen after the step within this distance (m) of one seen before on the target is that one.
+SAME_PLACE_M = 0.015
 #: How far above a hole's top a seated peg's top stands (m), symbolically.
 SEATED_PEG_TOP_M = 0.02
 
@@ -73,10 +75,17 @@ def verify(check: StepCheck) -> Verdict:
         if h is None:
             return Verdict(False, f"hole {target.index} of board {target.board} is no longer seen")
         return Verdict(bool(h.filled), f"hole {list(target.index or ())} is {'filled' if h.filled else 'still empty'}")
-    found = [m for m in cands if inside(xy(m), target, margin=0.01 if target.shape not in CONTAINERS else 0.0)]
+    # An object like it that was on the target before (a second red cube into a bowl holding one) is not it.
+    old = [m for m in check.before.marks if m.id not in (obj.id, target.id) and m.color == obj.color
+           and inside(xy(m), target)]
+
+    def new(m: Mark) -> bool:
+        return all(np.linalg.norm(xy(m) - xy(o)) >= SAME_PLACE_M for o in old)
+
+    found = [m for m in cands if new(m) and inside(xy(m), target, margin=0.01 if target.shape not in CONTAINERS else 0.0)]
     if not found and target.shape in CONTAINERS:
         # Inside a bowl or tray the object may be seen only in part: accept any new region of its colour there.
-        found = [m for m in after.marks if m.color == obj.color and inside(xy(m), target)]
+        found = [m for m in after.marks if m.color == obj.color and new(m) and inside(xy(m), target)]
         if not found:
             # A container and an object of similar colour may be one region: look at the depth
             # instead, for new surface inside the container, above its floor.
