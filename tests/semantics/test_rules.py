@@ -124,6 +124,10 @@ def test_positions(command, obj, target):
     ("shove the blue cube away from the robot by 0.1 m", "forward", 0.10),
     ("move the blue cube to the left by five cm", "left", 0.05),
     ("push the blue cube towards me 4 cm", "back", 0.04),
+    ("push the blue cube forward left 5 cm", "forward_left", 0.05),
+    ("slide the blue cube up and to the right by 4 cm", "forward_right", 0.04),
+    ("push the blue cube diagonally back-left 6 cm", "back_left", 0.06),
+    ("move the blue cube 3 cm towards the bottom right", "back_right", 0.03),
 ])
 def test_push(command, direction, dist):
     check(TABLE, command, Pushed(BLUE_CUBE, direction, dist))

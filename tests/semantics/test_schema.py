@@ -39,7 +39,8 @@ def test_json_schema_lists_primitives_slots_and_marks():
     steps = {s["title"]: s for s in js["properties"]["steps"]["items"]["anyOf"]}
     assert set(steps) == {"home", "button_press", "pick_and_place", "push"}
     assert steps["button_press"]["properties"]["press"]["enum"] == [BUTTON]
-    assert steps["push"]["properties"]["direction"]["enum"] == ["left", "right", "forward", "back"]
+    assert steps["push"]["properties"]["direction"]["enum"] == ["left", "right", "forward", "back", "forward_left",
+                                                                 "forward_right", "back_left", "back_right"]
     assert steps["push"]["properties"]["distance"]["maximum"] == 0.25
     assert steps["pick_and_place"]["required"] == ["primitive", "pick_frame", "place_frame"]
     assert all(s["additionalProperties"] is False for s in steps.values())
@@ -93,7 +94,7 @@ def test_rejects_missing_and_unknown_slot():
 def test_rejects_enum_and_number_out_of_range():
     e = _err({"status": "ok", "steps": [{"primitive": "push", "object": PEN, "direction": "up", "distance": 0.5}]})
     msgs = "\n".join(str(i) for i in e.issues)
-    assert "'up' is not one of 'left', 'right', 'forward', 'back'" in msgs
+    assert "'up' is not one of 'left', 'right', 'forward', 'back', 'forward_left'" in msgs
     assert "0.5 m is out of range [0.01, 0.25] m" in msgs
 
 

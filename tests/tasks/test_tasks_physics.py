@@ -7,6 +7,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from semkin.app.session import run_in_sim
 from semkin.robot import DEFAULT_ROBOT
@@ -103,3 +104,92 @@ def test_what_earlier_steps_put_in_a_bowl_counts_for_the_later_ones(tmp_path: Pa
     assert "step 2" in r.failure.message and "no room in mark" in r.failure.message, r.failure.message
     assert "for the blue box" in r.failure.message
     assert r.evaluation["events"] == [], "nothing moves unless the whole task binds and plans"
+
+
+class _PushRouter:
+    """Pushes the one object of the scene (the rules router says diagonals too; this keeps the test on motion)."""
+
+    name = "push-one"
+
+    def __init__(self, direction: str, distance_m: float) -> None:
+        self.direction, self.distance_m = direction, distance_m
+
+    def route(self, command: str, scene):  # noqa: ANN001, ANN201
+        from semkin.semantics import TaskInstance
+
+        m = scene.marks[0]
+        return TaskInstance(steps=[{"primitive": "push", "object": m.id, "direction": self.direction,  # type: ignore[list-item]
+                                    "distance": self.distance_m}])
+
+
+@pytest.mark.parametrize("obj,direction,distance_m", [
+    ("{id: o, kind: box, color: blue, size: [0.04, 0.05, 0.04], pose: [0.46, -0.03, 0.0, 0.3]}", "forward_left", 0.08),
+    ("{id: o, kind: cylinder, color: red, size: [0.042, 0.042, 0.036], pose: [0.56, 0.06, 0.0, 0.0]}", "back_right", 0.12),
+    ("{id: o, kind: bowl, color: white, size: [0.14, 0.14, 0.05], pose: [0.48, 0.05, 0.0, 0.0]}", "right", 0.10),
+])
+def test_pushes_in_image_directions_land_within_a_centimetre(tmp_path: Path, obj: str, direction: str,
+                                                            distance_m: float) -> None:
+    from semkin.core.directions import direction_xy
+
+    r = run_in_sim(_scene(tmp_path, obj), "push", _PushRouter(direction, distance_m))
+    assert r.status == "succeeded", r.failure
+    before, after = r.evaluation["before"]["objects"]["o"], r.evaluation["after"]["objects"]["o"]
+    expected = np.array(before["position"][:2]) + direction_xy(direction) * distance_m
+    assert np.linalg.norm(np.array(after["position"][:2]) - expected) < 0.01, (before, after)
+    assert _upright(after["quaternion"])
+    assert [e["type"] for e in r.events] == ["push"]
+
+
+class _Fault:
+    """Perception for planning with the button's mark raised 3 cm (a cap perceived too high); the
+    re-observations after the step are left as they are."""
+
+    def __init__(self) -> None:
+        self.calls = 0
+
+    def __call__(self, scene):  # noqa: ANN001, ANN204
+        import dataclasses
+
+        from semkin.core.se3 import SE3
+
+        self.calls += 1
+        if self.calls > 1:
+            return scene
+        marks = tuple(dataclasses.replace(m, world_T_mark=SE3.from_translation([0, 0, 0.03]) @ m.world_T_mark)
+                      if m.shape == "button" else m for m in scene.marks)
+        return dataclasses.replace(scene, marks=marks)
+
+
+def _press(tmp_path: Path, fault: _Fault | None):  # noqa: ANN202
+    from semkin.app.orchestrator import Orchestrator
+    from semkin.execution.sim import SimBackend
+    from semkin.sim.scene_file import load_scene
+    from semkin.sim.world import SimWorld
+
+    scene = _scene(tmp_path, "{id: b, kind: button, color: red, size: [0.05, 0.05, 0.03], pose: [0.45, 0.15, 0.0, 0.0]}")
+    world = SimWorld(load_scene(scene))
+    backend = SimBackend(world)
+    orch = Orchestrator(backend, backend, RulesRouter())
+    if fault is not None:
+        perceive = orch._perceive
+        orch._perceive = lambda: fault(perceive())  # type: ignore[method-assign]
+    with backend:
+        report = orch.run("press the red button")
+    presses = world.world_state()["buttons"]["b"]["presses"]
+    world.close()
+    return report, presses
+
+
+def test_a_press_is_verified_from_the_depth_the_fingertips_reached(tmp_path: Path) -> None:
+    r, presses = _press(tmp_path, None)
+    assert r.status == "succeeded", r.failure
+    assert presses == 1
+    assert "mm below the red button's cap" in r.steps[0].message
+
+
+def test_a_press_that_stops_above_the_cap_fails_verification(tmp_path: Path) -> None:
+    r, presses = _press(tmp_path, _Fault())
+    assert presses == 0, "the fingers never reached the cap"
+    assert r.status == "failed" and r.failure is not None and r.failure.gate == "verification", r.failure
+    assert r.steps[0].executed and not r.steps[0].verified
+    assert "a press needs 4 mm" in r.failure.message

@@ -27,6 +27,9 @@ class SegmentReport:
     #: reports (a Hand-E reports its finger position; an opening left after closing means an object).
     end_time_s: float = 0.0
     gripper_opening_m: float = 0.0
+    #: The arm's joint positions when the segment ended (rad), as the controller reports them: what
+    #: verification reads the depth a motion really reached from (forward kinematics). Empty if unknown.
+    q_end: tuple[float, ...] = ()
 
 
 @dataclass
@@ -51,7 +54,8 @@ class ExecutionReport:
             "max_tracking_error_rad": round(self.max_tracking_error_rad, 5),
             "segments": [{"stage": s.stage, "kind": s.kind, "duration_s": round(s.duration_s, 4),
                           "max_tracking_error_rad": round(s.max_tracking_error_rad, 5), "note": s.note,
-                          "end_time_s": round(s.end_time_s, 4), "gripper_opening_m": round(s.gripper_opening_m, 5)}
+                          "end_time_s": round(s.end_time_s, 4), "gripper_opening_m": round(s.gripper_opening_m, 5),
+                          "q_end": [round(float(v), 5) for v in s.q_end]}
                          for s in self.segments],
             "final": None if self.final is None else {"q": [round(float(v), 5) for v in self.final.q],
                                                       "gripper_m": round(self.final.gripper_m, 5),

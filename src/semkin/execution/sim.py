@@ -76,7 +76,8 @@ class SimBackend:
                 tr = part.trajectory
                 err = w.follow(tr.times, tr.q, tr.qd, settle_s=0.0)
                 segments.append(SegmentReport(part.stage, part.kind, tr.duration, err, end_time_s=w.time,
-                                              gripper_opening_m=w.gripper_opening()))
+                                              gripper_opening_m=w.gripper_opening(),
+                                              q_end=tuple(float(v) for v in w.arm_q())))
                 if err > self.tracking_tolerance_rad and ok:
                     ok = False
                     message = f"{part.stage}: tracking error {err:.3f} rad > {self.tracking_tolerance_rad} rad"
@@ -90,7 +91,7 @@ class SimBackend:
                 if g.width_m < opening - OBJECT_DETECT_M:
                     note += " (stopped on an object)"
                 segments.append(SegmentReport(part.stage, part.kind, g.duration_s, 0.0, note, end_time_s=w.time,
-                                              gripper_opening_m=opening))
+                                              gripper_opening_m=opening, q_end=tuple(float(v) for v in w.arm_q())))
         w.set_arm_target(solution.end.q)
         w.run_for(self.settle_s)
         log.info("executed %d parts, max tracking error %.4f rad", len(solution.parts),

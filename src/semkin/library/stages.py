@@ -4,7 +4,7 @@ A stage entry is a mapping with ``type`` (a motion stage type), ``name``, the st
 (values may be binding expressions, see ``semkin.tasks.binding``), and the structure keys:
 ``stages`` (a container's children), ``generator`` (ComputeIK's pose generator), ``when``
 (``{slot: S, shapes: [...]}``: keep the stage only when the mark bound to S has one of those
-shapes) and ``emits`` (the pipeline event the stage's execution stands for: ``grasp``,
+shapes; ``{test: <binding expression>}``: keep it when the expression is true) and ``emits`` (the pipeline event the stage's execution stands for: ``grasp``,
 ``release``, ``insert``, ``press``, ``push``, ``home`` or a primitive's own).
 """
 
@@ -92,8 +92,11 @@ def _parameters(cls: type[Stage]) -> list[str]:
 
 
 def _when(cond: Any, binder: SlotBinder, where: str) -> bool:
+    if isinstance(cond, Mapping) and set(cond) == {"test"}:
+        return bool(binder.resolve(cond["test"]))
     if not isinstance(cond, Mapping) or set(cond) != {"slot", "shapes"}:
-        raise ConfigError(f"{where}: 'when' is {{slot: <mark slot>, shapes: [...]}}, got {cond!r}")
+        raise ConfigError(f"{where}: 'when' is {{slot: <mark slot>, shapes: [...]}} or {{test: <expression>}}, "
+                          f"got {cond!r}")
     return binder.mark(str(cond["slot"])).shape in cond["shapes"]
 
 
@@ -109,6 +112,8 @@ def check_template(t: Template) -> None:
             raise ConfigError(f"{where}: stages refer to ${ref}, which is not a slot; slots: {choices(t.slots) or 'none'}")
     for entry in _walk(t.stages):
         when = entry.get("when")
+        if isinstance(when, Mapping) and set(when) == {"test"}:
+            continue
         if when is not None and (not isinstance(when, Mapping) or when.get("slot") not in t.slots):
             raise ConfigError(f"{where}, stage {entry.get('name', entry.get('type'))!r}: 'when' names slot "
                               f"{when.get('slot') if isinstance(when, Mapping) else when!r}; slots: {choices(t.slots)}")

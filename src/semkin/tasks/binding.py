@@ -10,9 +10,15 @@ the simulator. Expressions a template may use (each a one-key mapping):
   the free spot nearest its centre (``free_spot``: on a surface at its perceived height; 1 cm above
   a container's rim; 2 mm above a hole's board top); a ``NoRoom`` binding error when nothing fits
 - ``{board_of: $slot}``: the board a hole belongs to, as a planning-scene object
-- ``{push_start: $slot, direction: $dir, gap_m: g}``: tcp behind the object, fingertips 6 mm up
+- ``{push_start: $slot, direction: $dir, distance_m: d, leg: first|last, gap_m: g}``: tcp behind the
+  object for one leg of the push (``push_legs``: one for a round object, at most two square to a
+  box's faces), fingertips low (``push_fingertip_height``)
+- ``{push_vector: ..., leg: L}``, ``{push_length: ..., leg: L, plus_m: p}``: a leg's world unit
+  vector and its length (+ p); ``{push_opening: $slot}``: the finger opening to push with (m);
+  ``{two_leg_push: ...}``: whether the push has two legs (for ``when``)
 - ``{direction_vector: $dir}``: the world vector of an image direction
-- ``{moved: $slot, direction: $dir, distance_m: d}``: the object's collision object after a push
+- ``{moved: $slot, direction: $dir, distance_m: d, leg: L}``: the object's collision object after a
+  push (or its first leg)
 - ``{sum: [a, b, ...]}``: a number
 - ``{pregrasp_width: $slot}``: the gripper opening to approach the object with (m)
 - ``{release_width: $slot}``: the opening that lets go of the held object without hitting neighbours (m)
@@ -41,7 +47,17 @@ from semkin.robot.description import DEFAULT_ROBOT, RobotDescription
 
 FINGERTIP_BELOW_TCP_M = 0.010
 PUSH_FINGERTIP_HEIGHT_M = 0.006
+#: The palm's clearance above a pushed object's top (m): the planning scene pads by 5 mm.
+PUSH_PALM_CLEARANCE_M = 0.008
 FINGER_HALF_WIDTH_M = 0.012
+#: A push leg shorter than this is left out (m).
+PUSH_LEG_MIN_M = 0.004
+#: A round object is pushed between the fingertips opened to this fraction of its diameter (at most
+#: ``PUSH_CAGE_MAX_M``).
+PUSH_CAGE_FRACTION = 0.6
+PUSH_CAGE_MAX_M = 0.03
+#: Shapes whose footprint is a disc.
+ROUND_SHAPES = ("cylinder", "peg", "sphere", "bowl")
 
 
 class BindingError(SemkinError):
@@ -302,18 +318,120 @@ def _direction(b: Binder, ref: Any) -> np.ndarray:
         raise BindingError(f"{b.where}: unknown direction {d!r}; directions: {choices(DIRECTIONS)}") from None
 
 
-def _push_start(b: Binder, e: Mapping[str, Any]) -> SE3:
-    slot = b._slot_name(e["push_start"])
-    m = b.mark(slot)
+@dataclass(frozen=True)
+class PushLeg:
+    """One straight push: the object's centre before it (world xy), the unit direction, the length (m)."""
+
+    start_xy: np.ndarray
+    direction: np.ndarray
+    length_m: float
+
+
+def push_legs(m: Mark, direction: np.ndarray, distance_m: float) -> list[PushLeg]:
+    """The straight pushes that move ``m`` by ``distance_m`` along ``direction`` (world xyz, z = 0).
+
+    A round object goes in one push through its centre. A flat pusher meeting a box's face at an angle
+    (or its corner) turns the box until a face lies against it, and the box ends short and to the
+    side; so a box or a tray goes in at most two pushes, each square to one of its faces through its
+    centre: the displacement along the face normal nearest the direction, then the rest along the
+    other. A leg under ``PUSH_LEG_MIN_M`` is left out (its part is at most that error)."""
+    c = np.asarray(m.position[:2], dtype=float)
+    D = np.asarray(direction[:2], dtype=float) * distance_m
+    if m.shape in ROUND_SHAPES:
+        return [PushLeg(c, np.array([*direction[:2], 0.0]), distance_m)]
+    R2 = m.world_T_mark.R[:2, :2]
+    comps = [(float(R2[:, k] @ D), R2[:, k]) for k in (0, 1)]
+    comps.sort(key=lambda t: -abs(t[0]))
+    legs: list[PushLeg] = []
+    at = c
+    for a, n in comps:
+        if abs(a) < PUSH_LEG_MIN_M:
+            continue
+        u = np.sign(a) * n
+        legs.append(PushLeg(at, np.array([u[0], u[1], 0.0]), abs(a)))
+        at = at + u * abs(a)
+    return legs
+
+
+def _push_args(b: Binder, e: Mapping[str, Any], key: str) -> tuple[Mark, list[PushLeg], PushLeg]:
+    """The mark, its push legs and the leg ``e`` names (``leg: first | last``; ``last`` by default)."""
+    m = b.mark(b._slot_name(e[key]))
     d = _direction(b, e["direction"])
+    if "distance_m" not in e:
+        leg = PushLeg(np.asarray(m.position[:2], float), d, 0.0)
+        return m, [leg], leg
+    legs = push_legs(m, d, float(b.resolve(e["distance_m"])))
+    which = e.get("leg", "last")
+    if which not in ("first", "last"):
+        raise ConfigError(f"{b.where}: push leg {which!r}; legs: 'first', 'last'")
+    if which == "first" and len(legs) < 2:
+        raise BindingError(f"{b.where}: this push has one leg only (guard its first-leg stages with `when`)")
+    return m, legs, legs[0] if which == "first" else legs[-1]
+
+
+def _push_start(b: Binder, e: Mapping[str, Any]) -> SE3:
+    m, _legs, leg = _push_args(b, e, "push_start")
+    d = leg.direction
     bottom = world_T_bottom(m)
-    # Half the object's extent along the push direction (its footprint rectangle).
+    # Half the object's extent along the push direction: its radius when round, else its footprint
+    # rectangle's (square to a face: half that side).
     R = bottom.R
-    half = 0.5 * (abs(R[:, 0] @ d) * m.extents_m[0] + abs(R[:, 1] @ d) * m.extents_m[1])
+    if m.shape in ROUND_SHAPES:
+        half = 0.25 * (m.extents_m[0] + m.extents_m[1])
+    else:
+        half = 0.5 * (abs(R[:, 0] @ d) * m.extents_m[0] + abs(R[:, 1] @ d) * m.extents_m[1])
     gap = float(e.get("gap_m", 0.015))
-    centre = bottom.t - d * (half + gap + FINGER_HALF_WIDTH_M)
-    tcp_z = bottom.t[2] + PUSH_FINGERTIP_HEIGHT_M + FINGERTIP_BELOW_TCP_M
+    centre = np.array([*leg.start_xy, bottom.t[2]]) - d * (half + gap + FINGER_HALF_WIDTH_M)
+    tcp_z = bottom.t[2] + push_fingertip_height(m, b.template_robot) + FINGERTIP_BELOW_TCP_M
     return down(math.atan2(d[1], d[0]), [centre[0], centre[1], tcp_z])
+
+
+def _push_vector(b: Binder, e: Mapping[str, Any]) -> list[float]:
+    return _push_args(b, e, "push_vector")[2].direction.tolist()
+
+
+def push_opening_m(m: Mark) -> float:
+    """The finger opening to push ``m`` with (m): a round object sits between the two fingertips'
+    edges, which hold it on the line of the push (a flat pusher lets a cylinder roll off to the side);
+    anything else is pushed with the fingers closed (a flat face)."""
+    if m.shape not in ROUND_SHAPES:
+        return 0.0
+    return float(min(PUSH_CAGE_FRACTION * 0.5 * (m.extents_m[0] + m.extents_m[1]), PUSH_CAGE_MAX_M))
+
+
+def _push_setback_m(m: Mark) -> float:
+    """How much nearer the centre of a round object the fingers' front meets it when it sits between
+    them (m): the push is that much longer."""
+    if m.shape not in ROUND_SHAPES:
+        return 0.0
+    r = 0.25 * (m.extents_m[0] + m.extents_m[1])
+    w = 0.5 * push_opening_m(m)
+    return float(r - math.sqrt(max(r * r - w * w, 0.0)))
+
+
+def _push_opening(b: Binder, e: Mapping[str, Any]) -> float:
+    return push_opening_m(b.mark(b._slot_name(e["push_opening"])))
+
+
+def _push_length(b: Binder, e: Mapping[str, Any]) -> float:
+    """A leg's length plus ``plus_m`` (the gap the fingers start behind the object)."""
+    m, _legs, leg = _push_args(b, e, "push_length")
+    return leg.length_m + float(e.get("plus_m", 0.0)) + _push_setback_m(m)
+
+
+def _two_leg_push(b: Binder, e: Mapping[str, Any]) -> bool:
+    return len(_push_args(b, e, "two_leg_push")[1]) >= 2
+
+
+def push_fingertip_height(m: Mark, robot: RobotDescription = DEFAULT_ROBOT) -> float:
+    """Fingertip height above an object's bottom for pushing it (m): 6 mm, or high enough that the palm
+    clears its top by ``PUSH_PALM_CLEARANCE_M`` (a bowl's or a tray's wall, a can) while the fingers
+    still touch it below its middle. An object taller than that keeps 6 mm, and its push fails at
+    planning with the palm's contact named (the palm would tip it)."""
+    g = robot.gripper
+    palm_above_tips = g.finger_length_m  # the palm's underside above the fingertips
+    need = float(m.extents_m[2]) - palm_above_tips + PUSH_PALM_CLEARANCE_M
+    return max(PUSH_FINGERTIP_HEIGHT_M, need) if need <= 0.5 * float(m.extents_m[2]) else PUSH_FINGERTIP_HEIGHT_M
 
 
 def _direction_vector(b: Binder, e: Mapping[str, Any]) -> list[float]:
@@ -321,13 +439,14 @@ def _direction_vector(b: Binder, e: Mapping[str, Any]) -> list[float]:
 
 
 def _moved(b: Binder, e: Mapping[str, Any]) -> CollisionObject:
-    m = b.mark(b._slot_name(e["moved"]))
-    d = _direction(b, e["direction"])
-    dist = float(b.resolve(e["distance_m"]))
+    """The object's collision object after the push (``leg: first``: after its first leg)."""
+    m, legs, leg = _push_args(b, e, "moved")
+    shift = leg.start_xy + leg.direction[:2] * leg.length_m - np.asarray(m.position[:2], float)
     o = collision_object(m)
     assert o is not None
-    b.planned[m.id] = Placed(np.asarray(m.position[:2], float) + d[:2] * dist, float(max(m.extents_m[:2])), TABLE_ON)
-    return CollisionObject(o.id, o.shape, o.size, SE3.from_translation(d * dist) @ o.world_T_object)
+    if leg is legs[-1]:
+        b.planned[m.id] = Placed(np.asarray(m.position[:2], float) + shift, float(max(m.extents_m[:2])), TABLE_ON)
+    return CollisionObject(o.id, o.shape, o.size, SE3.from_translation([shift[0], shift[1], 0.0]) @ o.world_T_object)
 
 
 def _pregrasp_width(b: Binder, e: Mapping[str, Any]) -> float:
@@ -400,6 +519,10 @@ _EXPRESSIONS = {
     "push_start": _push_start,
     "direction_vector": _direction_vector,
     "moved": _moved,
+    "push_vector": _push_vector,
+    "push_length": _push_length,
+    "push_opening": _push_opening,
+    "two_leg_push": _two_leg_push,
     "sum": _sum,
     "pregrasp_width": _pregrasp_width,
     "release_width": _release_width,

@@ -1,5 +1,9 @@
 primitive: button_press
-description: Press a button once with the closed gripper, straight down, and come back up.
+description: >
+  Press a button once with the closed gripper, straight down, and come back up. To press a button N
+  times, repeat the step N times (the rules router turns "twice" or "3 times" into repeated steps):
+  each press is planned with the whole task and verified on its own, from the depth the fingertips
+  reached (the joint positions at the bottom of the press) against the cap's perceived height.
 slots:
   press: {type: mark, shapes: [button], doc: the button to press}
 # The fingertips hover 6 cm above the button's top, travel 6 cm + 7.5 mm down (past 70 % of an

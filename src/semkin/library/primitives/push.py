@@ -1,4 +1,5 @@
-"""push: slide an object along the table in an image direction, gripper closed and low."""
+"""push: slide an object along the table in an image direction (four sides, four diagonals), gripper
+closed and low; a box in at most two legs square to its faces (``semkin.tasks.binding.push_legs``)."""
 
 from __future__ import annotations
 
@@ -9,7 +10,11 @@ from semkin.core.errors import ConfigError, choices
 from semkin.library.events import EventContext, PipelineEvent
 from semkin.library.registry import RouterHook
 from semkin.library.symbolic import Event, SymbolicWorld, SymStep
-from semkin.library.verification import FOUND_NEAR_M, StepCheck, Verdict, candidates, xy
+from semkin.library.verification import StepCheck, Verdict, candidates, xy
+
+#: How far (m) from where the push should take it the object may be seen: pushes land within 1 cm
+#: (``semkin bench motion``'s tasks section), perception adds a few millimetres.
+PUSH_TOLERANCE_M = 0.015
 
 OBSERVE = True
 ROUTER = RouterHook(verbs={"push": ("push", "slide", "shove", "nudge", "drag", "shift"), "move": ("move",)},
@@ -36,7 +41,10 @@ def verify(check: StepCheck) -> Verdict:
         return Verdict(False, f"mark {obj.id} ({obj.color} {obj.shape}) is no longer seen")
     best = min(cands, key=lambda m: float(np.linalg.norm(xy(m) - expect)))
     err = float(np.linalg.norm(xy(best) - expect))
-    return Verdict(err < FOUND_NEAR_M, f"{obj.color} {obj.shape} {err * 100:.1f} cm from where the push should take it")
+    return Verdict(err < PUSH_TOLERANCE_M, f"{obj.color} {obj.shape} {err * 100:.1f} cm from where the push should take it "
+                                          f"({canonical(str(check.slots['direction'])).replace('_', ' ')} "
+                                          f"{float(check.slots['distance']) * 100:.1f} cm; tolerance "
+                                          f"{PUSH_TOLERANCE_M * 100:.1f} cm)")
 
 
 def event(kind: str, segment: object, ctx: EventContext) -> PipelineEvent:

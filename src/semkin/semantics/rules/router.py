@@ -73,6 +73,11 @@ _DIST = re.compile(r"\s*\b(?:by|for|about|around|roughly|approximately|some|exac
 _DIR = re.compile(r"\s*\b(?:to(?:wards?)?\s+)?(?:the\s+)?(left|right|forwards?|ahead|backwards?|back|upwards?|up|downwards?|"
                   r"down|away(?:\s+from\s+(?:the robot|me|you|the base))?|towards?\s+(?:the robot|me|you|the base))"
                   r"(?:\s+(?:hand side|side|direction|way))?\b")
+#: Diagonal image directions: "forward left", "up and to the left", "diagonally back-right", "top-left".
+_DIAG = re.compile(r"\s*\b(?:diagonally\s+)?(?:to(?:wards?)?\s+)?(?:the\s+)?(forwards?|ahead|upwards?|up|top|upper|front|"
+                   r"backwards?|back|downwards?|down|bottom|lower)(?:\s*-\s*|\s+)(?:and\s+)?(?:to\s+the\s+)?(left|right)"
+                   r"(?:\s+(?:diagonally|diagonal))?(?:\s+(?:hand side|side|direction|way))?\b")
+_DIAG_VERTICAL = {"top": "forward", "upper": "forward", "front": "forward", "bottom": "back", "lower": "back"}
 _TIMES = re.compile(r"\s*\b(?:(once)|(twice)|(thrice)|(\d+)\s+times)\b")
 _PLACE_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over)\b")
 _PROTECT = re.compile(r"\b(?:on|at|in|to) the (?:far |very )?(?:left|right|top|bottom|middle|centre)(?: side)?\b"
@@ -309,6 +314,16 @@ class _Run:
             dist = v / 100 if m.group(2) == "cm" else v / 1000 if m.group(2) == "mm" else v
             rest = (rest[:m.start()] + " " + rest[m.end():]).strip()
         # "from the right", "on the left" and the like are references, not directions.
+        diag = [d for d in _DIAG.finditer(rest)
+                if not re.search(r"\b(?:from|of|at|on|in)\s+(?:the\s+)?(?:far\s+|very\s+)?$", rest[:d.start(1)])
+                and not re.match(r"\s*(?:side\s+|hand side\s+|corner\s+)?of\b|\s+(?:one|cube|block|ball|pen|rod|can|corner)\b",
+                                 rest[d.end(2):])]
+        if diag:
+            if dist is None and _split_place(rest, "move")[2] is not None:
+                return None
+            d = diag[-1]
+            vert = _DIAG_VERTICAL.get(d.group(1)) or DIRECTION_WORDS[d.group(1)]
+            return (rest[:d.start()] + " " + rest[d.end():]).strip(), f"{vert}_{d.group(2)}", dist
         found = [d for d in _DIR.finditer(rest)
                  if not re.search(r"\b(?:from|of|at|on|in)\s+(?:the\s+)?(?:far\s+|very\s+)?$", rest[:d.start(1)])
                  and not re.match(r"\s*(?:side\s+|hand side\s+)?of\b|\s+(?:one|cube|block|ball|pen|rod|can)\b",
@@ -317,7 +332,7 @@ class _Run:
             return None  # "move X to the left of Y"-like phrases are placements
         if not found:
             if dist is not None:
-                raise Refusal("clarify", f"push {rest!r} {dist * 100:g} cm in which direction? (left, right, forward, back)")
+                raise Refusal("clarify", f"push {rest!r} {dist * 100:g} cm in which direction? (left, right, forward, back or a diagonal such as forward left)")
             return None
         d = found[-1]
         word = d.group(1).split()[0]
