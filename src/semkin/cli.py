@@ -326,11 +326,14 @@ def bench_motion(json_out: JsonOpt = False, seed: SeedOpt = 0,
                  queries: Annotated[int, typer.Option(help="Random joint-space queries in a cluttered scene.")] = 200,
                  trials: Annotated[int, typer.Option(help="Random pick-and-place tasks (planned and executed).")] = 50,
                  execute: Annotated[bool, typer.Option("--execute/--no-execute",
-                                                       help="Execute pick-and-place plans in physics.")] = True) -> None:
-    """Joint-space planning in clutter; pick-and-place planned as one task and executed in physics."""
+                                                       help="Execute pick-and-place plans in physics.")] = True,
+                 task_trials: Annotated[int, typer.Option(help="Whole runs per task family (0 skips the tasks "
+                                                               "section).")] = 10) -> None:
+    """Joint-space planning in clutter; pick-and-place planned as one task and executed in physics;
+    whole task runs in physics (45 mm cubes, three objects into a bowl, pushes)."""
     from semkin.bench.motion_bench import run_motion_bench
 
-    res = run_motion_bench(seed=seed, queries=queries, trials=trials, execute=execute)
+    res = run_motion_bench(seed=seed, queries=queries, trials=trials, execute=execute, task_trials=task_trials)
     if json_out:
         emit_json(res)
     else:

@@ -58,7 +58,7 @@ def _wave_dir(tmp_path: Path, module: str = WAVE_PY) -> Path:
 
 def test_shipped_library_loads_every_part() -> None:
     lib = default_library()
-    assert set(lib) == {"home", "button_press", "pick_and_place", "push"}
+    assert set(lib) == {"home", "button_press", "pick_and_place", "push", "place_at"}
     for p in lib.values():
         assert p.module.startswith("semkin.library.primitives.")
         assert callable(p.effect_fn) and callable(p.verify_fn)
@@ -66,7 +66,7 @@ def test_shipped_library_loads_every_part() -> None:
 
 def test_outside_primitive_reaches_schema_prompt_router_and_symbolic_world(tmp_path: Path) -> None:
     lib = load_library(PRIMITIVES_DIR, _wave_dir(tmp_path))
-    assert "wave" in lib and len(lib) == 5
+    assert "wave" in lib and len(lib) == 6
     scene = tabletop_scene()
     schema = InstanceSchema(scene, lib)
     assert "wave" in schema.primitives

@@ -37,7 +37,7 @@ def test_json_schema_lists_primitives_slots_and_marks():
     json.dumps(js)
     assert js["properties"]["status"]["enum"] == ["ok", "clarify", "infeasible"]
     steps = {s["title"]: s for s in js["properties"]["steps"]["items"]["anyOf"]}
-    assert set(steps) == {"home", "button_press", "pick_and_place", "push"}
+    assert set(steps) == {"home", "button_press", "pick_and_place", "push", "place_at"}
     assert steps["button_press"]["properties"]["press"]["enum"] == [BUTTON]
     assert steps["push"]["properties"]["direction"]["enum"] == ["left", "right", "forward", "back", "forward_left",
                                                                  "forward_right", "back_left", "back_right"]
@@ -80,8 +80,9 @@ def test_rejects_mark_of_wrong_shape_and_filled_hole():
 def test_rejects_unknown_primitive_listing_primitives():
     (issue,) = _err({"status": "ok", "steps": [{"primitive": "teleport", "to": 3}]}).issues
     assert issue.slot == "primitive" and issue.value == "teleport"
-    assert set(issue.valid) == {"home", "button_press", "pick_and_place", "push"}
-    assert "unknown primitive 'teleport'; primitives: 'button_press', 'home', 'pick_and_place', 'push'" in str(issue)
+    assert set(issue.valid) == {"home", "button_press", "pick_and_place", "push", "place_at"}
+    assert ("unknown primitive 'teleport'; primitives: 'button_press', 'home', 'pick_and_place', 'place_at', 'push'"
+            in str(issue))
 
 
 def test_rejects_missing_and_unknown_slot():

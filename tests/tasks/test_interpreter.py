@@ -14,7 +14,7 @@ from tests.tasks.golden_scene import GOLDEN, STEPS, current_tree, scene
 
 
 def test_shipped_library_has_the_four_primitives() -> None:
-    assert set(load_library()) == {"home", "button_press", "pick_and_place", "push"}
+    assert set(load_library()) == {"home", "button_press", "pick_and_place", "push", "place_at"}
 
 
 def test_same_bound_task_gives_the_golden_stage_tree() -> None:

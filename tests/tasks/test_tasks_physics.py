@@ -193,3 +193,51 @@ def test_a_press_that_stops_above_the_cap_fails_verification(tmp_path: Path) -> 
     assert r.status == "failed" and r.failure is not None and r.failure.gate == "verification", r.failure
     assert r.steps[0].executed and not r.steps[0].verified
     assert "a press needs 4 mm" in r.failure.message
+
+
+class _PlaceAtRouter:
+    """place_at of the blue box at a position (``CAN`` stands for the red cylinder's mark id)."""
+
+    name = "place-at"
+
+    def __init__(self, position: str) -> None:
+        self.position = position
+
+    def route(self, command: str, scene):  # noqa: ANN001, ANN201
+        from semkin.semantics import TaskInstance
+
+        box = next(m.id for m in scene.marks if m.shape == "box")
+        can = next(m.id for m in scene.marks if m.shape == "cylinder")
+        return TaskInstance(steps=[{"primitive": "place_at", "object": box,  # type: ignore[list-item]
+                                    "position": self.position.replace("CAN", str(can))}])
+
+
+PLACE_AT_SCENE = ("{id: cube, kind: box, color: blue, size: [0.04, 0.04, 0.04], pose: [0.45, 0.12, 0.0, 0.3]}",
+                  "{id: can, kind: cylinder, color: red, size: [0.04, 0.04, 0.06], pose: [0.55, -0.10, 0.0, 0.0]}")
+
+
+@pytest.mark.parametrize("position,expected", [("centre", (0.5, 0.0)), ("left 0.10 of CAN", (0.55, 0.0)),
+                                               ("xy 0.40 -0.15", (0.40, -0.15))])
+def test_place_at_puts_the_object_at_the_position(tmp_path: Path, position: str, expected: tuple[float, float]) -> None:
+    r = run_in_sim(_scene(tmp_path, *PLACE_AT_SCENE), "place at", _PlaceAtRouter(position))
+    assert r.status == "succeeded", r.failure
+    cube = r.evaluation["after"]["objects"]["cube"]
+    assert np.hypot(cube["position"][0] - expected[0], cube["position"][1] - expected[1]) < 0.01, cube
+    assert cube["position"][2] < 0.003 and _upright(cube["quaternion"])
+
+
+def test_place_at_a_taken_spot_goes_beside_it_or_says_there_is_no_room(tmp_path: Path) -> None:
+    # A plate lies over the named point: the nearest free spot is past its edge (within 8 cm) ...
+    scene = _scene(tmp_path, *PLACE_AT_SCENE,
+                   "{id: plate, kind: plate, color: white, size: [0.08, 0.06, 0.006], pose: [0.40, -0.15, 0.0, 0.0]}")
+    r = run_in_sim(scene, "place at", _PlaceAtRouter("xy 0.40 -0.15"))
+    assert r.status == "succeeded", r.failure
+    x, y, z = r.evaluation["after"]["objects"]["cube"]["position"]
+    assert z < 0.003 and 0.0 < np.hypot(x - 0.40, y + 0.15) <= 0.081 + 0.005
+    # ... and a board far larger than the tolerance leaves none.
+    scene = _scene(tmp_path, *PLACE_AT_SCENE,
+                   "{id: plate, kind: plate, color: white, size: [0.24, 0.20, 0.006], pose: [0.40, -0.15, 0.0, 0.0]}")
+    r = run_in_sim(scene, "place at", _PlaceAtRouter("xy 0.40 -0.15"))
+    assert r.status == "failed" and r.failure is not None
+    assert "no free, reachable table spot for the blue box" in r.failure.message and "within 8 cm" in r.failure.message
+    assert r.evaluation["events"] == []

@@ -1,5 +1,7 @@
 """`semkin bench motion`: (a) joint-space queries in a cluttered scene, (b) pick-and-place planned
-as one task and executed in physics.
+as one task and executed in physics, (c) ``tasks``: whole runs in physics (45 mm cubes picked and
+placed, three objects into one bowl, pushes of boxes, cylinders and bowls in the 8 image directions),
+judged from the simulator's final state.
 
 The bench is the caller: it knows the ground truth and hands the planner the objects it would
 otherwise get from perception (exact marks). The pick-and-place task is the one ``semkin run``
@@ -267,7 +269,8 @@ def run_pick_place(rng: np.random.Generator, trials: int, execute: bool = True) 
     }
 
 
-def run_motion_bench(seed: int = 0, queries: int = 200, trials: int = 50, execute: bool = True) -> dict[str, Any]:
+def run_motion_bench(seed: int = 0, queries: int = 200, trials: int = 50, execute: bool = True,
+                     task_trials: int = 10) -> dict[str, Any]:
     seed_ompl(seed)
     t0 = time.perf_counter()
     rng = np.random.default_rng(seed)
@@ -279,5 +282,202 @@ def run_motion_bench(seed: int = 0, queries: int = 200, trials: int = 50, execut
               and a["speed_limit_violations"] == 0 and b["planning_success_rate_reachable"] >= 0.98
               and b["plan_ms"]["median"] <= 300 and b["dense_check_failures"] == 0 and b["speed_limit_violations"] == 0
               and (not execute or (b["execution_success_rate"] or 0) >= 0.95))
-    return {"bench": "motion", "seed": seed, "passed": passed, "joint_queries": a, "pick_place": b,
-            "time_s": {"joint_queries": round(t_a, 2), "pick_place": round(total - t_a, 2), "total": round(total, 2)}}
+    c = run_tasks(seed, task_trials) if task_trials > 0 else None
+    passed = passed and (c is None or c["passed"])
+    return {"bench": "motion", "seed": seed, "passed": passed, "joint_queries": a, "pick_place": b, "tasks": c,
+            "time_s": {"joint_queries": round(t_a, 2), "pick_place": round(total - t_a, 2), "total": round(total, 2),
+                       "tasks": c["time_s"] if c else 0.0}}
+
+
+# --- (c) tasks: the capabilities of issue 12, end to end in physics --------------------------------
+#: Where generated objects stand: inside the wrist camera's view from ``observe`` and the arm's reach.
+TASK_X_M = (0.36, 0.62)
+TASK_Y_M = (-0.22, 0.22)
+#: Where pushed objects start and end: the wrist camera's view from ``observe`` (verification sees it).
+PUSH_AREA_X_M = (0.30, 0.66)
+PUSH_AREA_Y_M = (-0.25, 0.25)
+#: A push lands within this of where it should (m), judged from the simulator's final state.
+PUSH_SUCCESS_M = 0.01
+
+
+class _AttrRouter:
+    """A router that knows the steps: it names objects by (shape, colour), which it looks up among the
+    perceived marks. The bench measures the tasks, not language."""
+
+    name = "bench-attributes"
+
+    def __init__(self, steps: list[dict[str, Any]]) -> None:
+        self.steps = steps
+
+    def route(self, command: str, scene: PerceivedScene) -> Any:
+        from semkin.semantics import TaskInstance
+
+        def mark(ref: tuple[str, str]) -> int:
+            found = [m.id for m in scene.marks if (m.shape, m.color) == ref]
+            if len(found) != 1:
+                return -1  # the schema refuses it, the run fails at translation: counted as a failure
+            return found[0]
+
+        steps = [{k: (mark(v) if isinstance(v, tuple) else v) for k, v in s.items()} for s in self.steps]
+        return TaskInstance.model_validate({"status": "ok", "steps": steps})
+
+
+def _free_xy(rng: np.random.Generator, taken: list[tuple[float, float, float]], r: float,
+             x: tuple[float, float] = TASK_X_M, y: tuple[float, float] = TASK_Y_M) -> tuple[float, float]:
+    for _ in range(2000):
+        px, py = rng.uniform(x[0] + r, x[1] - r), rng.uniform(y[0] + r, y[1] - r)
+        if all(math.hypot(px - qx, py - qy) > r + qr + 0.03 for qx, qy, qr in taken):
+            taken.append((px, py, r))
+            return px, py
+    raise RuntimeError("no free spot for a generated object")  # pragma: no cover
+
+
+def _tilt_ok(q: list[float], deg: float = 10.0) -> bool:
+    w, x, y, _z = q
+    return 1 - 2 * (x * x + y * y) > math.cos(math.radians(deg))
+
+
+def case_cube45(rng: np.random.Generator) -> dict[str, Any]:
+    """A 44-46 mm cube (random yaw) and a plate, somewhere in the workspace: put the cube on the plate."""
+    taken: list[tuple[float, float, float]] = []
+    s = float(rng.uniform(0.044, 0.046))
+    px, py = _free_xy(rng, taken, 0.10)
+    cx, cy = _free_xy(rng, taken, 0.035)
+    objs = [{"id": "plate", "kind": "plate", "color": "white", "size": [0.16, 0.12, 0.006], "pose": [px, py, 0.0, 0.0]},
+            {"id": "cube", "kind": "box", "color": "blue", "size": [s, s, s],
+             "pose": [cx, cy, 0.0, float(rng.uniform(-0.7, 0.7))]}]
+    return {"objects": objs, "steps": [{"primitive": "pick_and_place", "pick_frame": ("box", "blue"),
+                                        "place_frame": ("plate", "white")}]}
+
+
+def judge_cube45(case: dict[str, Any], after: dict[str, Any]) -> tuple[bool, float]:
+    plate = case["objects"][0]["pose"]
+    c = after["objects"]["cube"]
+    err = math.hypot(c["position"][0] - plate[0], c["position"][1] - plate[1])
+    on = abs(c["position"][0] - plate[0]) < 0.08 and abs(c["position"][1] - plate[1]) < 0.06 and c["position"][2] < 0.012
+    return bool(on and _tilt_ok(c["quaternion"])), err
+
+
+_BOWL_ITEMS = (("red", "box"), ("yellow", "cylinder"), ("green", "box"))
+
+
+def case_bowl3(rng: np.random.Generator) -> dict[str, Any]:
+    """A bowl of 16-19 cm and three objects of 3-4 cm (two boxes, a cylinder): put all three in it."""
+    taken: list[tuple[float, float, float]] = []
+    d = float(rng.uniform(0.16, 0.19))
+    bx, by = _free_xy(rng, taken, d / 2)
+    objs: list[dict[str, Any]] = [{"id": "bowl", "kind": "bowl", "color": "white", "size": [d, d, float(rng.uniform(0.04, 0.055))],
+                                   "pose": [bx, by, 0.0, 0.0]}]
+    steps = []
+    for k, (color, kind) in enumerate(_BOWL_ITEMS):
+        w = float(rng.uniform(0.03, 0.04))
+        x, y = _free_xy(rng, taken, w * 0.75)
+        size = [w, w, float(rng.uniform(0.03, 0.045))]
+        objs.append({"id": f"item{k}", "kind": kind, "color": color, "size": size,
+                     "pose": [x, y, 0.0, float(rng.uniform(-0.7, 0.7)) if kind == "box" else 0.0]})
+        steps.append({"primitive": "pick_and_place", "pick_frame": (kind, color), "place_frame": ("bowl", "white")})
+    return {"objects": objs, "steps": steps}
+
+
+def judge_bowl3(case: dict[str, Any], after: dict[str, Any]) -> tuple[bool, float]:
+    bowl = case["objects"][0]
+    r_in = bowl["size"][0] / 2 - 0.006
+    worst = 0.0
+    ok = True
+    for k in range(len(_BOWL_ITEMS)):
+        p = after["objects"][f"item{k}"]["position"]
+        dist = math.hypot(p[0] - bowl["pose"][0], p[1] - bowl["pose"][1])
+        worst = max(worst, dist)
+        ok = ok and dist < r_in and p[2] < 0.5 * bowl["size"][2]
+    return ok, worst
+
+
+def case_push(rng: np.random.Generator, kind: str) -> dict[str, Any]:
+    """One object the fingers reach below the palm (a box of 3-6 cm at any yaw, 2-4.5 cm tall, a cylinder
+    of 3-6 cm, 3-4.5 cm tall, or a bowl of 10-16 cm, 4-6 cm tall, pushed by its wall)
+    pushed 2-15 cm (less where the camera's view is too small for the object and the push) in one of
+    the 8 image directions, start and end inside the view."""
+    from semkin.core.directions import DIRECTIONS, direction_xy
+
+    direction = str(rng.choice(list(DIRECTIONS)))
+    dist = float(rng.uniform(0.02, 0.15))
+    u = direction_xy(direction)
+    if kind == "box":
+        size = [float(rng.uniform(0.03, 0.06)), float(rng.uniform(0.03, 0.06)), float(rng.uniform(0.02, 0.045))]
+        yaw = float(rng.uniform(-math.pi / 2, math.pi / 2))
+    elif kind == "cylinder":
+        dd = float(rng.uniform(0.03, 0.06))
+        size, yaw = [dd, dd, float(rng.uniform(0.03, 0.045))], 0.0
+    else:
+        dd = float(rng.uniform(0.10, 0.16))
+        size, yaw = [dd, dd, float(rng.uniform(0.04, 0.06))], 0.0
+    r = 0.5 * size[0] if kind != "box" else 0.5 * math.hypot(size[0], size[1])
+    # The start and the end both in the camera's view: the distance at most what the area allows, the
+    # start drawn where the end stays inside.
+    (x0, x1), (y0, y1) = PUSH_AREA_X_M, PUSH_AREA_Y_M
+    room = min((x1 - x0 - 2 * r) / max(abs(u[0]), 1e-9), (y1 - y0 - 2 * r) / max(abs(u[1]), 1e-9))
+    dist = min(dist, room)
+    lo = [x0 + r - min(u[0], 0.0) * dist, y0 + r - min(u[1], 0.0) * dist]
+    hi = [x1 - r - max(u[0], 0.0) * dist, y1 - r - max(u[1], 0.0) * dist]
+    x, y = float(rng.uniform(lo[0], hi[0])), float(rng.uniform(lo[1], hi[1]))
+    color = {"box": "blue", "cylinder": "red", "bowl": "white"}[kind]
+    obj = {"id": "pushed", "kind": kind, "color": color, "size": size, "pose": [x, y, 0.0, yaw]}
+    return {"objects": [obj], "direction": direction, "distance_m": dist,
+            "steps": [{"primitive": "push", "object": (kind, color), "direction": direction, "distance": dist}]}
+
+
+def judge_push(case: dict[str, Any], before: dict[str, Any], after: dict[str, Any]) -> tuple[bool, float]:
+    from semkin.core.directions import direction_xy
+
+    b, a = before["objects"]["pushed"], after["objects"]["pushed"]
+    expect = np.asarray(b["position"][:2]) + direction_xy(case["direction"]) * case["distance_m"]
+    err = float(np.linalg.norm(np.asarray(a["position"][:2]) - expect))
+    return bool(err < PUSH_SUCCESS_M and _tilt_ok(a["quaternion"])), err
+
+
+def run_tasks(seed: int, trials: int) -> dict[str, Any]:
+    """``trials`` runs per family, each the whole pipeline (``run_in_sim``: perception, the steps bound to
+    the perceived marks, whole-task planning, physics, verification), judged from the simulator's
+    final state (not from the pipeline's own verdict, which is reported beside it)."""
+    import tempfile
+    from pathlib import Path
+
+    import yaml
+
+    from semkin.app.session import run_in_sim
+
+    families: dict[str, Any] = {
+        "cube45_pick_place": (case_cube45, lambda c, b, a: judge_cube45(c, a), "placement_error_mm"),
+        "bowl_three_objects": (case_bowl3, lambda c, b, a: judge_bowl3(c, a), "farthest_from_bowl_centre_mm"),
+        "push_box": (lambda r: case_push(r, "box"), judge_push, "push_error_mm"),
+        "push_cylinder": (lambda r: case_push(r, "cylinder"), judge_push, "push_error_mm"),
+        "push_bowl": (lambda r: case_push(r, "bowl"), judge_push, "push_error_mm"),
+    }
+    out: dict[str, Any] = {"seed": seed, "trials_per_family": trials}
+    t0 = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="semkin_tasks_") as tmp:
+        for fi, (name, (make, judge, metric)) in enumerate(families.items()):
+            rng = np.random.default_rng([seed, fi])
+            ok = pipeline_ok = 0
+            errs: list[float] = []
+            fails: list[str] = []
+            for trial in range(trials):
+                case = make(rng)
+                path = Path(tmp) / f"{name}_{trial}.yaml"
+                path.write_text(yaml.safe_dump({"name": f"{name}_{trial}", "objects": case["objects"]}))
+                report = run_in_sim(path, name, _AttrRouter(case["steps"]))
+                good, err = judge(case, report.evaluation["before"], report.evaluation["after"])
+                ok += good
+                pipeline_ok += report.status == "succeeded"
+                errs.append(err)
+                if not good or report.status != "succeeded":
+                    why = report.failure.message[:200] if report.failure else "pipeline succeeded"
+                    fails.append(f"trial {trial}: judged {'ok' if good else 'failed'}, {metric} "
+                                 f"{err * 1000:.1f}; {report.status}: {why}")
+            out[name] = {"success_rate": round(ok / max(trials, 1), 4),
+                         "pipeline_succeeded_rate": round(pipeline_ok / max(trials, 1), 4),
+                         metric: _stats([e * 1000 for e in errs], 2), "failures": fails[:5]}
+    out["time_s"] = round(time.perf_counter() - t0, 2)
+    out["budget"] = {"success_min": 0.95, "push_success_within_m": PUSH_SUCCESS_M}
+    out["passed"] = all(out[n]["success_rate"] >= 0.95 for n in families)
+    return out

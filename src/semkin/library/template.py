@@ -18,10 +18,11 @@ from semkin.perception.types import SHAPES
 
 @dataclass(frozen=True)
 class Slot:
-    """A slot of a primitive: a mark id (restricted to ``shapes``), an enum or a number."""
+    """A slot of a primitive: a mark id (restricted to ``shapes``), an enum, a number or a table
+    position (a string of one of the forms of ``semkin.library.positions``)."""
 
     name: str
-    type: Literal["mark", "enum", "number"]
+    type: Literal["mark", "enum", "number", "position"]
     doc: str = ""
     shapes: tuple[str, ...] = ()
     values: tuple[str, ...] = ()
@@ -47,8 +48,8 @@ def _slot(name: str, raw: Any, where: str) -> Slot:
     if extra:
         raise ConfigError(f"{where}: slot {name!r} has unknown keys {choices(sorted(extra))}; known: {choices(sorted(known))}")
     typ = raw.get("type")
-    if typ not in ("mark", "enum", "number"):
-        raise ConfigError(f"{where}: slot {name!r} has type {typ!r}; types: 'mark', 'enum', 'number'")
+    if typ not in ("mark", "enum", "number", "position"):
+        raise ConfigError(f"{where}: slot {name!r} has type {typ!r}; types: 'mark', 'enum', 'number', 'position'")
     shapes = tuple(raw.get("shapes", ()))
     bad = [s for s in shapes if s not in SHAPES]
     if bad:

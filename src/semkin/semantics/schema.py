@@ -17,8 +17,9 @@ from typing import Any
 
 from pydantic import ValidationError
 
-from semkin.core.errors import SemkinError, choices
+from semkin.core.errors import ConfigError, SemkinError, choices
 from semkin.library import Primitive, Slot, as_library
+from semkin.library.positions import FORMS, NAMED_LOCATIONS, check_position, parse_position
 from semkin.perception.types import Mark, PerceivedScene
 from semkin.semantics.instance import STATUSES, TaskInstance
 from semkin.semantics.parsing import extract_payload
@@ -135,6 +136,8 @@ class InstanceSchema:
             return {"type": "integer", "enum": list(self._valid[(primitive, s.name)]), "description": s.doc}
         if s.type == "enum":
             return {"type": "string", "enum": list(s.values), "description": s.doc}
+        if s.type == "position":
+            return {"type": "string", "description": f"{s.doc}: {FORMS}"}
         out: dict[str, Any] = {"type": "number", "description": s.doc + (f" ({s.unit})" if s.unit else "")}
         if s.min is not None:
             out["minimum"] = s.min
@@ -247,6 +250,12 @@ class InstanceSchema:
             if v in s.values:
                 return []
             return issue(f"{_short(v)} is not one of {choices(s.values)}")
+        if s.type == "position":
+            try:
+                why = check_position(parse_position(v), frozenset(self._by_id))
+            except ConfigError as e:
+                return issue(str(e))
+            return [] if why is None else issue(why)
         x = _as_float(v)
         if x is None:
             return issue(f"{_short(v)} is not a number ({s.unit or 'SI units'})")
@@ -259,6 +268,8 @@ class InstanceSchema:
             return self._valid[(prim, s.name)]
         if s.type == "enum":
             return s.values
+        if s.type == "position":
+            return tuple(NAMED_LOCATIONS)
         return tuple(v for v in (s.min, s.max) if v is not None)
 
     def _valid_text(self, prim: str, s: Slot) -> str:
@@ -269,6 +280,8 @@ class InstanceSchema:
             return ", ".join(f"{m} ({self._by_id[m].color} {self._by_id[m].shape})" for m in ids)
         if s.type == "enum":
             return choices(s.values)
+        if s.type == "position":
+            return FORMS
         return f"a number in {_range(s)}"
 
     def describe(self, ids: Iterable[int]) -> str:

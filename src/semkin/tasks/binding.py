@@ -9,6 +9,8 @@ the simulator. Expressions a template may use (each a one-key mapping):
 - ``{place_on: $slot, object: $slot}``: the carried object's bottom-centre pose at the target, at
   the free spot nearest its centre (``free_spot``: on a surface at its perceived height; 1 cm above
   a container's rim; 2 mm above a hole's board top); a ``NoRoom`` binding error when nothing fits
+- ``{place_at: $position, object: $slot}``: the carried object's bottom-centre pose on the table at
+  the nearest free, reachable spot within ``PLACE_AT_TOLERANCE_M`` of the position (``table_spot``)
 - ``{board_of: $slot}``: the board a hole belongs to, as a planning-scene object
 - ``{push_start: $slot, direction: $dir, distance_m: d, leg: first|last, gap_m: g}``: tcp behind the
   object for one leg of the push (``push_legs``: one for a round object, at most two square to a
@@ -41,6 +43,7 @@ from semkin.core.frames import FrameTree
 from semkin.core.polygons import penetration, rectangle
 from semkin.core.se3 import SE3, rot_z
 from semkin.library import Primitive
+from semkin.library.positions import REACH_M, check_position, parse_position, resolve_xy
 from semkin.motion.scene import CollisionObject, PlanningScene
 from semkin.perception.types import CONTAINERS, Mark, PerceivedScene
 from semkin.robot.description import DEFAULT_ROBOT, RobotDescription
@@ -49,6 +52,8 @@ FINGERTIP_BELOW_TCP_M = 0.010
 PUSH_FINGERTIP_HEIGHT_M = 0.006
 #: The palm's clearance above a pushed object's top (m): the planning scene pads by 5 mm.
 PUSH_PALM_CLEARANCE_M = 0.008
+#: Raised fingertips stay below this fraction of a pushed object's smaller half-width (friction ~1).
+PUSH_TIP_RATIO = 0.8
 FINGER_HALF_WIDTH_M = 0.012
 #: A push leg shorter than this is left out (m).
 PUSH_LEG_MIN_M = 0.004
@@ -300,6 +305,77 @@ def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m:
                  f"{len(others)} object(s) already there or put there by earlier steps leave no spot for it")
 
 
+#: How far (m) from the position a ``place_at`` names the object may be put, when that very point is
+#: taken or out of reach.
+PLACE_AT_TOLERANCE_M = 0.08
+
+
+def _place_at(b: Binder, e: Mapping[str, Any]) -> SE3:
+    """The carried object's bottom-centre pose on the table at the position a ``position`` slot names."""
+    text = b.resolve(e["place_at"])
+    carried = b.mark(b._slot_name(e["object"]))
+    try:
+        pos = parse_position(text)
+    except ConfigError as err:
+        raise BindingError(f"{b.where}: {err}") from None
+    why = check_position(pos, frozenset(m.id for m in b.scene.marks))
+    if why is not None:
+        raise BindingError(f"{b.where}: position {text!r}: {why}")
+
+    def xy_of(mid: int) -> np.ndarray:
+        if mid in b.planned:
+            return b.planned[mid].xy
+        return np.asarray(b.scene.mark(mid).position[:2], float)
+
+    want = resolve_xy(pos, xy_of)
+    try:
+        xy = table_spot(b.scene, want, carried, planned=b.planned)
+    except NoRoom as err:
+        raise BindingError(f"{b.where}: position {text!r}: {err}") from None
+    b.planned[carried.id] = Placed(xy.copy(), float(max(carried.extents_m[:2])), TABLE_ON)
+    return SE3(np.eye(3), np.array([xy[0], xy[1], 0.001]))
+
+
+def table_spot(scene: PerceivedScene, want: np.ndarray, carried: Mark, planned: Mapping[int, Placed] | None = None,
+               tolerance_m: float = PLACE_AT_TOLERANCE_M, step_m: float = SPOT_STEP_M) -> np.ndarray:
+    """The table spot nearest ``want`` (world xy) within ``tolerance_m`` where ``carried`` stands free
+    (its footprint, in either of the orientations its place rotations give it, ``SURFACE_GAP_M`` from
+    every other object and from what earlier steps put on the table), on the table and within the
+    arm's reach (``semkin.library.positions.REACH_M``, less its half size); ``NoRoom`` otherwise."""
+    planned = planned or {}
+    size = np.asarray(carried.extents_m[:2], float)
+    shapes = [(size[0], size[1]), (size[1], size[0])]
+    half = 0.5 * float(np.hypot(*size))
+    others = [_footprint(m, 0.0) for m in scene.marks
+              if m.id != carried.id and m.shape not in ("hole",) and m.id not in planned
+              and not (m.board is not None)]
+    others += [rectangle(p.xy[0], p.xy[1], 0.0, p.side_m, p.side_m) for mid, p in planned.items() if mid != carried.id]
+    n = int(math.ceil(tolerance_m / step_m))
+    grid = np.arange(-n, n + 1) * step_m
+    uu, vv = np.meshgrid(grid, grid, indexing="ij")
+    dist = np.hypot(uu, vv)
+    for k in np.argsort(dist, axis=None, kind="stable"):
+        if dist.flat[k] > tolerance_m + 1e-9:
+            break
+        p = np.asarray(want, float) + np.array([uu.flat[k], vv.flat[k]])
+        r = float(np.hypot(*p))
+        if not (REACH_M[0] + half <= r <= REACH_M[1] - half):
+            continue
+        if not (TABLE_X_M[0] + half <= p[0] <= TABLE_X_M[1] - half and TABLE_Y_M[0] + half <= p[1] <= TABLE_Y_M[1] - half):
+            continue
+        for sx, sy in shapes:
+            mine = rectangle(p[0], p[1], 0.0, sx + 2 * SURFACE_GAP_M, sy + 2 * SURFACE_GAP_M)
+            if all(penetration(mine, o) <= 0 for o in others):
+                return p
+    raise NoRoom(f"no free, reachable table spot for the {carried.color} {carried.shape} (mark {carried.id}) "
+                 f"within {tolerance_m * 100:.0f} cm of ({want[0]:.3f}, {want[1]:.3f}) m")
+
+
+#: The table's extent (world, m; the workcell).
+TABLE_X_M = (-0.25, 0.95)
+TABLE_Y_M = (-0.6, 0.6)
+
+
 def _board(b: Binder, hole: Mark) -> Mark:
     if hole.board is None:
         raise BindingError(f"{b.where}: hole mark {hole.id} belongs to no board")
@@ -425,13 +501,17 @@ def _two_leg_push(b: Binder, e: Mapping[str, Any]) -> bool:
 
 def push_fingertip_height(m: Mark, robot: RobotDescription = DEFAULT_ROBOT) -> float:
     """Fingertip height above an object's bottom for pushing it (m): 6 mm, or high enough that the palm
-    clears its top by ``PUSH_PALM_CLEARANCE_M`` (a bowl's or a tray's wall, a can) while the fingers
-    still touch it below its middle. An object taller than that keeps 6 mm, and its push fails at
-    planning with the palm's contact named (the palm would tip it)."""
+    clears its top by ``PUSH_PALM_CLEARANCE_M`` (a bowl's or a tray's wall, a squat can) while the
+    push stays low enough not to tip it: below its middle and below ``PUSH_TIP_RATIO`` times its
+    smaller half-width (a push at height h on a footprint of half-width r tips it when friction x h > r).
+    An object taller than that keeps 6 mm, and its push fails at planning with the palm's contact
+    named (the palm would knock it over)."""
     g = robot.gripper
     palm_above_tips = g.finger_length_m  # the palm's underside above the fingertips
-    need = float(m.extents_m[2]) - palm_above_tips + PUSH_PALM_CLEARANCE_M
-    return max(PUSH_FINGERTIP_HEIGHT_M, need) if need <= 0.5 * float(m.extents_m[2]) else PUSH_FINGERTIP_HEIGHT_M
+    h = float(m.extents_m[2])
+    need = h - palm_above_tips + PUSH_PALM_CLEARANCE_M
+    stable = need <= 0.5 * h and need <= PUSH_TIP_RATIO * 0.5 * float(min(m.extents_m[:2]))
+    return max(PUSH_FINGERTIP_HEIGHT_M, need) if stable else PUSH_FINGERTIP_HEIGHT_M
 
 
 def _direction_vector(b: Binder, e: Mapping[str, Any]) -> list[float]:
@@ -515,6 +595,7 @@ def _sum(b: Binder, e: Mapping[str, Any]) -> float:
 _EXPRESSIONS = {
     "above": _above,
     "place_on": _place_on,
+    "place_at": _place_at,
     "board_of": _board_of,
     "push_start": _push_start,
     "direction_vector": _direction_vector,

@@ -54,6 +54,9 @@ def load_prompt(name_or_path: str | Path = "grounding") -> Prompt:
     return Prompt(system=system.strip() + "\n", user=user.strip() + "\n", source=str(p))
 
 
+from semkin.library.positions import FORMS as POSITION_FORMS  # noqa: E402
+
+
 def library_text(library: Mapping[str, Primitive]) -> str:
     """The primitive library as prompt lines: name, slots (type, allowed shapes / values / range), description."""
     lines = []
@@ -64,6 +67,8 @@ def library_text(library: Mapping[str, Primitive]) -> str:
                 what = f"mark of a {' | '.join(s.shapes)}"
             elif s.type == "enum":
                 what = " | ".join(s.values)
+            elif s.type == "position":
+                what = "position string: " + POSITION_FORMS
             else:
                 what = f"number in [{s.min:g}, {s.max:g}] {s.unit}".rstrip() if s.min is not None and s.max is not None \
                     else f"number {s.unit}".rstrip()
