@@ -1,6 +1,7 @@
 """`semkin bench motion`: (a) joint-space queries in a cluttered scene, (b) pick-and-place planned
 as one task and executed in physics, (c) ``tasks``: whole runs in physics (45 mm cubes picked and
-placed, three objects into one bowl, pushes of boxes, cylinders and bowls in the 8 image directions),
+placed, three objects into one bowl, pushes of boxes, cylinders and bowls in the 8 image directions,
+``place_at`` at named locations and offsets from a mark),
 judged from the simulator's final state.
 
 The bench is the caller: it knows the ground truth and hands the planner the objects it would
@@ -435,10 +436,69 @@ def judge_push(case: dict[str, Any], before: dict[str, Any], after: dict[str, An
     return bool(err < PUSH_SUCCESS_M and _tilt_ok(a["quaternion"])), err
 
 
-def run_tasks(seed: int, trials: int) -> dict[str, Any]:
+#: A place_at lands within this of the point it names (m), when that point is free.
+PLACE_AT_SUCCESS_M = 0.015
+
+
+def case_place_at(rng: np.random.Generator) -> dict[str, Any]:
+    """A box of 3-4.5 cm and a red cylinder, and a position: a named workspace location (half the
+    trials) or 8-15 cm in one of the 8 image directions from the cylinder, the point kept free."""
+    from semkin.core.directions import DIRECTIONS, direction_xy
+    from semkin.library.positions import NAMED_LOCATIONS
+
+    for _ in range(1000):
+        taken: list[tuple[float, float, float]] = []
+        w = float(rng.uniform(0.03, 0.045))
+        cx, cy = _free_xy(rng, taken, 0.03)
+        if rng.random() < 0.5:
+            name = str(rng.choice(list(NAMED_LOCATIONS)))
+            want, position = np.array(NAMED_LOCATIONS[name]), name
+        else:
+            d, dist = str(rng.choice(list(DIRECTIONS))), float(rng.uniform(0.08, 0.15))
+            want, position = np.array([cx, cy]) + direction_xy(d) * dist, f"{d} {dist:.3f} of CYL"
+            if not (TASK_X_M[0] <= want[0] <= TASK_X_M[1] and TASK_Y_M[0] <= want[1] <= TASK_Y_M[1]):
+                continue
+        if math.hypot(want[0] - cx, want[1] - cy) < 0.08:
+            continue
+        taken.append((float(want[0]), float(want[1]), 0.05))
+        try:
+            bx, by = _free_xy(rng, taken, 0.03)
+        except RuntimeError:
+            continue
+        objs = [{"id": "cyl", "kind": "cylinder", "color": "red", "size": [0.04, 0.04, 0.05], "pose": [cx, cy, 0.0, 0.0]},
+                {"id": "moved", "kind": "box", "color": "blue", "size": [w, w, float(rng.uniform(0.03, 0.045))],
+                 "pose": [bx, by, 0.0, float(rng.uniform(-0.7, 0.7))]}]
+        return {"objects": objs, "want": want.tolist(), "position": position,
+                "steps": [{"primitive": "place_at", "object": ("box", "blue"), "position": position}]}
+    raise RuntimeError("no place_at case")  # pragma: no cover
+
+
+def judge_place_at(case: dict[str, Any], after: dict[str, Any]) -> tuple[bool, float]:
+    p = after["objects"]["moved"]
+    err = math.hypot(p["position"][0] - case["want"][0], p["position"][1] - case["want"][1])
+    return bool(err <= PLACE_AT_SUCCESS_M and p["position"][2] < 0.005 and _tilt_ok(p["quaternion"])), err
+
+
+def _what(case: dict[str, Any]) -> str:
+    return f" ({case['position']})" if "position" in case else (f" ({case['direction']} {case['distance_m']:.3f} m)"
+                                                                 if "direction" in case else "")
+
+
+class _PlaceAtRouter(_AttrRouter):
+    """``CYL`` in a position stands for the red cylinder's mark id."""
+
+    def route(self, command: str, scene: PerceivedScene) -> Any:
+        cyl = [m.id for m in scene.marks if (m.shape, m.color) == ("cylinder", "red")]
+        self.steps = [{**s, "position": str(s["position"]).replace("CYL", str(cyl[0] if cyl else -1))}
+                      for s in self.steps]
+        return super().route(command, scene)
+
+
+def run_tasks(seed: int, trials: int, only: tuple[str, ...] = ()) -> dict[str, Any]:
     """``trials`` runs per family, each the whole pipeline (``run_in_sim``: perception, the steps bound to
     the perceived marks, whole-task planning, physics, verification), judged from the simulator's
-    final state (not from the pipeline's own verdict, which is reported beside it)."""
+    final state (not from the pipeline's own verdict, which is reported beside it). ``only`` keeps
+    those families (each keeps its own seeded generator)."""
     import tempfile
     from pathlib import Path
 
@@ -452,11 +512,14 @@ def run_tasks(seed: int, trials: int) -> dict[str, Any]:
         "push_box": (lambda r: case_push(r, "box"), judge_push, "push_error_mm"),
         "push_cylinder": (lambda r: case_push(r, "cylinder"), judge_push, "push_error_mm"),
         "push_bowl": (lambda r: case_push(r, "bowl"), judge_push, "push_error_mm"),
+        "place_at": (case_place_at, lambda c, b, a: judge_place_at(c, a), "place_at_error_mm"),
     }
     out: dict[str, Any] = {"seed": seed, "trials_per_family": trials}
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="semkin_tasks_") as tmp:
         for fi, (name, (make, judge, metric)) in enumerate(families.items()):
+            if only and name not in only:
+                continue
             rng = np.random.default_rng([seed, fi])
             ok = pipeline_ok = 0
             errs: list[float] = []
@@ -465,19 +528,21 @@ def run_tasks(seed: int, trials: int) -> dict[str, Any]:
                 case = make(rng)
                 path = Path(tmp) / f"{name}_{trial}.yaml"
                 path.write_text(yaml.safe_dump({"name": f"{name}_{trial}", "objects": case["objects"]}))
-                report = run_in_sim(path, name, _AttrRouter(case["steps"]))
+                router = (_PlaceAtRouter if name == "place_at" else _AttrRouter)(case["steps"])
+                report = run_in_sim(path, name, router)
                 good, err = judge(case, report.evaluation["before"], report.evaluation["after"])
                 ok += good
                 pipeline_ok += report.status == "succeeded"
                 errs.append(err)
                 if not good or report.status != "succeeded":
                     why = report.failure.message[:200] if report.failure else "pipeline succeeded"
-                    fails.append(f"trial {trial}: judged {'ok' if good else 'failed'}, {metric} "
+                    fails.append(f"trial {trial}: judged {'ok' if good else 'failed'}{_what(case)}, {metric} "
                                  f"{err * 1000:.1f}; {report.status}: {why}")
             out[name] = {"success_rate": round(ok / max(trials, 1), 4),
                          "pipeline_succeeded_rate": round(pipeline_ok / max(trials, 1), 4),
                          metric: _stats([e * 1000 for e in errs], 2), "failures": fails[:5]}
     out["time_s"] = round(time.perf_counter() - t0, 2)
-    out["budget"] = {"success_min": 0.95, "push_success_within_m": PUSH_SUCCESS_M}
-    out["passed"] = all(out[n]["success_rate"] >= 0.95 for n in families)
+    out["budget"] = {"success_min": 0.95, "push_success_within_m": PUSH_SUCCESS_M,
+                     "place_at_success_within_m": PLACE_AT_SUCCESS_M}
+    out["passed"] = all(out[n]["success_rate"] >= 0.95 for n in families if n in out)
     return out

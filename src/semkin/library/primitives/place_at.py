@@ -9,6 +9,7 @@ from semkin.library.positions import check_position, parse_position, resolve_xy
 from semkin.library.registry import RouterHook
 from semkin.library.symbolic import Event, SymbolicWorld, SymStep
 from semkin.library.verification import FOUND_NEAR_M, LEFT_PLACE_M, StepCheck, Verdict, candidates, xy
+from semkin.perception.types import PerceivedScene
 
 #: How far (m) from the named point the object may be put (``semkin.tasks.binding.PLACE_AT_TOLERANCE_M``,
 #: not imported: the library sits below the tasks layer) and be found (plus perception's error).
@@ -40,6 +41,16 @@ def effect(world: SymbolicWorld, step: SymStep) -> None:
     world.events.append(Event("place_at", o.id))
 
 
+def in_view(scene: PerceivedScene, world_xy: np.ndarray, margin_px: int = 10) -> bool:
+    """Whether a table point (z = 0) projects into the observation's image."""
+    obs = scene.observation
+    p = obs.world_T_camera.inverse().apply([float(world_xy[0]), float(world_xy[1]), 0.0])
+    if p[2] <= 0:
+        return False
+    u, v, w = obs.camera.K @ p
+    return bool(margin_px <= u / w <= obs.camera.width - margin_px and margin_px <= v / w <= obs.camera.height - margin_px)
+
+
 def verify(check: StepCheck) -> Verdict:
     obj = check.mark("object")
     after = check.observed()
@@ -47,7 +58,9 @@ def verify(check: StepCheck) -> Verdict:
     want = resolve_xy(pos, lambda i: xy(check.before.mark(i)))
     cands = candidates(obj, after)
     if not cands:
-        return Verdict(False, f"the {obj.color} {obj.shape} (mark {obj.id}) is no longer seen")
+        where = "" if in_view(after, want) else (f"; ({want[0]:.3f}, {want[1]:.3f}) m lies outside the camera's view, "
+                                                  "so the step cannot be verified there")
+        return Verdict(False, f"the {obj.color} {obj.shape} (mark {obj.id}) is no longer seen{where}")
     best = min(cands, key=lambda m: float(np.linalg.norm(xy(m) - want)))
     err = float(np.linalg.norm(xy(best) - want))
     moved = float(np.linalg.norm(xy(best) - xy(obj)))
