@@ -14,6 +14,7 @@ from string import Template as StrTemplate
 
 from semkin.core.errors import ConfigError, choices
 from semkin.library import Primitive
+from semkin.library.positions import FORMS as POSITION_FORMS
 
 PROMPT_DIR = Path(__file__).parent
 SEPARATOR = "=== user ==="
@@ -52,9 +53,6 @@ def load_prompt(name_or_path: str | Path = "grounding") -> Prompt:
         raise ConfigError(f"{p}: a prompt file has the system text, a line {SEPARATOR!r}, then the user text")
     system, user = text.split(SEPARATOR, 1)
     return Prompt(system=system.strip() + "\n", user=user.strip() + "\n", source=str(p))
-
-
-from semkin.library.positions import FORMS as POSITION_FORMS  # noqa: E402
 
 
 def library_text(library: Mapping[str, Primitive]) -> str:
