@@ -244,8 +244,8 @@ def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m:
 
     The others are the marks perceived on the target (less those an earlier step of the task moves
     away) and the objects earlier steps put there (``planned``). Inside a container the footprint must
-    clear the walls (``CONTAINER_WALL_M``; a bowl is round); on a surface its centre stays on the
-    surface with at most a fifth of it overhanging. The centre when nothing else is there; ``NoRoom``
+    clear the walls (``CONTAINER_WALL_M``; a bowl is round); on a surface at most a tenth of its
+    width overhangs the edge. The centre when nothing else is there; ``NoRoom``
     naming the target when nothing fits."""
     planned = planned or {}
     T = target.world_T_mark

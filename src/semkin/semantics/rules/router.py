@@ -78,6 +78,22 @@ _DIAG = re.compile(r"\s*\b(?:diagonally\s+)?(?:to(?:wards?)?\s+)?(?:the\s+)?(for
                    r"backwards?|back|downwards?|down|bottom|lower)(?:\s*-\s*|\s+)(?:and\s+)?(?:to\s+the\s+)?(left|right)"
                    r"(?:\s+(?:diagonally|diagonal))?(?:\s+(?:hand side|side|direction|way))?\b")
 _DIAG_VERTICAL = {"top": "forward", "upper": "forward", "front": "forward", "bottom": "back", "lower": "back"}
+#: ``place_at`` phrases (with "put", "place", "move", ...): a corner, an edge or the centre of the
+#: table or workspace, "N cm (to the) DIRECTION of Y", "between A and B".
+_V = r"(?:top|upper|far|front|forwards?|bottom|lower|near|back)"
+_PA_CORNER = re.compile(r"^(?P<obj>.*?)\s*\b(?:in|at|to|into|onto)\s+(?:the\s+)?(?P<v>" + _V + r")[\s-]+(?P<h>left|right)"
+                        r"(?:[\s-]+hand)?\s+corner(?P<table>\s+of\s+the\s+(?:workspace|table))?$")
+_PA_EDGE = re.compile(r"^(?P<obj>.*?)\s*\b(?:in|at|to|onto|on)\s+the\s+(?P<e>" + _V + r"|left|right)(?:[\s-]+hand)?\s+"
+                      r"(?:edge|side|end)\s+of\s+the\s+(?:workspace|table)$")
+_PA_CENTRE = re.compile(r"^(?P<obj>.*?)\s*\b(?:in|at|to|into|onto|on)\s+the\s+(?:centre|center|middle)\s+of\s+the\s+"
+                        r"(?:workspace|table)$")
+_PA_OFFSET = re.compile(r"^(?P<obj>.*?)\s+(?P<n>\d+(?:\.\d+)?)\s*(?P<u>cm|mm|m)\s+(?:to\s+the\s+)?"
+                        r"(?P<d>(?:" + _V + r"[\s-]+(?:and\s+)?(?:to\s+the\s+)?)?(?:left|right)|forwards?|ahead|back(?:wards?)?)"
+                        r"\s+of\s+(?P<ref>.+)$")
+_PA_BETWEEN = re.compile(r"^(?P<obj>.*?)\s+(?:midway\s+|halfway\s+)?between\s+(?P<a>.+?)\s+and\s+(?P<b>.+)$")
+_PA_VERTICAL = {"top": "forward", "upper": "forward", "far": "forward", "front": "forward", "forward": "forward",
+                "forwards": "forward", "ahead": "forward", "bottom": "back", "lower": "back", "near": "back",
+                "back": "back", "backward": "back", "backwards": "back"}
 _TIMES = re.compile(r"\s*\b(?:(once)|(twice)|(thrice)|(\d+)\s+times)\b")
 _PLACE_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over)\b")
 _PROTECT = re.compile(r"\b(?:on|at|in|to) the (?:far |very )?(?:left|right|top|bottom|middle|centre)(?: side)?\b"
@@ -230,6 +246,10 @@ class _Run:
                           [o.id for o in self.pending])
         if cl.verb == "press":
             return self._press(rest, cl.text)
+        if cl.verb in ("place", "move") and "place_at" in self.lib:
+            placed = self._place_at(rest, cl)
+            if placed is not None:
+                return placed
         if cl.verb in ("push", "move"):
             got = self._motion(rest)
             if got is not None:
@@ -363,6 +383,50 @@ class _Run:
                       [o.id for o in objs])
 
     # --- pick and place -----------------------------------------------------------------------
+    def _place_at(self, rest: str, cl: _Clause) -> list[Step] | None:
+        """``place_at`` steps when ``rest`` names a table position (None when it names none)."""
+        position, obj_text, refs = None, "", []
+        if (m := _PA_CORNER.match(rest)) and (m.group("table") or not any(o.shape == "board" for o in
+                                                                             self.world.objects.values())):
+            # With a pegboard in the scene, "the top left corner" alone is the board's (a region).
+            position, obj_text = f"{_PA_VERTICAL[m.group('v')]}_{m.group('h')}", m.group("obj")
+        elif m := _PA_EDGE.match(rest):
+            e = m.group("e")
+            position, obj_text = _PA_VERTICAL.get(e, e), m.group("obj")
+        elif m := _PA_CENTRE.match(rest):
+            position, obj_text = "centre", m.group("obj")
+        elif m := _PA_OFFSET.match(rest):
+            v = float(m.group("n"))
+            dist = v / 100 if m.group("u") == "cm" else v / 1000 if m.group("u") == "mm" else v
+            words = re.sub(r"\b(?:and|to|the)\b", " ", m.group("d")).replace("-", " ").split()
+            vert = next((_PA_VERTICAL[w] for w in words if w in _PA_VERTICAL), "")
+            side = next((w for w in words if w in ("left", "right")), "")
+            direction = f"{vert}_{side}" if vert and side else vert or side
+            obj_text, refs = m.group("obj"), [m.group("ref")]
+            position = f"{direction} {dist:g} of {{0}}"
+        elif m := _PA_BETWEEN.match(rest):
+            obj_text, refs, position = m.group("obj"), [m.group("a"), m.group("b")], "between {0} {1}"
+        if position is None:
+            return None
+        np_obj = parse_np(obj_text) if obj_text.strip() else None
+        if np_obj is None or np_obj.pronoun:
+            if not self.pending and np_obj is None:
+                raise Refusal("clarify", f"{cl.text!r}: put what? say which object")
+            objs = self.pending or self._objects(np_obj, "place_at", "object", "to move")  # type: ignore[arg-type]
+        else:
+            objs = self._objects(np_obj, "place_at", "object", "to move")
+        ids = []
+        for r in refs:
+            found = self.ref.resolve(parse_np(r), shapes=None, role="the reference")
+            if len(found) != 1:
+                raise Refusal("clarify", f"{r!r}: which one?", [o.id for o in found])
+            ids.append(found[0].id)
+        position = position.format(*ids)
+        self.pending = []
+        self.ref.last = objs
+        self.ref.notes.append(f"{cl.text!r} -> place_at {position!r}")
+        return [Step(primitive="place_at", slots={"object": o.id, "position": position}) for o in objs]
+
     def _place(self, rest: str, cl: _Clause) -> list[Step]:
         obj_text, prep, target = _split_place(rest, cl.verb_word or "")
         if target is None:
