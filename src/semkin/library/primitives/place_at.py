@@ -16,7 +16,8 @@ from semkin.perception.types import PerceivedScene
 PLACE_AT_TOLERANCE_M = 0.08
 
 OBSERVE = True
-#: The built-in router has no grammar for positions yet; a VLM router fills the slot from the schema.
+#: The built-in router reads place_at phrases in its own grammar (``semantics/rules/router.py``:
+#: ``_place_at``, for the place and move verbs); a VLM router fills the slot from the schema.
 ROUTER = RouterHook()
 
 
