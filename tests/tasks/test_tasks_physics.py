@@ -241,3 +241,12 @@ def test_place_at_a_taken_spot_goes_beside_it_or_says_there_is_no_room(tmp_path:
     assert r.status == "failed" and r.failure is not None
     assert "no free, reachable table spot for the blue box" in r.failure.message and "within 8 cm" in r.failure.message
     assert r.evaluation["events"] == []
+
+
+def test_the_rules_router_puts_a_box_next_to_a_can(tmp_path: Path) -> None:
+    r = run_in_sim(_scene(tmp_path, *PLACE_AT_SCENE), "put the blue box 10 cm to the left of the red cylinder",
+                   RulesRouter())
+    assert r.status == "succeeded", r.failure
+    assert r.plan is not None and r.plan["steps"][0]["primitive"] == "place_at"
+    x, y, _z = r.evaluation["after"]["objects"]["cube"]["position"]
+    assert np.hypot(x - 0.55, y - 0.0) < 0.01
