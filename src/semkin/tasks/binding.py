@@ -463,7 +463,9 @@ def _push_start(b: Binder, e: Mapping[str, Any]) -> SE3:
 
 
 def _push_vector(b: Binder, e: Mapping[str, Any]) -> list[float]:
-    return _push_args(b, e, "push_vector")[2].direction.tolist()
+    """A leg's world unit vector (``back: true``: the opposite one, to back off the object)."""
+    v = _push_args(b, e, "push_vector")[2].direction
+    return (-v if e.get("back") else v).tolist()
 
 
 def push_opening_m(m: Mark) -> float:

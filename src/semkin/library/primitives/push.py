@@ -16,6 +16,9 @@ from semkin.library.verification import StepCheck, Verdict, candidates, xy
 #: (``semkin bench motion``'s tasks section), perception adds a few millimetres.
 PUSH_TOLERANCE_M = 0.015
 
+#: A pushed object whose perceived height changed by more than this (m, and 15 %) fell over.
+FELL_OVER_M = 0.006
+
 OBSERVE = True
 ROUTER = RouterHook(verbs={"push": ("push", "slide", "shove", "nudge", "drag", "shift"), "move": ("move",)},
                     object_slot="object")
@@ -41,6 +44,10 @@ def verify(check: StepCheck) -> Verdict:
         return Verdict(False, f"mark {obj.id} ({obj.color} {obj.shape}) is no longer seen")
     best = min(cands, key=lambda m: float(np.linalg.norm(xy(m) - expect)))
     err = float(np.linalg.norm(xy(best) - expect))
+    h0, h1 = float(obj.extents_m[2]), float(best.extents_m[2])
+    if abs(h1 - h0) > max(FELL_OVER_M, 0.15 * h0):
+        return Verdict(False, f"the {obj.color} {obj.shape} fell over: {h1 * 100:.1f} cm high after the push, "
+                              f"{h0 * 100:.1f} cm before")
     return Verdict(err < PUSH_TOLERANCE_M, f"{obj.color} {obj.shape} {err * 100:.1f} cm from where the push should take it "
                                           f"({canonical(str(check.slots['direction'])).replace('_', ' ')} "
                                           f"{float(check.slots['distance']) * 100:.1f} cm; tolerance "

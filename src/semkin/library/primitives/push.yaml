@@ -26,6 +26,7 @@ stages:
       - {type: ModifyPlanningScene, name: allow fingers-object first, allow: [[fingers, $object]]}
       - {type: MoveRelative, name: push first leg, direction: {push_vector: $object, direction: $direction, distance_m: $distance, leg: first}, max_distance_m: {push_length: $object, direction: $direction, distance_m: $distance, leg: first, plus_m: 0.03}, tcp_speed_mps: 0.05}
       - {type: ModifyPlanningScene, name: object moved first, add: [{moved: $object, direction: $direction, distance_m: $distance, leg: first}]}
+      - {type: MoveRelative, name: back off first, direction: {push_vector: $object, direction: $direction, distance_m: $distance, leg: first, back: true}, max_distance_m: 0.008, tcp_speed_mps: 0.05}
       - {type: MoveRelative, name: retreat first, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.08}
       - {type: ModifyPlanningScene, name: forbid fingers-object first, forbid: [[fingers, $object]]}
   - {type: Connect, name: move behind object}
@@ -42,5 +43,7 @@ stages:
       - {type: MoveRelative, name: push, direction: {push_vector: $object, direction: $direction, distance_m: $distance}, max_distance_m: {push_length: $object, direction: $direction, distance_m: $distance, plus_m: 0.03}, tcp_speed_mps: 0.05, emits: push}
       # Adding an object with the id of one in the scene replaces it: the object is where the push left it.
       - {type: ModifyPlanningScene, name: object moved, add: [{moved: $object, direction: $direction, distance_m: $distance}]}
+      # Back off before going up: fingers still pressed on the object would drag it up and tip it.
+      - {type: MoveRelative, name: back off, direction: {push_vector: $object, direction: $direction, distance_m: $distance, back: true}, max_distance_m: 0.008, tcp_speed_mps: 0.05}
       - {type: MoveRelative, name: retreat, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.08}
       - {type: ModifyPlanningScene, name: forbid fingers-object, forbid: [[fingers, $object]]}
