@@ -56,11 +56,15 @@ class SegmentReport:
     #: reports (a Hand-E reports its finger position; an opening left after closing means an object).
     end_time_s: float = 0.0
     gripper_opening_m: float = 0.0
+    #: The arm's joint positions when the segment ended (rad), as the controller reports them: what
+    #: verification reads the depth a motion really reached from (forward kinematics). Empty if unknown.
+    q_end: tuple[float, ...] = ()
 
     def as_dict(self) -> dict[str, Any]:
         return {"stage": self.stage, "kind": self.kind, "duration_s": round(self.duration_s, 4),
                 "max_tracking_error_rad": round(self.max_tracking_error_rad, 5), "note": self.note,
-                "end_time_s": round(self.end_time_s, 4), "gripper_opening_m": round(self.gripper_opening_m, 5)}
+                "end_time_s": round(self.end_time_s, 4), "gripper_opening_m": round(self.gripper_opening_m, 5),
+                "q_end": [round(float(v), 5) for v in self.q_end]}
 
 
 #: Why a backend stopped before the end of a solution.

@@ -95,7 +95,7 @@ class SimBackend(Backend):
                     seg, kind, message = self._run_part(part)
                 except Exception as e:  # a fault like any other: stop here and hold the arm
                     seg = SegmentReport(part.stage, part.kind, 0.0, note=f"{type(e).__name__}: {e}", end_time_s=w.time,
-                                        gripper_opening_m=w.gripper_opening())
+                                        gripper_opening_m=w.gripper_opening(), q_end=_q(w))
                     kind, message = "exception", f"{part.stage}: {type(e).__name__}: {e}"
                 if kind is not None:
                     fault = seg
@@ -132,7 +132,7 @@ class SimBackend(Backend):
             dev = float(np.abs(w.arm_q() - q[0]).max())
             if dev > cfg.start_tolerance_rad:
                 seg = SegmentReport(part.stage, part.kind, 0.0, dev, "did not start: the arm is off the segment's start",
-                                    end_time_s=w.time, gripper_opening_m=w.gripper_opening())
+                                    end_time_s=w.time, gripper_opening_m=w.gripper_opening(), q_end=_q(w))
                 return seg, "start_state", (f"{part.stage}: the arm is {dev:.3f} rad from the segment's start "
                                             f"(tolerance {cfg.start_tolerance_rad} rad)")
             n = int(math.ceil(times[-1] / dt))
@@ -147,17 +147,17 @@ class SimBackend(Backend):
                 err = max(err, e) if math.isfinite(e) else math.inf
                 if err > cfg.tracking_tolerance_rad:
                     seg = SegmentReport(part.stage, part.kind, w.time - t0, err, f"tracking fault at t={t:.3f} s of "
-                                        f"{tr.duration:.3f} s", end_time_s=w.time, gripper_opening_m=w.gripper_opening())
+                                        f"{tr.duration:.3f} s", end_time_s=w.time, gripper_opening_m=w.gripper_opening(), q_end=_q(w))
                     return seg, "tracking", (f"{part.stage}: tracking error {err:.3f} rad > "
                                              f"{cfg.tracking_tolerance_rad} rad at t={t:.3f} s of {tr.duration:.3f} s")
                 if self.stop_requested:
                     seg = SegmentReport(part.stage, part.kind, w.time - t0, err, f"stopped at t={t:.3f} s of "
-                                        f"{tr.duration:.3f} s", end_time_s=w.time, gripper_opening_m=w.gripper_opening())
+                                        f"{tr.duration:.3f} s", end_time_s=w.time, gripper_opening_m=w.gripper_opening(), q_end=_q(w))
                     return seg, "stopped", f"{part.stage}: stopped at t={t:.3f} s of {tr.duration:.3f} s"
             w.set_arm_target(q[-1])
             w.step()
             return (SegmentReport(part.stage, part.kind, tr.duration, err, end_time_s=w.time,
-                                  gripper_opening_m=w.gripper_opening()), None, "")
+                                  gripper_opening_m=w.gripper_opening(), q_end=_q(w)), None, "")
         if part.gripper is not None:
             g = part.gripper
             w.set_arm_target(part.end.q)
@@ -169,20 +169,25 @@ class SimBackend(Backend):
                 err = max(err, e) if math.isfinite(e) else math.inf
                 if err > cfg.tracking_tolerance_rad:
                     seg = SegmentReport(part.stage, part.kind, w.time - t0, err, "tracking fault while the gripper moved",
-                                        end_time_s=w.time, gripper_opening_m=w.gripper_opening())
+                                        end_time_s=w.time, gripper_opening_m=w.gripper_opening(), q_end=_q(w))
                     return seg, "tracking", (f"{part.stage}: tracking error {err:.3f} rad > "
                                              f"{cfg.tracking_tolerance_rad} rad while the gripper moved")
                 if self.stop_requested:
                     seg = SegmentReport(part.stage, part.kind, w.time - t0, err, "stopped while the gripper moved",
-                                        end_time_s=w.time, gripper_opening_m=w.gripper_opening())
+                                        end_time_s=w.time, gripper_opening_m=w.gripper_opening(), q_end=_q(w))
                     return seg, "stopped", f"{part.stage}: stopped while the gripper moved"
             opening = w.gripper_opening()
             note = f"opening {opening * 1000:.1f} mm"
             if g.width_m < opening - OBJECT_DETECT_M:
                 note += " (stopped on an object)"
             return (SegmentReport(part.stage, part.kind, g.duration_s, err, note, end_time_s=w.time,
-                                  gripper_opening_m=opening), None, "")
+                                  gripper_opening_m=opening, q_end=_q(w)), None, "")
         return None, None, ""  # planning only (attach / detach / scene changes)
+
+
+def _q(w: SimWorld) -> tuple[float, ...]:
+    """The arm's joints now, as the controller reports them."""
+    return tuple(float(v) for v in w.arm_q())
 
 
 class SimCamera(Camera):

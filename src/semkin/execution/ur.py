@@ -242,6 +242,8 @@ class UrBackend(Backend):
             if self.receiver is not None and not self.config.dry_run and self.receiver.error is None:
                 self._send(MODE_EXIT, self.ur_state().q)  # the arm is at rest: the program ends
                 self.commands.append(f"end {PROGRAM_NAME}")
+        except RtdeError as e:  # the link is already gone: nothing more to tell the controller
+            log.warning("ur backend: could not end the program on disconnect: %s", e)
         finally:
             self._close()
 
@@ -364,9 +366,10 @@ class UrBackend(Backend):
         return ExecutionReport(True, segments, self._final(), "dry run: nothing moved" if self.config.dry_run else "ok")
 
     def _final(self) -> RobotState | None:
+        """The state after a motion, or None when the controller can no longer say (a lost link)."""
         try:
             return self._state()
-        except ExecutionError:
+        except (ExecutionError, RtdeError):
             return None
 
     def _stream(self, part: SubSolution) -> tuple[SegmentReport, str]:
@@ -422,7 +425,7 @@ class UrBackend(Backend):
         self._send(MODE_HOLD, end)
         self.commands.append(f"{part.stage}: servoJ x{n + 1} at {c.frequency_hz:g} Hz over {duration:.2f} s")
         return SegmentReport(part.stage, part.kind, duration, err, end_time_s=s.time_s,
-                             gripper_opening_m=self.gripper.width_m()), ""
+                             gripper_opening_m=self.gripper.width_m(), q_end=tuple(float(v) for v in s.q)), ""
 
     def _abort(self, part: SubSolution, t: float, err: float, why: str) -> tuple[SegmentReport, str]:
         log.error("UR: %s: %s", part.stage, why)
@@ -453,7 +456,7 @@ class UrBackend(Backend):
         if obj in (OBJ_CONTACT_CLOSING, OBJ_CONTACT_OPENING):
             note += " (stopped on an object)"
         return SegmentReport(part.stage, part.kind, s.time_s - t0, 0.0, note, end_time_s=s.time_s,
-                             gripper_opening_m=opening)
+                             gripper_opening_m=opening, q_end=tuple(float(v) for v in s.q))
 
 
 __all__ = ["SERVO_SCRIPT", "UrBackend", "UrState", "servo_script"]

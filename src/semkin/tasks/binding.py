@@ -6,12 +6,21 @@ the simulator. Expressions a template may use (each a one-key mapping):
 
 - ``$slot``: a mark slot -> the planning-scene object ``mark_<id>``; enum and number slots -> value
 - ``{above: $slot, fingertips_m: h}``: tcp pointing down, fingertips ``h`` above the mark's top
-- ``{place_on: $slot}``: the carried object's bottom-centre pose at the target (on a surface at
-  its perceived height; 1 cm above a container's rim at its centre; 2 mm above a hole's board top)
+- ``{place_on: $slot, object: $slot}``: the carried object's bottom-centre pose at the target, at
+  the free spot nearest its centre (``free_spot``: on a surface at its perceived height; 1 cm above
+  a container's rim; 2 mm above a hole's board top); a ``NoRoom`` binding error when nothing fits
+- ``{place_at: $position, object: $slot}``: the carried object's bottom-centre pose on the table at
+  the nearest free, reachable spot within ``PLACE_AT_TOLERANCE_M`` of the position (``table_spot``)
 - ``{board_of: $slot}``: the board a hole belongs to, as a planning-scene object
-- ``{push_start: $slot, direction: $dir, gap_m: g}``: tcp behind the object, fingertips 6 mm up
+- ``{push_start: $slot, direction: $dir, distance_m: d, leg: first|last, gap_m: g}``: tcp behind the
+  object for one leg of the push (``push_legs``: one for a round object, at most two square to a
+  box's faces), fingertips low (``push_fingertip_height``)
+- ``{push_vector: ..., leg: L}``, ``{push_length: ..., leg: L, plus_m: p}``: a leg's world unit
+  vector and its length (+ p); ``{push_opening: $slot}``: the finger opening to push with (m);
+  ``{two_leg_push: ...}``: whether the push has two legs (for ``when``)
 - ``{direction_vector: $dir}``: the world vector of an image direction
-- ``{moved: $slot, direction: $dir, distance_m: d}``: the object's collision object after a push
+- ``{moved: $slot, direction: $dir, distance_m: d, leg: L}``: the object's collision object after a
+  push (or its first leg)
 - ``{sum: [a, b, ...]}``: a number
 - ``{pregrasp_width: $slot}``: the gripper opening to approach the object with (m)
 - ``{release_width: $slot}``: the opening that lets go of the held object without hitting neighbours (m)
@@ -23,7 +32,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -34,13 +43,26 @@ from semkin.core.frames import FrameTree
 from semkin.core.polygons import penetration, rectangle
 from semkin.core.se3 import SE3, rot_z
 from semkin.library import Primitive
+from semkin.library.positions import REACH_M, check_position, parse_position, resolve_xy
 from semkin.motion.scene import CollisionObject, PlanningScene
 from semkin.perception.types import CONTAINERS, Mark, PerceivedScene
 from semkin.robot.description import DEFAULT_ROBOT, RobotDescription
 
 FINGERTIP_BELOW_TCP_M = 0.010
 PUSH_FINGERTIP_HEIGHT_M = 0.006
+#: The palm's clearance above a pushed object's top (m): the planning scene pads by 5 mm.
+PUSH_PALM_CLEARANCE_M = 0.008
+#: Raised fingertips stay below this fraction of a pushed object's smaller half-width (friction ~1).
+PUSH_TIP_RATIO = 0.8
 FINGER_HALF_WIDTH_M = 0.012
+#: A push leg shorter than this is left out (m).
+PUSH_LEG_MIN_M = 0.004
+#: A round object is pushed between the fingertips opened to this fraction of its diameter (at most
+#: ``PUSH_CAGE_MAX_M``).
+PUSH_CAGE_FRACTION = 0.6
+PUSH_CAGE_MAX_M = 0.03
+#: Shapes whose footprint is a disc.
+ROUND_SHAPES = ("cylinder", "peg", "sphere", "bowl")
 
 
 class BindingError(SemkinError):
@@ -108,6 +130,9 @@ class Binder:
     tree: FrameTree
     where: str
     template_robot: RobotDescription = DEFAULT_ROBOT
+    #: Where earlier steps of the same task put objects (mark id -> Placed), shared by the task's
+    #: binders and filled as they bind, so that a later step sees a target as it will be then.
+    planned: dict[int, Placed] = field(default_factory=dict)
 
     def mark(self, slot: str) -> Mark:
         v = self.slots.get(slot)
@@ -166,47 +191,189 @@ def _place_on(b: Binder, e: Mapping[str, Any]) -> SE3:
         top = board.world_T_mark.t[2]
         return SE3(rot_z(yaw_of(board.world_T_mark)), np.array([T.t[0], T.t[1], top + 0.002]))
     carried = b.mark(b._slot_name(e["object"])) if "object" in e else None
-    xy = free_spot(b.scene, m, carried)
+    try:
+        xy = free_spot(b.scene, m, carried, planned=b.planned)
+    except NoRoom as err:
+        raise BindingError(f"{b.where}: {err}") from None
+    if carried is not None:
+        b.planned[carried.id] = Placed(xy.copy(), float(max(carried.extents_m[:2])), m.id)
     if m.shape in CONTAINERS:
         return SE3(rot_z(yaw), np.array([xy[0], xy[1], T.t[2] + 0.010]))
     return SE3(rot_z(yaw), np.array([xy[0], xy[1], T.t[2] + 0.001]))
 
 
-def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m: float = 0.01) -> np.ndarray:
-    """Where on ``target`` to put ``carried``: the point nearest the target's centre whose distance to
-    every other object resting on the target leaves room for the carried object (+ 1.5 cm); the
-    centre when nothing else is there (or no point has room)."""
+class NoRoom(BindingError):
+    """No spot on or in a target leaves room for the carried object."""
+
+
+@dataclass(frozen=True)
+class Placed:
+    """Where an earlier step of the same task puts an object: its centre (world xy, m), the side of
+    the square (aligned with the target) its footprint takes in any of its place rotations, and the
+    mark it goes on or into."""
+
+    xy: np.ndarray
+    side_m: float
+    on: int
+
+
+#: ``Placed.on`` of an object an earlier step leaves on the table (pushed).
+TABLE_ON = -1
+
+#: Room (m) between a placed object's footprint and its neighbours'. Inside a container objects may
+#: nearly touch: the carried object is let go above the rim and drops in, so a perceived neighbour
+#: needs only a margin for perception's error, and one that an earlier step of the task puts there
+#: (which the planning scene holds where it was let go, above the rim) the planning scene's 5 mm
+#: padding. On a surface the fingers come down beside the object: a finger (12 mm) and its clearance
+#: on every side.
+CONTAINER_GAP_M = 0.003
+PLANNED_GAP_M = 0.006
+SURFACE_GAP_M = 0.015
+#: Wall thickness assumed for containers (perception sees the rim, not the wall), m.
+CONTAINER_WALL_M = 0.007
+#: Spacing of the candidate spots searched on a target, m.
+SPOT_STEP_M = 0.0025
+
+
+def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m: float = SPOT_STEP_M,
+              planned: Mapping[int, Placed] | None = None) -> np.ndarray:
+    """Where on or in ``target`` to put ``carried`` (world xy): the candidate nearest the target's
+    centre where the carried object's footprint, in one of the two orientations its place rotations
+    give it (its axes along the target's), keeps ``CONTAINER_GAP_M`` (inside a bowl or tray) or
+    ``SURFACE_GAP_M`` (on a plate, board, box or cylinder) from every other object on the target.
+
+    The others are the marks perceived on the target (less those an earlier step of the task moves
+    away) and the objects earlier steps put there (``planned``). Inside a container the footprint must
+    clear the walls (``CONTAINER_WALL_M``; a bowl is round); on a surface at most a tenth of its
+    width overhangs the edge. The centre when nothing else is there; ``NoRoom``
+    naming the target when nothing fits."""
+    planned = planned or {}
     T = target.world_T_mark
     centre = np.asarray(T.t[:2], dtype=float)
-    half = 0.5 * (max(carried.extents_m[:2]) if carried is not None else 0.03)
+    yaw = yaw_of(T)
     R2 = T.R[:2, :2]
     hx, hy = target.extents_m[0] / 2, target.extents_m[1] / 2
+    carried_id = getattr(carried, "id", None)
+    size = np.asarray(carried.extents_m[:2], float) if carried is not None else np.array([0.06, 0.06])
+    round_ = carried is not None and carried.shape in ("cylinder", "peg", "sphere")
+    contained = target.shape in CONTAINERS
 
-    def inside(p: np.ndarray, pad: float) -> bool:
+    def on_target(p: np.ndarray, pad: float) -> bool:
         loc = R2.T @ (p - centre)
         return bool(abs(loc[0]) <= hx - pad and abs(loc[1]) <= hy - pad)
 
-    others = [m for m in scene.marks if m.id not in (target.id, getattr(carried, "id", None))
-              and m.shape not in ("hole", "board") and inside(np.asarray(m.position[:2]), -0.005)]
+    others: list[tuple[np.ndarray, float]] = []  # footprint, room to keep from it
+    gap = CONTAINER_GAP_M if contained else SURFACE_GAP_M
+    for m in scene.marks:
+        if m.id in (target.id, carried_id) or m.shape in ("hole", "board") or m.id in planned:
+            continue
+        if on_target(np.asarray(m.position[:2]), -0.005):
+            others.append((_footprint(m, 0.0), gap))
+    for mid, pl in planned.items():
+        if pl.on == target.id and mid != carried_id:
+            others.append((rectangle(pl.xy[0], pl.xy[1], yaw, pl.side_m, pl.side_m), max(gap, PLANNED_GAP_M)))
     if not others:
         return centre
-    rects = [(np.asarray(m.position[:2]), m.world_T_mark.R[:2, :2], np.asarray(m.extents_m[:2]) / 2) for m in others]
+    shapes = [(size[0], size[1])] if round_ or abs(size[0] - size[1]) < 1e-3 else [(size[0], size[1]), (size[1], size[0])]
 
-    def room(p: np.ndarray) -> float:
-        """Distance from ``p`` to the nearest other object's footprint rectangle."""
-        return min(float(np.linalg.norm(np.maximum(np.abs(Rm.T @ (p - c)) - h, 0.0))) for c, Rm, h in rects)
-
-    need = half * math.sqrt(2) + 0.015
-    best: tuple[float, np.ndarray] | None = None
-    for u in np.arange(-hx, hx + 1e-9, step_m):
-        for v in np.arange(-hy, hy + 1e-9, step_m):
-            p = centre + R2 @ np.array([u, v])
-            if not inside(p, half * 0.8) or room(p) < need:
+    def fits(p: np.ndarray) -> bool:
+        loc = R2.T @ (p - centre)
+        for sx, sy in shapes:
+            if contained:
+                if target.shape == "bowl":
+                    reach = float(np.hypot(*loc)) + sx / 2 if round_ else math.hypot(abs(loc[0]) + sx / 2,
+                                                                                     abs(loc[1]) + sy / 2)
+                    if reach > min(hx, hy) - CONTAINER_WALL_M:
+                        continue
+                elif abs(loc[0]) + sx / 2 > hx - CONTAINER_WALL_M or abs(loc[1]) + sy / 2 > hy - CONTAINER_WALL_M:
+                    continue
+            elif not on_target(p, 0.4 * min(sx, sy)):
                 continue
-            d = float(np.hypot(u, v))
-            if best is None or d < best[0]:
-                best = (d, p)
-    return centre if best is None else best[1]
+            if all(penetration(rectangle(p[0], p[1], yaw, sx + 2 * g, sy + 2 * g), o) <= 0 for o, g in others):
+                return True
+        return False
+
+    uu, vv = np.meshgrid(np.arange(-hx, hx + 1e-9, step_m), np.arange(-hy, hy + 1e-9, step_m), indexing="ij")
+    order = np.argsort(np.hypot(uu, vv), axis=None, kind="stable")
+    for k in order:
+        p = centre + R2 @ np.array([uu.flat[k], vv.flat[k]])
+        if fits(p):
+            return p
+    what = f"the {carried.color} {carried.shape} (mark {carried.id})" if carried is not None else "an object"
+    prep = "in" if contained else "on"
+    raise NoRoom(f"no room {prep} mark {target.id} ({target.color} {target.shape}) for {what}: the "
+                 f"{len(others)} object(s) already there or put there by earlier steps leave no spot for it")
+
+
+#: How far (m) from the position a ``place_at`` names the object may be put, when that very point is
+#: taken or out of reach.
+PLACE_AT_TOLERANCE_M = 0.08
+
+
+def _place_at(b: Binder, e: Mapping[str, Any]) -> SE3:
+    """The carried object's bottom-centre pose on the table at the position a ``position`` slot names."""
+    text = b.resolve(e["place_at"])
+    carried = b.mark(b._slot_name(e["object"]))
+    try:
+        pos = parse_position(text)
+    except ConfigError as err:
+        raise BindingError(f"{b.where}: {err}") from None
+    why = check_position(pos, frozenset(m.id for m in b.scene.marks))
+    if why is not None:
+        raise BindingError(f"{b.where}: position {text!r}: {why}")
+
+    def xy_of(mid: int) -> np.ndarray:
+        if mid in b.planned:
+            return b.planned[mid].xy
+        return np.asarray(b.scene.mark(mid).position[:2], float)
+
+    want = resolve_xy(pos, xy_of)
+    try:
+        xy = table_spot(b.scene, want, carried, planned=b.planned)
+    except NoRoom as err:
+        raise BindingError(f"{b.where}: position {text!r}: {err}") from None
+    b.planned[carried.id] = Placed(xy.copy(), float(max(carried.extents_m[:2])), TABLE_ON)
+    return SE3(np.eye(3), np.array([xy[0], xy[1], 0.001]))
+
+
+def table_spot(scene: PerceivedScene, want: np.ndarray, carried: Mark, planned: Mapping[int, Placed] | None = None,
+               tolerance_m: float = PLACE_AT_TOLERANCE_M, step_m: float = SPOT_STEP_M) -> np.ndarray:
+    """The table spot nearest ``want`` (world xy) within ``tolerance_m`` where ``carried`` stands free
+    (its footprint, in either of the orientations its place rotations give it, ``SURFACE_GAP_M`` from
+    every other object and from what earlier steps put on the table), on the table and within the
+    arm's reach (``semkin.library.positions.REACH_M``, less its half size); ``NoRoom`` otherwise."""
+    planned = planned or {}
+    size = np.asarray(carried.extents_m[:2], float)
+    shapes = [(size[0], size[1]), (size[1], size[0])]
+    half = 0.5 * float(np.hypot(*size))
+    others = [_footprint(m, 0.0) for m in scene.marks
+              if m.id != carried.id and m.shape not in ("hole",) and m.id not in planned
+              and not (m.board is not None)]
+    others += [rectangle(p.xy[0], p.xy[1], 0.0, p.side_m, p.side_m) for mid, p in planned.items() if mid != carried.id]
+    n = int(math.ceil(tolerance_m / step_m))
+    grid = np.arange(-n, n + 1) * step_m
+    uu, vv = np.meshgrid(grid, grid, indexing="ij")
+    dist = np.hypot(uu, vv)
+    for k in np.argsort(dist, axis=None, kind="stable"):
+        if dist.flat[k] > tolerance_m + 1e-9:
+            break
+        p = np.asarray(want, float) + np.array([uu.flat[k], vv.flat[k]])
+        r = float(np.hypot(*p))
+        if not (REACH_M[0] + half <= r <= REACH_M[1] - half):
+            continue
+        if not (TABLE_X_M[0] + half <= p[0] <= TABLE_X_M[1] - half and TABLE_Y_M[0] + half <= p[1] <= TABLE_Y_M[1] - half):
+            continue
+        for sx, sy in shapes:
+            mine = rectangle(p[0], p[1], 0.0, sx + 2 * SURFACE_GAP_M, sy + 2 * SURFACE_GAP_M)
+            if all(penetration(mine, o) <= 0 for o in others):
+                return p
+    raise NoRoom(f"no free, reachable table spot for the {carried.color} {carried.shape} (mark {carried.id}) "
+                 f"within {tolerance_m * 100:.0f} cm of ({want[0]:.3f}, {want[1]:.3f}) m")
+
+
+#: The table's extent (world, m; the workcell).
+TABLE_X_M = (-0.25, 0.95)
+TABLE_Y_M = (-0.6, 0.6)
 
 
 def _board(b: Binder, hole: Mark) -> Mark:
@@ -227,18 +394,126 @@ def _direction(b: Binder, ref: Any) -> np.ndarray:
         raise BindingError(f"{b.where}: unknown direction {d!r}; directions: {choices(DIRECTIONS)}") from None
 
 
-def _push_start(b: Binder, e: Mapping[str, Any]) -> SE3:
-    slot = b._slot_name(e["push_start"])
-    m = b.mark(slot)
+@dataclass(frozen=True)
+class PushLeg:
+    """One straight push: the object's centre before it (world xy), the unit direction, the length (m)."""
+
+    start_xy: np.ndarray
+    direction: np.ndarray
+    length_m: float
+
+
+def push_legs(m: Mark, direction: np.ndarray, distance_m: float) -> list[PushLeg]:
+    """The straight pushes that move ``m`` by ``distance_m`` along ``direction`` (world xyz, z = 0).
+
+    A round object goes in one push through its centre. A flat pusher meeting a box's face at an angle
+    (or its corner) turns the box until a face lies against it, and the box ends short and to the
+    side; so a box or a tray goes in at most two pushes, each square to one of its faces through its
+    centre: the displacement along the face normal nearest the direction, then the rest along the
+    other. A leg under ``PUSH_LEG_MIN_M`` is left out (its part is at most that error)."""
+    c = np.asarray(m.position[:2], dtype=float)
+    D = np.asarray(direction[:2], dtype=float) * distance_m
+    if m.shape in ROUND_SHAPES:
+        return [PushLeg(c, np.array([*direction[:2], 0.0]), distance_m)]
+    R2 = m.world_T_mark.R[:2, :2]
+    comps = [(float(R2[:, k] @ D), R2[:, k]) for k in (0, 1)]
+    comps.sort(key=lambda t: -abs(t[0]))
+    legs: list[PushLeg] = []
+    at = c
+    for a, n in comps:
+        if abs(a) < PUSH_LEG_MIN_M:
+            continue
+        u = np.sign(a) * n
+        legs.append(PushLeg(at, np.array([u[0], u[1], 0.0]), abs(a)))
+        at = at + u * abs(a)
+    return legs
+
+
+def _push_args(b: Binder, e: Mapping[str, Any], key: str) -> tuple[Mark, list[PushLeg], PushLeg]:
+    """The mark, its push legs and the leg ``e`` names (``leg: first | last``; ``last`` by default)."""
+    m = b.mark(b._slot_name(e[key]))
     d = _direction(b, e["direction"])
+    if "distance_m" not in e:
+        leg = PushLeg(np.asarray(m.position[:2], float), d, 0.0)
+        return m, [leg], leg
+    legs = push_legs(m, d, float(b.resolve(e["distance_m"])))
+    which = e.get("leg", "last")
+    if which not in ("first", "last"):
+        raise ConfigError(f"{b.where}: push leg {which!r}; legs: 'first', 'last'")
+    if which == "first" and len(legs) < 2:
+        raise BindingError(f"{b.where}: this push has one leg only (guard its first-leg stages with `when`)")
+    return m, legs, legs[0] if which == "first" else legs[-1]
+
+
+def _push_start(b: Binder, e: Mapping[str, Any]) -> SE3:
+    m, _legs, leg = _push_args(b, e, "push_start")
+    d = leg.direction
     bottom = world_T_bottom(m)
-    # Half the object's extent along the push direction (its footprint rectangle).
+    # Half the object's extent along the push direction: its radius when round, else its footprint
+    # rectangle's (square to a face: half that side).
     R = bottom.R
-    half = 0.5 * (abs(R[:, 0] @ d) * m.extents_m[0] + abs(R[:, 1] @ d) * m.extents_m[1])
+    if m.shape in ROUND_SHAPES:
+        half = 0.25 * (m.extents_m[0] + m.extents_m[1])
+    else:
+        half = 0.5 * (abs(R[:, 0] @ d) * m.extents_m[0] + abs(R[:, 1] @ d) * m.extents_m[1])
     gap = float(e.get("gap_m", 0.015))
-    centre = bottom.t - d * (half + gap + FINGER_HALF_WIDTH_M)
-    tcp_z = bottom.t[2] + PUSH_FINGERTIP_HEIGHT_M + FINGERTIP_BELOW_TCP_M
+    centre = np.array([*leg.start_xy, bottom.t[2]]) - d * (half + gap + FINGER_HALF_WIDTH_M)
+    tcp_z = bottom.t[2] + push_fingertip_height(m, b.template_robot) + FINGERTIP_BELOW_TCP_M
     return down(math.atan2(d[1], d[0]), [centre[0], centre[1], tcp_z])
+
+
+def _push_vector(b: Binder, e: Mapping[str, Any]) -> list[float]:
+    """A leg's world unit vector (``back: true``: the opposite one, to back off the object)."""
+    v = _push_args(b, e, "push_vector")[2].direction
+    return (-v if e.get("back") else v).tolist()
+
+
+def push_opening_m(m: Mark) -> float:
+    """The finger opening to push ``m`` with (m): a round object sits between the two fingertips'
+    edges, which hold it on the line of the push (a flat pusher lets a cylinder roll off to the side);
+    anything else is pushed with the fingers closed (a flat face)."""
+    if m.shape not in ROUND_SHAPES:
+        return 0.0
+    return float(min(PUSH_CAGE_FRACTION * 0.5 * (m.extents_m[0] + m.extents_m[1]), PUSH_CAGE_MAX_M))
+
+
+def _push_setback_m(m: Mark) -> float:
+    """How much nearer the centre of a round object the fingers' front meets it when it sits between
+    them (m): the push is that much longer."""
+    if m.shape not in ROUND_SHAPES:
+        return 0.0
+    r = 0.25 * (m.extents_m[0] + m.extents_m[1])
+    w = 0.5 * push_opening_m(m)
+    return float(r - math.sqrt(max(r * r - w * w, 0.0)))
+
+
+def _push_opening(b: Binder, e: Mapping[str, Any]) -> float:
+    return push_opening_m(b.mark(b._slot_name(e["push_opening"])))
+
+
+def _push_length(b: Binder, e: Mapping[str, Any]) -> float:
+    """A leg's length plus ``plus_m`` (the gap the fingers start behind the object)."""
+    m, _legs, leg = _push_args(b, e, "push_length")
+    return leg.length_m + float(e.get("plus_m", 0.0)) + _push_setback_m(m)
+
+
+def _two_leg_push(b: Binder, e: Mapping[str, Any]) -> bool:
+    return len(_push_args(b, e, "two_leg_push")[1]) >= 2
+
+
+def push_fingertip_height(m: Mark, robot: RobotDescription = DEFAULT_ROBOT) -> float:
+    """Fingertip height above an object's bottom for pushing it (m): 6 mm, or high enough that the palm
+    clears its top by ``PUSH_PALM_CLEARANCE_M`` (a bowl's or a tray's wall, a squat can) while the
+    push stays low enough not to tip it: below its middle and below ``PUSH_TIP_RATIO`` times its
+    smaller half-width (a push at height h on a footprint of half-width r tips it when friction x h > r).
+    An object taller than that keeps 6 mm, and its push fails at planning with the palm's contact
+    named (the palm would knock it over)."""
+    g = robot.gripper
+    palm_above_tips = g.finger_length_m  # the palm's underside above the fingertips
+    h = float(m.extents_m[2])
+    need = h - palm_above_tips + PUSH_PALM_CLEARANCE_M
+    stable = need <= 0.5 * h and need <= PUSH_TIP_RATIO * 0.5 * float(min(m.extents_m[:2]))
+    return max(PUSH_FINGERTIP_HEIGHT_M, need) if stable else PUSH_FINGERTIP_HEIGHT_M
 
 
 def _direction_vector(b: Binder, e: Mapping[str, Any]) -> list[float]:
@@ -246,20 +521,23 @@ def _direction_vector(b: Binder, e: Mapping[str, Any]) -> list[float]:
 
 
 def _moved(b: Binder, e: Mapping[str, Any]) -> CollisionObject:
-    m = b.mark(b._slot_name(e["moved"]))
-    d = _direction(b, e["direction"])
-    dist = float(b.resolve(e["distance_m"]))
+    """The object's collision object after the push (``leg: first``: after its first leg)."""
+    m, legs, leg = _push_args(b, e, "moved")
+    shift = leg.start_xy + leg.direction[:2] * leg.length_m - np.asarray(m.position[:2], float)
     o = collision_object(m)
     assert o is not None
-    return CollisionObject(o.id, o.shape, o.size, SE3.from_translation(d * dist) @ o.world_T_object)
+    if leg is legs[-1]:
+        b.planned[m.id] = Placed(np.asarray(m.position[:2], float) + shift, float(max(m.extents_m[:2])), TABLE_ON)
+    return CollisionObject(o.id, o.shape, o.size, SE3.from_translation([shift[0], shift[1], 0.0]) @ o.world_T_object)
 
 
 def _pregrasp_width(b: Binder, e: Mapping[str, Any]) -> float:
-    """Open only as wide as the object needs (its widest graspable side + 16 mm): full opening
-    would hit neighbours standing close by."""
+    """Open only as wide as the object needs (its widest graspable side + 16 mm, at most the full
+    opening: a 46 mm object is approached with 2 mm a side): full opening would hit neighbours
+    standing close by."""
     m = b.mark(b._slot_name(e["pregrasp_width"]))
     g = b.template_robot.gripper
-    sides = [s for s in (m.extents_m[0], m.extents_m[1]) if s <= g.max_opening_m - 0.006] or [min(m.extents_m[:2])]
+    sides = [s for s in (m.extents_m[0], m.extents_m[1]) if s <= g.usable_opening_m] or [min(m.extents_m[:2])]
     return float(min(g.max_opening_m, max(sides) + 0.016))
 
 
@@ -269,7 +547,7 @@ def _release_width(b: Binder, e: Mapping[str, Any]) -> float:
     neighbouring holes or the walls of a container."""
     m = b.mark(b._slot_name(e["release_width"]))
     g = b.template_robot.gripper
-    sides = [s for s in m.extents_m[:2] if s <= g.max_opening_m - 0.006] or [min(m.extents_m[:2])]
+    sides = [s for s in m.extents_m[:2] if s <= g.usable_opening_m] or [min(m.extents_m[:2])]
     return float(min(g.max_opening_m, max(sides) + float(e.get("margin_m", 0.014))))
 
 
@@ -319,10 +597,15 @@ def _sum(b: Binder, e: Mapping[str, Any]) -> float:
 _EXPRESSIONS = {
     "above": _above,
     "place_on": _place_on,
+    "place_at": _place_at,
     "board_of": _board_of,
     "push_start": _push_start,
     "direction_vector": _direction_vector,
     "moved": _moved,
+    "push_vector": _push_vector,
+    "push_length": _push_length,
+    "push_opening": _push_opening,
+    "two_leg_push": _two_leg_push,
     "sum": _sum,
     "pregrasp_width": _pregrasp_width,
     "release_width": _release_width,

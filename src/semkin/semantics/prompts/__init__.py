@@ -14,6 +14,7 @@ from string import Template as StrTemplate
 
 from semkin.core.errors import ConfigError, choices
 from semkin.library import Primitive
+from semkin.library.positions import FORMS as POSITION_FORMS
 
 PROMPT_DIR = Path(__file__).parent
 SEPARATOR = "=== user ==="
@@ -64,6 +65,8 @@ def library_text(library: Mapping[str, Primitive]) -> str:
                 what = f"mark of a {' | '.join(s.shapes)}"
             elif s.type == "enum":
                 what = " | ".join(s.values)
+            elif s.type == "position":
+                what = "position string: " + POSITION_FORMS
             else:
                 what = f"number in [{s.min:g}, {s.max:g}] {s.unit}".rstrip() if s.min is not None and s.max is not None \
                     else f"number {s.unit}".rstrip()

@@ -1,0 +1,252 @@
+"""Task capabilities end to end in physics (issue 12): each test writes a small scene, runs one command
+through ``run_in_sim`` (perception -> rules router -> whole-task planning -> MuJoCo -> verification) and
+judges the result from the simulator's final state."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from semkin.app.session import run_in_sim
+from semkin.robot import DEFAULT_ROBOT
+from semkin.semantics import RulesRouter
+
+
+def _scene(tmp_path: Path, *objects: str) -> Path:
+    p = tmp_path / "scene.yaml"
+    p.write_text("objects:\n" + "".join(f"  - {o}\n" for o in objects))
+    return p
+
+
+def _upright(quaternion: list[float]) -> bool:
+    w, x, y, _z = quaternion
+    return 1 - 2 * (x * x + y * y) > np.cos(np.radians(5))
+
+
+def test_the_gripper_takes_objects_up_to_46_mm_across() -> None:
+    assert abs(DEFAULT_ROBOT.gripper.usable_opening_m - 0.046) < 1e-9
+
+
+def test_a_45_mm_cube_is_picked_and_placed_on_a_plate(tmp_path: Path) -> None:
+    scene = _scene(tmp_path,
+                   "{id: cube, kind: box, color: blue, size: [0.045, 0.045, 0.045], pose: [0.45, 0.12, 0.0, 0.3]}",
+                   "{id: plate, kind: plate, color: white, size: [0.16, 0.12, 0.006], pose: [0.5, -0.15, 0.0, 0.0]}")
+    r = run_in_sim(scene, "put the blue cube on the white plate", RulesRouter())
+    assert r.status == "succeeded", r.failure
+    after = r.evaluation["after"]["objects"]["cube"]
+    x, y, z = after["position"]
+    assert abs(x - 0.5) < 0.06 and abs(y + 0.15) < 0.05 and abs(z - 0.006) < 0.003, after
+    assert _upright(after["quaternion"]), after
+    assert [e["type"] for e in r.evaluation["events"]] == ["grasp", "release"]
+
+
+def test_a_46_mm_cylinder_goes_into_a_tray_and_a_49_mm_box_is_refused_at_planning(tmp_path: Path) -> None:
+    scene = _scene(tmp_path,
+                   "{id: can, kind: cylinder, color: red, size: [0.046, 0.046, 0.06], pose: [0.42, 0.15, 0.0, 0.0]}",
+                   "{id: tray, kind: tray, color: gray, size: [0.16, 0.14, 0.04], pose: [0.55, -0.15, 0.0, 0.0]}",
+                   "{id: big, kind: box, color: green, size: [0.049, 0.049, 0.04], pose: [0.60, 0.15, 0.0, 0.0]}")
+    r = run_in_sim(scene, "put the red cylinder in the gray tray", RulesRouter())
+    assert r.status == "succeeded", r.failure
+    x, y, z = r.evaluation["after"]["objects"]["can"]["position"]
+    assert abs(x - 0.55) < 0.06 and abs(y + 0.15) < 0.05 and z < 0.01
+    r = run_in_sim(scene, "put the green box in the gray tray", RulesRouter())
+    assert r.status == "failed" and r.failure is not None and r.failure.gate == "planning"
+    assert "usable opening 0.046 m" in r.failure.message
+    assert r.evaluation["events"] == []
+
+
+def _in_bowl(obj: dict, centre: tuple[float, float], inner_radius_m: float) -> bool:
+    x, y, z = obj["position"]
+    return bool(np.hypot(x - centre[0], y - centre[1]) < inner_radius_m and z < 0.012 and _upright(obj["quaternion"]))
+
+
+def test_a_second_and_a_third_object_go_into_a_bowl_that_holds_one(tmp_path: Path) -> None:
+    # The green cube starts above the rim and drops into the bowl before the first observation.
+    scene = _scene(tmp_path,
+                   "{id: bowl, kind: bowl, color: white, size: [0.16, 0.16, 0.05], pose: [0.52, -0.12, 0.0, 0.0]}",
+                   "{id: inside, kind: box, color: green, size: [0.04, 0.04, 0.03], pose: [0.52, -0.12, 0.053, 0.0]}",
+                   "{id: red, kind: box, color: red, size: [0.035, 0.035, 0.035], pose: [0.40, 0.10, 0.0, 0.2]}",
+                   "{id: can, kind: cylinder, color: yellow, size: [0.035, 0.035, 0.05], pose: [0.56, 0.14, 0.0, 0.0]}")
+    r = run_in_sim(scene, "put the red box in the white bowl, then put the yellow cylinder in the white bowl",
+                   RulesRouter())
+    assert r.status == "succeeded", r.failure
+    after = r.evaluation["after"]["objects"]
+    for name in ("inside", "red", "can"):
+        assert _in_bowl(after[name], (0.52, -0.12), 0.074), (name, after[name])
+    xy = {n: np.array(after[n]["position"][:2]) for n in ("inside", "red", "can")}
+    assert min(np.linalg.norm(xy[a] - xy[b]) for a, b in (("inside", "red"), ("inside", "can"), ("red", "can"))) > 0.035
+    assert all(s.verified for s in r.steps)
+
+
+def test_a_full_bowl_gives_no_room_and_nothing_moves(tmp_path: Path) -> None:
+    scene = _scene(tmp_path,
+                   "{id: bowl, kind: bowl, color: white, size: [0.12, 0.12, 0.05], pose: [0.52, -0.12, 0.0, 0.0]}",
+                   "{id: in1, kind: box, color: green, size: [0.04, 0.04, 0.03], pose: [0.545, -0.12, 0.053, 0.0]}",
+                   "{id: in2, kind: box, color: purple, size: [0.04, 0.04, 0.03], pose: [0.495, -0.12, 0.053, 0.0]}",
+                   "{id: red, kind: box, color: red, size: [0.035, 0.035, 0.035], pose: [0.40, 0.10, 0.0, 0.2]}")
+    r = run_in_sim(scene, "put the red box in the white bowl", RulesRouter())
+    assert r.status == "failed" and r.failure is not None
+    bowl = next(k for k, m in r.marks.items() if m["shape"] == "bowl")
+    assert f"no room in mark {bowl} (white bowl) for the red box" in r.failure.message, r.failure.message
+    assert r.evaluation["events"] == []
+
+
+def test_what_earlier_steps_put_in_a_bowl_counts_for_the_later_ones(tmp_path: Path) -> None:
+    # A 12 cm bowl holds one 3.5 cm cube at its centre and no second one beside it.
+    scene = _scene(tmp_path,
+                   "{id: bowl, kind: bowl, color: white, size: [0.12, 0.12, 0.05], pose: [0.52, -0.12, 0.0, 0.0]}",
+                   "{id: red, kind: box, color: red, size: [0.035, 0.035, 0.035], pose: [0.40, 0.10, 0.0, 0.2]}",
+                   "{id: blue, kind: box, color: blue, size: [0.035, 0.035, 0.035], pose: [0.50, 0.15, 0.0, 0.0]}")
+    r = run_in_sim(scene, "put the red box in the white bowl, then put the blue box in the white bowl", RulesRouter())
+    assert r.status == "failed" and r.failure is not None
+    assert "step 2" in r.failure.message and "no room in mark" in r.failure.message, r.failure.message
+    assert "for the blue box" in r.failure.message
+    assert r.evaluation["events"] == [], "nothing moves unless the whole task binds and plans"
+
+
+class _PushRouter:
+    """Pushes the one object of the scene (the rules router says diagonals too; this keeps the test on motion)."""
+
+    name = "push-one"
+
+    def __init__(self, direction: str, distance_m: float) -> None:
+        self.direction, self.distance_m = direction, distance_m
+
+    def route(self, command: str, scene):  # noqa: ANN001, ANN201
+        from semkin.semantics import TaskInstance
+
+        m = scene.marks[0]
+        return TaskInstance(steps=[{"primitive": "push", "object": m.id, "direction": self.direction,  # type: ignore[list-item]
+                                    "distance": self.distance_m}])
+
+
+@pytest.mark.parametrize("obj,direction,distance_m", [
+    ("{id: o, kind: box, color: blue, size: [0.04, 0.05, 0.04], pose: [0.46, -0.03, 0.0, 0.3]}", "forward_left", 0.08),
+    ("{id: o, kind: cylinder, color: red, size: [0.042, 0.042, 0.036], pose: [0.56, 0.06, 0.0, 0.0]}", "back_right", 0.12),
+    ("{id: o, kind: bowl, color: white, size: [0.14, 0.14, 0.05], pose: [0.48, 0.05, 0.0, 0.0]}", "right", 0.10),
+])
+def test_pushes_in_image_directions_land_within_a_centimetre(tmp_path: Path, obj: str, direction: str,
+                                                            distance_m: float) -> None:
+    from semkin.core.directions import direction_xy
+
+    r = run_in_sim(_scene(tmp_path, obj), "push", _PushRouter(direction, distance_m))
+    assert r.status == "succeeded", r.failure
+    before, after = r.evaluation["before"]["objects"]["o"], r.evaluation["after"]["objects"]["o"]
+    expected = np.array(before["position"][:2]) + direction_xy(direction) * distance_m
+    assert np.linalg.norm(np.array(after["position"][:2]) - expected) < 0.01, (before, after)
+    assert _upright(after["quaternion"])
+    assert [e.type for e in r.events] == ["push"]
+
+
+class _Fault:
+    """Perception for planning with the button's mark raised 3 cm (a cap perceived too high); the
+    re-observations after the step are left as they are."""
+
+    def __init__(self) -> None:
+        self.calls = 0
+
+    def __call__(self, scene):  # noqa: ANN001, ANN204
+        import dataclasses
+
+        from semkin.core.se3 import SE3
+
+        self.calls += 1
+        if self.calls > 1:
+            return scene
+        marks = tuple(dataclasses.replace(m, world_T_mark=SE3.from_translation([0, 0, 0.03]) @ m.world_T_mark)
+                      if m.shape == "button" else m for m in scene.marks)
+        return dataclasses.replace(scene, marks=marks)
+
+
+def _press(tmp_path: Path, fault: _Fault | None):  # noqa: ANN202
+    from semkin.app.orchestrator import Orchestrator
+    from semkin.execution.sim import SimBackend, SimCamera
+    from semkin.sim.scene_file import load_scene
+    from semkin.sim.world import SimWorld
+
+    scene = _scene(tmp_path, "{id: b, kind: button, color: red, size: [0.05, 0.05, 0.03], pose: [0.45, 0.15, 0.0, 0.0]}")
+    world = SimWorld(load_scene(scene))
+    backend, camera = SimBackend(world), SimCamera(world)
+    orch = Orchestrator(backend, camera, RulesRouter())
+    if fault is not None:
+        perceive = orch._perceive
+        orch._perceive = lambda: fault(perceive())  # type: ignore[method-assign]
+    with backend, camera:
+        report = orch.run("press the red button")
+    presses = world.world_state()["buttons"]["b"]["presses"]
+    world.close()
+    return report, presses
+
+
+def test_a_press_is_verified_from_the_depth_the_fingertips_reached(tmp_path: Path) -> None:
+    r, presses = _press(tmp_path, None)
+    assert r.status == "succeeded", r.failure
+    assert presses == 1
+    assert "mm below the red button's cap" in r.steps[0].message
+
+
+def test_a_press_that_stops_above_the_cap_fails_verification(tmp_path: Path) -> None:
+    r, presses = _press(tmp_path, _Fault())
+    assert presses == 0, "the fingers never reached the cap"
+    assert r.status == "failed" and r.failure is not None and r.failure.gate == "verification", r.failure
+    assert r.steps[0].executed and not r.steps[0].verified
+    assert "a press needs 4 mm" in r.failure.message
+
+
+class _PlaceAtRouter:
+    """place_at of the blue box at a position (``CAN`` stands for the red cylinder's mark id)."""
+
+    name = "place-at"
+
+    def __init__(self, position: str) -> None:
+        self.position = position
+
+    def route(self, command: str, scene):  # noqa: ANN001, ANN201
+        from semkin.semantics import TaskInstance
+
+        box = next(m.id for m in scene.marks if m.shape == "box")
+        can = next(m.id for m in scene.marks if m.shape == "cylinder")
+        return TaskInstance(steps=[{"primitive": "place_at", "object": box,  # type: ignore[list-item]
+                                    "position": self.position.replace("CAN", str(can))}])
+
+
+PLACE_AT_SCENE = ("{id: cube, kind: box, color: blue, size: [0.04, 0.04, 0.04], pose: [0.45, 0.12, 0.0, 0.3]}",
+                  "{id: can, kind: cylinder, color: red, size: [0.04, 0.04, 0.06], pose: [0.55, -0.10, 0.0, 0.0]}")
+
+
+@pytest.mark.parametrize("position,expected", [("centre", (0.5, 0.0)), ("left 0.10 of CAN", (0.55, 0.0)),
+                                               ("xy 0.40 -0.15", (0.40, -0.15))])
+def test_place_at_puts_the_object_at_the_position(tmp_path: Path, position: str, expected: tuple[float, float]) -> None:
+    r = run_in_sim(_scene(tmp_path, *PLACE_AT_SCENE), "place at", _PlaceAtRouter(position))
+    assert r.status == "succeeded", r.failure
+    cube = r.evaluation["after"]["objects"]["cube"]
+    assert np.hypot(cube["position"][0] - expected[0], cube["position"][1] - expected[1]) < 0.01, cube
+    assert cube["position"][2] < 0.003 and _upright(cube["quaternion"])
+
+
+def test_place_at_a_taken_spot_goes_beside_it_or_says_there_is_no_room(tmp_path: Path) -> None:
+    # A plate lies over the named point: the nearest free spot is past its edge (within 8 cm) ...
+    scene = _scene(tmp_path, *PLACE_AT_SCENE,
+                   "{id: plate, kind: plate, color: white, size: [0.08, 0.06, 0.006], pose: [0.40, -0.15, 0.0, 0.0]}")
+    r = run_in_sim(scene, "place at", _PlaceAtRouter("xy 0.40 -0.15"))
+    assert r.status == "succeeded", r.failure
+    x, y, z = r.evaluation["after"]["objects"]["cube"]["position"]
+    assert z < 0.003 and 0.0 < np.hypot(x - 0.40, y + 0.15) <= 0.081 + 0.005
+    # ... and a board far larger than the tolerance leaves none.
+    scene = _scene(tmp_path, *PLACE_AT_SCENE,
+                   "{id: plate, kind: plate, color: white, size: [0.24, 0.20, 0.006], pose: [0.40, -0.15, 0.0, 0.0]}")
+    r = run_in_sim(scene, "place at", _PlaceAtRouter("xy 0.40 -0.15"))
+    assert r.status == "failed" and r.failure is not None
+    assert "no free, reachable table spot for the blue box" in r.failure.message and "within 8 cm" in r.failure.message
+    assert r.evaluation["events"] == []
+
+
+def test_the_rules_router_puts_a_box_next_to_a_can(tmp_path: Path) -> None:
+    r = run_in_sim(_scene(tmp_path, *PLACE_AT_SCENE), "put the blue box 10 cm to the left of the red cylinder",
+                   RulesRouter())
+    assert r.status == "succeeded", r.failure
+    assert r.plan is not None and r.plan["steps"][0]["primitive"] == "place_at"
+    x, y, _z = r.evaluation["after"]["objects"]["cube"]["position"]
+    assert np.hypot(x - 0.55, y - 0.0) < 0.01
