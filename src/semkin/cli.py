@@ -485,6 +485,7 @@ def bench_motion(json_out: JsonOpt = False, seed: SeedOpt = 0,
 @bench_app.command("perception")
 def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
                      scenes: Annotated[int, typer.Option(help="Random scenes besides the examples.")] = 50,
+                     boards: Annotated[int, typer.Option(help="Random board scenes (any colour, yaw, layout) besides those.")] = 30,
                      sensor: BenchSensorOpt = "ideal") -> None:
     """Perception against the simulator's ground truth: detection and IoU, position and size error,
     colour and shape accuracy, hole indices, time per frame on one core; per-kind breakdowns."""
@@ -495,12 +496,12 @@ def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
     cv2.setNumThreads(1)
     from semkin.bench.perception_bench import run_perception_bench
 
-    res = run_perception_bench(seed=seed, n_random=scenes, sensor=_sensor_name(sensor))
+    res = run_perception_bench(seed=seed, n_random=scenes, sensor=_sensor_name(sensor), n_boards=boards)
     if json_out:
         emit_json(res)
         return
     per_kind = res.pop("per_kind")
-    holes = res.pop("holes_per_layout")
+    hole_groups = {g: res.pop(f"holes_per_{g}") for g in ("layout", "board_color", "yaw_bucket")}
     _print_bench(res)
     t = Table(title="perception per kind")
     cols = ("objects", "detected_frac", "mean_iou", "position_error_median_mm", "size_error_median_mm",
@@ -511,12 +512,13 @@ def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
     for k, v in per_kind.items():
         t.add_row(k, *[str(v[c]) for c in cols])
     Console().print(t)
-    t = Table(title="holes per layout")
-    for c in ("layout", "holes", "index_accuracy", "filled_accuracy", "position_error_median_mm"):
-        t.add_column(c)
-    for k, v in holes.items():
-        t.add_row(k, str(v["holes"]), str(v["index_accuracy"]), str(v["filled_accuracy"]), str(v["position_error_median_mm"]))
-    Console().print(t)
+    for g, holes in hole_groups.items():
+        t = Table(title=f"holes per {g.replace('_', ' ')}")
+        for c in (g, "holes", "index_accuracy", "filled_accuracy", "position_error_median_mm"):
+            t.add_column(c)
+        for k, v in holes.items():
+            t.add_row(k, str(v["holes"]), str(v["index_accuracy"]), str(v["filled_accuracy"]), str(v["position_error_median_mm"]))
+        Console().print(t)
 
 
 @bench_app.command("paper")

@@ -18,6 +18,9 @@ Metrics (gates in ``GATES``):
   "<kind> in <kind>", and ``stacked`` sums them up;
 - holes: every hole of every board gets a hole mark of that board at the right grid (row, col) or
   clock index (nearest hole mark within half a hole of the true centre), with the right ``filled``;
+  the right index is the image-frame one (``image_hole_indices``: a board turned by more than 45 deg
+  is re-indexed in the image frame); within ``INDEX_TIE_DEG`` of a tie (a grid at 45 deg) either
+  labeling counts, the one explaining more holes is scored. Also per board colour and 45-deg yaw bucket;
 - time per frame: CPU time of the one thread running ``perceive`` (pinned to one core; OpenCV and
   BLAS limited to one thread by the CLI), i.e. what one core spends on segmentation, marks, frames,
   label placement and drawing; the wall time is reported next to it (on a shared machine it also
@@ -38,7 +41,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 import numpy as np  # noqa: E402
 
-from semkin.bench.random_scenes import STACK_SETTLE_S, random_scenes  # noqa: E402
+from semkin.bench.random_scenes import STACK_SETTLE_S, random_board_scenes, random_scenes  # noqa: E402
 from semkin.examples import scene_files  # noqa: E402
 from semkin.perception import PerceptionConfig, perceive  # noqa: E402
 from semkin.perception.types import PerceivedScene  # noqa: E402
@@ -222,7 +225,58 @@ def evaluate_scene(spec: SceneSpec, config: PerceptionConfig | None = None, pin_
             "timings_s": dict(scene.timings_s), "n_marks": len(scene.marks)}, scene
 
 
+#: A board this close (deg) to a tie of the image-frame indexing (a grid at 45 deg, a circle with two
+#: holes equally near image-up) may be indexed either way: both labelings are geometric and valid.
+INDEX_TIE_DEG = 2.0
+
+
+def image_hole_indices(o: Any, yaw: float | None = None) -> dict[tuple[int, ...], tuple[int, ...]]:
+    """The board's own hole index -> its index in the image frame, as perception numbers holes
+    (DESIGN.md, "Scene files"): a grid is indexed in the board axis nearest world +x (image-up;
+    row 0 at largest x along it, column 0 at largest y), a circle from the hole nearest image-up,
+    clockwise seen from above. ``yaw``: the board's yaw (default: its pose's)."""
+    yaw = o.pose[3] if yaw is None else yaw
+    lay = o.layout
+    if isinstance(lay, GridLayout):
+        k = int(round(yaw / (np.pi / 2)))
+        eff = k * np.pi / 2  # own axes turned by k quarter turns give the axis nearest +x
+        rows, cols = (lay.rows, lay.cols) if k % 2 == 0 else (lay.cols, lay.rows)
+        out: dict[tuple[int, ...], tuple[int, ...]] = {}
+        c, s = np.cos(eff), np.sin(eff)
+        for r in range(lay.rows):
+            for col in range(lay.cols):
+                px, py = ((lay.rows - 1) / 2 - r) * lay.pitch, ((lay.cols - 1) / 2 - col) * lay.pitch
+                # The image-aligned board frame is the own frame turned by -eff: there the hole lies at R(eff)(px, py).
+                u, v = c * px - s * py, s * px + c * py
+                out[(r, col)] = (int(round((rows - 1) / 2 - u / lay.pitch)), int(round((cols - 1) / 2 - v / lay.pitch)))
+        return out
+    assert isinstance(lay, CircleLayout)
+    n = lay.holes
+    ang = [(yaw - 2 * np.pi * i / n + np.pi) % (2 * np.pi) - np.pi for i in range(n)]
+    i0 = int(np.argmin(np.abs(ang)))
+    return {(i,): ((i - i0) % n,) for i in range(n)}
+
+
+def _labelings(o: Any) -> list[dict[tuple[int, ...], tuple[int, ...]]]:
+    """The image-frame labelings valid for this board: one, or two near a tie."""
+    tie = np.radians(INDEX_TIE_DEG)
+    out = [image_hole_indices(o)]
+    for d in (-tie, tie):
+        lab = image_hole_indices(o, o.pose[3] + d)
+        if lab not in out:
+            out.append(lab)
+    return out
+
+
+def _yaw_bucket(yaw: float) -> str:
+    d = float(np.degrees(yaw)) % 360
+    lo = int(d // 45) * 45
+    return f"yaw_{lo:03d}_{lo + 45:03d}"
+
+
 def _score_holes(spec: SceneSpec, scene: PerceivedScene, matched: dict[int, str], board_state: dict[str, Any]) -> list[dict[str, Any]]:
+    """Per hole of every board: the perceived hole nearest its true centre carries its image-frame
+    index (``image_hole_indices``; near a tie, the labeling that explains most of the board's holes)."""
     out = []
     hole_marks = [m for m in scene.marks if m.shape == "hole"]
     for o in spec.objects:
@@ -231,16 +285,25 @@ def _score_holes(spec: SceneSpec, scene: PerceivedScene, matched: dict[int, str]
         board_mark = next((mid for mid, oid in matched.items() if oid == o.id), None)
         filled = {tuple(f) if isinstance(f, list) else (f,) for f in board_state.get(o.id, {}).get("filled", [])}
         top = o.pose[2] + o.extents[2]
+        cands = [m for m in hole_marks if board_mark is not None and m.board == board_mark]
+        nearest: dict[tuple[int, ...], tuple[Any, float]] = {}
         for idx, (hx, hy) in hole_world_xy(o).items():
-            row: dict[str, Any] = {"scene": spec.name, "board": o.id, "layout": _layout_name(o), "index": list(idx),
-                                   "ok": False, "filled_ok": False}
-            cands = [m for m in hole_marks if board_mark is not None and m.board == board_mark]
             if cands:
                 d = [float(np.linalg.norm(m.world_T_mark.t[:2] - [hx, hy])) for m in cands]
                 k = int(np.argmin(d))
-                m = cands[k]
-                if d[k] < o.hole_size / 2:
-                    row["ok"] = tuple(m.index or ()) == tuple(idx)
+                nearest[idx] = (cands[k], d[k])
+        labelings = _labelings(o)
+        lab = max(labelings, key=lambda lb: sum(1 for idx, (m, d) in nearest.items()
+                                                   if d < o.hole_size / 2 and tuple(m.index or ()) == lb[idx]))
+        color = o.color if isinstance(o.color, str) else "rgb"
+        for idx, (hx, hy) in hole_world_xy(o).items():
+            row: dict[str, Any] = {"scene": spec.name, "board": o.id, "layout": _layout_name(o), "index": list(lab[idx]),
+                                   "own_index": list(idx), "board_color": color, "yaw_bucket": _yaw_bucket(o.pose[3]),
+                                   "tie": len(labelings) > 1, "ok": False, "filled_ok": False}
+            if idx in nearest:
+                m, dist = nearest[idx]
+                if dist < o.hole_size / 2:
+                    row["ok"] = tuple(m.index or ()) == lab[idx]
                     row["filled_ok"] = bool(m.filled) == (tuple(idx) in filled)
                     row["position_error_m"] = float(np.linalg.norm(m.world_T_mark.t - [hx, hy, top]))
                 row["got_index"] = list(m.index or ())
@@ -323,17 +386,26 @@ def _summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
     }
 
 
+def _hole_summary(v: list[dict[str, Any]]) -> dict[str, Any]:
+    return {"holes": len(v), "index_accuracy": round(sum(h["ok"] for h in v) / len(v), 4),
+            "filled_accuracy": round(sum(h["filled_ok"] for h in v) / len(v), 4),
+            "position_error_median_mm": _round(_median([1000 * h["position_error_m"] for h in v if "position_error_m" in h]))}
+
+
 def _round(v: float | None, nd: int = 2) -> float | None:
     return None if v is None else round(v, nd)
 
 
 def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionConfig | None = None,
-                         include_examples: bool = True, sensor: str = "ideal") -> dict[str, Any]:
+                         include_examples: bool = True, sensor: str = "ideal", n_boards: int = 30) -> dict[str, Any]:
     """``sensor``: the wrist camera's model (``semkin.sim.sensor``); scene ``i`` gets its own sensor
-    seed (``seed * 1000 + i``): its own lights, calibration errors and noise."""
+    seed (``seed * 1000 + i``): its own lights, calibration errors and noise. ``n_boards`` more
+    scenes of the ``pegboard_any`` family (any board colour, yaw 0-360 deg, grids 2x2..8x8, circles
+    6..16) come after the ``n_random`` ones."""
     t_start = time.perf_counter()
     specs: list[SceneSpec] = [load_scene(f) for f in scene_files()] if include_examples else []
     specs += random_scenes(seed, n_random)
+    specs += random_board_scenes(seed, n_boards)
     results = []
     first: dict[str, float] = {}
     for i, spec in enumerate(specs):
@@ -352,8 +424,12 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
         if r.get("placement"):  # stacked and contained objects also by what they rest on / in
             by_kind[f"{r['kind']} {r['placement']}"].append(r)
     hole_by_layout: dict[str, list[dict[str, Any]]] = defaultdict(list)
+    hole_by_color: dict[str, list[dict[str, Any]]] = defaultdict(list)
+    hole_by_yaw: dict[str, list[dict[str, Any]]] = defaultdict(list)
     for h in holes:
         hole_by_layout[h["layout"]].append(h)
+        hole_by_color[h["board_color"]].append(h)
+        hole_by_yaw[h["yaw_bucket"]].append(h)
     overall = _summary(rows)
     stage = {k: round(1000 * statistics.median(res["timings_s"][k] for res in results), 2)
              for k in results[0]["timings_s"]} if results else {}
@@ -376,11 +452,12 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
         "timings_ms_median": stage,
         "per_kind": {k: _summary(v) for k, v in sorted(by_kind.items())},
         "stacked": _summary([r for r in rows if r.get("placement")]),
-        "holes_per_layout": {k: {"holes": len(v), "index_accuracy": round(sum(h["ok"] for h in v) / len(v), 4),
-                                 "filled_accuracy": round(sum(h["filled_ok"] for h in v) / len(v), 4),
-                                 "position_error_median_mm": _round(_median(
-                                     [1000 * h["position_error_m"] for h in v if "position_error_m" in h]))}
-                             for k, v in sorted(hole_by_layout.items())},
+        "holes_per_layout": {k: _hole_summary(v) for k, v in sorted(hole_by_layout.items())},
+        "holes_per_board_color": {k: _hole_summary(v) for k, v in sorted(hole_by_color.items())},
+        "holes_per_yaw_bucket": {k: _hole_summary(v) for k, v in sorted(hole_by_yaw.items())},
+        "boards": len({(h["scene"], h["board"]) for h in holes}),
+        "boards_missed": sorted({f"{h['scene']}:{h['board']}" for h in holes if "got_index" not in h}),
+        "boards_at_index_tie": len({(h["scene"], h["board"]) for h in holes if h["tie"]}),
         "failures": {
             "missed": [f"{r['scene']}:{r['object']} ({r['kind']}{' ' + r['placement'] if r.get('placement') else ''}, "
                        f"iou {r['iou']:.2f})" for r in rows if not r["found"]],
@@ -393,8 +470,9 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
     for k, (op, lim) in (GATES_REALISTIC if sensor == "realistic" else GATES).items():
         v = out.get(k)
         gates[k] = v is not None and (v >= lim if op == ">=" else v <= lim)
-    if hole_by_layout:
-        for k, v in out["holes_per_layout"].items():
+    # Budget: hole indices on every layout and every board colour.
+    for group in ("holes_per_layout", "holes_per_board_color"):
+        for k, v in out[group].items():
             gates[f"hole_index_accuracy_{k}"] = v["index_accuracy"] >= (0.99 if sensor == "realistic" else 1.0)
     out["gates"] = gates
     out["pass"] = all(gates.values())

@@ -23,6 +23,12 @@ does (reach, table, no interpenetration); a draw that breaks one is re-drawn. Fa
   holes), each hole filled with a random probability, 0-5 loose pegs, sometimes one more object.
   Pegs are chromatic and never the board's colour.
 
+- ``pegboard_any`` (``random_board_scenes``, its own stream of the seed): one board of any palette
+  colour (white, gray, black included), any yaw 0-360 deg, a grid of 2x2..8x8 (rows and columns
+  drawn apart) at any valid pitch or a circle of 6..16 holes, hole size 16-30 mm, from no hole
+  filled to all but one, 0-5 loose pegs standing or lying on the table (and in 20 % of the grid
+  scenes, pegs 18 mm or thinner, one lying on the board's plain top margin), sometimes one more object.
+
 Everything lies inside the wrist camera's view from the ``observe`` pose (x 0.29-0.67 m,
 |y| <= 0.26 m), on the table (z = 0), at least ``CLEARANCE_M`` apart unless touching or stacked on purpose; only stacked objects start
 above the table (pose z > 0).
@@ -74,11 +80,16 @@ def random_scenes(seed: int, n: int, families: tuple[str, ...] = FAMILIES,
 
 def random_scene(rng: np.random.Generator, family: str, name: str = "random", max_tries: int = 50) -> SceneSpec:
     """One valid scene of ``family`` (see the module doc)."""
-    if family not in FAMILIES:
+    if family not in (*FAMILIES, "pegboard_any"):
         raise SceneError(f"unknown random scene family {family!r}; families: {', '.join(FAMILIES)}")
     last: Exception | None = None
     for _ in range(max_tries):
-        objs = _open_world(rng) if family == "open_world" else _pegboard(rng, family)
+        if family == "open_world":
+            objs = _open_world(rng)
+        elif family == "pegboard_any":
+            objs = _any_board(rng)
+        else:
+            objs = _pegboard(rng, family)
         try:
             return parse_scene({"name": name, "description": f"random {family}", "objects": objs}, source=name)
         except SceneError as e:  # rare: a draw broke a rule the sampler does not model
@@ -338,6 +349,94 @@ def _board_objects(rng: np.random.Generator, placer: _Placer, family: str, small
         if p is not None:
             objs.append({"id": next(names), "kind": "peg", "color": peg_color, "size": [peg_d, peg_d, peg_h],
                          "pose": _r([p[0], p[1], 0.0, 0.0])})
+    return objs
+
+
+def random_board_scenes(seed: int, n: int) -> list[SceneSpec]:
+    """``n`` scenes of the ``pegboard_any`` family from their own stream of ``seed`` (the scenes of
+    ``random_scenes(seed, ...)`` stay what they were); scene ``k`` is ``pegboard_any_<seed>_<k>``."""
+    rng = np.random.default_rng([seed, 11])
+    return [random_scene(rng, "pegboard_any", name=f"pegboard_any_{seed}_{k}") for k in range(n)]
+
+
+def _any_layout(rng: np.random.Generator) -> tuple[dict[str, Any], float, tuple[float, float]]:
+    """A grid of 2x2 to 8x8 (rows and columns drawn apart) at a valid pitch, or a circle of 6 to 16
+    holes at a valid radius; the hole size; the board's extents. Boards fit the view at any yaw."""
+    u = rng.uniform
+    for _ in range(200):
+        hole = float(u(0.016, 0.03))
+        margin = hole / 2 + 0.02
+        if rng.random() < 0.6:
+            rows, cols = int(rng.integers(2, 9)), int(rng.integers(2, 9))
+            pitch = round(float(u(hole + 0.007, hole + 0.02)), 4)
+            layout: dict[str, Any] = {"type": "grid", "rows": rows, "cols": cols, "pitch": pitch}
+            ext = ((rows - 1) * pitch + 2 * margin, (cols - 1) * pitch + 2 * margin)
+        else:
+            n = int(rng.integers(6, 17))
+            r_min = (hole * 1.42 + 0.005) / (2 * math.sin(math.pi / n))
+            radius = round(float(max(r_min, 0.03) + u(0.0, 0.025)), 4)
+            layout = {"type": "circle", "holes": n, "radius": radius}
+            ext = (2 * (radius + margin), 2 * (radius + margin))
+        if math.hypot(*ext) <= 0.36:  # the diagonal fits the view's 0.38 m at any yaw
+            return layout, round(hole, 4), ext
+    raise AssertionError("no board layout fits the view")
+
+
+def _any_board(rng: np.random.Generator) -> list[dict[str, Any]]:
+    """``pegboard_any``: a board of any palette colour (white, gray and black included) at any yaw
+    (0-360 deg), any layout of ``_any_layout``, from no hole filled to all but one; 0-5 loose pegs
+    standing or lying on the table, now and then one lying on the board's top; sometimes one more object."""
+    placer = _Placer(rng)
+    layout, hole, (ex, ey) = _any_layout(rng)
+    board_color = str(rng.choice(COLORS))
+    peg_color = str(rng.choice([c for c in CHROMATIC if c != board_color]))
+    peg_d = round(float(rng.uniform(max(0.01, hole - 0.009), hole - 0.003)), 4)
+    peg_h = round(float(rng.uniform(0.035, 0.06)), 4)
+    yaw = float(rng.uniform(0.0, 2 * math.pi))
+    pose = None
+    for _ in range(200):
+        x, y = rng.uniform(*VIEW_X), rng.uniform(*VIEW_Y)
+        poly = _corners(x, y, yaw, ex, ey, CLEARANCE_M / 2)
+        if placer.free(poly):
+            placer.polys.append(poly)
+            pose = (x, y, yaw)
+            break
+    if pose is None:
+        return []
+    holes: list[Any] = ([[r, c] for r in range(layout["rows"]) for c in range(layout["cols"])]
+                        if layout["type"] == "grid" else list(range(layout["holes"])))
+    k = int(rng.integers(0, len(holes)))  # 0 .. all but one
+    filled = [holes[i] for i in sorted(rng.choice(len(holes), size=k, replace=False).tolist())]
+    objs: list[dict[str, Any]] = [
+        {"id": "board", "kind": "pegboard", "color": board_color, "layout": layout, "filled": filled,
+         "hole_size": hole, "peg": {"size": [peg_d, peg_d, peg_h], "color": peg_color},
+         "pose": _r([pose[0], pose[1], 0.0, pose[2]])}]
+    names = _ids("peg")
+    for _ in range(int(rng.integers(0, 6))):
+        if rng.random() < 0.5:
+            p = placer.place(peg_d, peg_d, yaw=0.0)
+            if p is not None:
+                objs.append({"id": next(names), "kind": "peg", "color": peg_color, "size": [peg_d, peg_d, peg_h],
+                             "pose": _r([p[0], p[1], 0.0, 0.0])})
+        else:
+            p = placer.place(peg_h, peg_d)
+            if p is not None:
+                objs.append({"id": next(names), "kind": "rod", "color": peg_color, "size": [peg_h, peg_d, peg_d],
+                             "pose": _r([p[0], p[1], 0.0, p[2]])})
+    if rng.random() < 0.2 and layout["type"] == "grid":
+        # A peg lying on the top along a wall between two rows of holes (it settles there).
+        c, s = math.cos(yaw), math.sin(yaw)
+        lx = ex / 2 - 0.01  # the middle of the 20 mm plain margin beyond the first row
+        if peg_d <= 0.018:
+            objs.append({"id": next(names), "kind": "rod", "color": peg_color, "size": [peg_h, peg_d, peg_d],
+                         "pose": _r([pose[0] + c * lx, pose[1] + s * lx, 0.027, yaw + math.pi / 2])})
+    if rng.random() < 0.3:
+        kind = str(rng.choice([k for k in OBJECT_KINDS if k != "peg"]))
+        size = _size(rng, kind)
+        p = placer.place(size[0], size[1])
+        if p is not None:
+            objs.append({"id": "obj_1", "kind": kind, "color": str(rng.choice(COLORS)), "size": _r(size),
+                         "pose": _r([p[0], p[1], 0.0, p[2]])})
     return objs
 
 

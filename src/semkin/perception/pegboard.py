@@ -14,7 +14,9 @@ around the seated pegs. Every index is computed geometrically, never guessed:
 3. a complete lattice centred on the board (rows x cols at one pitch) or a circle of N equally
    spaced holes explains the candidates; a least-squares fit of that model gives every hole's centre;
 4. grid indices: row 0 is the row of largest board-x (image-top), column 0 that of largest board-y
-   (image-left); circle indices run clockwise seen from above, 0 on the board's +x axis (12 o'clock).
+   (image-left), in the board axes of step 1 (a rows x cols grid turned by about 90 degrees is seen
+   as cols x rows); circle indices run clockwise seen from above, 0 on the hole nearest image-up
+   (table +x) from the board centre (12 o'clock), for any yaw and any hole count.
 """
 
 from __future__ import annotations
@@ -101,13 +103,16 @@ def _may_have_pits(i: int, regions: list[Region], meas: list[Measurement | None]
     if int(cand.sum()) >= 8 and int(geometry.up_facing(rows[cand], cols[cand]).sum()) >= 8:
         return True
     r0, c0, r1, c1 = reg.box
-    inside = 0
+    inside = rising = 0
     for j, r in enumerate(regions):
         mj = meas[j]
-        if j != i and mj is not None and mj.height < low and r.box[0] >= r0 and r.box[1] >= c0 \
-                and r.box[2] <= r1 and r.box[3] <= c1:
-            inside += 1
-    return inside >= 2
+        if j != i and mj is not None and r.box[0] >= r0 and r.box[1] >= c0 and r.box[2] <= r1 and r.box[3] <= c1:
+            if mj.height < low:
+                inside += 1
+            elif mj.height > m.height + 0.005:
+                rising += 1
+    # Two pits, or one pit and pegs standing in the outline (a board with all holes but one filled).
+    return inside >= 2 or (inside >= 1 and rising >= 1)
 
 
 def _board(i: int, regions: list[Region], meas: list[Measurement | None],
@@ -176,7 +181,12 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     pits = [xy_all[order[bounds[q]:bounds[q + 1]]] for q in range(len(big))]
     # Board frame: the footprint of the whole region (its outer walls included).
     centre, yaw, long, short = m.centre_xy, m.yaw, m.long, m.short
+    yaw_long = yaw
     yaw = axis_nearest_x(yaw, square=True)
+    # Half extents along the board's x and y (its x is the long side's axis or the short side's).
+    turned = abs(math.sin(yaw - yaw_long)) > 0.5
+    half_u, half_v = ((short, long) if turned else (long, short))
+    half_u, half_v = half_u / 2, half_v / 2
     c, s = math.cos(yaw), math.sin(yaw)
     Rb = np.array([[c, -s], [s, c]])
 
@@ -184,11 +194,18 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
         return (p - centre) @ Rb
 
     pit_uv, sizes = [], []
+    kept_pits = []
     for xy in pits:
         uv = to_board(xy)
         lo, hi = uv.min(axis=0), uv.max(axis=0)
+        # A hole lies inside the board's rectangle with a wall round it; low pixels reaching its
+        # border are table seen past the edge (a neighbour of a like colour merged into the region).
+        if lo[0] < -half_u + 0.002 or lo[1] < -half_v + 0.002 or hi[0] > half_u - 0.002 or hi[1] > half_v - 0.002:
+            continue
+        kept_pits.append(xy)
         pit_uv.append((lo + hi) / 2)
         sizes.append(float((hi - lo).max()))
+    pits = kept_pits
     # Extents between pixel centres miss one pixel's footprint on the plate.
     px_m = float(np.nanmedian(geometry.camera.world_T_camera.inverse().apply(
         world_T_table.apply(np.array([[*centre, top]])))[:, 2])) / geometry.camera.info.fx
@@ -205,7 +222,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
             continue
         peg_c, _, peg_l, peg_s = footprint(above_pts[:, :2])
         uv = to_board(peg_c)
-        if peg_l < 0.08 and abs(uv[0]) < long / 2 - 0.003 and abs(uv[1]) < short / 2 - 0.003:
+        if peg_l < 0.08 and abs(uv[0]) < half_u - 0.003 and abs(uv[1]) < half_v - 0.003:
             peg_cand.append((j, uv, peg_l, peg_c, (peg_l + peg_s) / 2))
     # A filled hole shows only pieces of the gap between its peg and its walls: pits touching a
     # peg (centre within the peg's radius plus the piece's half size) are those pieces. The hole
@@ -269,6 +286,8 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     if layout is None:
         log.info("region %d has %d pits but no grid or circle explains them", i, len(pit_uv))
         return None
+    if layout["type"] == "circle":
+        holes = _circle_from_image_up(holes, yaw)
     # Filled: a peg within half a hole of the site.
     peg_sites = {}
     for j, uv in peg_uv:
@@ -304,6 +323,12 @@ def _fit_layout(cand: F64, w: F64) -> tuple[dict[str, Any] | None, list[tuple[tu
     pitch = float(np.median(d.min(axis=1)))
     fits = [f for f in (_fit_grid(cand, w, pitch), _fit_circle(cand, w, pitch)) if f is not None]
     if not fits and len(cand) >= 5:
+        # Candidates off the lattice's phase (a pit of table seen past the board's edge) are no
+        # holes: keep those within a quarter pitch of the lattice through most candidates.
+        on = _on_lattice(cand, pitch)
+        if 2 <= int(on.sum()) < len(cand):
+            fits = [f for f in (_fit_grid(cand[on], w[on], pitch),) if f is not None]
+    if not fits and len(cand) >= 5:
         # One spurious candidate (a pit of invalid depth beside a peg, a stray piece) must not hide
         # the board: leave each out in turn, keep the best fit.
         for k in range(len(cand)):
@@ -312,8 +337,22 @@ def _fit_layout(cand: F64, w: F64) -> tuple[dict[str, Any] | None, list[tuple[tu
                      if f is not None]
     if not fits:
         return None, []
-    best = min(fits, key=lambda f: f[2])
+    # A grid is preferred when it explains the candidates about as well (a 2x2 grid is also a circle
+    # of 4 holes turned by 45 degrees).
+    best = min(fits, key=lambda f: f[2] + (0.1 * pitch if f[0]["type"] == "circle" else 0.0))
     return best[0], best[1]
+
+
+def _on_lattice(cand: F64, pitch: float) -> NDArray[np.bool_]:
+    """Which candidates lie within a quarter pitch (in u and v) of the square lattice, in the board
+    axes, whose phase the most candidates share (each candidate tried as its anchor)."""
+    best = np.zeros(len(cand), bool)
+    for anchor in cand:
+        d = (cand - anchor) / pitch
+        on = (np.abs(d - np.rint(d)) < 0.25).all(axis=1)
+        if on.sum() > best.sum():
+            best = on
+    return best
 
 
 def _fit_grid(cand: F64, w: F64, pitch: float) -> tuple[dict[str, Any], list, float] | None:
@@ -362,7 +401,9 @@ def _fit_circle(cand: F64, w0: F64, pitch: float) -> tuple[dict[str, Any], list,
         return None
     dth = 2 * math.pi / N
     th = np.arctan2(cand[:, 1], cand[:, 0])
-    idx = np.rint(-th / dth).astype(int) % N
+    # The holes' phase (a hole need not lie on the board's +x axis: 7 holes turned by 200 deg).
+    phase = float(np.angle(np.mean(np.exp(1j * N * th)))) / N
+    idx = np.rint((phase - th) / dth).astype(int) % N
     # u = du + A cos(i dth) + B sin(i dth) ; v = dv + B cos(i dth) - A sin(i dth)
     ci, si = np.cos(idx * dth), np.sin(idx * dth)
     M = np.zeros((2 * len(cand), 4))
@@ -381,6 +422,15 @@ def _fit_circle(cand: F64, w0: F64, pitch: float) -> tuple[dict[str, Any], list,
         holes.append(((k,), np.array([du + A * ck + B * sk, dv + B * ck - A * sk])))
     score = float(np.mean(resid)) + (N - len(cand)) * pitch
     return {"type": "circle", "holes": N, "radius_m": round(float(math.hypot(A, B)), 4)}, holes, score
+
+
+def _circle_from_image_up(holes: list[tuple[tuple[int, ...], F64]], yaw: float) -> list[tuple[tuple[int, ...], F64]]:
+    """Circle indices from the hole nearest image-up (table +x) seen from the board centre, whatever
+    the board's yaw or hole count (the board axis nearest +x may fall between two holes)."""
+    n = len(holes)
+    ang = [abs((yaw + math.atan2(site[1], site[0]) + math.pi) % (2 * math.pi) - math.pi) for _, site in holes]
+    k0 = int(np.argmin(ang))
+    return sorted(((((k - k0) % n,), site) for k, (_, site) in enumerate(holes)), key=lambda h: h[0])
 
 
 def _overlap(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> bool:
