@@ -278,8 +278,17 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     # (at lower weight: it has play in the hole).
     free_pits = [(p, 1.0 if cnt == 1 else 0.3) for p, cnt in merged
                  if not any(math.hypot(*(p - uv)) < size for _, uv in peg_uv)]
-    cand = np.array([*[p for p, _ in free_pits], *[uv for _, uv in peg_uv]])
-    w = np.array([wt for _, wt in free_pits] + [0.3] * len(peg_uv))
+    # One peg seen as two regions (its lit and its shaded side) stands for one hole.
+    peg_pts: list[tuple[F64, int]] = []
+    for _, uv in peg_uv:
+        for g_i, (q, cnt) in enumerate(peg_pts):
+            if math.hypot(*(uv - q)) < 0.6 * size:
+                peg_pts[g_i] = ((q * cnt + uv) / (cnt + 1), cnt + 1)
+                break
+        else:
+            peg_pts.append((uv, 1))
+    cand = np.array([*[p for p, _ in free_pits], *[q for q, _ in peg_pts]])
+    w = np.array([wt for _, wt in free_pits] + [0.3] * len(peg_pts))
     if len(cand) < 2:
         return None
     layout, holes = _fit_layout(cand, w)
