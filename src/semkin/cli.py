@@ -486,6 +486,7 @@ def bench_motion(json_out: JsonOpt = False, seed: SeedOpt = 0,
 def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
                      scenes: Annotated[int, typer.Option(help="Random scenes besides the examples.")] = 50,
                      boards: Annotated[int, typer.Option(help="Random board scenes (any colour, yaw, layout) besides those.")] = 30,
+                     meshes: Annotated[int, typer.Option(help="Random scenes with irregular (mesh) objects besides those.")] = 10,
                      sensor: BenchSensorOpt = "ideal") -> None:
     """Perception against the simulator's ground truth: detection and IoU, position and size error,
     colour and shape accuracy, hole indices, time per frame on one core; per-kind breakdowns."""
@@ -496,7 +497,7 @@ def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
     cv2.setNumThreads(1)
     from semkin.bench.perception_bench import run_perception_bench
 
-    res = run_perception_bench(seed=seed, n_random=scenes, sensor=_sensor_name(sensor), n_boards=boards)
+    res = run_perception_bench(seed=seed, n_random=scenes, sensor=_sensor_name(sensor), n_boards=boards, n_meshes=meshes)
     if json_out:
         emit_json(res)
         return

@@ -41,7 +41,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 import numpy as np  # noqa: E402
 
-from semkin.bench.random_scenes import STACK_SETTLE_S, random_board_scenes, random_scenes  # noqa: E402
+from semkin.bench.random_scenes import STACK_SETTLE_S, random_board_scenes, random_mesh_scenes, random_scenes  # noqa: E402
 from semkin.examples import scene_files  # noqa: E402
 from semkin.perception import PerceptionConfig, perceive  # noqa: E402
 from semkin.perception.types import PerceivedScene  # noqa: E402
@@ -119,7 +119,7 @@ def _placements(spec: SceneSpec, positions: dict[str, np.ndarray]) -> dict[str, 
 
 
 def _shape_of(kind: str) -> str:
-    return "board" if kind == "pegboard" else kind
+    return "board" if kind == "pegboard" else "object" if kind.startswith("mesh") else kind
 
 
 def _scene_truth(spec: SceneSpec, world: SimWorld) -> dict[str, dict[str, Any]]:
@@ -136,7 +136,8 @@ def _scene_truth(spec: SceneSpec, world: SimWorld) -> dict[str, dict[str, Any]]:
             # The cap's true height: the spring holds it against (slightly past) the top of its travel.
             travel = float(world.data.qpos[world.buttons[o.id].qpos_adr])
             ext = (ext[0], ext[1], ext[2] + travel)
-        truth[o.id] = {"kind": o.kind, "color": o.color if isinstance(o.color, str) else None, "extents": ext,
+        kind = f"mesh {o.shape}" if o.kind == "mesh" else o.kind
+        truth[o.id] = {"kind": kind, "color": o.color if isinstance(o.color, str) else None, "extents": ext,
                        "top": pos + np.array([0, 0, ext[2]]), "yaw": float(yaw), "raw": o.extents, "placement": None}
         if o.kind == "pegboard":
             pd, _, ph = o.peg.size
@@ -397,15 +398,18 @@ def _round(v: float | None, nd: int = 2) -> float | None:
 
 
 def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionConfig | None = None,
-                         include_examples: bool = True, sensor: str = "ideal", n_boards: int = 30) -> dict[str, Any]:
+                         include_examples: bool = True, sensor: str = "ideal", n_boards: int = 30,
+                         n_meshes: int = 10) -> dict[str, Any]:
     """``sensor``: the wrist camera's model (``semkin.sim.sensor``); scene ``i`` gets its own sensor
     seed (``seed * 1000 + i``): its own lights, calibration errors and noise. ``n_boards`` more
     scenes of the ``pegboard_any`` family (any board colour, yaw 0-360 deg, grids 2x2..8x8, circles
-    6..16) come after the ``n_random`` ones."""
+    6..16) come after the ``n_random`` ones, then ``n_meshes`` scenes of the ``mesh`` family
+    (irregular objects among primitives); ``per_kind`` lists them as "mesh <shape>"."""
     t_start = time.perf_counter()
     specs: list[SceneSpec] = [load_scene(f) for f in scene_files()] if include_examples else []
     specs += random_scenes(seed, n_random)
     specs += random_board_scenes(seed, n_boards)
+    specs += random_mesh_scenes(seed, n_meshes)
     results = []
     first: dict[str, float] = {}
     for i, spec in enumerate(specs):

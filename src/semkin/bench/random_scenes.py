@@ -29,6 +29,10 @@ does (reach, table, no interpenetration); a draw that breaks one is re-drawn. Fa
   filled to all but one, 0-5 loose pegs standing or lying on the table (and in 20 % of the grid
   scenes, pegs 18 mm or thinner, one lying on the board's plain top margin), sometimes one more object.
 
+- ``mesh`` (``random_mesh_scenes``, its own stream of the seed): 2-4 irregular objects (scene kind
+  ``mesh``: mug, bottle, banana, l_block, ring, screwdriver at 0.8-1.2x their default size per
+  axis, any colour and yaw) and 0-3 primitives.
+
 Everything lies inside the wrist camera's view from the ``observe`` pose (x 0.29-0.67 m,
 |y| <= 0.26 m), on the table (z = 0), at least ``CLEARANCE_M`` apart unless touching or stacked on purpose; only stacked objects start
 above the table (pose z > 0).
@@ -45,6 +49,7 @@ import numpy as np
 from semkin.core.errors import SceneError
 from semkin.core.palette import PALETTE
 from semkin.core.polygons import penetration, rectangle
+from semkin.sim.meshes import MESH_DEFAULT_SIZE, MESH_SHAPES
 from semkin.sim.scene_file import SceneSpec, parse_scene
 
 FAMILIES = ("open_world", "pegboard_3x3", "pegboard_5x5", "pegboard_circle12")
@@ -80,7 +85,7 @@ def random_scenes(seed: int, n: int, families: tuple[str, ...] = FAMILIES,
 
 def random_scene(rng: np.random.Generator, family: str, name: str = "random", max_tries: int = 50) -> SceneSpec:
     """One valid scene of ``family`` (see the module doc)."""
-    if family not in (*FAMILIES, "pegboard_any"):
+    if family not in (*FAMILIES, "pegboard_any", "mesh"):
         raise SceneError(f"unknown random scene family {family!r}; families: {', '.join(FAMILIES)}")
     last: Exception | None = None
     for _ in range(max_tries):
@@ -88,6 +93,8 @@ def random_scene(rng: np.random.Generator, family: str, name: str = "random", ma
             objs = _open_world(rng)
         elif family == "pegboard_any":
             objs = _any_board(rng)
+        elif family == "mesh":
+            objs = _mesh_scene(rng)
         else:
             objs = _pegboard(rng, family)
         try:
@@ -357,6 +364,40 @@ def random_board_scenes(seed: int, n: int) -> list[SceneSpec]:
     ``random_scenes(seed, ...)`` stay what they were); scene ``k`` is ``pegboard_any_<seed>_<k>``."""
     rng = np.random.default_rng([seed, 11])
     return [random_scene(rng, "pegboard_any", name=f"pegboard_any_{seed}_{k}") for k in range(n)]
+
+
+def random_mesh_scenes(seed: int, n: int) -> list[SceneSpec]:
+    """``n`` scenes of the ``mesh`` family from their own stream of ``seed``; ``mesh_<seed>_<k>``."""
+    rng = np.random.default_rng([seed, 13])
+    return [random_scene(rng, "mesh", name=f"mesh_{seed}_{k}") for k in range(n)]
+
+
+def _mesh_scene(rng: np.random.Generator) -> list[dict[str, Any]]:
+    """``mesh``: 2-4 irregular objects (any of ``MESH_SHAPES``, size 0.8-1.2x the default per axis,
+    any palette colour, any yaw) and 0-3 primitives."""
+    placer = _Placer(rng)
+    objs: list[dict[str, Any]] = []
+    names = _ids("obj")
+    for _ in range(int(rng.integers(2, 5))):
+        shape = str(rng.choice(MESH_SHAPES))
+        d = MESH_DEFAULT_SIZE[shape]
+        size = [d[0] * rng.uniform(0.8, 1.2), d[1] * rng.uniform(0.8, 1.2), d[2] * rng.uniform(0.8, 1.2)]
+        if shape == "ring":
+            size[1] = size[0]
+        if shape == "mug":
+            size[0] = max(size[0], size[1] + 0.02)
+        pose = placer.place(size[0], size[1])
+        if pose is not None:
+            objs.append({"id": next(names), "kind": "mesh", "shape": shape, "color": str(rng.choice(COLORS)),
+                         "size": _r(size), "pose": _r([pose[0], pose[1], 0.0, pose[2]])})
+    for _ in range(int(rng.integers(0, 4))):
+        kind = str(rng.choice([k for k in OBJECT_KINDS if k != "button"]))
+        size = _size(rng, kind)
+        pose = placer.place(size[0], size[1])
+        if pose is not None:
+            objs.append({"id": next(names), "kind": kind, "color": str(rng.choice(COLORS)), "size": _r(size),
+                         "pose": _r([pose[0], pose[1], 0.0, pose[2]])})
+    return objs
 
 
 def _any_layout(rng: np.random.Generator) -> tuple[dict[str, Any], float, tuple[float, float]]:

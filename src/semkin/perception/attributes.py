@@ -59,7 +59,7 @@ class Measurement:
     n_points: int
     points: F64  # (N, 3) table-frame points (subsampled), for later refinements; z above ``base``
     base: float = 0.0  # height of the surface the object rests on (0 = the table), table frame
-    _features: tuple[float, float, float, float, float] | None = None
+    _features: tuple[float, float, float, float, float, float] | None = None
     #: Which of ``points`` lie off depth edges (None: all): the footprint's corners are judged on these.
     reliable: NDArray[np.bool_] | None = None
 
@@ -67,7 +67,7 @@ class Measurement:
     def elongation(self) -> float:
         return self.long / max(self.short, 1e-6)
 
-    def _f(self) -> tuple[float, float, float, float, float]:
+    def _f(self) -> tuple[float, float, float, float, float, float]:
         # Shape features are computed on first use: regions that turn out to be parts of a board
         # never need them.
         if self._features is None:
@@ -98,6 +98,12 @@ class Measurement:
     def ring_iqr(self) -> float:
         """Spread of that ring's heights, m."""
         return self._f()[4]
+
+    @property
+    def fill(self) -> float:
+        """Share of the footprint rectangle's cells the object covers (a box 1, a disc 0.79, an L,
+        a curved banana, a ring much less), from points off depth edges."""
+        return self._f()[5]
 
 
 def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: float = 0.0) -> Measurement | None:
@@ -159,7 +165,7 @@ def axis_nearest_x(yaw: float, square: bool) -> float:
 
 
 def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float, height: float,
-                    reliable: NDArray[np.bool_] | None = None) -> tuple[float, float, float, float, float]:
+                    reliable: NDArray[np.bool_] | None = None) -> tuple[float, float, float, float, float, float]:
     c, s = math.cos(yaw), math.sin(yaw)
     d = pts[:, :2] - centre
     u = c * d[:, 0] + s * d[:, 1]
@@ -201,7 +207,8 @@ def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float
         iqr = quantile(rv, 0.75) - quantile(rv, 0.25)
     else:
         step, iqr = 0.0, float("inf")
-    return flat, hollow, corners, step, iqr
+    fill = float(occ_c.mean())
+    return flat, hollow, corners, step, iqr, fill
 
 
 def button_cap(region: Region, geometry: SceneGeometry, m: Measurement) -> NDArray[np.bool_]:
@@ -281,8 +288,18 @@ def classify_shape(m: Measurement, hint: str | None, config: PerceptionConfig) -
     if hint is not None:
         return hint
     round_ = m.corners < 0.4 and m.elongation < 1.3
-    if m.elongation > 2.2 and m.flat < 0.93 and m.hollow < 0.3 and abs(m.height - m.short) < 0.4 * m.short:
-        return "rod"
+    # Irregular: covers too little of its footprint rectangle for any primitive (an L, a curved
+    # banana, a ring, a mug with its handle; primitives measure 0.69 or more), round without a
+    # flat top and not a sphere (a bottle's shoulder and neck), or hollow and deeper than wide (a
+    # mug or a cup: bowls and trays are wider than deep).
+    if m.long >= 0.04 and (m.fill < 0.68 or (round_ and m.flat < 0.4 and m.height > 1.5 * m.long)
+                           or (m.hollow > 0.5 and m.height > 0.9 * m.short)):
+        return "object"
+    # A rod (or a peg lying on its side: a short one is only 1.3x as long as thick) has a round top.
+    if (m.elongation > 2.2 or (m.elongation > 1.25 and m.flat < 0.8)) and m.flat < 0.93 and m.hollow < 0.3 \
+            and abs(m.height - m.short) < 0.4 * m.short:
+        # A bent one (a banana) is no rod: its centre line bows away from the straight axis.
+        return "object" if m.long >= 0.08 and _bow(m) > 0.2 * m.short else "rod"
     if m.height <= config.plate_max_height_m and m.long >= 3 * m.height:
         return "plate"
     if m.hollow > 0.5 and m.height >= 0.015 and min(m.long, m.short) >= 0.03:
@@ -294,6 +311,25 @@ def classify_shape(m: Measurement, hint: str | None, config: PerceptionConfig) -
             return "sphere"
         return "peg" if m.long <= config.peg_max_diameter_m else "cylinder"
     return "box"
+
+
+def _bow(m: Measurement) -> float:
+    """Largest distance (m) of the centre line (mid v of 6 slices along the long axis) from the
+    straight line through its ends: 0 for a straight rod, the sag for a curved one."""
+    c, s = math.cos(m.yaw), math.sin(m.yaw)
+    d = m.points[:, :2] - m.centre_xy
+    u = c * d[:, 0] + s * d[:, 1]
+    v = -s * d[:, 0] + c * d[:, 1]
+    edges = np.linspace(-m.long / 2, m.long / 2, 7)
+    mids = []
+    for a, b in zip(edges[:-1], edges[1:], strict=True):
+        sel = (u >= a) & (u < b)
+        if sel.sum() < 5:
+            return 0.0
+        mids.append((quantile(v[sel], 0.9) + quantile(v[sel], 0.1)) / 2)
+    t = np.linspace(0, 1, 6)
+    line = mids[0] + (mids[-1] - mids[0]) * t
+    return float(np.max(np.abs(np.array(mids) - line)))
 
 
 ROUND = ("cylinder", "peg", "sphere", "bowl")

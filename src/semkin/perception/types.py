@@ -15,8 +15,9 @@ from numpy.typing import NDArray
 from semkin.core.observation import Observation
 from semkin.core.se3 import SE3
 
-Shape = Literal["box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "hole"]
-SHAPES: tuple[str, ...] = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "hole")
+Shape = Literal["box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "hole", "object"]
+#: "object": an irregular object no primitive class fits (a mug, a bottle, an L-block, a ring, ...).
+SHAPES: tuple[str, ...] = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "hole", "object")
 #: Shapes that hold what is put in them (an object inside may be seen only in part).
 CONTAINERS: tuple[str, ...] = ("bowl", "tray")
 

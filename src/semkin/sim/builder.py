@@ -2,7 +2,8 @@
 
 Every object body has its origin at the centre of its bottom face (as scene poses and the
 world-state export use). Geom names are ``<object id>/<part>``; body names are the object ids.
-Geom group 0 = world and objects, 2 = robot.
+Geom group 0 = world and objects, 2 = robot, 3 = the convex collision parts of ``mesh`` objects
+(not rendered: the cameras see their visual mesh, group 0, which does not collide).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import numpy as np
 
 from semkin.core.palette import HOLE_RGB, TABLE_RGB, resolve_color
 from semkin.robot.description import DEFAULT_ROBOT, RobotDescription
+from semkin.sim.meshes import collision_parts, visual_mesh
 from semkin.sim.scene_file import (
     TABLE_X,
     TABLE_Y,
@@ -25,7 +27,7 @@ from semkin.sim.scene_file import (
 
 #: kg/m^3 per kind (light wood/plastic); plates and containers are heavier so a push moves what is meant.
 DENSITY = {"box": 600.0, "cylinder": 600.0, "sphere": 600.0, "rod": 700.0, "peg": 700.0,
-           "plate": 1500.0, "bowl": 1200.0, "tray": 1200.0}
+           "plate": 1500.0, "bowl": 1200.0, "tray": 1200.0, "mesh": 700.0}
 BOARD_BASE_M = 0.004
 BUTTON_STROKE_M = 0.008
 BUTTON_CAP_H_M = 0.012
@@ -56,7 +58,12 @@ def build_mjcf(spec: SceneSpec, robot: RobotDescription = DEFAULT_ROBOT, timeste
     parts = robot.mjcf()
     bodies = []
     excludes = [parts.contact]
+    assets = []
     for o in spec.objects:
+        if o.kind == "mesh":
+            assert o.shape is not None
+            v, f = visual_mesh(o.shape, o.extents)
+            assets.append(f'<mesh name="{o.id}/mesh" vertex="{_f(v.ravel())}" face="{" ".join(str(int(i)) for i in f.ravel())}"/>')
         xml, exc = _object_xml(o, spec)
         bodies.append(xml)
         excludes.extend(exc)
@@ -76,6 +83,7 @@ def build_mjcf(spec: SceneSpec, robot: RobotDescription = DEFAULT_ROBOT, timeste
     <geom solref="0.004 1" solimp="0.95 0.99 0.001" friction="0.9 0.01 0.0005"/>
     {parts.default}
   </default>
+  <asset>{"".join(assets)}</asset>
   <worldbody>
     <light name="key" type="directional" pos="0.5 0.5 3" dir="-0.2 -0.2 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
     <geom name="floor" type="plane" pos="0 0 -0.75" size="4 4 0.1" rgba="0.18 0.18 0.2 1" contype="0" conaffinity="0"/>
@@ -142,6 +150,13 @@ def _object_xml(o: SceneObject, spec: SceneSpec) -> tuple[str, list[str]]:
                 f'quat="{_f((math.cos(a / 2), 0, 0, math.sin(a / 2)))}" size="{_f((WALL_M / 2, seg / 2, h))}" '
                 f'rgba="{rgba}" density="{dens}"/>'
             )
+    elif o.kind == "mesh":
+        assert o.shape is not None
+        g.append(f'<geom name="{name}/visual" type="mesh" mesh="{name}/mesh" rgba="{rgba}" contype="0" conaffinity="0" '
+                 f'density="0" group="0"/>')
+        for k, p in enumerate(collision_parts(o.shape, o.extents)):
+            g.append(f'<geom name="{name}/part{k}" type="{p.type}" pos="{_f(p.pos)}" size="{_f(p.size)}" quat="{_f(p.quat)}" '
+                     f'rgba="{_rgba(o.rgb, 0.0)}" density="{dens}" group="3"/>')
     elif o.kind == "button":
         base_rgba = _rgba((0.22, 0.22, 0.24))
         geom("base", "box", (0, 0, ez / 2), (ex / 2, ey / 2, ez / 2), color=base_rgba)

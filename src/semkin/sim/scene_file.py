@@ -26,8 +26,9 @@ from semkin.core.palette import resolve_color
 from semkin.core.polygons import penetration, rectangle
 from semkin.core.safe_yaml import YAMLLoadError, load_yaml, short_repr
 from semkin.robot.description import JOINT_NAMES, LINK_NAMES
+from semkin.sim.meshes import MESH_DEFAULT_SIZE, MESH_SHAPES
 
-KINDS = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "pegboard")
+KINDS = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "pegboard", "mesh")
 
 #: Table top (z = 0), in world coordinates: x from -0.25 to 0.95, y from -0.6 to 0.6.
 TABLE_X = (-0.25, 0.95)
@@ -120,8 +121,10 @@ class PegSpec(_Strict):
 
 class SceneObject(_Strict):
     id: str = Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_\-]+$")
-    kind: Literal["box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "pegboard"]
+    kind: Literal["box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "pegboard", "mesh"]
     color: Color = "gray"
+    #: kind ``mesh`` only: the named shape (``semkin.sim.meshes.MESH_SHAPES``)
+    shape: Literal["mug", "bottle", "banana", "l_block", "ring", "screwdriver"] | None = None
     size: tuple[Num, Num, Num] | None = None
     pose: tuple[Num, Num, Num, Num] = Field(description="x, y, z of the bottom centre (m), yaw (rad)")
     mass: Num | None = Field(default=None, gt=0, le=5.0, description="kg; default from a density per kind")
@@ -143,6 +146,10 @@ class SceneObject(_Strict):
             for name in ("layout", "filled"):
                 if getattr(self, name) is not None:
                     raise ValueError(f"field {name!r} is only for kind 'pegboard', not {self.kind!r}")
+        if self.kind == "mesh" and self.shape is None:
+            raise ValueError(f"a mesh needs 'shape' (one of {', '.join(MESH_SHAPES)})")
+        if self.kind != "mesh" and self.shape is not None:
+            raise ValueError(f"field 'shape' is only for kind 'mesh', not {self.kind!r}")
         return self
 
     # --- derived geometry ----------------------------------------------------------------------
@@ -157,6 +164,9 @@ class SceneObject(_Strict):
             return self.size
         if self.kind == "pegboard":
             return board_extents(self)
+        if self.kind == "mesh":
+            assert self.shape is not None
+            return MESH_DEFAULT_SIZE[self.shape]
         return DEFAULT_SIZE[self.kind]
 
     @property
@@ -334,6 +344,8 @@ def check_scene(spec: SceneSpec, source: str = "<scene>", allow_floating: bool =
             raise SceneError(f"{where}, field 'size': a sphere's extents are [d, d, d], got {list(o.extents)}")
         if o.kind == "rod" and abs(ey - ez) > 1e-9:
             raise SceneError(f"{where}, field 'size': a rod's extents are [length, d, d], got {list(o.extents)}")
+        if o.kind == "mesh":
+            _check_mesh_size(o, where)
         if o.kind in ("bowl", "tray") and min(ex, ey) < 0.04:
             raise SceneError(f"{where}, field 'size': a {o.kind} must be at least 0.04 m across to hold anything")
         if o.kind in ("bowl", "tray") and ez < MIN_CONTAINER_H_M:
@@ -415,6 +427,21 @@ class _Grid:
 
     def near_point(self, x: float, y: float) -> list[int]:
         return list(self.cells.get((math.floor(x / self.CELL_M), math.floor(y / self.CELL_M)), []))
+
+
+def _check_mesh_size(o: SceneObject, where: str) -> None:
+    ex, ey, ez = o.extents
+    bad = None
+    if o.shape == "mug" and ex < ey + 0.015:
+        bad = "a mug's x (body and handle) must exceed its y (the body's diameter) by at least 0.015 m"
+    elif o.shape == "ring" and (abs(ex - ey) > 1e-9 or ez > ex / 3):
+        bad = "a ring is [d, d, t] with the tube thickness t at most d / 3"
+    elif o.shape == "banana" and not (ez < ey and 2 * ez < ex):
+        bad = "a banana's y (sag + thickness) must exceed its z (thickness), and x twice its z"
+    elif o.shape in ("l_block", "bottle", "screwdriver") and min(ex, ey, ez) < 0.008:
+        bad = f"a {o.shape} must be at least 0.008 m along every axis"
+    if bad:
+        raise SceneError(f"{where}, field 'size': {bad}, got {list(o.extents)}")
 
 
 def _check_board(o: SceneObject, where: str) -> None:

@@ -146,6 +146,9 @@ class SimWorld:
                 self._geom_object[gid] = root
                 self.objects[root].geoms.add(gid)
         self._table_geom = m.geom("table").id
+        # Cameras do not render geom group 3 (the convex collision parts of mesh objects).
+        self._scene_option = mujoco.MjvOption()
+        self._scene_option.geomgroup[3] = 0
         self._peg_bodies = np.array([o.body for o in self.objects.values() if o.kind == "peg" and o.qpos_adr >= 0], dtype=int)
         self._object_ids = list(self.objects)
 
@@ -433,7 +436,7 @@ class SimWorld:
         return SE3(R, self.data.cam_xpos[cam])
 
     def _update(self, camera: str, r: mujoco.Renderer, shadows: bool = False) -> None:
-        r.update_scene(self.data, camera=self._camera_id(camera))
+        r.update_scene(self.data, camera=self._camera_id(camera), scene_option=self._scene_option)
         # Shadows are most of the CPU render cost: only the realistic sensor's colour image has them.
         r.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = shadows
         r.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False

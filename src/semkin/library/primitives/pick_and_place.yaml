@@ -3,7 +3,7 @@ description: >
   Pick an object and place it on a surface (plate, board), into a container (bowl, tray),
   or into a pegboard hole with a straight insertion.
 slots:
-  pick_frame: {type: mark, shapes: [box, cylinder, sphere, rod, peg], doc: the object to pick}
+  pick_frame: {type: mark, shapes: [box, cylinder, sphere, rod, peg, object], doc: the object to pick}
   place_frame: {type: mark, shapes: [plate, bowl, tray, hole, box, cylinder], doc: where to put it}
 # `{place_on: $place_frame, object: $pick_frame}` is the object's bottom-centre pose at the target:
 # on top of a surface at its perceived height, dropped 1 cm above a container's rim, each at the

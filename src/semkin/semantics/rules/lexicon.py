@@ -29,7 +29,7 @@ from __future__ import annotations
 
 from semkin.core.palette import PALETTE
 
-ANY = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board")
+ANY = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "object")
 
 NOUNS: dict[str, tuple[str, ...]] = {
     **dict.fromkeys(["rod", "stylus", "pen", "pencil", "marker", "screwdriver", "stick", "bar", "wand", "chopstick",
