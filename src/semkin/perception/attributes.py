@@ -292,14 +292,16 @@ def classify_shape(m: Measurement, hint: str | None, config: PerceptionConfig) -
     # banana, a ring, a mug with its handle; primitives measure 0.69 or more), round without a
     # flat top and not a sphere (a bottle's shoulder and neck), or hollow and deeper than wide (a
     # mug or a cup: bowls and trays are wider than deep).
-    if m.long >= 0.04 and (m.fill < 0.68 or (round_ and m.flat < 0.4 and m.height > 1.5 * m.long)
+    if m.long >= 0.04 and ((m.fill < 0.68 and m.short >= 0.03) or (round_ and m.flat < 0.4 and m.height > 1.5 * m.long)
                            or (m.hollow > 0.5 and m.height > 0.9 * m.short)):
         return "object"
     # A rod (or a peg lying on its side: a short one is only 1.3x as long as thick) has a round top.
     if (m.elongation > 2.2 or (m.elongation > 1.25 and m.flat < 0.8)) and m.flat < 0.93 and m.hollow < 0.3 \
             and abs(m.height - m.short) < 0.4 * m.short:
-        # A bent one (a banana) is no rod: its centre line bows away from the straight axis.
-        return "object" if m.long >= 0.08 and _bow(m) > 0.2 * m.short else "rod"
+        # A bent one (a banana) is no rod: its centre line bows away from the straight axis; nor is
+        # one of two thicknesses (a screwdriver's handle and shaft).
+        bow, thick = _bow(m)
+        return "object" if m.long >= 0.08 and (bow > 0.2 * m.short or thick > 2.0) else "rod"
     if m.height <= config.plate_max_height_m and m.long >= 3 * m.height:
         return "plate"
     if m.hollow > 0.5 and m.height >= 0.015 and min(m.long, m.short) >= 0.03:
@@ -313,23 +315,26 @@ def classify_shape(m: Measurement, hint: str | None, config: PerceptionConfig) -
     return "box"
 
 
-def _bow(m: Measurement) -> float:
-    """Largest distance (m) of the centre line (mid v of 6 slices along the long axis) from the
-    straight line through its ends: 0 for a straight rod, the sag for a curved one."""
+def _bow(m: Measurement) -> tuple[float, float]:
+    """Over 6 slices along the long axis: the largest distance (m) of the centre line (mid v of each
+    slice) from the straight line through its ends (0 for a straight rod, the sag for a curved
+    one), and the ratio of the widest slice's width to the narrowest's (1 for a rod)."""
     c, s = math.cos(m.yaw), math.sin(m.yaw)
     d = m.points[:, :2] - m.centre_xy
     u = c * d[:, 0] + s * d[:, 1]
     v = -s * d[:, 0] + c * d[:, 1]
     edges = np.linspace(-m.long / 2, m.long / 2, 7)
-    mids = []
+    mids, widths = [], []
     for a, b in zip(edges[:-1], edges[1:], strict=True):
         sel = (u >= a) & (u < b)
         if sel.sum() < 5:
-            return 0.0
-        mids.append((quantile(v[sel], 0.9) + quantile(v[sel], 0.1)) / 2)
+            return 0.0, 1.0
+        hi, lo = quantile(v[sel], 0.95), quantile(v[sel], 0.05)
+        mids.append((hi + lo) / 2)
+        widths.append(hi - lo)
     t = np.linspace(0, 1, 6)
     line = mids[0] + (mids[-1] - mids[0]) * t
-    return float(np.max(np.abs(np.array(mids) - line)))
+    return float(np.max(np.abs(np.array(mids) - line))), max(widths) / max(min(widths), 1e-3)
 
 
 ROUND = ("cylinder", "peg", "sphere", "bowl")
