@@ -138,6 +138,7 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
             meas[j] = measure(regions[j], geom, table_T_world)
     for i, s in supports.items():
         meas[i] = measure(regions[i], geom, table_T_world, base=s.base_m)
+    holders = {s.on for s in supports.values()}
     drafts: list[_Draft] = []
     for i, (r, m) in enumerate(zip(regions, meas, strict=True)):
         if i in in_board or m is None:
@@ -146,7 +147,7 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
             # A sliver (a shadowed strip of a wall split off by its colour, flying pixels at an
             # edge) is no object.
             continue
-        shape = classify_shape(m, r.hint, cfg)
+        shape = classify_shape(m, r.hint, cfg, holds_others=i in holders)
         ext = extents(m, shape)
         pose = mark_pose(m, shape, world_T_table)
         if i in seated:

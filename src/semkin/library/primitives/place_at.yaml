@@ -6,7 +6,7 @@ description: >
   from a mark) or 'between A B' (two marks). The object goes to the nearest free, reachable table spot
   within 8 cm of that point.
 slots:
-  object: {type: mark, shapes: [box, cylinder, sphere, rod, peg], doc: the object to move}
+  object: {type: mark, shapes: [box, cylinder, sphere, rod, peg, object], doc: the object to move}
   position: {type: position, doc: where on the table to put it}
 # The pick is pick_and_place's; the object is put down with its bottom 1 mm above the table.
 stages:

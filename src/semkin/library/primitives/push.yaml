@@ -4,7 +4,7 @@ description: >
   distance, gripper closed and low: a round object (cylinder, sphere, bowl) in one straight push
   through its centre, a box or a tray in at most two pushes square to its faces.
 slots:
-  object: {type: mark, shapes: [box, cylinder, sphere, rod, peg, plate, bowl, tray], doc: the object to push}
+  object: {type: mark, shapes: [box, cylinder, sphere, rod, peg, plate, bowl, tray, object], doc: the object to push}
   direction: {type: enum, values: [left, right, forward, back, forward_left, forward_right, back_left, back_right], doc: "image directions: left = +y, right = -y, forward = +x (away from the robot), back = -x, and the four diagonals between them"}
   distance: {type: number, min: 0.01, max: 0.25, unit: m, doc: how far to push}
 # Each leg: the fingers (across the push: the start pose turns by half turns only) start 3 cm behind the object (so that the palm clears a tall object's
