@@ -151,7 +151,9 @@ GRID = [
     ("fill the top row", lambda r, c: r == 0),
     ("fill the bottom row", lambda r, c: r == 4),
     ("fill the second row from the bottom", lambda r, c: r == 3),
-    ("fill row 1", lambda r, c: r == 1),
+    ("fill row 2", lambda r, c: r == 1),  # as people count: row 1 is the top row
+    ("fill row 1", lambda r, c: r == 0),
+    ("put a peg in row 1, column 5", lambda r, c: (r, c) == (0, 4)),
     ("put pegs in the left column", lambda r, c: c == 0),
     ("fill the rightmost column", lambda r, c: c == 4),
     ("fill the middle column", lambda r, c: c == 2 and r != 2),

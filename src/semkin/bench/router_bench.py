@@ -347,7 +347,7 @@ def _grid_regions(rows: int, cols: int, rng: np.random.Generator) -> list[tuple[
         ("all the empty holes", lambda r, c: True),
     ]
     k = int(rng.integers(rows))
-    out.append((f"row {k}", lambda r, c: r == k))
+    out.append((f"row {k + 1}", lambda r, c: r == k))  # as people count: row 1 is the top row
     if rows % 2:
         out.append(("the middle row", lambda r, c: r == rows // 2))
     if cols % 2:
@@ -465,7 +465,7 @@ def gen_impossible(scene: PerceivedScene, rng: np.random.Generator) -> Case | No
         holes = [m for m in scene.marks if m.shape == "hole" and m.board == boards[0].id]
         loose = _loose_pegs(scene)
         if lay["type"] == "grid":
-            opts.append(f"fill row {int(lay['rows']) + int(rng.integers(0, 3))}")
+            opts.append(f"fill row {int(lay['rows']) + 1 + int(rng.integers(0, 3))}")  # 1-based: row rows+1 is off the board
             corner = next(h for h in holes if h.index == (0, 0))
             if corner.filled:
                 opts.append("put a peg in the top left corner")

@@ -4,7 +4,11 @@ Indices come from the hole marks (perception computed them: grid (row, col) from
 top-left, circle (k,) clockwise from 12 o'clock); the words follow DESIGN.md:
 
 - rows: top / bottom / middle / first..last (counted from the top; "from the bottom" counts up),
-  ``row N`` is the index N as in the scene facts (row 0 = top); "the top two rows";
+  "the top two rows". ``row N`` / ``column N`` are read as people count: 1-based, "row 1" is the
+  top row (index 0), "column 1" the leftmost; number words too ("row five"). A command that names a
+  row or column 0 counts from 0 throughout ("row 0 column 4" = index (0, 4)), and the reasoning
+  says which reading was taken. "Row 3, column 2" (with or without the comma or "and") is one hole,
+  the intersection;
 - columns: left / right / middle / first..last (from the left), ``column N``;
 - halves: upper / lower / left / right half (an odd board's middle row or column is in neither);
 - diagonals: "the diagonal" is the main one (top-left to bottom-right), "the other / anti diagonal",
@@ -67,8 +71,24 @@ def _num(s: str) -> int:
     return int(s) if s.isdigit() else NUMBERS[s]
 
 
+_LINE_NUM = re.compile(rf"\b(rows?|columns?|cols?)\s+(?:number\s+)?({_NUM})\b")
+
+
+def number_base(text: str) -> int:
+    """How ``row N`` / ``column N`` count in ``text``: 1 (as people count: row 1 = the top row) unless
+    a row or column 0 is named, then 0 (the speaker counts from 0, as the scene facts do)."""
+    return 0 if re.search(r"\b(?:rows?|columns?|cols?)\s+(?:number\s+)?0\b", text) else 1
+
+
 def parse_region(text: str) -> Region:
     t = " " + " ".join(text.split()) + " "
+    # Number words after row / column: "row five" -> "row 5".
+    t = _LINE_NUM.sub(lambda m: f"{m.group(1)} {_num(m.group(2))}", t)
+    base = number_base(t)
+    t = re.sub(r"\b(rows?|columns?|cols?)\s+(?:number\s+)?(\d+)\b", lambda m: f"{m.group(1)} {m.group(2)}@{base}", t)
+    # "row 3, column 2" / "row 3 and column 2" is one hole (the intersection), not a union.
+    t = re.sub(r"\b(row \d+@\d)\s*(?:,\s*)?(col(?:umn)?\s+\d+@\d)", r"\1 \2", t)
+    t = re.sub(r"\b(col(?:umn)? \d+@\d)\s*(?:,\s*)?(row\s+\d+@\d)", r"\1 \2", t)
     t = _CLOCK_LIST.sub(_expand_clock_list, t)
     # "the other diagonal, from the top right to the bottom left": the comma adds, it does not list.
     t = re.sub(r"\bdiagonal\s*,\s*(?=(?:going\s+|running\s+)?from\b)", "diagonal ", t)
@@ -166,14 +186,14 @@ def _line(kind: str, word: str, frm: str | None, ends: tuple[str, str]) -> Atom:
     return (kind, k - 1 if k > 0 else -1)
 
 
-@_rx(r"\brow\s+(?:number\s+)?(\d+)\b")
+@_rx(r"\brow\s+(\d+)@(\d)")
 def _row_n(m: re.Match[str]) -> Atom:
-    return ("row_index", int(m.group(1)))
+    return ("row_index", int(m.group(1)), int(m.group(2)))
 
 
-@_rx(r"\bcol(?:umn)?\s+(?:number\s+)?(\d+)\b")
+@_rx(r"\bcol(?:umn)?\s+(\d+)@(\d)")
 def _col_n(m: re.Match[str]) -> Atom:
-    return ("col_index", int(m.group(1)))
+    return ("col_index", int(m.group(1)), int(m.group(2)))
 
 
 @_rx(r"\b(upper|top|lower|bottom|left|right)\s+half\b")
@@ -305,7 +325,7 @@ def _atoms_plain(part: str, full: str, allow_filled: bool = False) -> tuple[Atom
     if allow_filled and re.search(r"\b(?:filled|occupied|full)\b|\bpegs?\b", p):
         out.append(("filled",))
         p = re.sub(r"\b(?:filled|occupied|full)\b", " ", p)
-    left = [w for w in p.split() if w not in _FILLER]
+    left = [re.sub(r"@\d$", "", w) for w in p.split() if w not in _FILLER]
     if left:
         raise Refusal("infeasible", f"I do not understand {' '.join(left)!r} in the pegboard region {full.strip()!r}; "
                       "regions: rows, columns, halves, diagonals, corners, border, centre, holes adjacent to ..., "
@@ -414,8 +434,11 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
         else:
             v = int(atom[1])
             if k.endswith("index"):
-                if not 0 <= v < n:
-                    raise Refusal("infeasible", f"{name[:-1]} {v} does not exist: {where} has {n} {name} (0..{n - 1})")
+                base = int(atom[2])
+                if not base <= v < n + base:
+                    raise Refusal("infeasible", f"{name[:-1]} {v} does not exist: {where} has {n} {name} "
+                                  f"({base}..{n - 1 + base}, counting from {base})")
+                v -= base
             elif not -n <= v < n:
                 raise Refusal("infeasible", f"{where} has only {n} {name}")
             ks = {v % n}

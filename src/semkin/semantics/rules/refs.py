@@ -63,12 +63,15 @@ class NounPhrase:
     side_of: tuple[NounPhrase, str, int] | None = None  # landmark, axis, sign
     support: NounPhrase | None = None
     parts: tuple[NounPhrase, ...] = ()
+    definite: bool = False  # "the", "those", "these": "the two cubes" are two particular ones
 
     @property
     def many(self) -> bool:
         return bool(self.parts) or self.quant in ("all", "both") or self.plural or (self.count or 1) > 1
 
 
+_APPOSITION = re.compile(r"(?:those|these|the|all)\s+(\d+|two|three|four|five|six)(?:\s+(?:objects|things|ones|items))?"
+                         r"|(both)(?:\s+of them)?")
 _PRONOUN = re.compile(r"(?:it|them|that|this|that one|this one|the same one|the same|those|these|they)")
 _ID = re.compile(r"(?:(?:mark|object|item|number|no\.?)\s*#?|#)\s*(\d+)")
 _ID_TAIL = re.compile(r"\s*\b(?:marked|labell?ed|numbered|with (?:the )?(?:label|mark|number))\s*#?(\d+)\b")
@@ -93,6 +96,13 @@ def parse_np(text: str) -> NounPhrase:
         raise Refusal("clarify", "an object is missing: say which one (e.g. 'the red cube' or 'mark 3')")
     if re.search(r"\band\b|,", t) and not (_NEAR.search(t) or _SIDE_OF.search(t) or _SUPPORT.search(t)):
         raw = [p for p in re.split(r"\s*(?:,\s*(?:and\s+)?|\band\b)\s*", t) if p.strip()]
+        m = _APPOSITION.fullmatch(raw[0]) if len(raw) > 2 else None
+        if m:
+            # "those two, the green cube and the red one": the count announces the list that follows.
+            n = 2 if m.group(2) else int(m.group(1)) if m.group(1).isdigit() else NUMBERS[m.group(1)]
+            if n != len(raw) - 1:
+                raise Refusal("clarify", f"{t!r}: {raw[0]!r} announces {n} objects but {len(raw) - 1} are named; which?")
+            raw = raw[1:]
         if len(raw) > 1:
             parts = [parse_np(p) for p in raw]
             last_noun = next((p for p in reversed(parts) if p.noun), None)
@@ -157,6 +167,7 @@ def _modifiers(text: str, t: str, kw: dict, ids: list[int], rank_side: tuple[str
     quant: str | None = None
     count: int | None = None
     rank = 1
+    definite = False
     size: tuple[str, int] | None = None
     pos: tuple[str, int] | None = None
     i = 0
@@ -166,6 +177,8 @@ def _modifiers(text: str, t: str, kw: dict, ids: list[int], rank_side: tuple[str
         if two in NUMBERS and len(two.split()) == 3:
             count, i = NUMBERS[two], i + 3
             continue
+        if w in ("the", "those", "these") and count is None:
+            definite = True
         if w in ("a", "an", "any", "either"):
             quant = quant or "any"
         elif w in DETERMINERS or w in FILLERS or w == ",":
@@ -176,6 +189,8 @@ def _modifiers(text: str, t: str, kw: dict, ids: list[int], rank_side: tuple[str
             quant, count = "both", 2
         elif w.isdigit():
             count = int(w)
+        elif w == "one" and i == len(toks) - 1:
+            noun, plural = "one", False  # "the green one": the pro-noun, not a count
         elif w in NUMBERS:
             count = NUMBERS[w]
         elif w in ORDINALS:
@@ -205,7 +220,7 @@ def _modifiers(text: str, t: str, kw: dict, ids: list[int], rank_side: tuple[str
     if rank != 1 and pos is None and size is None:
         raise Refusal("clarify", f"{text!r}: counted from where? (e.g. 'the second from the left')")
     return NounPhrase(text=text, ids=tuple(ids), colors=tuple(colors), noun=noun, plural=plural, quant=quant,
-                      count=count, size=(*size, rank) if size else None, position=(*pos, rank) if pos else None, **kw)
+                      count=count, definite=definite, size=(*size, rank) if size else None, position=(*pos, rank) if pos else None, **kw)
 
 
 def _noun(w: str) -> tuple[str | None, bool]:
@@ -372,7 +387,7 @@ class Resolver:
                 raise Refusal("infeasible", f"{np_.text!r}: needs {np_.count}, found {len(cands)}"
                               + (f": {describe_all(cands)}" if cands else ""))
             if len(cands) > np_.count:
-                if np_.quant == "all":
+                if np_.quant == "all" or (np_.definite and np_.quant != "any"):
                     raise Refusal("clarify", f"{np_.text!r}: found {len(cands)}, not {np_.count}", [o.id for o in cands])
                 self.notes.append(f"{np_.text!r}: any {np_.count} of {describe_all(cands)}; took the lowest ids")
                 cands = cands[: np_.count]

@@ -36,6 +36,7 @@ from semkin.semantics.rules.pegboard import (
     board_kind,
     is_region,
     needs,
+    number_base,
     parse_region,
     select_holes,
 )
@@ -57,6 +58,10 @@ _REWRITES: list[tuple[str, str]] = [
     (r"\bto the (left|right) of\b", r"\1 of"), (r"\bleft-?most\b", "leftmost"), (r"\bright-?most\b", "rightmost"),
     (r"\bcentimet(?:er|re)s?\b|\bcms\b", "cm"), (r"\bmillimet(?:er|re)s?\b", "mm"), (r"\bmet(?:er|re)s?\b", "m"),
     (r"(\d)\s*(cm|mm|m)\b", r"\1 \2"), (r"\b(\d+),(\d+)\b", r"\1.\2"),
+    # "the one with a peg", "the hole that already has a peg": a filled hole (a relative clause, not the pegs to use).
+    (r"\b(one) with (?:a |the )?peg(?: in it)?\b", r"filled \1"),
+    (r"\b(one|hole) (?:(?:that|which) (?:already )?(?:has|holds|contains) (?:a |the )?peg"
+     r"(?: in it)?|(?:already )?(?:holding|containing) (?:a |the )?peg)\b", r"filled \1"),
     (r"\b(please|kindly|carefully|gently|slowly|quickly)\b", " "), (r"\b(?:up|down) to\b", "to"),
 ]
 _SEQ = re.compile(r"\s*(?:;|\.(?!\d)|!|\?|,?\s*\band then\b|,?\s*\bthen\b|,?\s*\bafter that\b|,?\s*\bafterwards\b|"
@@ -84,6 +89,9 @@ _PROTECT = re.compile(r"\b(?:on|at|in|to) the (?:far |very )?(?:left|right|top|b
 _REGION_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over|at|around|adjacent to|next to|beside|surrounding|"
                           r"neighbou?ring)\b")
 _TWO_PLACES = re.compile(r"(.+?\b(?:on|onto|in|into|inside)\b.+?)\s*,?\s+and\s+(.+?\b(?:on|onto|in|into|inside)\b.+)$")
+_AGAIN_WORDS = r"(?:again|once more|one more time|a second time|repeat(?: (?:it|that|this))?(?: once more| again)?)"
+_AGAIN = re.compile(rf"(?:and\s+)?(?:then\s+)?(?:do (?:it|that|this|so)\s+|(?:the )?same (?:thing )?)?{_AGAIN_WORDS}")
+_AGAIN_TAIL = re.compile(rf",?\s*\band\s+((?:then\s+)?(?:do (?:it|that|this|so)\s+)?{_AGAIN_WORDS})(?=\s*(?:[,.;!?]|$))")
 _WITH = re.compile(r"\s+\bwith\s+(.+)$")
 
 
@@ -179,21 +187,38 @@ class _Run:
     # --- the command --------------------------------------------------------------------------
     def command(self, text: str) -> list[Step]:
         norm = normalise(text)
+        # "..., and again" / "and once more": a clause of its own that repeats the one before.
+        norm = _AGAIN_TAIL.sub(r"; \1", norm)
         clauses = split_clauses(norm, self.verbs)
         if not clauses:
             raise Refusal("clarify", "the command is empty: say what to do")
         prev: _Clause | None = None
+        last: list[Step] = []
         for c in clauses:
+            if _AGAIN.fullmatch(c):
+                new = self._again(c, prev, last)
+                self._commit(new)
+                continue
             cl = self._classify(c, prev)
             new = self._clause(cl)
             self._commit(new)
-            prev = cl
+            prev, last = cl, new
         if self.pending:
             raise Refusal("clarify", f"where should {describe_all(self.pending)} go? The library picks and places in one "
                           "primitive: say 'pick X and put it on Y'", [o.id for o in self.pending])
         if not self.steps:
             raise Refusal("clarify", f"{text!r} asks for nothing the robot can do")
         return self.steps
+
+    def _again(self, text: str, prev: _Clause | None, last: list[Step]) -> list[Step]:
+        """"again", "once more", "repeat that": the previous clause's steps once more. Only presses and
+        pushes repeat (a second pick and place of the same object means nothing new: asked, not guessed)."""
+        if prev is None or not last:
+            raise Refusal("clarify", f"{text!r}: repeat what? nothing was done before it")
+        if any(s.primitive not in ("button_press", "push") for s in last):
+            raise Refusal("clarify", f"{text!r} after {prev.text!r}: repeat which part? say the action again")
+        self.ref.notes.append(f"{text!r} -> once more: {', '.join(str(s) for s in last)}")
+        return list(last)
 
     def _commit(self, steps: list[Step]) -> None:
         if not steps:
@@ -332,6 +357,14 @@ class _Run:
 
     def _push(self, obj_text: str, direction: str | None, dist: float | None, text: str) -> list[Step]:
         t = self._need("push")
+        times = 1
+        m = _TIMES.search(obj_text)
+        if m:
+            times = 1 if m.group(1) else 2 if m.group(2) else 3 if m.group(3) else int(m.group(4))
+            obj_text = (obj_text[:m.start()] + obj_text[m.end():]).strip()
+            self.ref.notes.append(f"{text!r}: the push {times} times")
+        if times < 1:
+            raise Refusal("infeasible", f"{text!r}: cannot push {times} times")
         np_ = parse_np(obj_text)
         objs = self._objects(np_, "push", "object", "to push")
         self.ref.last = objs
@@ -340,7 +373,8 @@ class _Run:
         s = t.slots["distance"]
         if (s.min is not None and dist < s.min) or (s.max is not None and dist > s.max):
             raise Refusal("infeasible", f"{text!r}: {dist:g} m is outside push's range [{s.min:g}, {s.max:g}] m")
-        return [Step(primitive="push", slots={"object": o.id, "direction": direction or "", "distance": dist}) for o in objs]
+        return [Step(primitive="push", slots={"object": o.id, "direction": direction or "", "distance": dist})
+                for o in objs for _ in range(times)]
 
     def _push_without_direction(self, rest: str, text: str) -> list[Step]:
         np_ = parse_np(rest)
@@ -418,6 +452,10 @@ class _Run:
         self._need("pick_and_place")
         region_text, board_np = _board_phrase(region_text)
         region = parse_region(region_text)
+        if _line_numbered(region):
+            base = number_base(region.text)
+            self.ref.notes.append(f"{region.text!r}: row and column numbers counted from {base}"
+                                  + (" (as people count: row 1 is the top row)" if base == 1 else " (a 0 was named)"))
         board = self._board(region, board_np)
         targets = select_holes(self.world, board, region)
         where = f"{region.text or 'the board'} of board {board.id}"
@@ -450,6 +488,10 @@ class _Run:
                                   f"{describe_all(loose) or 'none'}")
                 loose = avail
                 want = pegs.count if pegs.count else (1 if pegs.quant == "any" else None)
+                if want == 1 and not pegs.count and re.search(r"\b(?:each|every|all)\b", region_text):
+                    # "a peg in each hole of X": distributive, one peg per hole of the region.
+                    want = None
+                    self.ref.notes.append(f"{pegs.text!r} in {region_text!r}: one peg per hole (distributive)")
                 if not pool and (pegs.quant == "all" or (pegs.colors and pegs.plural and not pegs.count)):
                     want = len(avail)
                 self.ref.notes.append(f"{pegs.text!r} -> loose pegs {describe_all(avail)}")
@@ -530,6 +572,10 @@ def _split_place(rest: str, verb: str) -> tuple[str, str | None, str | None]:
         if is_region(target):
             return rest[:m.start()].strip(), m.group(1), target
     return rest.strip(), None, None
+
+
+def _line_numbered(region: Region) -> bool:
+    return any(a[0] in ("row_index", "col_index") for part in region.parts for a in part)
 
 
 def _board_phrase(text: str) -> tuple[str, NounPhrase | None]:
