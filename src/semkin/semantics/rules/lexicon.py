@@ -27,6 +27,8 @@ image conventions: left = +y, right = -y, top/upper/far = +x, bottom/lower/near 
 
 from __future__ import annotations
 
+import re
+
 from semkin.core.palette import PALETTE
 
 ANY = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board")
@@ -98,3 +100,92 @@ DIRECTION_WORDS: dict[str, str] = {
     "up": "forward", "upward": "forward", "upwards": "forward", "back": "back", "backward": "back",
     "backwards": "back", "down": "back", "downward": "back", "downwards": "back",
 }
+
+# --- typos -------------------------------------------------------------------------------------------
+#: Words the router reads that a typo may be corrected to (besides the nouns, colours, size, position,
+#: ordinal, number and direction words above and the primitives' verbs).
+CONTENT_WORDS = {
+    "the", "and", "then", "into", "onto", "with", "from", "first", "after", "before", "finally", "afterwards",
+    "row", "rows", "column", "columns", "corner", "corners", "diagonal", "diagonals", "hole", "holes", "border", "edge",
+    "edges", "half", "centre", "center", "middle", "clockwise", "counterclockwise", "anticlockwise", "adjacent",
+    "neighbour", "neighbours", "neighbor", "neighbors", "remaining", "empty", "filled", "every", "each", "other",
+    "second", "pegboard", "board", "home", "position", "button", "buttons", "times", "twice", "again", "centimetres",
+    "centimeters", "millimetres", "millimeters", "please", "inner", "outer", "perimeter", "bottom", "right", "left",
+    "top", "opposite", "o'clock", "clock", "between", "position", "circle", "ring", "square", "round", "another",
+}
+#: Ordinary English one edit from a lexicon word: never "corrected" ("when" is not "then", "forth"
+#: not "fourth", "lies" not "lids").
+PLAIN_WORDS = {
+    "when", "than", "that", "this", "them", "they", "there", "here", "where", "what", "which", "with", "will", "have",
+    "has", "must", "need", "needs", "also", "just", "only", "some", "same", "sure", "make", "goes", "sits", "lies",
+    "rest", "very", "well", "much", "more", "most", "less", "over", "under", "back", "then", "once", "onto", "into",
+    "forth", "spot", "spots", "bin", "pin", "pen", "pens", "pins", "bins", "tin", "tins", "can", "cans", "cap", "cup",
+    "cups", "peg", "pegs", "leg", "beg", "ball", "bell", "tall", "call", "wall", "fall", "all", "row", "now", "how",
+    "low", "lower", "power", "tower", "towers", "bowl", "bowls", "howl", "cube", "tube", "tubes", "cubes", "pad", "pads",
+    "bad", "lid", "hold", "holds", "hole", "holes", "whole", "role", "pole", "side", "sides", "wide", "hide", "ride",
+    "tide", "rod", "rods", "god", "nod", "red", "bed", "led", "fed", "wed", "ted", "tray", "trays", "grey", "gray",
+    "pink", "link", "sink", "think", "drink", "blue", "glue", "true", "clue", "due", "green", "greed", "greet",
+    "white", "write", "while", "whine", "black", "back", "block", "blocks", "clock", "clocks", "lock", "rock", "sock",
+    "plate", "place", "plane", "slate", "late", "date", "gate", "rate", "state", "left", "lift", "loft", "lefts",
+    "right", "light", "might", "night", "sight", "tight", "fight", "bright", "top", "tip", "tap", "stop", "shop", "hop",
+    "mop", "pop", "cop", "bottom", "middle", "riddle", "fiddle", "edge", "hedge", "ledge", "wedge", "once", "ounce",
+    "press", "dress", "less", "mess", "guess", "push", "rush", "bush", "gush", "hush", "mush", "put", "but", "cut",
+    "nut", "hut", "gut", "set", "get", "let", "bet", "met", "net", "pet", "wet", "yet", "jet", "take", "make", "bake",
+    "cake", "fake", "lake", "rake", "wake", "sake", "move", "love", "dove", "cove", "more", "mode", "code", "made",
+    "each", "beach", "reach", "teach", "peach", "other", "mother", "bother", "either", "neither", "none", "one",
+    "ones", "bone", "cone", "done", "gone", "tone", "zone", "lone", "two", "too", "tho", "ten", "tan", "pan", "man",
+    "fan", "ban", "ran", "van", "six", "fix", "mix", "sox", "box", "fox", "pox", "boxes", "foxes", "ring", "king",
+    "wing", "sing", "thing", "things", "bring", "string", "round", "sound", "found", "bound", "pound", "wound",
+    "ground", "around", "held", "help", "yellow", "fellow", "mellow", "hello", "orange", "range", "arrange",
+    "purple", "brown", "crown", "drown", "frown", "town", "down", "gown", "stack", "stick", "stuck", "slack", "track",
+    "shift", "shifts", "nudge", "judge", "budge", "drop", "drops", "crop", "prop", "grab", "grub", "crab", "drab",
+    "fill", "fills", "full", "pull", "bull", "hill", "kill", "mill", "pill", "till", "will", "bill", "gill", "sill",
+    "tile", "tiles", "mile", "pile", "file", "while", "mat", "bat", "cat", "fat", "hat", "pat", "rat", "sat", "vat",
+    "dish", "fish", "wish", "disk", "disc", "risk", "key", "keys", "hey", "they", "obey", "bar", "car", "far", "jar",
+    "tar", "war", "star", "are", "ate", "act", "art", "its", "it's", "his", "him", "her", "hers", "our", "out", "own",
+    "off", "of", "on", "in", "at", "to", "by", "up", "us", "we", "me", "my", "an", "as", "is", "be", "do", "go", "no",
+    "so", "or", "if", "else", "unless", "still", "inside", "outside", "beside", "besides", "near", "next", "nearer",
+    "closer", "close", "lose", "nose", "rose", "hose", "pose", "those", "these", "whose", "upon", "along", "across",
+    "above", "below", "behind", "front", "first", "third", "fourth", "fifth", "last", "least", "past", "fast", "cast",
+    "vast", "east", "west", "best", "test", "nest", "rest", "vest", "jest", "pest", "zest", "small", "smell", "stall",
+    "shall", "large", "barge", "charge", "big", "bag", "beg", "bog", "bug", "dig", "fig", "gig", "jig", "pig", "rig",
+    "wig", "tiny", "tin", "tan", "ton", "from", "form", "farm", "firm", "again", "gain", "main", "rain", "pain",
+    "gap", "gaps", "map", "nap", "lap", "cap", "sap", "tap", "yap", "zap", "hit", "hot", "hat", "hut", "kit", "lit",
+    "pit", "sit", "wit", "bit", "fit", "nit",
+}
+
+
+def correct_typos(text: str, vocabulary: set[str]) -> tuple[str, list[str]]:
+    """Words not in ``vocabulary`` nor ordinary English (``PLAIN_WORDS``) that lie within one edit
+    (insertion, deletion, substitution or a swap of neighbours) of exactly one vocabulary word of at
+    least 4 letters are replaced by it ("gren" -> "green", "hoels" -> "holes", "teh" -> "the"); a word
+    two vocabulary words fit equally stays as typed (the router then names it as unknown). Returns the
+    text and one note per correction."""
+    from rapidfuzz.distance import OSA
+
+    out: list[str] = []
+    notes: list[str] = []
+    for tok in re.split(r"(\W+)", text):
+        w = tok.lower()
+        if not w.isalpha() or len(w) < 3 or w in vocabulary or w in PLAIN_WORDS:
+            out.append(tok)
+            continue
+        if len(w) == 3:
+            fits = {"teh": ["the"], "hte": ["the"], "hom": ["home"], "btn": ["button"]}.get(w, [])
+        else:
+            fits = [v for v in vocabulary if len(v) >= 4 and abs(len(v) - len(w)) <= 1 and OSA.distance(w, v) <= 1]
+        if len(fits) == 1:
+            notes.append(f"read {tok!r} as {fits[0]!r} (one edit)")
+            out.append(fits[0])
+        else:
+            out.append(tok)
+    return "".join(out), notes
+
+
+def base_vocabulary() -> set[str]:
+    """The lexicon's own words (the router adds its primitives' verbs)."""
+    words = set(CONTENT_WORDS) | set(COLORS) | set(SIZE_WORDS) | set(POSITION_WORDS) | set(ORDINALS) | set(DIRECTION_WORDS)
+    words |= {w for w in NUMBERS if " " not in w}
+    for n in NOUNS:
+        words |= {n, n + "s", n + "es"}
+    return words

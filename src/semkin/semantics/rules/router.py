@@ -30,7 +30,7 @@ from scipy.optimize import linear_sum_assignment
 from semkin.library import Primitive, SymbolicError, SymbolicWorld, SymObject, as_library
 from semkin.perception.types import PerceivedScene
 from semkin.semantics.instance import Step, TaskInstance
-from semkin.semantics.rules.lexicon import DIRECTION_WORDS
+from semkin.semantics.rules.lexicon import DIRECTION_WORDS, base_vocabulary, correct_typos
 from semkin.semantics.rules.pegboard import (
     Region,
     board_kind,
@@ -48,6 +48,40 @@ log = logging.getLogger(__name__)
 _NUMBER_WORDS = {"one": "1", "two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7", "eight": "8",
                  "nine": "9", "ten": "10", "eleven": "11", "twelve": "12", "fifteen": "15", "twenty": "20",
                  "twenty five": "25", "twenty-five": "25", "thirty": "30", "half a": "0.5"}
+#: Surface forms read before the rewrites below: synonyms, gerunds after "start by" / "finish by",
+#: discourse markers that only sequence ("once that's done"), and pegboard paraphrases.
+_SURFACE: list[tuple[str, str]] = [
+    (r"\bknobs?\b", "button"), (r"\bbtns?\b", "button"), (r"\bdis[ck]s?\b", "plate"),
+    (r"(?:,?\s*\band\s+)?\b(?:start|begin|finish|end) (?:off )?by (pressing|putting|placing|dropping|moving|taking|pushing|going|"
+     r"returning|heading|filling|inserting|hitting|grabbing|picking|sliding|stacking)\b",
+     lambda m: "; " + _GERUND[m.group(1)]),  # type: ignore[list-item]
+    (r"^\s*after (pressing|putting|placing|dropping|moving|taking|pushing|filling|inserting|hitting) (.+?),",
+     lambda m: f"{_GERUND[m.group(1)]} {m.group(2)};"),  # type: ignore[list-item]
+    (r",?\s*\b(?:once|when|after) (?:that's|that is|that has been|it's|it is|you're|you are|this is|you've|you have)"
+     r"(?: been)? (?:done|there|in|finished|complete|completed|placed|in place|arrived|it)\b,?", "; then "),
+    (r"^\s*(?:second|third|fourth|last|next|lastly|finally|before anything else|to finish|in the end),\s*", ""),
+    (r"(?<=[.;!?])\s*(?:second|third|fourth|last|next|lastly|finally|before anything else|to finish|in the end),?\s+",
+     " "),
+    (r"\b(?:as well|too)(?=\s*(?:[,.;!?]|$))", ""), (r"\banother one\b", "one"),
+    (r"\bright[- ]hand\b", "right"), (r"\bleft[- ]hand\b", "left"),
+    # pegboards
+    (r"\b(?:the )?(column|row) (?:on|at) the (left|right|top|bottom)(?: side| edge)?\b", r"the \2 \1"),
+    (r"\blowest row\b", "bottom row"), (r"\bhighest row\b", "top row"), (r"\blower edge\b", "bottom edge"),
+    (r"\bupper edge\b", "top edge"), (r"\b(?:counting )?from the (top|bottom|left|right) edge\b", r"from the \1"),
+    (r"\bcounting from the (top|bottom|left|right)\b", r"from the \1"),
+    (r"\bpegged (one|hole)\b", r"filled \1"), (r"\boccupied (one|hole)\b", r"filled \1"),
+    (r"\b(?:directly|immediately|right) (around|next to|adjacent to|beside)\b", r"\1"),
+    (r"\(not diagonally\)|,? not diagonally\b", ""),
+    (r"\ball four corner(s| holes)\b", r"all corner\1"), (r"\bthe four corner(s| holes)\b", r"the corner\1"),
+    (r"\b(?<!the )(?<!a )peg(?= (?:the|all|every|each|both|row|column|holes?)\b)", "fill"),
+    (r"\b(one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve) ?o'? ?clock\b",
+     lambda m: f"{_NUMBER_WORDS[m.group(1)]} o'clock"),  # type: ignore[list-item]
+    (r"\b(\d+) ?o'? ?clock\b", r"\1 o'clock"), (r"\b(\d+)\s*oclock\b", r"\1 o'clock"),
+]
+_GERUND = {"pressing": "press", "putting": "put", "placing": "place", "dropping": "drop", "moving": "move",
+           "taking": "take", "pushing": "push", "going": "go", "returning": "return", "heading": "head",
+           "filling": "fill", "inserting": "insert", "hitting": "hit", "grabbing": "grab", "picking": "pick",
+           "sliding": "slide", "stacking": "stack"}
 _REWRITES: list[tuple[str, str]] = [
     (r"[’‘`]", "'"), (r"[\"“”]", " "), (r"\bo ?'? ?clock\b", "o'clock"),
     (r"\b(?:counter|anti)[- ]?clockwise\b", "counterclockwise"), (r"\bclock-wise\b", "clockwise"),
@@ -132,6 +166,9 @@ class RulesRouter:
 
 def normalise(text: str) -> str:
     t = " " + text.lower().strip() + " "
+    t = re.sub(r"[’‘`]", "'", t)
+    for a, b in _SURFACE:
+        t = re.sub(a, b, t)  # type: ignore[call-overload]
     for a, b in _REWRITES:
         t = re.sub(a, b, t)
     for w, d in sorted(_NUMBER_WORDS.items(), key=lambda kv: -len(kv[0])):
@@ -174,6 +211,7 @@ class _Run:
         self.schema = schema
         self.lib = schema.library
         self.verbs = verb_table(self.lib)
+        self.vocabulary = base_vocabulary() | set(self.verbs) | {"go", "return", "home"}
         self.ref = Resolver(world)
         self.pending: list[SymObject] = []
         self.steps: list[Step] = []
@@ -186,7 +224,11 @@ class _Run:
 
     # --- the command --------------------------------------------------------------------------
     def command(self, text: str) -> list[Step]:
-        norm = normalise(text)
+        fixed, typo_notes = correct_typos(text, self.vocabulary)
+        self.ref.notes.extend(typo_notes)
+        norm = normalise(fixed)
+        if norm != " ".join(text.lower().split()):
+            self.ref.notes.append(f"read as {norm!r}")
         # "..., and again" / "and once more": a clause of its own that repeats the one before.
         norm = _AGAIN_TAIL.sub(r"; \1", norm)
         clauses = split_clauses(norm, self.verbs)
@@ -431,6 +473,13 @@ class _Run:
         np_t = parse_np(target)
         if np_t.many:
             raise Refusal("clarify", f"{target!r}: put {describe_all(objs)} on one place, not several")
+        if np_t.pronoun and prep in ("in", "into", "inside") and self.ref.last and \
+                not all(o.shape in ("bowl", "tray") for o in self.ref.last):
+            # "put X in the bowl, then put Y in it": "it" is the object just moved or the bowl it went into.
+            cands = [o.id for o in self.ref.last] + ([self.steps[-1].slots["place_frame"]]
+                                                     if self.steps and "place_frame" in self.steps[-1].slots else [])
+            raise Refusal("clarify", f"{target!r}: into {describe_all(self.ref.last)} or into what it was put in? "
+                          "say which", cands)
         self._not_itself(np_t, objs, prep)
         (dest,) = self._objects(np_t, "pick_and_place", "place_frame", "the place to put it", prep=prep,
                                 exclude=tuple(o.id for o in objs))
