@@ -112,6 +112,7 @@ CONTENT_WORDS = {
     "second", "pegboard", "board", "home", "position", "button", "buttons", "times", "twice", "again", "centimetres",
     "centimeters", "millimetres", "millimeters", "please", "inner", "outer", "perimeter", "bottom", "right", "left",
     "top", "opposite", "o'clock", "clock", "between", "position", "circle", "ring", "square", "round", "another",
+    "already", "there", "pegged", "taken", "occupied", "filled", "circular",
 }
 #: Ordinary English one edit from a lexicon word: never "corrected" ("when" is not "then", "forth"
 #: not "fourth", "lies" not "lids").
@@ -151,7 +152,13 @@ PLAIN_WORDS = {
     "shall", "large", "barge", "charge", "big", "bag", "beg", "bog", "bug", "dig", "fig", "gig", "jig", "pig", "rig",
     "wig", "tiny", "tin", "tan", "ton", "from", "form", "farm", "firm", "again", "gain", "main", "rain", "pain",
     "gap", "gaps", "map", "nap", "lap", "cap", "sap", "tap", "yap", "zap", "hit", "hot", "hat", "hut", "kit", "lit",
-    "pit", "sit", "wit", "bit", "fit", "nit",
+    "pit", "sit", "wit", "bit", "fit", "nit", "taken", "given", "size", "sized", "hand", "hands", "band", "land",
+    "sand", "want", "went", "wont", "won't", "don't", "isn't", "aren't", "doesn't", "then", "thin", "thing", "rows",
+    "owns", "lows", "grid", "grip", "line", "lines", "mine", "fine", "nine", "pine", "wine", "cell", "cells", "sell",
+    "tell", "dell", "fell", "well", "shell", "spell", "bigger", "higher", "longer", "side", "wider", "cider", "rider",
+    "sides", "holds", "molds", "folds", "sold", "told", "cold", "gold", "bold", "old", "mold", "fold", "pegged",
+    "legged", "begged", "tagged", "filled", "killed", "billed", "willed", "rolled", "dolled", "empty", "emptiest",
+    "free", "tree", "three", "there", "where", "were", "here", "hire", "fire", "wire", "tire", "sire", "dire",
 }
 
 
@@ -173,13 +180,20 @@ def correct_typos(text: str, vocabulary: set[str]) -> tuple[str, list[str]]:
         if len(w) == 3:
             fits = {"teh": ["the"], "hte": ["the"], "hom": ["home"], "btn": ["button"]}.get(w, [])
         else:
-            fits = [v for v in vocabulary if len(v) >= 4 and abs(len(v) - len(w)) <= 1 and OSA.distance(w, v) <= 1]
+            # A typo rarely hits the first letter: "hand" is not "wand", "taken" is not a misspelt "take" either
+            # (an inflection of a known word is a word).
+            fits = [v for v in vocabulary if len(v) >= 4 and v[0] == w[0] and abs(len(v) - len(w)) <= 1
+                    and OSA.distance(w, v) <= 1 and not _inflection(w, v)]
         if len(fits) == 1:
             notes.append(f"read {tok!r} as {fits[0]!r} (one edit)")
             out.append(fits[0])
         else:
             out.append(tok)
     return "".join(out), notes
+
+
+def _inflection(w: str, v: str) -> bool:
+    return any(w == v + e or (v.endswith("e") and w == v[:-1] + e) for e in ("s", "n", "d", "r", "y", "es", "ed", "en", "er"))
 
 
 def base_vocabulary() -> set[str]:

@@ -30,17 +30,20 @@ from scipy.optimize import linear_sum_assignment
 from semkin.library import Primitive, SymbolicError, SymbolicWorld, SymObject, as_library
 from semkin.perception.types import PerceivedScene
 from semkin.semantics.instance import Step, TaskInstance
+from semkin.semantics.rules.conditions import evaluate, split_conditional
 from semkin.semantics.rules.lexicon import DIRECTION_WORDS, base_vocabulary, correct_typos
 from semkin.semantics.rules.pegboard import (
     Region,
     board_kind,
+    holes_of,
     is_region,
     needs,
     number_base,
     parse_region,
     select_holes,
 )
-from semkin.semantics.rules.refs import NounPhrase, Refusal, Resolver, describe, describe_all, parse_np
+from semkin.semantics.rules.lexicon import NUMBERS
+from semkin.semantics.rules.refs import NounPhrase, Refusal, Resolver, _ranked, describe, describe_all, parse_np
 from semkin.semantics.schema import InstanceSchema
 
 log = logging.getLogger(__name__)
@@ -65,6 +68,7 @@ _SURFACE: list[tuple[str, str]] = [
     (r"\b(?:as well|too)(?=\s*(?:[,.;!?]|$))", ""), (r"\banother one\b", "one"),
     (r"\bright[- ]hand\b", "right"), (r"\bleft[- ]hand\b", "left"),
     # pegboards
+    (r"^\s*(?:on|for|with|using|in) (the [\w\s-]*?(?:pegboard|board|grid|ring|circle)),\s*([^;]+?)\s*[.!]?\s*$", r" \2 of \1 "),
     (r"\b(?:the )?(column|row) (?:on|at) the (left|right|top|bottom)(?: side| edge)?\b", r"the \2 \1"),
     (r"\blowest row\b", "bottom row"), (r"\bhighest row\b", "top row"), (r"\blower edge\b", "bottom edge"),
     (r"\bupper edge\b", "top edge"), (r"\b(?:counting )?from the (top|bottom|left|right) edge\b", r"from the \1"),
@@ -231,6 +235,17 @@ class _Run:
             self.ref.notes.append(f"read as {norm!r}")
         # "..., and again" / "and once more": a clause of its own that repeats the one before.
         norm = _AGAIN_TAIL.sub(r"; \1", norm)
+        cond = split_conditional(norm, self._is_clause)
+        if cond is not None:
+            ok, subject = evaluate(cond.cond, self.ref, self._hole_phrase)
+            branch = cond.then if ok else cond.otherwise
+            self.ref.notes.append(f"condition {'holds' if ok else 'does not hold'}: "
+                                  + (f"doing {branch!r}" if branch else "nothing to do"))
+            if branch is None:
+                raise Refusal("clarify", f"the condition {cond.cond.text!r} does not hold and nothing is said for "
+                              "that case: nothing to do", [o.id for o in subject])
+            self.ref.last = subject
+            norm = branch
         clauses = split_clauses(norm, self.verbs)
         if not clauses:
             raise Refusal("clarify", "the command is empty: say what to do")
@@ -251,6 +266,28 @@ class _Run:
         if not self.steps:
             raise Refusal("clarify", f"{text!r} asks for nothing the robot can do")
         return self.steps
+
+    def _is_clause(self, text: str) -> bool:
+        t = _LEAD.sub("", text.strip(" ,")).strip()
+        return bool(t) and (t.split()[0] in self.verbs or bool(_HOME.fullmatch(t)))
+
+    def _hole_phrase(self, text: str) -> SymObject:
+        """The one hole a phrase names ("the centre hole of the square board", "it")."""
+        np_ = None
+        try:
+            np_ = parse_np(text)
+        except Refusal:
+            pass
+        if np_ is not None and np_.pronoun and self.ref.last and all(o.shape == "hole" for o in self.ref.last):
+            holes = list(self.ref.last)
+        else:
+            region_text, board_np = _board_phrase(text)
+            region = parse_region(region_text)
+            board = self._board(region, board_np)
+            holes = select_holes(self.world, board, region)
+        if len(holes) != 1:
+            raise Refusal("clarify", f"{text!r}: which hole? {describe_all(holes)}", [h.id for h in holes])
+        return holes[0]
 
     def _again(self, text: str, prev: _Clause | None, last: list[Step]) -> list[Step]:
         """"again", "once more", "repeat that": the previous clause's steps once more. Only presses and
@@ -474,7 +511,7 @@ class _Run:
         if np_t.many:
             raise Refusal("clarify", f"{target!r}: put {describe_all(objs)} on one place, not several")
         if np_t.pronoun and prep in ("in", "into", "inside") and self.ref.last and \
-                not all(o.shape in ("bowl", "tray") for o in self.ref.last):
+                not all(o.shape in ("bowl", "tray", "hole") for o in self.ref.last):
             # "put X in the bowl, then put Y in it": "it" is the object just moved or the bowl it went into.
             cands = [o.id for o in self.ref.last] + ([self.steps[-1].slots["place_frame"]]
                                                      if self.steps and "place_frame" in self.steps[-1].slots else [])
@@ -483,6 +520,16 @@ class _Run:
         self._not_itself(np_t, objs, prep)
         (dest,) = self._objects(np_t, "pick_and_place", "place_frame", "the place to put it", prep=prep,
                                 exclude=tuple(o.id for o in objs))
+        if dest.shape == "hole" and np_obj is not None and np_obj.quant == "any" and not np_obj.count and \
+                not (np_obj.ids or np_obj.position or np_obj.size or np_obj.near or np_obj.side_of) and \
+                all(o.shape == "peg" for o in objs):
+            # "a peg" for a hole: a loose one (a seated peg is not free to take), the nearest.
+            loose = [self.world.objects[i] for i in self.world.loose_pegs()]
+            loose = [p for p in loose if not np_obj.colors or p.color in np_obj.colors]
+            if not loose:
+                raise Refusal("infeasible", f"{np_obj.text!r}: no loose peg to put in {describe(dest)}")
+            objs = [_assign(loose, [dest])[0][0]]
+            self.ref.notes.append(f"{np_obj.text!r} -> the loose peg nearest {describe(dest)}: {describe(objs[0])}")
         self.ref.last = objs
         steps = []
         for o in objs:
@@ -586,6 +633,21 @@ class _Run:
 
     def _board(self, region: Region, board_np: NounPhrase | None) -> SymObject:
         boards = [o for o in self.world.objects.values() if o.shape == "board"]
+        if board_np is not None and _BOARD_ADJ.search(board_np.text):
+            kind, dims, size, rest = _board_kinds(board_np.text)
+            if re.sub(r"\b(?:the|peg|pegboard|board|grid)\b", " ", rest).strip():
+                raise Refusal("infeasible", f"I do not understand {rest.strip()!r} in the board {board_np.text!r}")
+            fit = [b for b in boards if kind is None or board_kind(self.world, b) == kind]
+            if dims is not None:
+                fit = [b for b in fit if board_kind(self.world, b) == "grid" and _grid_dims(self.world, b) == dims]
+            if size is not None and len(fit) > 1:
+                fit = _ranked(board_np.text, fit, lambda o: float(o.extents[0] * o.extents[1]), size, 1, relative=True)
+            if len(fit) != 1:
+                raise Refusal("infeasible" if not fit else "clarify", f"{board_np.text!r}: "
+                              + (f"no such board; boards: {describe_all(boards)}" if not fit else
+                                 f"which board? {describe_all(fit)}"), [b.id for b in fit])
+            self.ref.notes.append(f"{board_np.text!r} -> board {describe(fit[0])}")
+            return fit[0]
         if board_np is not None:
             (b,) = self.ref.resolve(board_np, shapes=("board",), role="the pegboard")
             return b
@@ -623,12 +685,43 @@ def _split_place(rest: str, verb: str) -> tuple[str, str | None, str | None]:
     return rest.strip(), None, None
 
 
+def _grid_dims(world: SymbolicWorld, board: SymObject) -> tuple[int, int]:
+    holes = holes_of(world, board)
+    return (max(h.index[0] for h in holes) + 1, max(h.index[1] for h in holes) + 1) if holes else (0, 0)  # type: ignore[index]
+
+
 def _line_numbered(region: Region) -> bool:
     return any(a[0] in ("row_index", "col_index") for part in region.parts for a in part)
 
 
+_BOARD_ADJ = re.compile(r"\b(?:(square|grid|rectangular)|(round|circular|circle|ring)|(\d+)\s*(?:x|by|-by-)\s*(\d+)|"
+                        r"(one|two|three|four|five|six|seven|eight|nine|ten)-?\s*by-?\s*(one|two|three|four|five|six|seven|"
+                        r"eight|nine|ten)|(big|bigger|large|larger|biggest|largest|small|smaller|little|smallest|tiny))\b")
+
+
+def _board_kinds(text: str) -> tuple[str | None, tuple[int, int] | None, int | None, str]:
+    """Board adjectives: ("grid" | "circle" | None, (rows, cols) | None, size sign | None, the rest)."""
+    kind = dims = size = None
+    for m in _BOARD_ADJ.finditer(text):
+        if m.group(1):
+            kind = "grid"
+        elif m.group(2):
+            kind = "circle"
+        elif m.group(3):
+            dims = (int(m.group(3)), int(m.group(4)))
+        elif m.group(5):
+            dims = (NUMBERS[m.group(5)], NUMBERS[m.group(6)])
+        else:
+            size = 1 if m.group(7).startswith(("big", "large")) else -1
+    return kind, dims, size, _BOARD_ADJ.sub(" ", text)
+
+
 def _board_phrase(text: str) -> tuple[str, NounPhrase | None]:
     """Split "the top row of the blue board" into the region and the board's phrase."""
+    text = re.sub(r"\b(?:the |this )?(?:peg ?)?(?:ring|circle)(?: of holes)?\b", "the round board", text)
+    m = re.search(r"\s*\b(?:of|on|in|from|at)\s+((?:the\s+)?(?:[\w-]+\s+){0,3}(?:pegboard|board|grid))\s*$", text)
+    if m and _BOARD_ADJ.search(m.group(1)):
+        return text[:m.start()].strip(), NounPhrase(text=m.group(1), noun="pegboard")
     m = re.search(r"\s*\b(?:of|on|in|from)\s+((?:the\s+)?(?:\w+\s+)?(?:pegboard|board)|mark\s*\d+|#\d+)\s*$", text)
     if m:
         return text[:m.start()].strip(), parse_np(m.group(1).replace("pegboard", "board").replace("board", "pegboard"))

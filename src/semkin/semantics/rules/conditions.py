@@ -1,0 +1,202 @@
+"""Conditionals: "if C, A; otherwise B", evaluated on the perceived scene before any step is chosen.
+
+Surface forms (after :func:`semkin.semantics.rules.router.normalise`):
+
+- ``if|when|should|in case|assuming|provided (that)|only if C[,| then] A[;,.] otherwise|else|or else|if not|
+  failing that|if it isn't|... B`` (the else part is optional);
+- ``A if C[,;] otherwise B`` and ``A, but only if C. Otherwise B``;
+- ``A unless C, in which case B`` (= if C then B else A);
+- questions: ``is|are|does C? (if so|if yes|then|yes?) A. (if not|otherwise|if no|no?) B``.
+
+Conditions (a typed form, :class:`Condition`):
+
+- ``side``: X is (further) left / right of Y, X is left of / right of Y (image directions; within
+  the position margin is a clarify, never a guess);
+- ``size``: X is bigger / larger / smaller / taller / shorter than Y (a clear relative margin);
+- ``exists``: there is (a) X, you see X, X exists / is present; ``count``: there are more than N /
+  at least N / fewer than N X;
+- ``hole``: X (a hole: "the centre hole of the square board") is empty / free / open / filled /
+  occupied / taken / has a peg / has no peg;
+- ``colour``: X is COLOUR / the COLOUR one.
+
+A phrase that does not resolve to one object (two red cubes, "the red cube") is a clarify, as
+anywhere else. "It" in the branches refers to the condition's subject. The branch taken and why
+lands in the reasoning.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from semkin.library import SymObject
+from semkin.semantics.rules.lexicon import COLORS, NUMBERS
+from semkin.semantics.rules.refs import POSITION_MARGIN_M, SIZE_MARGIN, Refusal, Resolver, describe, describe_all, parse_np
+
+_IF = r"(?:if|when|whenever|should|in case|assuming(?: that)?|provided(?: that)?|only if|in the event that)"
+_ELSE = (r"(?:otherwise|else|or else|if not|failing that|if it isn't|if it is not|if it's not|if it doesn't|"
+         r"if there isn't|if there is not|if there's not|if there aren't|if there are not|if no|if they aren't|"
+         r"when it doesn't|when it isn't|when there aren't|when there isn't|if that's not the case|not\?|no\?)")
+_THEN = r"(?:if so|if yes|if it is|if there is|if there are|then|yes\?|if that's the case)"
+_NUM = r"\d+|" + "|".join(k for k in NUMBERS if " " not in k)
+
+
+@dataclass(frozen=True)
+class Condition:
+    kind: str  # side | size | exists | count | hole | colour
+    subject: str
+    other: str | None = None
+    word: str | None = None  # left/right, bigger/smaller, empty/filled, colour
+    number: int | None = None
+    text: str = ""
+
+
+@dataclass(frozen=True)
+class Conditional:
+    cond: Condition
+    then: str
+    otherwise: str | None
+
+
+def split_conditional(text: str, is_clause: Callable[[str], bool]) -> Conditional | None:
+    """The parts of a conditional command, or None when ``text`` is not one. ``is_clause`` tells
+    whether a text starts with an action (a verb the router knows), to find where C ends without a comma."""
+    t = text.strip(" .!")
+    # A unless C, in which case B  ->  if C: B else A
+    m = re.fullmatch(r"(.+?),?\s+unless\s+(.+?),\s*in which case\s+(.+)", t)
+    if m:
+        return Conditional(parse_condition(m.group(2)), m.group(3), m.group(1))
+    # question: is C? then A. if not, B
+    m = re.fullmatch(rf"(?:is|are|does|do)\s+(.+?)\?\s*{_THEN}?[,.]?\s*(.+?)(?:[.;!,]\s*|\s+){_ELSE}[,.]?\s*(.+)", t)
+    if m:
+        return Conditional(parse_condition(m.group(1)), m.group(2), m.group(3))
+    # if C, A; otherwise B
+    m = re.fullmatch(rf"{_IF}\s+(.+?)(?:[;.!,]\s*|\s+){_ELSE}[,.]?\s*(.+)", t)
+    body: tuple[str, str | None] | None = None
+    if m:
+        body = (m.group(1), m.group(2))
+    else:
+        m = re.fullmatch(rf"{_IF}\s+(.+)", t)
+        if m:
+            body = (m.group(1), None)
+    if body is not None:
+        cond_text, action = _cut(body[0], is_clause)
+        return Conditional(parse_condition(cond_text), action, body[1])
+    # A if C, otherwise B  /  A, but only if C. otherwise B
+    m = re.fullmatch(rf"(.+?),?\s+(?:but\s+)?(?:only\s+)?if\s+(.+?)(?:[;.!,]\s*|\s+){_ELSE}[,.]?\s*(.+)", t) or \
+        re.fullmatch(r"(.+?),?\s+(?:but\s+)?(?:only\s+)?if\s+(.+)", t)
+    if m and is_clause(m.group(1)):
+        return Conditional(parse_condition(m.group(2)), m.group(1), m.group(3) if m.lastindex == 3 else None)
+    return None
+
+
+def _cut(text: str, is_clause: Callable[[str], bool]) -> tuple[str, str]:
+    """Split "C, A" / "C then A" / "C A" (A starting with a verb) into the condition and the action."""
+    m = re.match(r"(.+?)(?:,\s*|\s+then\s+|\?\s*(?:then\s+|if so,?\s+)?|\s*->\s*)(.+)$", text)
+    if m and is_clause(m.group(2)):
+        return m.group(1), m.group(2)
+    words = text.split()
+    for i in range(1, len(words)):
+        rest = " ".join(words[i:])
+        if is_clause(rest):
+            return " ".join(words[:i]).rstrip(","), rest
+    raise Refusal("infeasible", f"{text!r}: I cannot tell where the condition ends and the action starts; "
+                  "say 'if ..., press ...'")
+
+
+def parse_condition(text: str) -> Condition:
+    t = " ".join(text.strip(" ?,.").split())
+    t = re.sub(r"\bon the (left|right) of\b", r"\1 of", t)
+    t = re.sub(r"\bto the (left|right) of\b", r"\1 of", t)
+    t = re.sub(r"\bit's\b", "it is", t)
+    m = re.fullmatch(rf"(?:there (?:is|are)|there's|theres|you (?:can )?see|you find|you spot)\s+"
+                     rf"(more than|over|at least|fewer than|less than)\s+({_NUM})\s+(.+?)"
+                     r"(?:\s+(?:on|in) the (?:table|desk|counter|scene|workspace)|\s+around|\s+here)?", t) or \
+        re.fullmatch(rf"(more than|over|at least|fewer than|less than)\s+({_NUM})\s+(.+?)\s+(?:are|is)"
+                     r"(?:\s+(?:on|in) the (?:table|desk|counter|scene|workspace)|\s+around|\s+here)?", t)
+    if m:
+        n = int(m.group(2)) if m.group(2).isdigit() else NUMBERS[m.group(2)]
+        return Condition("count", m.group(3), word=m.group(1), number=n, text=t)
+    m = re.fullmatch(r"(?:there (?:is|are)|there's|theres|you (?:can )?see|you find|you spot)\s+(.+?)"
+                     r"(?:\s+(?:on|in) the (?:table|desk|counter|scene|workspace)|\s+around|\s+here)?", t) or \
+        re.fullmatch(r"(.+?)\s+(?:exists|is present|is there|is in the scene|is on the (?:table|desk))", t)
+    if m:
+        return Condition("exists", m.group(1), text=t)
+    m = re.fullmatch(r"(.+?)\s+(?:is\s+|lies\s+|sits\s+|be\s+|is lying\s+|is sitting\s+)?(?:further\s+|farther\s+|more\s+)?"
+                     r"(left|right)\s+(?:of|than)\s+(.+)", t)
+    if m:
+        return Condition("side", m.group(1), m.group(3), m.group(2), text=t)
+    m = re.fullmatch(r"(.+?)\s+(?:is\s+|be\s+)?(bigger|larger|smaller|taller|shorter)\s+than\s+(.+)", t)
+    if m:
+        return Condition("size", m.group(1), m.group(3), m.group(2), text=t)
+    m = re.fullmatch(r"(.+?)\s+(?:is\s+|be\s+|has been\s+)?(?:already\s+|still\s+)?(empty|free|open|unfilled|vacant|filled|"
+                     r"full|occupied|taken|pegged)", t)
+    if m:
+        return Condition("hole", m.group(1), word=m.group(2), text=t)
+    m = re.fullmatch(r"(.+?)\s+(?:already\s+)?(has|holds|has got)\s+(a|no)\s+peg(?:\s+in it)?", t)
+    if m:
+        return Condition("hole", m.group(1), word="filled" if m.group(3) == "a" else "empty", text=t)
+    m = re.fullmatch(r"(.+?)\s+(?:is|be|looks?)\s+(?:the\s+)?(\w+)(?:\s+one)?", t)
+    if m and m.group(2) in COLORS:
+        return Condition("colour", m.group(1), word=COLORS[m.group(2)], text=t)
+    raise Refusal("infeasible", f"I do not understand the condition {t!r}; conditions: X is left/right of Y, X is "
+                  "bigger/smaller than Y, there is a X, there are more than N X, the hole ... is empty/filled, X is COLOUR")
+
+
+def evaluate(cond: Condition, ref: Resolver, hole: Callable[[str], SymObject]) -> tuple[bool, list[SymObject]]:
+    """(truth, the subject's objects) on the resolver's world. Raises :class:`Refusal` (clarify) when
+    a phrase is ambiguous or a comparison too close to call."""
+    if cond.kind in ("exists", "count"):
+        np_ = parse_np(cond.subject)
+        try:
+            found = ref._resolve(np_.__class__(**{**np_.__dict__, "plural": True, "quant": None, "count": None}),
+                                 None, "", None, ())
+        except Refusal as r:
+            if r.status != "infeasible":
+                raise
+            found = []
+        n = len(found)
+        if cond.kind == "exists":
+            ok = n > 0
+        else:
+            k = cond.number or 0
+            ok = {"more than": n > k, "over": n > k, "at least": n >= k, "fewer than": n < k, "less than": n < k}[cond.word or ""]
+        ref.notes.append(f"condition {cond.text!r}: {n} found ({describe_all(found) or 'none'}) -> {ok}")
+        if cond.kind == "exists" and n > 1:
+            raise Refusal("clarify", f"condition {cond.text!r}: {n} fit: {describe_all(found)}; which one?",
+                          [o.id for o in found])
+        return ok, found
+    if cond.kind == "hole":
+        h = hole(cond.subject)
+        ok = bool(h.filled) == (cond.word in ("filled", "full", "occupied", "taken", "pegged"))
+        ref.notes.append(f"condition {cond.text!r}: {describe(h)} -> {ok}")
+        return ok, [h]
+    (a,) = ref.resolve(parse_np(cond.subject))
+    if cond.kind == "colour":
+        ok = a.color == cond.word
+        ref.notes.append(f"condition {cond.text!r}: {describe(a)} -> {ok}")
+        return ok, [a]
+    other = cond.other or ""
+    if re.fullmatch(r"(?:the )?(?:\w+ )?one", other) or other in ("its", "it"):
+        other = re.sub(r"\bone$", "", other).strip() + " " + (parse_np(cond.subject).noun or "one")
+    (b,) = ref.resolve(parse_np(other.strip()))
+    if a.id == b.id:
+        raise Refusal("clarify", f"condition {cond.text!r} compares {describe(a)} with itself")
+    if cond.kind == "side":
+        d = float(a.position[1] - b.position[1]) * (1 if cond.word == "left" else -1)
+        if abs(d) < POSITION_MARGIN_M:
+            raise Refusal("clarify", f"condition {cond.text!r}: {describe(a)} and {describe(b)} are too close to tell",
+                          [a.id, b.id])
+        ok = d > 0
+    else:
+        def vol(o: SymObject) -> float:
+            x, y, z = o.extents
+            return x * y * max(z, 1e-3) if cond.word in ("bigger", "larger", "smaller") else z
+        va, vb = vol(a), vol(b)
+        if abs(va - vb) < SIZE_MARGIN * max(va, vb):
+            raise Refusal("clarify", f"condition {cond.text!r}: {describe(a)} and {describe(b)} are about the same size",
+                          [a.id, b.id])
+        ok = (va > vb) == (cond.word in ("bigger", "larger", "taller"))
+    ref.notes.append(f"condition {cond.text!r}: {describe(a)} vs {describe(b)} -> {ok}")
+    return ok, [a]
