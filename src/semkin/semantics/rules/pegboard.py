@@ -291,6 +291,12 @@ def _extreme(m: re.Match[str]) -> Atom:
         m.group(1), m.group(1)))
 
 
+@_rx(r"\bmark@(\d+)")
+def _mark(m: re.Match[str]) -> Atom:
+    """A hole the router resolved from "it" / "that hole" (its mark id)."""
+    return ("ids", int(m.group(1)))
+
+
 @_rx(r"\bhole\s+(?:number\s+|index\s+)?(\d+)\b")
 def _hole_index(m: re.Match[str]) -> Atom:
     return ("index", int(m.group(1)))
@@ -411,6 +417,8 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
         return _neighbours(base, holes, kind) - base
     if k == "filled":
         return {h.id for h in holes if h.filled}
+    if k == "ids":
+        return {h.id for h in holes if h.id == atom[1]}
     if kind == "circle":
         return _eval_circle(atom, board, holes, where)
     R, C = _dims(holes)

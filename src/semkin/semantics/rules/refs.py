@@ -64,6 +64,7 @@ class NounPhrase:
     support: NounPhrase | None = None
     parts: tuple[NounPhrase, ...] = ()
     definite: bool = False  # "the", "those", "these": "the two cubes" are two particular ones
+    demonstrative: bool = False  # "that bowl": the one just mentioned, where one fits
 
     @property
     def many(self) -> bool:
@@ -177,8 +178,10 @@ def _modifiers(text: str, t: str, kw: dict, ids: list[int], rank_side: tuple[str
         if two in NUMBERS and len(two.split()) == 3:
             count, i = NUMBERS[two], i + 3
             continue
-        if w in ("the", "those", "these") and count is None:
+        if w in ("the", "those", "these", "that", "this") and count is None:
             definite = True
+        if w in ("that", "this") and i == 0:
+            kw["demonstrative"] = True
         if w in ("a", "an", "any", "either"):
             quant = quant or "any"
         elif w in DETERMINERS or w in FILLERS or w == ",":
@@ -279,6 +282,12 @@ class Resolver:
             if missing:
                 raise Refusal("infeasible", f"there is no mark {missing[0]}; marks: {choices(sorted(objs))}")
             return self._fit(np_, [objs[i] for i in np_.ids], shapes, role)
+        if np_.demonstrative and self.last and not (np_.size or np_.position or np_.near or np_.side_of):
+            # "that bowl" after the bowl was named: the one mentioned, when it fits the phrase.
+            shapes_ = {s for g in self._shape_groups(np_, prep) for s in g}
+            back = [o for o in self.last if o.shape in shapes_ and (not np_.colors or o.color in np_.colors)]
+            if len(back) == 1:
+                return self._fit(np_, back, shapes, role)
         groups = self._shape_groups(np_, prep)
         cands: list[SymObject] = []
         for g in groups:

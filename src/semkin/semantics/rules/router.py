@@ -21,7 +21,7 @@ from __future__ import annotations
 import logging
 import re
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -237,7 +237,16 @@ class _Run:
         norm = _AGAIN_TAIL.sub(r"; \1", norm)
         cond = split_conditional(norm, self._is_clause)
         if cond is not None:
-            ok, subject = evaluate(cond.cond, self.ref, self._hole_phrase)
+            c = cond.cond
+            if re.fullmatch(r"it|they|one|that|that one|this|them|any|some", c.subject) and self._is_clause(cond.then):
+                # "press the blue button if it's left of the red one": "it" is the action's object.
+                verb, _, rest = _LEAD.sub("", cond.then.strip()).partition(" ")
+                obj = _split_place(rest, verb)[0] if verb not in ("press", "hit", "push") else rest
+                obj = _TIMES.sub("", obj).strip()
+                if obj:
+                    self.ref.notes.append(f"condition {c.text!r}: {c.subject!r} is {obj!r}")
+                    c = replace(c, subject=obj)
+            ok, subject = evaluate(c, self.ref, self._hole_phrase)
             branch = cond.then if ok else cond.otherwise
             self.ref.notes.append(f"condition {'holds' if ok else 'does not hold'}: "
                                   + (f"doing {branch!r}" if branch else "nothing to do"))
@@ -547,12 +556,25 @@ class _Run:
         pegs named are the ones to insert."""
         self._need("pick_and_place")
         region_text, board_np = _board_phrase(region_text)
+        ctx_board = None
+        last_holes = [o for o in self.ref.last if o.shape == "hole"]
+        if last_holes and len(last_holes) == len(self.ref.last) and len({h.board for h in last_holes}) == 1:
+            # "it" / "its neighbours" / "that hole" after a hole was named: that hole; "its corner": its board.
+            ctx_board = self.world.objects.get(last_holes[0].board if last_holes[0].board is not None else -1)
+            marks = " and ".join(f"mark@{h.id}" for h in last_holes)
+            t2 = re.sub(r"\bits (?:four |4 )?(neighbou?rs|adjacent holes)\b", rf"the \1 of {marks}", region_text)
+            t2 = re.sub(r"^\s*(?:it|that(?: hole| one)?|there|this(?: hole| one)?)\s*$", marks, t2)
+            t2 = re.sub(r"\b(around|next to|adjacent to|touching|beside|surrounding|neighbou?ring|of) it\b", rf"\1 {marks}", t2)
+            t2 = re.sub(r"\bits\b", "the", t2)
+            if t2 != region_text:
+                self.ref.notes.append(f"{region_text!r}: 'it' is {describe_all(last_holes)}")
+                region_text = t2
         region = parse_region(region_text)
         if _line_numbered(region):
             base = number_base(region.text)
             self.ref.notes.append(f"{region.text!r}: row and column numbers counted from {base}"
                                   + (" (as people count: row 1 is the top row)" if base == 1 else " (a 0 was named)"))
-        board = self._board(region, board_np)
+        board = self._board(region, board_np) if board_np is not None or ctx_board is None else ctx_board
         targets = select_holes(self.world, board, region)
         where = f"{region.text or 'the board'} of board {board.id}"
         if not targets:
