@@ -159,6 +159,10 @@ PLAIN_WORDS = {
     "sides", "holds", "molds", "folds", "sold", "told", "cold", "gold", "bold", "old", "mold", "fold", "pegged",
     "legged", "begged", "tagged", "filled", "killed", "billed", "willed", "rolled", "dolled", "empty", "emptiest",
     "free", "tree", "three", "there", "where", "were", "here", "hire", "fire", "wire", "tire", "sire", "dire",
+    "sort", "sorts", "sorted", "sorting", "port", "part", "parts", "pat", "path", "bath", "both", "moth", "bother",
+    "pile", "piles", "tile", "line", "lined", "liner", "twice", "price", "slice", "nice", "mice", "dice", "rice",
+    "stand", "stands", "sand", "hands", "handle", "match", "matches", "watch", "batch", "catch", "latch", "patch",
+    "pair", "pairs", "hair", "fair", "chair", "stair", "gather", "rather", "father", "leather", "lather",
 }
 
 

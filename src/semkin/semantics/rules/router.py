@@ -67,6 +67,24 @@ _SURFACE: list[tuple[str, str]] = [
      " "),
     (r"\b(?:as well|too)(?=\s*(?:[,.;!?]|$))", ""), (r"\banother one\b", "one"),
     (r"\bright[- ]hand\b", "right"), (r"\bleft[- ]hand\b", "left"),
+    # repetition
+    (r"\b(one|two|three|four|five|six|seven|eight|nine|ten) (?:times|presses|pushes)\b",
+     lambda m: f"{_NUMBER_WORDS[m.group(1)]} times"),  # type: ignore[list-item]
+    (r"\b(\d+) ?(?:x|presses|pushes)(?=\s|[,.;!?]|$)", r"\1 times"), (r"\bone time\b", "once"),
+    (r"\bdouble[- ]press (.+?)(?=\s*(?:[,.;!?]|$))", r"press \1 twice"),
+    (r"\b(it|them|that one) (?:again|once more|one more time|a second time)\b", r"\1"),
+    (r"\b(?:and )?repeat (?:that|it|this)(?: once)?(?: more)?\b", "and again"),
+    (r"\bin a row\b", ""),
+    # relative clauses and filters
+    (r"\b(?:that|which|who) (?:are|is|sit|sits|lie|lies)\s+(?=(?:to the |on the )?(?:left|right) of\b|"
+     r"(?:further|farther|more) (?:left|right)\b|above\b|below\b|next to\b|closest\b|nearest\b)", ""),
+    (r"\b(?:lying|sitting|resting|standing|located|placed)\s+(?=(?:to the |on the )?(?:left|right) of\b)", ""),
+    (r"\bon the (left|right) side of\b", r"\1 of"), (r"\b(?:further|farther|more) (left|right) than\b", r"\1 of"),
+    (r"\b(?:that is |that's |which is )?(?:the )?(?:farthest|furthest|most) (?:to the )?(left|right|top|bottom)\b"
+     r"(?: (?:in|of) the (?:picture|image))?", r"\1most"),
+    (r"\bsecond[- ](lowest|bottommost)\b", "second from the bottom"),
+    (r"\bnext[- ]to[- ](lowest|bottommost)\b", "second from the bottom"),
+    (r"\bsecond[- ](highest|topmost)\b", "second from the top"),
     # pegboards
     (r"^\s*(?:on|for|with|using|in) (the [\w\s-]*?(?:pegboard|board|grid|ring|circle)),\s*([^;]+?)\s*[.!]?\s*$", r" \2 of \1 "),
     (r"\b(?:the )?(column|row) (?:on|at) the (left|right|top|bottom)(?: side| edge)?\b", r"the \2 \1"),
@@ -326,6 +344,10 @@ class _Run:
         w = c.split()[0]
         if w in self.verbs:
             return _Clause(c, self.verbs[w][0], w)
+        verbless = _verbless(c, self.verbs)
+        if verbless is not None:
+            self.ref.notes.append(f"{c!r} read as {verbless!r}")
+            return self._classify(verbless, prev)
         if prev is not None and prev.verb not in (None, "home") and prev.verb_word:
             # Ellipsis: "press the red button, the blue one" -> "press the blue one".
             return _Clause(prev.verb_word + " " + c, prev.verb, prev.verb_word)
@@ -705,6 +727,34 @@ def _split_place(rest: str, verb: str) -> tuple[str, str | None, str | None]:
         if is_region(target):
             return rest[:m.start()].strip(), m.group(1), target
     return rest.strip(), None, None
+
+
+_WANT = re.compile(r"^(?:i want|i'd like|i would like|i need|we need|we want)(?: you to)?\s+(.+)$")
+_GOES = re.compile(r"^(.+?)\s+(?:goes|go|should go|belongs|belong|should be|needs to go|must go|has to go)\s+"
+                   r"((?:in|into|on|onto|inside|in there)\b.*)$")
+_ARROW = re.compile(r"^(.+?)\s*->\s*(.+)$")
+_BARE_PLACE = re.compile(r"^(.+?)\s+(?:in|into|onto|on|inside)\s+(?:the|a|an|mark|#|it\b).+$")
+
+
+def _verbless(c: str, verbs: Mapping[str, Any]) -> str | None:
+    """A clause without a verb that still says a placement: "I'd like the red cube in the bowl",
+    "the green cube goes in the tray", "red cube -> red bowl", "both green blocks into the tray"."""
+    m = _WANT.match(c)
+    if m:
+        rest = m.group(1)
+        if rest.split()[0] in verbs:
+            return rest
+        rest = re.sub(r"\b(?:put|placed|moved|to be)\s+(?=(?:in|into|on|onto|inside)\b)", "", rest)
+        return "put " + rest if _BARE_PLACE.match(rest) else None
+    m = _GOES.match(c)
+    if m:
+        return f"put {m.group(1)} {m.group(2)}"
+    m = _ARROW.match(c)
+    if m and "->" not in m.group(2):
+        return f"move {m.group(1)} to {m.group(2)}"
+    if _BARE_PLACE.match(c) and not re.search(r"\b(?:if|when|unless|whether)\b", c):
+        return "put " + c
+    return None
 
 
 def _grid_dims(world: SymbolicWorld, board: SymObject) -> tuple[int, int]:
