@@ -279,6 +279,7 @@ class _Run:
         prev: _Clause | None = None
         last: list[Step] = []
         for c in clauses:
+            self._missing_primitive(c)
             if _AGAIN.fullmatch(c):
                 new = self._again(c, prev, last)
                 self._commit(new)
@@ -293,6 +294,44 @@ class _Run:
         if not self.steps:
             raise Refusal("clarify", f"{text!r} asks for nothing the robot can do")
         return self.steps
+
+    def _missing_primitive(self, c: str) -> None:
+        """Refuse, naming what is missing, a clause that needs a primitive the library lacks: an object
+        put at a table position (a corner, "8 cm below the plate", "between X and Y", "back where it
+        was") or a tower. Never approximated by the nearest thing the library can do."""
+        if re.match(r"(?:push|slide|shove|nudge|drag|shift|press|hit|tap|fill)\b", c):
+            return
+        has_board = any(o.shape == "board" for o in self.world.objects.values())
+        table = r"(?:table|workspace|desk|picture|image|work area|counter)"
+        what = None
+        if re.search(r"\b(?:back where|back to where|where it (?:was|came from|started)|(?:its|their) (?:original|starting|old|"
+                     r"previous|initial) (?:place|position|spot|location)|\bput (?:it|them) back\b)", c):
+            what = "back where it was"
+        elif re.search(r"\bbetween\b.+\band\b", c):
+            what = "between two objects"
+        elif re.search(r"\d+(?:\.\d+)? (?:cm|mm|m)\b.*\b(?:below|above|under|beneath|underneath|left of|right of|lower than|"
+                       r"higher than|down from|up from|away from|from|behind|in front of|beside|apart)\b", c) and \
+                re.match(r"(?:put|place|set|move|drop|lay|position|bring|carry|transfer|take|get|line|make)\b", c):
+            what = "at an offset from another object"
+        elif re.search(rf"\b(?:corner|middle|centre|center|edge|side|top|bottom|left|right)s? (?:of|on) the {table}\b|"
+                       rf"\b{table} (?:corner|centre|center|middle)\b", c) or (not has_board and not _OBJECT_TARGET.search(c) and re.search(
+                           r"\b(?:in|into|to|at|towards?) (?:the )?(?:far |very )?(?:(?:top|upper|bottom|lower)[- ]?(?:left|right)|"
+                           r"(?:left|right)[- ]?(?:top|bottom)|(?:top|bottom|left|right)[- ]middle|centre|center|middle)"
+                           r"(?: corner)?\b|\bcorner\b", c)):
+            what = "at a named table location"
+        elif re.search(r"\b(?:tower|towers|pile up|stack (?:up )?(?:all|every|the (?:\w+ )?(?:cubes|blocks))(?! (?:on|onto|in|into)\b))",
+                       c):
+            if not re.search(r"\b(?:on|onto|on top of)\b", c) or re.search(r"\btower\b", c):
+                what = "a tower"
+        if what is None:
+            return
+        if what == "a tower":
+            raise Refusal("infeasible", f"{c!r}: no primitive builds a tower yet; say each placement ('put the green cube "
+                          "on the red cube, then the yellow cube on the green cube')")
+        have = "place_at" in self.lib
+        raise Refusal("infeasible", f"{c!r}: no primitive puts an object at a table position yet ({what})"
+                      + ("; the library's place_at is not read by the built-in router yet" if have else
+                         "; pick_and_place needs an object to put it on or in"))
 
     def _is_clause(self, text: str) -> bool:
         t = _LEAD.sub("", text.strip(" ,")).strip()
@@ -729,6 +768,9 @@ def _split_place(rest: str, verb: str) -> tuple[str, str | None, str | None]:
     return rest.strip(), None, None
 
 
+#: A placement onto a named object ("on the plate in the middle": "in the middle" picks the plate).
+_OBJECT_TARGET = re.compile(r"\b(?:on|onto|in|into|inside) (?:the|a|an) (?:[\w-]+ )?(?:plate|plates|bowl|bowls|tray|box|dish|bin|"
+                            r"basket|container|cube|block|pad|mat|crate|cup)\b")
 _WANT = re.compile(r"^(?:i want|i'd like|i would like|i need|we need|we want)(?: you to)?\s+(.+)$")
 _GOES = re.compile(r"^(.+?)\s+(?:goes|go|should go|belongs|belong|should be|needs to go|must go|has to go)\s+"
                    r"((?:in|into|on|onto|inside|in there)\b.*)$")
