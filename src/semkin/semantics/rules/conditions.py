@@ -57,6 +57,7 @@ class Conditional:
     cond: Condition
     then: str
     otherwise: str | None
+    anchor: str | None = None  # the action "it" in the condition refers to ("A unless C": A); default ``then``
 
 
 def split_conditional(text: str, is_clause: Callable[[str], bool]) -> Conditional | None:
@@ -66,7 +67,7 @@ def split_conditional(text: str, is_clause: Callable[[str], bool]) -> Conditiona
     # A unless C, in which case B  ->  if C: B else A
     m = re.fullmatch(r"(.+?),?\s+unless\s+(.+?),\s*in which case\s+(.+)", t)
     if m:
-        return Conditional(parse_condition(m.group(2)), m.group(3), m.group(1))
+        return Conditional(parse_condition(m.group(2)), m.group(3), m.group(1), anchor=m.group(1))
     # question: is C? then A. if not, B
     m = re.fullmatch(rf"(?:is|are|does|do)\s+(.+?)\?\s*{_THEN}?[,.]?\s*(.+?)(?:[.;!,]\s*|\s+){_ELSE}[,.]?\s*(.+)", t)
     if m:
@@ -178,7 +179,7 @@ def evaluate(cond: Condition, ref: Resolver, hole: Callable[[str], SymObject]) -
         ref.notes.append(f"condition {cond.text!r}: {describe(a)} -> {ok}")
         return ok, [a]
     other = cond.other or ""
-    if re.fullmatch(r"(?:the )?(?:\w+ )?one", other) or other in ("its", "it"):
+    if re.fullmatch(r"(?:the )?(?:\w+ )?one", other):
         other = re.sub(r"\bone$", "", other).strip() + " " + (parse_np(cond.subject).noun or "one")
     (b,) = ref.resolve(parse_np(other.strip()))
     if a.id == b.id:

@@ -472,7 +472,7 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
         if atom[1] == "all":
             return where_rc(lambda r, c: (r, c) in corners.values())
         if atom[1] == "one":
-            if region.indefinite or region.count:
+            if region.indefinite or region.count or re.search(r"\b(?:each|every|all)\b", region.text):
                 return where_rc(lambda r, c: (r, c) in corners.values())
             ids = sorted(where_rc(lambda r, c: (r, c) in corners.values()))
             raise Refusal("clarify", f"which corner of {where}? top left, top right, bottom left or bottom right", ids)

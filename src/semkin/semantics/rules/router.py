@@ -142,7 +142,7 @@ _PROTECT = re.compile(r"\b(?:on|at|in|to) the (?:far |very )?(?:left|right|top|b
                       r"\b(?:closest|nearest|closer|nearer|next|close|near) to\b|\bfrom the\b|"
                       r"\b(?:that is|which is|that's|sitting|lying|resting|standing) (?:on|in|inside)\b|\bleft of\b|\bright of\b|"
                       r"\b(?:in|to) (?:the )?front of\b")
-_REGION_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over|at|around|adjacent to|next to|beside|surrounding|"
+_REGION_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over|at|along|across|around|adjacent to|next to|beside|surrounding|"
                           r"neighbou?ring)\b")
 _TWO_PLACES = re.compile(r"(.+?\b(?:on|onto|in|into|inside)\b.+?)\s*,?\s+and\s+(.+?\b(?:on|onto|in|into|inside)\b.+)$")
 _AGAIN_WORDS = r"(?:again|once more|one more time|a second time|repeat(?: (?:it|that|this))?(?: once more| again)?)"
@@ -256,14 +256,16 @@ class _Run:
         cond = split_conditional(norm, self._is_clause)
         if cond is not None:
             c = cond.cond
-            if re.fullmatch(r"it|they|one|that|that one|this|them|any|some", c.subject) and self._is_clause(cond.then):
+            anchor = cond.anchor or cond.then
+            pron = r"it|they|one|that|that one|this|them|any|some|its"
+            if (re.fullmatch(pron, c.subject) or re.fullmatch(pron, c.other or "")) and self._is_clause(anchor):
                 # "press the blue button if it's left of the red one": "it" is the action's object.
-                verb, _, rest = _LEAD.sub("", cond.then.strip()).partition(" ")
+                verb, _, rest = _LEAD.sub("", anchor.strip()).partition(" ")
                 obj = _split_place(rest, verb)[0] if verb not in ("press", "hit", "push") else rest
                 obj = _TIMES.sub("", obj).strip()
                 if obj:
-                    self.ref.notes.append(f"condition {c.text!r}: {c.subject!r} is {obj!r}")
-                    c = replace(c, subject=obj)
+                    self.ref.notes.append(f"condition {c.text!r}: 'it' is {obj!r}")
+                    c = replace(c, subject=obj) if re.fullmatch(pron, c.subject) else replace(c, other=obj)
             ok, subject = evaluate(c, self.ref, self._hole_phrase)
             branch = cond.then if ok else cond.otherwise
             self.ref.notes.append(f"condition {'holds' if ok else 'does not hold'}: "
@@ -761,7 +763,7 @@ def _split_place(rest: str, verb: str) -> tuple[str, str | None, str | None]:
         if target:
             return obj, m.group(1), target
     for m in _REGION_PREP.finditer(rest):
-        keep = m.group(1) not in ("onto", "into", "on", "in", "inside", "to", "over", "at")
+        keep = m.group(1) not in ("onto", "into", "on", "in", "inside", "to", "over", "at", "along", "across")
         target = rest[m.start() if keep else m.end():].strip()
         if is_region(target):
             return rest[:m.start()].strip(), m.group(1), target
@@ -775,7 +777,7 @@ _WANT = re.compile(r"^(?:i want|i'd like|i would like|i need|we need|we want)(?:
 _GOES = re.compile(r"^(.+?)\s+(?:goes|go|should go|belongs|belong|should be|needs to go|must go|has to go)\s+"
                    r"((?:in|into|on|onto|inside|in there)\b.*)$")
 _ARROW = re.compile(r"^(.+?)\s*->\s*(.+)$")
-_BARE_PLACE = re.compile(r"^(.+?)\s+(?:in|into|onto|on|inside)\s+(?:the|a|an|mark|#|it\b).+$")
+_BARE_PLACE = re.compile(r"^(.+?)\s+(?:in|into|onto|on|inside)\s+(?:the|a|an|mark|#|it\b|every|each|all|both|row|column).+$")
 
 
 def _verbless(c: str, verbs: Mapping[str, Any]) -> str | None:
