@@ -32,7 +32,15 @@ from dataclasses import dataclass
 
 from semkin.library import SymObject
 from semkin.semantics.rules.lexicon import COLORS, NUMBERS
-from semkin.semantics.rules.refs import POSITION_MARGIN_M, SIZE_MARGIN, Refusal, Resolver, describe, describe_all, parse_np
+from semkin.semantics.rules.refs import (
+    POSITION_MARGIN_M,
+    SIZE_MARGIN,
+    Refusal,
+    Resolver,
+    describe,
+    describe_all,
+    parse_np,
+)
 
 _IF = r"(?:if|when|whenever|should|in case|assuming(?: that)?|provided(?: that)?|only if|in the event that)"
 _ELSE = (r"(?:otherwise|else|or else|if not|failing that|if it isn't|if it is not|if it's not|if it doesn't|"

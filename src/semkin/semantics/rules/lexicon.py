@@ -20,6 +20,20 @@ hole                      hole, socket
 any                       object, thing, item, one, toy, piece
 ========================  =========================================================
 
+Numbers are read as people count: "row 1" / "column 1" is the first (index 0), "row five" the
+fifth; a command that names a row or column 0 counts from 0 throughout (the router notes which
+reading it took). "The green one" is a pro-noun, not a count; "the two cubes" are two particular
+ones (more than two fit: clarify), "two cubes" any two. Surface forms the router also reads
+(``rules/router.py``'s ``_SURFACE``): knob / btn = button, disc = plate, "start by pressing" =
+press, "once that's done" = then, "N times" / "2x" / "double-press", "again" / "once more" /
+"repeat that" (presses and pushes only), "that are left of", "furthest right" = rightmost,
+"I'd like X in Y" / "X goes in Y" / "X -> Y" = put X in Y.
+
+Typos: a word that is neither in this lexicon nor ordinary English (``PLAIN_WORDS``) and lies within
+one edit (``rapidfuzz`` OSA distance: insert, delete, substitute, swap) of exactly one lexicon word
+of four or more letters with the same first letter is read as that word ("gren" stays unknown:
+green and grey fit equally). Every correction lands in the reasoning.
+
 Size words compare extents: big/large (volume), small/little/tiny, tall/short (height; for rods
 "short"/"long" is the length), long, wide/thick, thin/narrow. Position words follow DESIGN.md's
 image conventions: left = +y, right = -y, top/upper/far = +x, bottom/lower/near = -x.
@@ -111,8 +125,8 @@ CONTENT_WORDS = {
     "neighbour", "neighbours", "neighbor", "neighbors", "remaining", "empty", "filled", "every", "each", "other",
     "second", "pegboard", "board", "home", "position", "button", "buttons", "times", "twice", "again", "centimetres",
     "centimeters", "millimetres", "millimeters", "please", "inner", "outer", "perimeter", "bottom", "right", "left",
-    "top", "opposite", "o'clock", "clock", "between", "position", "circle", "ring", "square", "round", "another",
-    "already", "there", "pegged", "taken", "occupied", "filled", "circular",
+    "top", "opposite", "o'clock", "clock", "between", "circle", "ring", "square", "round", "another",
+    "already", "there", "pegged", "taken", "occupied", "circular",
 }
 #: Ordinary English one edit from a lexicon word: never "corrected" ("when" is not "then", "forth"
 #: not "fourth", "lies" not "lids").
@@ -126,13 +140,13 @@ PLAIN_WORDS = {
     "bad", "lid", "hold", "holds", "hole", "holes", "whole", "role", "pole", "side", "sides", "wide", "hide", "ride",
     "tide", "rod", "rods", "god", "nod", "red", "bed", "led", "fed", "wed", "ted", "tray", "trays", "grey", "gray",
     "pink", "link", "sink", "think", "drink", "blue", "glue", "true", "clue", "due", "green", "greed", "greet",
-    "white", "write", "while", "whine", "black", "back", "block", "blocks", "clock", "clocks", "lock", "rock", "sock",
+    "white", "write", "while", "whine", "black", "block", "blocks", "clock", "clocks", "lock", "rock", "sock",
     "plate", "place", "plane", "slate", "late", "date", "gate", "rate", "state", "left", "lift", "loft", "lefts",
     "right", "light", "might", "night", "sight", "tight", "fight", "bright", "top", "tip", "tap", "stop", "shop", "hop",
-    "mop", "pop", "cop", "bottom", "middle", "riddle", "fiddle", "edge", "hedge", "ledge", "wedge", "once", "ounce",
-    "press", "dress", "less", "mess", "guess", "push", "rush", "bush", "gush", "hush", "mush", "put", "but", "cut",
-    "nut", "hut", "gut", "set", "get", "let", "bet", "met", "net", "pet", "wet", "yet", "jet", "take", "make", "bake",
-    "cake", "fake", "lake", "rake", "wake", "sake", "move", "love", "dove", "cove", "more", "mode", "code", "made",
+    "mop", "pop", "cop", "bottom", "middle", "riddle", "fiddle", "edge", "hedge", "ledge", "wedge", "ounce",
+    "press", "dress", "mess", "guess", "push", "rush", "bush", "gush", "hush", "mush", "put", "but", "cut",
+    "nut", "hut", "gut", "set", "get", "let", "bet", "met", "net", "pet", "wet", "yet", "jet", "take", "bake",
+    "cake", "fake", "lake", "rake", "wake", "sake", "move", "love", "dove", "cove", "mode", "code", "made",
     "each", "beach", "reach", "teach", "peach", "other", "mother", "bother", "either", "neither", "none", "one",
     "ones", "bone", "cone", "done", "gone", "tone", "zone", "lone", "two", "too", "tho", "ten", "tan", "pan", "man",
     "fan", "ban", "ran", "van", "six", "fix", "mix", "sox", "box", "fox", "pox", "boxes", "foxes", "ring", "king",
@@ -140,28 +154,27 @@ PLAIN_WORDS = {
     "ground", "around", "held", "help", "yellow", "fellow", "mellow", "hello", "orange", "range", "arrange",
     "purple", "brown", "crown", "drown", "frown", "town", "down", "gown", "stack", "stick", "stuck", "slack", "track",
     "shift", "shifts", "nudge", "judge", "budge", "drop", "drops", "crop", "prop", "grab", "grub", "crab", "drab",
-    "fill", "fills", "full", "pull", "bull", "hill", "kill", "mill", "pill", "till", "will", "bill", "gill", "sill",
-    "tile", "tiles", "mile", "pile", "file", "while", "mat", "bat", "cat", "fat", "hat", "pat", "rat", "sat", "vat",
-    "dish", "fish", "wish", "disk", "disc", "risk", "key", "keys", "hey", "they", "obey", "bar", "car", "far", "jar",
+    "fill", "fills", "full", "pull", "bull", "hill", "kill", "mill", "pill", "till", "bill", "gill", "sill",
+    "tile", "tiles", "mile", "pile", "file", "mat", "bat", "cat", "fat", "hat", "pat", "rat", "sat", "vat",
+    "dish", "fish", "wish", "disk", "disc", "risk", "key", "keys", "hey", "obey", "bar", "car", "far", "jar",
     "tar", "war", "star", "are", "ate", "act", "art", "its", "it's", "his", "him", "her", "hers", "our", "out", "own",
     "off", "of", "on", "in", "at", "to", "by", "up", "us", "we", "me", "my", "an", "as", "is", "be", "do", "go", "no",
     "so", "or", "if", "else", "unless", "still", "inside", "outside", "beside", "besides", "near", "next", "nearer",
     "closer", "close", "lose", "nose", "rose", "hose", "pose", "those", "these", "whose", "upon", "along", "across",
     "above", "below", "behind", "front", "first", "third", "fourth", "fifth", "last", "least", "past", "fast", "cast",
-    "vast", "east", "west", "best", "test", "nest", "rest", "vest", "jest", "pest", "zest", "small", "smell", "stall",
-    "shall", "large", "barge", "charge", "big", "bag", "beg", "bog", "bug", "dig", "fig", "gig", "jig", "pig", "rig",
-    "wig", "tiny", "tin", "tan", "ton", "from", "form", "farm", "firm", "again", "gain", "main", "rain", "pain",
-    "gap", "gaps", "map", "nap", "lap", "cap", "sap", "tap", "yap", "zap", "hit", "hot", "hat", "hut", "kit", "lit",
+    "vast", "east", "west", "best", "test", "nest", "vest", "jest", "pest", "zest", "small", "smell", "stall",
+    "shall", "large", "barge", "charge", "big", "bag", "bog", "bug", "dig", "fig", "gig", "jig", "pig", "rig",
+    "wig", "tiny", "ton", "from", "form", "farm", "firm", "again", "gain", "main", "rain", "pain",
+    "gap", "gaps", "map", "nap", "lap", "sap", "yap", "zap", "hit", "hot", "kit", "lit",
     "pit", "sit", "wit", "bit", "fit", "nit", "taken", "given", "size", "sized", "hand", "hands", "band", "land",
-    "sand", "want", "went", "wont", "won't", "don't", "isn't", "aren't", "doesn't", "then", "thin", "thing", "rows",
+    "sand", "want", "went", "wont", "won't", "don't", "isn't", "aren't", "doesn't", "thin", "rows",
     "owns", "lows", "grid", "grip", "line", "lines", "mine", "fine", "nine", "pine", "wine", "cell", "cells", "sell",
-    "tell", "dell", "fell", "well", "shell", "spell", "bigger", "higher", "longer", "side", "wider", "cider", "rider",
-    "sides", "holds", "molds", "folds", "sold", "told", "cold", "gold", "bold", "old", "mold", "fold", "pegged",
+    "tell", "dell", "fell", "shell", "spell", "bigger", "higher", "longer", "wider", "cider", "rider",
+    "molds", "folds", "sold", "told", "cold", "gold", "bold", "old", "mold", "fold", "pegged",
     "legged", "begged", "tagged", "filled", "killed", "billed", "willed", "rolled", "dolled", "empty", "emptiest",
-    "free", "tree", "three", "there", "where", "were", "here", "hire", "fire", "wire", "tire", "sire", "dire",
-    "sort", "sorts", "sorted", "sorting", "port", "part", "parts", "pat", "path", "bath", "both", "moth", "bother",
-    "pile", "piles", "tile", "line", "lined", "liner", "twice", "price", "slice", "nice", "mice", "dice", "rice",
-    "stand", "stands", "sand", "hands", "handle", "match", "matches", "watch", "batch", "catch", "latch", "patch",
+    "free", "tree", "three", "were", "hire", "fire", "wire", "tire", "sire", "dire",
+    "sort", "sorts", "sorted", "sorting", "port", "part", "parts", "path", "bath", "both", "moth", "piles", "lined", "liner", "twice", "price", "slice", "nice", "mice", "dice", "rice",
+    "stand", "stands", "handle", "match", "matches", "watch", "batch", "catch", "latch", "patch",
     "pair", "pairs", "hair", "fair", "chair", "stair", "gather", "rather", "father", "leather", "lather",
 }
 

@@ -442,11 +442,11 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
         else:
             v = int(atom[1])
             if k.endswith("index"):
-                base = int(atom[2])
-                if not base <= v < n + base:
+                first = int(atom[2])
+                if not first <= v < n + first:
                     raise Refusal("infeasible", f"{name[:-1]} {v} does not exist: {where} has {n} {name} "
-                                  f"({base}..{n - 1 + base}, counting from {base})")
-                v -= base
+                                  f"({first}..{n - 1 + first}, counting from {first})")
+                v -= first
             elif not -n <= v < n:
                 raise Refusal("infeasible", f"{where} has only {n} {name}")
             ks = {v % n}

@@ -31,7 +31,7 @@ from semkin.library import Primitive, SymbolicError, SymbolicWorld, SymObject, a
 from semkin.perception.types import PerceivedScene
 from semkin.semantics.instance import Step, TaskInstance
 from semkin.semantics.rules.conditions import evaluate, split_conditional
-from semkin.semantics.rules.lexicon import DIRECTION_WORDS, base_vocabulary, correct_typos
+from semkin.semantics.rules.lexicon import DIRECTION_WORDS, NUMBERS, base_vocabulary, correct_typos
 from semkin.semantics.rules.pegboard import (
     Region,
     board_kind,
@@ -42,8 +42,15 @@ from semkin.semantics.rules.pegboard import (
     parse_region,
     select_holes,
 )
-from semkin.semantics.rules.lexicon import NUMBERS
-from semkin.semantics.rules.refs import NounPhrase, Refusal, Resolver, _ranked, describe, describe_all, parse_np
+from semkin.semantics.rules.refs import (
+    NounPhrase,
+    Refusal,
+    Resolver,
+    _ranked,
+    describe,
+    describe_all,
+    parse_np,
+)
 from semkin.semantics.schema import InstanceSchema
 
 log = logging.getLogger(__name__)
@@ -51,6 +58,10 @@ log = logging.getLogger(__name__)
 _NUMBER_WORDS = {"one": "1", "two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7", "eight": "8",
                  "nine": "9", "ten": "10", "eleven": "11", "twelve": "12", "fifteen": "15", "twenty": "20",
                  "twenty five": "25", "twenty-five": "25", "thirty": "30", "half a": "0.5"}
+_GERUND = {"pressing": "press", "putting": "put", "placing": "place", "dropping": "drop", "moving": "move",
+           "taking": "take", "pushing": "push", "going": "go", "returning": "return", "heading": "head",
+           "filling": "fill", "inserting": "insert", "hitting": "hit", "grabbing": "grab", "picking": "pick",
+           "sliding": "slide", "stacking": "stack"}
 #: Surface forms read before the rewrites below: synonyms, gerunds after "start by" / "finish by",
 #: discourse markers that only sequence ("once that's done"), and pegboard paraphrases.
 _SURFACE: list[tuple[str, str]] = [
@@ -100,10 +111,6 @@ _SURFACE: list[tuple[str, str]] = [
      lambda m: f"{_NUMBER_WORDS[m.group(1)]} o'clock"),  # type: ignore[list-item]
     (r"\b(\d+) ?o'? ?clock\b", r"\1 o'clock"), (r"\b(\d+)\s*oclock\b", r"\1 o'clock"),
 ]
-_GERUND = {"pressing": "press", "putting": "put", "placing": "place", "dropping": "drop", "moving": "move",
-           "taking": "take", "pushing": "push", "going": "go", "returning": "return", "heading": "head",
-           "filling": "fill", "inserting": "insert", "hitting": "hit", "grabbing": "grab", "picking": "pick",
-           "sliding": "slide", "stacking": "stack"}
 _REWRITES: list[tuple[str, str]] = [
     (r"[’‘`]", "'"), (r"[\"“”]", " "), (r"\bo ?'? ?clock\b", "o'clock"),
     (r"\b(?:counter|anti)[- ]?clockwise\b", "counterclockwise"), (r"\bclock-wise\b", "clockwise"),
@@ -255,18 +262,18 @@ class _Run:
         norm = _AGAIN_TAIL.sub(r"; \1", norm)
         cond = split_conditional(norm, self._is_clause)
         if cond is not None:
-            c = cond.cond
+            cnd = cond.cond
             anchor = cond.anchor or cond.then
             pron = r"it|they|one|that|that one|this|them|any|some|its"
-            if (re.fullmatch(pron, c.subject) or re.fullmatch(pron, c.other or "")) and self._is_clause(anchor):
+            if (re.fullmatch(pron, cnd.subject) or re.fullmatch(pron, cnd.other or "")) and self._is_clause(anchor):
                 # "press the blue button if it's left of the red one": "it" is the action's object.
                 verb, _, rest = _LEAD.sub("", anchor.strip()).partition(" ")
                 obj = _split_place(rest, verb)[0] if verb not in ("press", "hit", "push") else rest
                 obj = _TIMES.sub("", obj).strip()
                 if obj:
-                    self.ref.notes.append(f"condition {c.text!r}: 'it' is {obj!r}")
-                    c = replace(c, subject=obj) if re.fullmatch(pron, c.subject) else replace(c, other=obj)
-            ok, subject = evaluate(c, self.ref, self._hole_phrase)
+                    self.ref.notes.append(f"condition {cnd.text!r}: 'it' is {obj!r}")
+                    cnd = replace(cnd, subject=obj) if re.fullmatch(pron, cnd.subject) else replace(cnd, other=obj)
+            ok, subject = evaluate(cnd, self.ref, self._hole_phrase)
             branch = cond.then if ok else cond.otherwise
             self.ref.notes.append(f"condition {'holds' if ok else 'does not hold'}: "
                                   + (f"doing {branch!r}" if branch else "nothing to do"))
@@ -585,7 +592,7 @@ class _Run:
         if np_t.pronoun and prep in ("in", "into", "inside") and self.ref.last and \
                 not all(o.shape in ("bowl", "tray", "hole") for o in self.ref.last):
             # "put X in the bowl, then put Y in it": "it" is the object just moved or the bowl it went into.
-            cands = [o.id for o in self.ref.last] + ([self.steps[-1].slots["place_frame"]]
+            cands = [o.id for o in self.ref.last] + ([int(self.steps[-1].slots["place_frame"])]
                                                      if self.steps and "place_frame" in self.steps[-1].slots else [])
             raise Refusal("clarify", f"{target!r}: into {describe_all(self.ref.last)} or into what it was put in? "
                           "say which", cands)
