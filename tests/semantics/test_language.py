@@ -77,13 +77,14 @@ def test_row_and_column_numbers_refused(command, why):
 @pytest.mark.parametrize("command,obj,target", [
     ("Put the blue cueb in the tray.", BLUE_CUBE, TRAY), ("the green ball goes in the bowl", BALL, BOWL),
     ("blue cube -> tray", BLUE_CUBE, TRAY), ("I'd like the green ball in the bowl.", BALL, BOWL),
-    ("green ball into the gray bowl", BALL, BOWL), ("Grab the blue cube and put it in the bin, thanks", BLUE_CUBE, TRAY),
+    ("green ball into the gray bowl", BALL, BOWL), ("put the blue cube in the trya", BLUE_CUBE, TRAY), ("Grab the blue cube and put it in the bin, thanks", BLUE_CUBE, TRAY),
 ])
 def test_basic_surface(command, obj, target):
-    if "thanks" in command:
-        refused(TABLE, command, "infeasible", "thanks")  # an unknown word is named, not skipped
-        return
     check(TABLE, command, PlacedOn(obj, target))
+
+
+def test_an_unknown_word_is_named_not_skipped():
+    refused(TABLE, "put the blue cube in the tray quixotically", "infeasible", "quixotically")
 
 
 def test_pro_noun_one_is_not_a_count():
@@ -237,3 +238,16 @@ def test_property_line_numbers_on_random_boards(seed, line, form):
         return
     why = reaches(inst, FilledHoles(want), SymbolicWorld.from_scene(scene))
     assert why is None, f"{form.format(line=line, k=k)!r}: {why}"
+
+
+def test_the_rest_is_every_one_not_named_before():
+    for command in ("put the blue cube on the plate and the rest of the cubes in the tray",
+                    "Put the blue cube on the plate, then the rest in the tray, thanks!",
+                    "put the blue cube on the plate and all the other cubes in the tray"):
+        inst = check(TABLE, command, AllOf((PlacedOn(BLUE_CUBE, PLATE), PlacedOn(SMALL_RED, TRAY), PlacedOn(BIG_RED, TRAY))))
+        assert len(inst.steps) == 3
+    refused(TABLE, "put the rest in the tray", "clarify", "the rest of what")
+
+
+def test_first_at_the_end_of_the_first_clause():
+    check(TABLE, "Go home first, then press the red button.", InOrder((AtHome(), Pressed(RED_BTN))))

@@ -73,6 +73,9 @@ class NounPhrase:
 
 _APPOSITION = re.compile(r"(?:those|these|the|all)\s+(\d+|two|three|four|five|six)(?:\s+(?:objects|things|ones|items))?"
                          r"|(both)(?:\s+of them)?")
+#: "the rest", "the others", "all the other cubes", "the remaining (three) cubes", "every other cube"
+_REST = re.compile(r"(?:each of |all of )?(?:the |all |all the |every )?(?:rest|others|other ones|remaining ones)(?: of the (\w+))?"
+                   r"|(?:each of |all of )?(?:the |all |all the |every )?(?:other|remaining)\s+(?:(?:two|three|four|five|\d+)\s+)?(\w+)")
 _PRONOUN = re.compile(r"(?:it|them|that|this|that one|this one|the same one|the same|those|these|they)")
 _ID = re.compile(r"(?:(?:mark|object|item|number|no\.?)\s*#?|#)\s*(\d+)")
 _ID_TAIL = re.compile(r"\s*\b(?:marked|labell?ed|numbered|with (?:the )?(?:label|mark|number))\s*#?(\d+)\b")
@@ -112,6 +115,13 @@ def parse_np(text: str) -> NounPhrase:
             parts = [replace(p, plural=False) if p.plural and not p.quant and not p.count and last_noun is not None
                      and p.noun == last_noun.noun and p is not parts[-1] else p for p in parts]
             return NounPhrase(text=t, parts=tuple(parts))
+    m = _REST.fullmatch(t)
+    if m:
+        noun: str | None = next((g for g in m.groups() if g), None)
+        rest_noun = _noun(noun)[0] if noun else None
+        if noun and rest_noun is None:
+            raise Refusal("infeasible", f"I do not know the word {noun!r} in {t!r}")
+        return NounPhrase(text=t, noun=rest_noun, plural=True, quant="rest")
     if _PRONOUN.fullmatch(t):
         return NounPhrase(text=t, pronoun=True, plural=t in ("them", "those", "these", "they"))
     m = _ID.fullmatch(re.sub(r"^the\s+", "", t))
@@ -256,12 +266,17 @@ class Resolver:
     world: SymbolicWorld
     last: list[SymObject] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    mentioned: set[int] = field(default_factory=set)  # every mark a phrase resolved to so far ("the rest" excludes them)
+    last_noun: str | None = None
 
     def resolve(self, np_: NounPhrase, *, shapes: Sequence[str] | None = None, role: str = "", prep: str | None = None,
                 exclude: Sequence[int] = ()) -> list[SymObject]:
         """The marks ``np_`` means, restricted to ``shapes`` (the slot's). Raises :class:`Refusal`."""
         out = self._resolve(np_, shapes, role, prep, exclude)
         self.notes.append(f"{np_.text!r} -> {describe_all(out)}")
+        if np_.noun not in (None, "one") and np_.quant != "rest" and "the place" not in role:
+            self.last_noun = np_.noun
+        self.mentioned.update(o.id for o in out)
         return out
 
     def _resolve(self, np_: NounPhrase, shapes: Sequence[str] | None, role: str, prep: str | None,
@@ -272,6 +287,17 @@ class Resolver:
                 for o in self._resolve(p, shapes, role, prep, exclude):
                     seen.setdefault(o.id, o)
             return list(seen.values())
+        if np_.quant == "rest":
+            noun = np_.noun or self.last_noun
+            if noun is None or not self.mentioned:
+                raise Refusal("clarify", f"{np_.text!r}: the rest of what? nothing was named before it")
+            shapes_ = {s for g in self._shape_groups(replace(np_, noun=noun), prep) for s in g}
+            rest = [o for o in self.world.objects.values() if o.shape in shapes_ and o.id not in self.mentioned
+                    and o.id not in exclude and o.shape != "hole"]
+            if not rest:
+                raise Refusal("infeasible", f"{np_.text!r}: no other {noun} is left")
+            self.notes.append(f"{np_.text!r}: every {noun} not named before: {describe_all(rest)}")
+            return self._fit(np_, sorted(rest, key=lambda o: o.id), shapes, role)
         if np_.pronoun:
             if not self.last:
                 raise Refusal("clarify", f"{np_.text!r} does not refer to anything mentioned before; say which object")

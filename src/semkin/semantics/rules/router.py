@@ -77,6 +77,7 @@ _SURFACE: list[tuple[str, str]] = [
     (r"(?<=[.;!?])\s*(?:second|third|fourth|last|next|lastly|finally|before anything else|to finish|in the end),?\s+",
      " "),
     (r"\b(?:as well|too)(?=\s*(?:[,.;!?]|$))", ""), (r"\banother one\b", "one"),
+    (r",?\s*\b(?:thanks|thank you|cheers|for me)\b\s*!?", " "),
     (r"\bright[- ]hand\b", "right"), (r"\bleft[- ]hand\b", "left"),
     # repetition
     (r"\b(one|two|three|four|five|six|seven|eight|nine|ten) (?:times|presses|pushes)\b",
@@ -224,6 +225,8 @@ def split_clauses(text: str, verbs_table: Mapping[str, Any] | None = None) -> li
             continue
         for c in before_verb.split(chunk):
             c = c.strip(" ,")
+            if not out:
+                c = re.sub(r"\s+first(?: of all)?$", "", c)  # "go home first, then ...": already first
             while True:
                 c2 = _LEAD.sub("", c).strip(" ,")
                 if c2 == c:
