@@ -251,3 +251,15 @@ def test_the_rest_is_every_one_not_named_before():
 
 def test_first_at_the_end_of_the_first_clause():
     check(TABLE, "Go home first, then press the red button.", InOrder((AtHome(), Pressed(RED_BTN))))
+
+
+def test_emptiest_line_and_every_other_from_an_end():
+    scene = demo_scene(filled=[(2, 2), (0, 1), (1, 0), (4, 4)], pegs=10)
+    for command in ("Fill the column with the most empty holes.", "fill the column with the fewest pegs",
+                    "Fill the column that has no pegs at all."):
+        check(scene, command, FilledHoles(holes(scene, lambda r, c: c == 3)))
+    six = demo_scene(filled=[(2, 2)], pegs=10)
+    check(six, "Fill every other hole of the top row, starting from the left corner.",
+          FilledHoles(holes(six, lambda r, c: r == 0 and c % 2 == 0)))
+    check(scene, "fill the emptiest row", FilledHoles(holes(scene, lambda r, c: r == 3)))
+    refused(DEMO, "fill the emptiest row", "clarify", "rows 1, 2, 4, 5")  # four rows tie: asked

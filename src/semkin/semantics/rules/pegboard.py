@@ -61,6 +61,7 @@ class Region:
     start_clock: int | None = None  # o'clock the order starts from
     indefinite: bool = False  # "a hole", "a corner": any one will do
     literal: bool = False  # "the first N holes": ``count`` names the first N holes, filled ones included
+    every_start: str | None = None  # "every other hole ... from the left": the end a grid line's alternation starts at
 
 
 def is_region(text: str) -> bool:
@@ -120,13 +121,29 @@ def parse_region(text: str) -> Region:
     elif re.search(r"\b(?:start(?:ing)?|beginning)\s+(?:at|from)\s+the top\b", t):
         start = 0
         t = re.sub(r"\b(?:start(?:ing)?|beginning)\s+(?:at|from)\s+the top( hole)?\b", " ", t)
+    # "the column with the most empty holes", "the emptiest row", "the column with no pegs at all"
+    t = re.sub(r"\b(?:the )?(?:one )?(column|row) (?:with|that has|having) (?:the )?(?:most|largest number of|greatest number of|"
+               r"biggest number of) (?:empty|free|open|unfilled) holes\b", r"the emptiest \1", t)
+    t = re.sub(r"\b(?:the )?(?:one )?(column|row) (?:with|that has|having) (?:the )?(?:fewest|least) pegs\b", r"the emptiest \1", t)
+    t = re.sub(r"\b(?:the )?(?:one )?(column|row) (?:with|that has|having) no pegs(?: at all| in it)?\b|"
+               r"\b(?:the )?(?:one )?(column|row) (?:that is|that's|which is) (?:still )?(?:completely|totally|entirely) empty\b",
+               lambda m: f"the wholly empty {m.group(1) or m.group(2)}", t)
+    # every other hole "starting at the left / from the top-left corner / beginning with the left end"
+    m = re.search(r",?\s*\b(?:starting|beginning|counting|going)?\s*(?:at|from|with)\s+the\s+(?:top[- ])?(left|right)"
+                  r"(?:[- ](?:corner|end|hole|side|most hole))?(?: hole)?\b", t)
+    every_start = None
+    if m and re.search(r"\bevery\s+(?:other|second)\b|\balternat|\bodd[- ]numbered\b|\bcheckerboard\b", t):
+        every_start = m.group(1)
+        t = t[:m.start()] + " " + t[m.end():]
+    t = re.sub(r"\bodd[- ]numbered holes\b", "every other hole", t)
+    t = re.sub(r"\bin a checkerboard pattern\b", "every other hole", t)
     indefinite = bool(re.match(r"\s*(?:a|an|any|one)\s", t))
     parts = []
     for p in re.split(r"\s*(?:,|\band\b|\bplus\b|\bas well as\b)\s*", t):
         if p.strip():
             parts.append(_atoms(p, text))
     return Region(text=text.strip(), parts=tuple(parts), count=count, order=order, start_clock=start,
-                  indefinite=indefinite, literal=literal)
+                  indefinite=indefinite, literal=literal, every_start=every_start)
 
 
 _EMPTY = r"empty|free|open|unfilled|vacant|remaining"
@@ -280,6 +297,11 @@ def _clock(m: re.Match[str]) -> Atom:
     return ("clock", int(m.group(1)) % 12)
 
 
+@_rx(r"\b(?:the )?(wholly empty|emptiest)\s+(column|row)\b")
+def _emptiest(m: re.Match[str]) -> Atom:
+    return ("emptiest", "col" if m.group(2) == "column" else "row", m.group(1) == "wholly empty")
+
+
 @_rx(r"\bevery\s+(?:other|second)(?:\s+hole)?\b|\balternate\b|\balternating\b")
 def _every_other(m: re.Match[str]) -> Atom:
     return ("every_other",)
@@ -342,7 +364,7 @@ def _atoms_plain(part: str, full: str, allow_filled: bool = False) -> tuple[Atom
 
 # --- evaluation on one board --------------------------------------------------------------------------
 GRID_ONLY = {"row", "rows", "col", "cols", "row_index", "col_index", "diag", "corner", "inner", "centre"}
-CIRCLE_ONLY = {"clock", "every_other", "index"}
+CIRCLE_ONLY = {"clock", "index"}
 
 
 def needs(region: Region) -> str | None:
@@ -479,6 +501,30 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
         return where_rc(lambda r, c: (r, c) == corners[atom[1]])
     if k == "border":
         return where_rc(lambda r, c: r in (0, R - 1) or c in (0, C - 1))
+    if k == "emptiest":
+        j = 1 if atom[1] == "col" else 0
+        n_lines = C if j == 1 else R
+        empties = [len([h for h in holes if h.index[j] == v and not h.filled]) for v in range(n_lines)]  # type: ignore[index]
+        best = max(empties)
+        tied = [v for v in range(n_lines) if empties[v] == best]
+        name = "column" if j == 1 else "row"
+        if atom[2] and best < (R if j == 1 else C):
+            raise Refusal("infeasible", f"{where} has no wholly empty {name}: empty holes per {name} {empties}")
+        if len(tied) > 1:
+            ids = sorted(h.id for h in holes if h.index[j] in tied)  # type: ignore[index]
+            raise Refusal("clarify", f"{where}: {name}s {', '.join(str(v + 1) for v in tied)} (counting from 1) have "
+                          f"{best} empty holes each; which?", ids)
+        return {h.id for h in holes if h.index[j] == tied[0]}  # type: ignore[index]
+    if k == "every_other":
+        # On a grid: alternate holes from the end named ("from the left"), by (row + column) parity; with no
+        # end named and the two ends giving different holes, asked.
+        left = where_rc(lambda r, c: (r + c) % 2 == 0)
+        right = where_rc(lambda r, c: (r + (C - 1 - c)) % 2 == 0)
+        if region.every_start is None:
+            if left != right:
+                raise Refusal("clarify", f"{where}: every other hole starting from which end? (left or right)")
+            return left
+        return left if region.every_start == "left" else right
     if k == "inner":
         return where_rc(lambda r, c: 0 < r < R - 1 and 0 < c < C - 1)
     if k == "centre":

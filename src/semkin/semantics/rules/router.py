@@ -443,6 +443,8 @@ class _Run:
             return self._place(rest, cl)
         if cl.verb == "fill":
             m = _WITH.search(rest)
+            if m and re.match(r"(?:the )?(?:most|fewest|least|largest|greatest|biggest|no)\b", m.group(1)):
+                m = None  # "the column with the most empty holes": a relative clause, not the pegs to use
             pegs = parse_np(m.group(1)) if m else None
             region_text = rest[:m.start()] if m else rest
             return self._fill(pegs, region_text, pool=True)
