@@ -4,7 +4,11 @@ Indices come from the hole marks (perception computed them: grid (row, col) from
 top-left, circle (k,) clockwise from 12 o'clock); the words follow DESIGN.md:
 
 - rows: top / bottom / middle / first..last (counted from the top; "from the bottom" counts up),
-  ``row N`` is the index N as in the scene facts (row 0 = top); "the top two rows";
+  "the top two rows". ``row N`` / ``column N`` are read as people count: 1-based, "row 1" is the
+  top row (index 0), "column 1" the leftmost; number words too ("row five"). A command that names a
+  row or column 0 counts from 0 throughout ("row 0 column 4" = index (0, 4)), and the reasoning
+  says which reading was taken. "Row 3, column 2" (with or without the comma or "and") is one hole,
+  the intersection;
 - columns: left / right / middle / first..last (from the left), ``column N``;
 - halves: upper / lower / left / right half (an odd board's middle row or column is in neither);
 - diagonals: "the diagonal" is the main one (top-left to bottom-right), "the other / anti diagonal",
@@ -57,6 +61,7 @@ class Region:
     start_clock: int | None = None  # o'clock the order starts from
     indefinite: bool = False  # "a hole", "a corner": any one will do
     literal: bool = False  # "the first N holes": ``count`` names the first N holes, filled ones included
+    every_start: str | None = None  # "every other hole ... from the left": the end a grid line's alternation starts at
 
 
 def is_region(text: str) -> bool:
@@ -67,8 +72,24 @@ def _num(s: str) -> int:
     return int(s) if s.isdigit() else NUMBERS[s]
 
 
+_LINE_NUM = re.compile(rf"\b(rows?|columns?|cols?)\s+(?:number\s+)?({_NUM})\b")
+
+
+def number_base(text: str) -> int:
+    """How ``row N`` / ``column N`` count in ``text``: 1 (as people count: row 1 = the top row) unless
+    a row or column 0 is named, then 0 (the speaker counts from 0, as the scene facts do)."""
+    return 0 if re.search(r"\b(?:rows?|columns?|cols?)\s+(?:number\s+)?0\b", text) else 1
+
+
 def parse_region(text: str) -> Region:
     t = " " + " ".join(text.split()) + " "
+    # Number words after row / column: "row five" -> "row 5".
+    t = _LINE_NUM.sub(lambda m: f"{m.group(1)} {_num(m.group(2))}", t)
+    base = number_base(t)
+    t = re.sub(r"\b(rows?|columns?|cols?)\s+(?:number\s+)?(\d+)\b", lambda m: f"{m.group(1)} {m.group(2)}@{base}", t)
+    # "row 3, column 2" / "row 3 and column 2" is one hole (the intersection), not a union.
+    t = re.sub(r"\b(row \d+@\d)\s*(?:,\s*)?(col(?:umn)?\s+\d+@\d)", r"\1 \2", t)
+    t = re.sub(r"\b(col(?:umn)? \d+@\d)\s*(?:,\s*)?(row\s+\d+@\d)", r"\1 \2", t)
     t = _CLOCK_LIST.sub(_expand_clock_list, t)
     # "the other diagonal, from the top right to the bottom left": the comma adds, it does not list.
     t = re.sub(r"\bdiagonal\s*,\s*(?=(?:going\s+|running\s+)?from\b)", "diagonal ", t)
@@ -100,13 +121,29 @@ def parse_region(text: str) -> Region:
     elif re.search(r"\b(?:start(?:ing)?|beginning)\s+(?:at|from)\s+the top\b", t):
         start = 0
         t = re.sub(r"\b(?:start(?:ing)?|beginning)\s+(?:at|from)\s+the top( hole)?\b", " ", t)
+    # "the column with the most empty holes", "the emptiest row", "the column with no pegs at all"
+    t = re.sub(r"\b(?:the )?(?:one )?(column|row) (?:with|that has|having) (?:the )?(?:most|largest number of|greatest number of|"
+               r"biggest number of) (?:empty|free|open|unfilled) holes\b", r"the emptiest \1", t)
+    t = re.sub(r"\b(?:the )?(?:one )?(column|row) (?:with|that has|having) (?:the )?(?:fewest|least) pegs\b", r"the emptiest \1", t)
+    t = re.sub(r"\b(?:the )?(?:one )?(column|row) (?:with|that has|having) no pegs(?: at all| in it)?\b|"
+               r"\b(?:the )?(?:one )?(column|row) (?:that is|that's|which is) (?:still )?(?:completely|totally|entirely) empty\b",
+               lambda m: f"the wholly empty {m.group(1) or m.group(2)}", t)
+    # every other hole "starting at the left / from the top-left corner / beginning with the left end"
+    m = re.search(r",?\s*\b(?:starting|beginning|counting|going)?\s*(?:at|from|with)\s+the\s+(?:top[- ])?(left|right)"
+                  r"(?:[- ](?:corner|end|hole|side|most hole))?(?: hole)?\b", t)
+    every_start = None
+    if m and re.search(r"\bevery\s+(?:other|second)\b|\balternat|\bodd[- ]numbered\b|\bcheckerboard\b", t):
+        every_start = m.group(1)
+        t = t[:m.start()] + " " + t[m.end():]
+    t = re.sub(r"\bodd[- ]numbered holes\b", "every other hole", t)
+    t = re.sub(r"\bin a checkerboard pattern\b", "every other hole", t)
     indefinite = bool(re.match(r"\s*(?:a|an|any|one)\s", t))
     parts = []
     for p in re.split(r"\s*(?:,|\band\b|\bplus\b|\bas well as\b)\s*", t):
         if p.strip():
             parts.append(_atoms(p, text))
     return Region(text=text.strip(), parts=tuple(parts), count=count, order=order, start_clock=start,
-                  indefinite=indefinite, literal=literal)
+                  indefinite=indefinite, literal=literal, every_start=every_start)
 
 
 _EMPTY = r"empty|free|open|unfilled|vacant|remaining"
@@ -166,14 +203,14 @@ def _line(kind: str, word: str, frm: str | None, ends: tuple[str, str]) -> Atom:
     return (kind, k - 1 if k > 0 else -1)
 
 
-@_rx(r"\brow\s+(?:number\s+)?(\d+)\b")
+@_rx(r"\brow\s+(\d+)@(\d)")
 def _row_n(m: re.Match[str]) -> Atom:
-    return ("row_index", int(m.group(1)))
+    return ("row_index", int(m.group(1)), int(m.group(2)))
 
 
-@_rx(r"\bcol(?:umn)?\s+(?:number\s+)?(\d+)\b")
+@_rx(r"\bcol(?:umn)?\s+(\d+)@(\d)")
 def _col_n(m: re.Match[str]) -> Atom:
-    return ("col_index", int(m.group(1)))
+    return ("col_index", int(m.group(1)), int(m.group(2)))
 
 
 @_rx(r"\b(upper|top|lower|bottom|left|right)\s+half\b")
@@ -260,6 +297,11 @@ def _clock(m: re.Match[str]) -> Atom:
     return ("clock", int(m.group(1)) % 12)
 
 
+@_rx(r"\b(?:the )?(wholly empty|emptiest)\s+(column|row)\b")
+def _emptiest(m: re.Match[str]) -> Atom:
+    return ("emptiest", "col" if m.group(2) == "column" else "row", m.group(1) == "wholly empty")
+
+
 @_rx(r"\bevery\s+(?:other|second)(?:\s+hole)?\b|\balternate\b|\balternating\b")
 def _every_other(m: re.Match[str]) -> Atom:
     return ("every_other",)
@@ -269,6 +311,12 @@ def _every_other(m: re.Match[str]) -> Atom:
 def _extreme(m: re.Match[str]) -> Atom:
     return ("extreme", {"leftmost": "left", "rightmost": "right", "topmost": "top", "bottommost": "bottom"}.get(
         m.group(1), m.group(1)))
+
+
+@_rx(r"\bmark@(\d+)")
+def _mark(m: re.Match[str]) -> Atom:
+    """A hole the router resolved from "it" / "that hole" (its mark id)."""
+    return ("ids", int(m.group(1)))
 
 
 @_rx(r"\bhole\s+(?:number\s+|index\s+)?(\d+)\b")
@@ -305,7 +353,7 @@ def _atoms_plain(part: str, full: str, allow_filled: bool = False) -> tuple[Atom
     if allow_filled and re.search(r"\b(?:filled|occupied|full)\b|\bpegs?\b", p):
         out.append(("filled",))
         p = re.sub(r"\b(?:filled|occupied|full)\b", " ", p)
-    left = [w for w in p.split() if w not in _FILLER]
+    left = [re.sub(r"@\d$", "", w) for w in p.split() if w not in _FILLER]
     if left:
         raise Refusal("infeasible", f"I do not understand {' '.join(left)!r} in the pegboard region {full.strip()!r}; "
                       "regions: rows, columns, halves, diagonals, corners, border, centre, holes adjacent to ..., "
@@ -316,7 +364,7 @@ def _atoms_plain(part: str, full: str, allow_filled: bool = False) -> tuple[Atom
 
 # --- evaluation on one board --------------------------------------------------------------------------
 GRID_ONLY = {"row", "rows", "col", "cols", "row_index", "col_index", "diag", "corner", "inner", "centre"}
-CIRCLE_ONLY = {"clock", "every_other", "index"}
+CIRCLE_ONLY = {"clock", "index"}
 
 
 def needs(region: Region) -> str | None:
@@ -391,6 +439,8 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
         return _neighbours(base, holes, kind) - base
     if k == "filled":
         return {h.id for h in holes if h.filled}
+    if k == "ids":
+        return {h.id for h in holes if h.id == atom[1]}
     if kind == "circle":
         return _eval_circle(atom, board, holes, where)
     R, C = _dims(holes)
@@ -414,8 +464,11 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
         else:
             v = int(atom[1])
             if k.endswith("index"):
-                if not 0 <= v < n:
-                    raise Refusal("infeasible", f"{name[:-1]} {v} does not exist: {where} has {n} {name} (0..{n - 1})")
+                first = int(atom[2])
+                if not first <= v < n + first:
+                    raise Refusal("infeasible", f"{name[:-1]} {v} does not exist: {where} has {n} {name} "
+                                  f"({first}..{n - 1 + first}, counting from {first})")
+                v -= first
             elif not -n <= v < n:
                 raise Refusal("infeasible", f"{where} has only {n} {name}")
             ks = {v % n}
@@ -441,13 +494,37 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
         if atom[1] == "all":
             return where_rc(lambda r, c: (r, c) in corners.values())
         if atom[1] == "one":
-            if region.indefinite or region.count:
+            if region.indefinite or region.count or re.search(r"\b(?:each|every|all)\b", region.text):
                 return where_rc(lambda r, c: (r, c) in corners.values())
             ids = sorted(where_rc(lambda r, c: (r, c) in corners.values()))
             raise Refusal("clarify", f"which corner of {where}? top left, top right, bottom left or bottom right", ids)
         return where_rc(lambda r, c: (r, c) == corners[atom[1]])
     if k == "border":
         return where_rc(lambda r, c: r in (0, R - 1) or c in (0, C - 1))
+    if k == "emptiest":
+        j = 1 if atom[1] == "col" else 0
+        n_lines = C if j == 1 else R
+        empties = [len([h for h in holes if h.index[j] == v and not h.filled]) for v in range(n_lines)]  # type: ignore[index]
+        best = max(empties)
+        tied = [v for v in range(n_lines) if empties[v] == best]
+        name = "column" if j == 1 else "row"
+        if atom[2] and best < (R if j == 1 else C):
+            raise Refusal("infeasible", f"{where} has no wholly empty {name}: empty holes per {name} {empties}")
+        if len(tied) > 1:
+            ids = sorted(h.id for h in holes if h.index[j] in tied)  # type: ignore[index]
+            raise Refusal("clarify", f"{where}: {name}s {', '.join(str(v + 1) for v in tied)} (counting from 1) have "
+                          f"{best} empty holes each; which?", ids)
+        return {h.id for h in holes if h.index[j] == tied[0]}  # type: ignore[index]
+    if k == "every_other":
+        # On a grid: alternate holes from the end named ("from the left"), by (row + column) parity; with no
+        # end named and the two ends giving different holes, asked.
+        left = where_rc(lambda r, c: (r + c) % 2 == 0)
+        right = where_rc(lambda r, c: (r + (C - 1 - c)) % 2 == 0)
+        if region.every_start is None:
+            if left != right:
+                raise Refusal("clarify", f"{where}: every other hole starting from which end? (left or right)")
+            return left
+        return left if region.every_start == "left" else right
     if k == "inner":
         return where_rc(lambda r, c: 0 < r < R - 1 and 0 < c < C - 1)
     if k == "centre":

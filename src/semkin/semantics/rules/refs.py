@@ -63,12 +63,19 @@ class NounPhrase:
     side_of: tuple[NounPhrase, str, int] | None = None  # landmark, axis, sign
     support: NounPhrase | None = None
     parts: tuple[NounPhrase, ...] = ()
+    definite: bool = False  # "the", "those", "these": "the two cubes" are two particular ones
+    demonstrative: bool = False  # "that bowl": the one just mentioned, where one fits
 
     @property
     def many(self) -> bool:
         return bool(self.parts) or self.quant in ("all", "both") or self.plural or (self.count or 1) > 1
 
 
+_APPOSITION = re.compile(r"(?:those|these|the|all)\s+(\d+|two|three|four|five|six)(?:\s+(?:objects|things|ones|items))?"
+                         r"|(both)(?:\s+of them)?")
+#: "the rest", "the others", "all the other cubes", "the remaining (three) cubes", "every other cube"
+_REST = re.compile(r"(?:each of |all of )?(?:the |all |all the |every )?(?:rest|others|other ones|remaining ones)(?: of the (\w+))?"
+                   r"|(?:each of |all of )?(?:the |all |all the |every )?(?:other|remaining)\s+(?:(?:two|three|four|five|\d+)\s+)?(\w+)")
 _PRONOUN = re.compile(r"(?:it|them|that|this|that one|this one|the same one|the same|those|these|they)")
 _ID = re.compile(r"(?:(?:mark|object|item|number|no\.?)\s*#?|#)\s*(\d+)")
 _ID_TAIL = re.compile(r"\s*\b(?:marked|labell?ed|numbered|with (?:the )?(?:label|mark|number))\s*#?(\d+)\b")
@@ -93,6 +100,13 @@ def parse_np(text: str) -> NounPhrase:
         raise Refusal("clarify", "an object is missing: say which one (e.g. 'the red cube' or 'mark 3')")
     if re.search(r"\band\b|,", t) and not (_NEAR.search(t) or _SIDE_OF.search(t) or _SUPPORT.search(t)):
         raw = [p for p in re.split(r"\s*(?:,\s*(?:and\s+)?|\band\b)\s*", t) if p.strip()]
+        m = _APPOSITION.fullmatch(raw[0]) if len(raw) > 2 else None
+        if m:
+            # "those two, the green cube and the red one": the count announces the list that follows.
+            n = 2 if m.group(2) else int(m.group(1)) if m.group(1).isdigit() else NUMBERS[m.group(1)]
+            if n != len(raw) - 1:
+                raise Refusal("clarify", f"{t!r}: {raw[0]!r} announces {n} objects but {len(raw) - 1} are named; which?")
+            raw = raw[1:]
         if len(raw) > 1:
             parts = [parse_np(p) for p in raw]
             last_noun = next((p for p in reversed(parts) if p.noun), None)
@@ -101,6 +115,13 @@ def parse_np(text: str) -> NounPhrase:
             parts = [replace(p, plural=False) if p.plural and not p.quant and not p.count and last_noun is not None
                      and p.noun == last_noun.noun and p is not parts[-1] else p for p in parts]
             return NounPhrase(text=t, parts=tuple(parts))
+    m = _REST.fullmatch(t)
+    if m:
+        noun: str | None = next((g for g in m.groups() if g), None)
+        rest_noun = _noun(noun)[0] if noun else None
+        if noun and rest_noun is None:
+            raise Refusal("infeasible", f"I do not know the word {noun!r} in {t!r}")
+        return NounPhrase(text=t, noun=rest_noun, plural=True, quant="rest")
     if _PRONOUN.fullmatch(t):
         return NounPhrase(text=t, pronoun=True, plural=t in ("them", "those", "these", "they"))
     m = _ID.fullmatch(re.sub(r"^the\s+", "", t))
@@ -157,6 +178,7 @@ def _modifiers(text: str, t: str, kw: dict, ids: list[int], rank_side: tuple[str
     quant: str | None = None
     count: int | None = None
     rank = 1
+    definite = False
     size: tuple[str, int] | None = None
     pos: tuple[str, int] | None = None
     i = 0
@@ -166,6 +188,10 @@ def _modifiers(text: str, t: str, kw: dict, ids: list[int], rank_side: tuple[str
         if two in NUMBERS and len(two.split()) == 3:
             count, i = NUMBERS[two], i + 3
             continue
+        if w in ("the", "those", "these", "that", "this") and count is None:
+            definite = True
+        if w in ("that", "this") and i == 0:
+            kw["demonstrative"] = True
         if w in ("a", "an", "any", "either"):
             quant = quant or "any"
         elif w in DETERMINERS or w in FILLERS or w == ",":
@@ -176,6 +202,8 @@ def _modifiers(text: str, t: str, kw: dict, ids: list[int], rank_side: tuple[str
             quant, count = "both", 2
         elif w.isdigit():
             count = int(w)
+        elif w == "one" and i == len(toks) - 1:
+            noun, plural = "one", False  # "the green one": the pro-noun, not a count
         elif w in NUMBERS:
             count = NUMBERS[w]
         elif w in ORDINALS:
@@ -205,7 +233,7 @@ def _modifiers(text: str, t: str, kw: dict, ids: list[int], rank_side: tuple[str
     if rank != 1 and pos is None and size is None:
         raise Refusal("clarify", f"{text!r}: counted from where? (e.g. 'the second from the left')")
     return NounPhrase(text=text, ids=tuple(ids), colors=tuple(colors), noun=noun, plural=plural, quant=quant,
-                      count=count, size=(*size, rank) if size else None, position=(*pos, rank) if pos else None, **kw)
+                      count=count, definite=definite, size=(*size, rank) if size else None, position=(*pos, rank) if pos else None, **kw)
 
 
 def _noun(w: str) -> tuple[str | None, bool]:
@@ -238,12 +266,17 @@ class Resolver:
     world: SymbolicWorld
     last: list[SymObject] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    mentioned: set[int] = field(default_factory=set)  # every mark a phrase resolved to so far ("the rest" excludes them)
+    last_noun: str | None = None
 
     def resolve(self, np_: NounPhrase, *, shapes: Sequence[str] | None = None, role: str = "", prep: str | None = None,
                 exclude: Sequence[int] = ()) -> list[SymObject]:
         """The marks ``np_`` means, restricted to ``shapes`` (the slot's). Raises :class:`Refusal`."""
         out = self._resolve(np_, shapes, role, prep, exclude)
         self.notes.append(f"{np_.text!r} -> {describe_all(out)}")
+        if np_.noun not in (None, "one") and np_.quant != "rest" and "the place" not in role:
+            self.last_noun = np_.noun
+        self.mentioned.update(o.id for o in out)
         return out
 
     def _resolve(self, np_: NounPhrase, shapes: Sequence[str] | None, role: str, prep: str | None,
@@ -254,6 +287,17 @@ class Resolver:
                 for o in self._resolve(p, shapes, role, prep, exclude):
                     seen.setdefault(o.id, o)
             return list(seen.values())
+        if np_.quant == "rest":
+            noun = np_.noun or self.last_noun
+            if noun is None or not self.mentioned:
+                raise Refusal("clarify", f"{np_.text!r}: the rest of what? nothing was named before it")
+            shapes_ = {s for g in self._shape_groups(replace(np_, noun=noun), prep) for s in g}
+            rest = [o for o in self.world.objects.values() if o.shape in shapes_ and o.id not in self.mentioned
+                    and o.id not in exclude and o.shape != "hole"]
+            if not rest:
+                raise Refusal("infeasible", f"{np_.text!r}: no other {noun} is left")
+            self.notes.append(f"{np_.text!r}: every {noun} not named before: {describe_all(rest)}")
+            return self._fit(np_, sorted(rest, key=lambda o: o.id), shapes, role)
         if np_.pronoun:
             if not self.last:
                 raise Refusal("clarify", f"{np_.text!r} does not refer to anything mentioned before; say which object")
@@ -264,6 +308,12 @@ class Resolver:
             if missing:
                 raise Refusal("infeasible", f"there is no mark {missing[0]}; marks: {choices(sorted(objs))}")
             return self._fit(np_, [objs[i] for i in np_.ids], shapes, role)
+        if np_.demonstrative and self.last and not (np_.size or np_.position or np_.near or np_.side_of):
+            # "that bowl" after the bowl was named: the one mentioned, when it fits the phrase.
+            shapes_ = {s for g in self._shape_groups(np_, prep) for s in g}
+            back = [o for o in self.last if o.shape in shapes_ and (not np_.colors or o.color in np_.colors)]
+            if len(back) == 1:
+                return self._fit(np_, back, shapes, role)
         groups = self._shape_groups(np_, prep)
         cands: list[SymObject] = []
         for g in groups:
@@ -372,7 +422,7 @@ class Resolver:
                 raise Refusal("infeasible", f"{np_.text!r}: needs {np_.count}, found {len(cands)}"
                               + (f": {describe_all(cands)}" if cands else ""))
             if len(cands) > np_.count:
-                if np_.quant == "all":
+                if np_.quant == "all" or (np_.definite and np_.quant != "any"):
                     raise Refusal("clarify", f"{np_.text!r}: found {len(cands)}, not {np_.count}", [o.id for o in cands])
                 self.notes.append(f"{np_.text!r}: any {np_.count} of {describe_all(cands)}; took the lowest ids")
                 cands = cands[: np_.count]

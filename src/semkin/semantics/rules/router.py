@@ -21,7 +21,7 @@ from __future__ import annotations
 import logging
 import re
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -30,16 +30,27 @@ from scipy.optimize import linear_sum_assignment
 from semkin.library import Primitive, SymbolicError, SymbolicWorld, SymObject, as_library
 from semkin.perception.types import PerceivedScene
 from semkin.semantics.instance import Step, TaskInstance
-from semkin.semantics.rules.lexicon import DIRECTION_WORDS
+from semkin.semantics.rules.conditions import evaluate, split_conditional
+from semkin.semantics.rules.lexicon import DIRECTION_WORDS, NUMBERS, base_vocabulary, correct_typos
 from semkin.semantics.rules.pegboard import (
     Region,
     board_kind,
+    holes_of,
     is_region,
     needs,
+    number_base,
     parse_region,
     select_holes,
 )
-from semkin.semantics.rules.refs import NounPhrase, Refusal, Resolver, describe, describe_all, parse_np
+from semkin.semantics.rules.refs import (
+    NounPhrase,
+    Refusal,
+    Resolver,
+    _ranked,
+    describe,
+    describe_all,
+    parse_np,
+)
 from semkin.semantics.schema import InstanceSchema
 
 log = logging.getLogger(__name__)
@@ -47,6 +58,60 @@ log = logging.getLogger(__name__)
 _NUMBER_WORDS = {"one": "1", "two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "seven": "7", "eight": "8",
                  "nine": "9", "ten": "10", "eleven": "11", "twelve": "12", "fifteen": "15", "twenty": "20",
                  "twenty five": "25", "twenty-five": "25", "thirty": "30", "half a": "0.5"}
+_GERUND = {"pressing": "press", "putting": "put", "placing": "place", "dropping": "drop", "moving": "move",
+           "taking": "take", "pushing": "push", "going": "go", "returning": "return", "heading": "head",
+           "filling": "fill", "inserting": "insert", "hitting": "hit", "grabbing": "grab", "picking": "pick",
+           "sliding": "slide", "stacking": "stack"}
+#: Surface forms read before the rewrites below: synonyms, gerunds after "start by" / "finish by",
+#: discourse markers that only sequence ("once that's done"), and pegboard paraphrases.
+_SURFACE: list[tuple[str, str]] = [
+    (r"\bknobs?\b", "button"), (r"\bbtns?\b", "button"), (r"\bdis[ck]s?\b", "plate"),
+    (r"(?:,?\s*\band\s+)?\b(?:start|begin|finish|end) (?:off )?by (pressing|putting|placing|dropping|moving|taking|pushing|going|"
+     r"returning|heading|filling|inserting|hitting|grabbing|picking|sliding|stacking)\b",
+     lambda m: "; " + _GERUND[m.group(1)]),  # type: ignore[list-item]
+    (r"^\s*after (pressing|putting|placing|dropping|moving|taking|pushing|filling|inserting|hitting) (.+?),",
+     lambda m: f"{_GERUND[m.group(1)]} {m.group(2)};"),  # type: ignore[list-item]
+    (r",?\s*\b(?:once|when|after) (?:that's|that is|that has been|it's|it is|you're|you are|this is|you've|you have)"
+     r"(?: been)? (?:done|there|in|finished|complete|completed|placed|in place|arrived|it)\b,?", "; then "),
+    (r"^\s*(?:second|third|fourth|last|next|lastly|finally|before anything else|to finish|in the end),\s*", ""),
+    (r"(?<=[.;!?])\s*(?:second|third|fourth|last|next|lastly|finally|before anything else|to finish|in the end),?\s+",
+     " "),
+    (r"\b(?:as well|too)(?=\s*(?:[,.;!?]|$))", ""), (r"\banother one\b", "one"),
+    (r",?\s*\b(?:thanks|thank you|cheers|for me)\b\s*!?", " "),
+    (r"\bright[- ]hand\b", "right"), (r"\bleft[- ]hand\b", "left"),
+    # repetition
+    (r"\b(one|two|three|four|five|six|seven|eight|nine|ten) (?:times|presses|pushes)\b",
+     lambda m: f"{_NUMBER_WORDS[m.group(1)]} times"),  # type: ignore[list-item]
+    (r"\b(\d+) ?(?:x|presses|pushes)(?=\s|[,.;!?]|$)", r"\1 times"), (r"\bone time\b", "once"),
+    (r"\bdouble[- ]press (.+?)(?=\s*(?:[,.;!?]|$))", r"press \1 twice"),
+    (r"\b(it|them|that one) (?:again|once more|one more time|a second time)\b", r"\1"),
+    (r"\b(?:and )?repeat (?:that|it|this)(?: once)?(?: more)?\b", "and again"),
+    (r"\bin a row\b", ""),
+    # relative clauses and filters
+    (r"\b(?:that|which|who) (?:are|is|sit|sits|lie|lies)\s+(?=(?:to the |on the )?(?:left|right) of\b|"
+     r"(?:further|farther|more) (?:left|right)\b|above\b|below\b|next to\b|closest\b|nearest\b)", ""),
+    (r"\b(?:lying|sitting|resting|standing|located|placed)\s+(?=(?:to the |on the )?(?:left|right) of\b)", ""),
+    (r"\bon the (left|right) side of\b", r"\1 of"), (r"\b(?:further|farther|more) (left|right) than\b", r"\1 of"),
+    (r"\b(?:that is |that's |which is )?(?:the )?(?:farthest|furthest|most) (?:to the )?(left|right|top|bottom)\b"
+     r"(?: (?:in|of) the (?:picture|image))?", r"\1most"),
+    (r"\bsecond[- ](lowest|bottommost)\b", "second from the bottom"),
+    (r"\bnext[- ]to[- ](lowest|bottommost)\b", "second from the bottom"),
+    (r"\bsecond[- ](highest|topmost)\b", "second from the top"),
+    # pegboards
+    (r"^\s*(?:on|for|with|using|in) (the [\w\s-]*?(?:pegboard|board|grid|ring|circle)),\s*([^;]+?)\s*[.!]?\s*$", r" \2 of \1 "),
+    (r"\b(?:the )?(column|row) (?:on|at) the (left|right|top|bottom)(?: side| edge)?\b", r"the \2 \1"),
+    (r"\blowest row\b", "bottom row"), (r"\bhighest row\b", "top row"), (r"\blower edge\b", "bottom edge"),
+    (r"\bupper edge\b", "top edge"), (r"\b(?:counting )?from the (top|bottom|left|right) edge\b", r"from the \1"),
+    (r"\bcounting from the (top|bottom|left|right)\b", r"from the \1"),
+    (r"\bpegged (one|hole)\b", r"filled \1"), (r"\boccupied (one|hole)\b", r"filled \1"),
+    (r"\b(?:directly|immediately|right) (around|next to|adjacent to|beside)\b", r"\1"),
+    (r"\(not diagonally\)|,? not diagonally\b", ""),
+    (r"\ball four corner(s| holes)\b", r"all corner\1"), (r"\bthe four corner(s| holes)\b", r"the corner\1"),
+    (r"\b(?<!the )(?<!a )peg(?= (?:the|all|every|each|both|row|column|holes?)\b)", "fill"),
+    (r"\b(one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve) ?o'? ?clock\b",
+     lambda m: f"{_NUMBER_WORDS[m.group(1)]} o'clock"),  # type: ignore[list-item]
+    (r"\b(\d+) ?o'? ?clock\b", r"\1 o'clock"), (r"\b(\d+)\s*oclock\b", r"\1 o'clock"),
+]
 _REWRITES: list[tuple[str, str]] = [
     (r"[’‘`]", "'"), (r"[\"“”]", " "), (r"\bo ?'? ?clock\b", "o'clock"),
     (r"\b(?:counter|anti)[- ]?clockwise\b", "counterclockwise"), (r"\bclock-wise\b", "clockwise"),
@@ -57,6 +122,10 @@ _REWRITES: list[tuple[str, str]] = [
     (r"\bto the (left|right) of\b", r"\1 of"), (r"\bleft-?most\b", "leftmost"), (r"\bright-?most\b", "rightmost"),
     (r"\bcentimet(?:er|re)s?\b|\bcms\b", "cm"), (r"\bmillimet(?:er|re)s?\b", "mm"), (r"\bmet(?:er|re)s?\b", "m"),
     (r"(\d)\s*(cm|mm|m)\b", r"\1 \2"), (r"\b(\d+),(\d+)\b", r"\1.\2"),
+    # "the one with a peg", "the hole that already has a peg": a filled hole (a relative clause, not the pegs to use).
+    (r"\b(one) with (?:a |the )?peg(?: in it)?\b", r"filled \1"),
+    (r"\b(one|hole) (?:(?:that|which) (?:already )?(?:has|holds|contains) (?:a |the )?peg"
+     r"(?: in it)?|(?:already )?(?:holding|containing) (?:a |the )?peg)\b", r"filled \1"),
     (r"\b(please|kindly|carefully|gently|slowly|quickly)\b", " "), (r"\b(?:up|down) to\b", "to"),
 ]
 _SEQ = re.compile(r"\s*(?:;|\.(?!\d)|!|\?|,?\s*\band then\b|,?\s*\bthen\b|,?\s*\bafter that\b|,?\s*\bafterwards\b|"
@@ -102,9 +171,12 @@ _PROTECT = re.compile(r"\b(?:on|at|in|to) the (?:far |very )?(?:left|right|top|b
                       r"\b(?:closest|nearest|closer|nearer|next|close|near) to\b|\bfrom the\b|"
                       r"\b(?:that is|which is|that's|sitting|lying|resting|standing) (?:on|in|inside)\b|\bleft of\b|\bright of\b|"
                       r"\b(?:in|to) (?:the )?front of\b")
-_REGION_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over|at|around|adjacent to|next to|beside|surrounding|"
+_REGION_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over|at|along|across|around|adjacent to|next to|beside|surrounding|"
                           r"neighbou?ring)\b")
 _TWO_PLACES = re.compile(r"(.+?\b(?:on|onto|in|into|inside)\b.+?)\s*,?\s+and\s+(.+?\b(?:on|onto|in|into|inside)\b.+)$")
+_AGAIN_WORDS = r"(?:again|once more|one more time|a second time|repeat(?: (?:it|that|this))?(?: once more| again)?)"
+_AGAIN = re.compile(rf"(?:and\s+)?(?:then\s+)?(?:do (?:it|that|this|so)\s+|(?:the )?same (?:thing )?)?{_AGAIN_WORDS}")
+_AGAIN_TAIL = re.compile(rf",?\s*\band\s+((?:then\s+)?(?:do (?:it|that|this|so)\s+)?{_AGAIN_WORDS})(?=\s*(?:[,.;!?]|$))")
 _WITH = re.compile(r"\s+\bwith\s+(.+)$")
 
 
@@ -145,6 +217,9 @@ class RulesRouter:
 
 def normalise(text: str) -> str:
     t = " " + text.lower().strip() + " "
+    t = re.sub(r"[’‘`]", "'", t)
+    for a, b in _SURFACE:
+        t = re.sub(a, b, t)  # type: ignore[call-overload]
     for a, b in _REWRITES:
         t = re.sub(a, b, t)
     for w, d in sorted(_NUMBER_WORDS.items(), key=lambda kv: -len(kv[0])):
@@ -171,6 +246,8 @@ def split_clauses(text: str, verbs_table: Mapping[str, Any] | None = None) -> li
             continue
         for c in before_verb.split(chunk):
             c = c.strip(" ,")
+            if not out:
+                c = re.sub(r"\s+first(?: of all)?$", "", c)  # "go home first, then ...": already first
             while True:
                 c2 = _LEAD.sub("", c).strip(" ,")
                 if c2 == c:
@@ -187,6 +264,7 @@ class _Run:
         self.schema = schema
         self.lib = schema.library
         self.verbs = verb_table(self.lib)
+        self.vocabulary = base_vocabulary() | set(self.verbs) | {"go", "return", "home"}
         self.ref = Resolver(world)
         self.pending: list[SymObject] = []
         self.steps: list[Step] = []
@@ -199,22 +277,139 @@ class _Run:
 
     # --- the command --------------------------------------------------------------------------
     def command(self, text: str) -> list[Step]:
-        norm = normalise(text)
+        fixed, typo_notes = correct_typos(text, self.vocabulary)
+        self.ref.notes.extend(typo_notes)
+        norm = normalise(fixed)
+        if norm != " ".join(text.lower().split()):
+            self.ref.notes.append(f"read as {norm!r}")
+        # "..., and again" / "and once more": a clause of its own that repeats the one before.
+        norm = _AGAIN_TAIL.sub(r"; \1", norm)
+        cond = split_conditional(norm, self._is_clause)
+        if cond is not None:
+            cnd = cond.cond
+            anchor = cond.anchor or cond.then
+            pron = r"it|they|one|that|that one|this|them|any|some|its"
+            if (re.fullmatch(pron, cnd.subject) or re.fullmatch(pron, cnd.other or "")) and self._is_clause(anchor):
+                # "press the blue button if it's left of the red one": "it" is the action's object.
+                verb, _, rest = _LEAD.sub("", anchor.strip()).partition(" ")
+                obj = _split_place(rest, verb)[0] if verb not in ("press", "hit", "push") else rest
+                obj = _TIMES.sub("", obj).strip()
+                if obj:
+                    self.ref.notes.append(f"condition {cnd.text!r}: 'it' is {obj!r}")
+                    cnd = replace(cnd, subject=obj) if re.fullmatch(pron, cnd.subject) else replace(cnd, other=obj)
+            ok, subject = evaluate(cnd, self.ref, self._hole_phrase)
+            branch = cond.then if ok else cond.otherwise
+            self.ref.notes.append(f"condition {'holds' if ok else 'does not hold'}: "
+                                  + (f"doing {branch!r}" if branch else "nothing to do"))
+            if branch is None:
+                raise Refusal("clarify", f"the condition {cond.cond.text!r} does not hold and nothing is said for "
+                              "that case: nothing to do", [o.id for o in subject])
+            self.ref.last = subject
+            norm = branch
         clauses = split_clauses(norm, self.verbs)
         if not clauses:
             raise Refusal("clarify", "the command is empty: say what to do")
         prev: _Clause | None = None
+        last: list[Step] = []
         for c in clauses:
+            self._missing_primitive(c)
+            if _AGAIN.fullmatch(c):
+                new = self._again(c, prev, last)
+                self._commit(new)
+                continue
             cl = self._classify(c, prev)
             new = self._clause(cl)
             self._commit(new)
-            prev = cl
+            prev, last = cl, new
         if self.pending:
             raise Refusal("clarify", f"where should {describe_all(self.pending)} go? The library picks and places in one "
                           "primitive: say 'pick X and put it on Y'", [o.id for o in self.pending])
         if not self.steps:
             raise Refusal("clarify", f"{text!r} asks for nothing the robot can do")
         return self.steps
+
+    def _missing_primitive(self, c: str) -> None:
+        """Refuse, naming what is missing, a clause that needs a primitive the library lacks: an object
+        put at a table position (a corner, "8 cm below the plate", "between X and Y", "back where it
+        was") or a tower. Never approximated by the nearest thing the library can do."""
+        if re.match(r"(?:push|slide|shove|nudge|drag|shift|press|hit|tap|fill)\b", c):
+            return
+        if re.match(r"move\b", c) and _DIST.search(c) and self._motion(c[4:].strip()) is not None:
+            return  # "move X 3 cm towards the bottom right": a push, not a placement
+        has_board = any(o.shape == "board" for o in self.world.objects.values())
+        table = r"(?:table|workspace|desk|picture|image|work area|counter)"
+        what = None
+        if re.search(r"\b(?:back where|back to where|where it (?:was|came from|started)|(?:its|their) (?:original|starting|old|"
+                     r"previous|initial) (?:place|position|spot|location)|\bput (?:it|them) back\b)", c):
+            what = "back where it was"
+        elif re.search(r"\bbetween\b.+\band\b", c):
+            what = "between two objects"
+        elif re.search(r"\d+(?:\.\d+)? (?:cm|mm|m)\b.*\b(?:below|above|under|beneath|underneath|left of|right of|lower than|"
+                       r"higher than|down from|up from|away from|from|behind|in front of|beside|apart)\b", c) and \
+                re.match(r"(?:put|place|set|move|drop|lay|position|bring|carry|transfer|take|get|line|make)\b", c):
+            what = "at an offset from another object"
+        elif re.search(rf"\b(?:corner|middle|centre|center|edge|side|top|bottom|left|right)s? (?:of|on) the {table}\b|"
+                       rf"\b{table} (?:corner|centre|center|middle)\b", c) or (not has_board and not _OBJECT_TARGET.search(c) and re.search(
+                           r"\b(?:in|into|to|at|towards?) (?:the )?(?:far |very )?(?:(?:top|upper|bottom|lower)[- ]?(?:left|right)|"
+                           r"(?:left|right)[- ]?(?:top|bottom)|(?:top|bottom|left|right)[- ]middle|centre|center|middle)"
+                           r"(?: corner)?\b|\bcorner\b", c)):
+            what = "at a named table location"
+        elif re.search(r"\b(?:tower|towers|pile up|stack (?:up )?(?:all|every|the (?:\w+ )?(?:cubes|blocks))(?! (?:on|onto|in|into)\b))",
+                       c):
+            if not re.search(r"\b(?:on|onto|on top of)\b", c) or re.search(r"\btower\b", c):
+                what = "a tower"
+        if what is None:
+            return
+        if what == "a tower":
+            raise Refusal("infeasible", f"{c!r}: no primitive builds a tower yet; say each placement ('put the green cube "
+                          "on the red cube, then the yellow cube on the green cube')")
+        have = "place_at" in self.lib
+        if have and what != "back where it was" and self._reads_as_place_at(c):
+            return  # place_at's forms: the clause is routed to it (see _place_at)
+        raise Refusal("infeasible", f"{c!r}: no primitive puts an object at a table position this way ({what})"
+                      + ("; place_at takes a named table location, 'N cm DIRECTION of X' or 'between A and B'" if have
+                         else "; pick_and_place needs an object to put it on or in"))
+
+    def _reads_as_place_at(self, c: str) -> bool:
+        """Whether ``c`` is a placement verb followed by one of place_at's position forms."""
+        t = _LEAD.sub("", c.strip(" ,")).strip()
+        words = t.split()
+        if not words or self.verbs.get(words[0], ("", ""))[0] not in ("place", "move"):
+            return False
+        rest = t[len(words[0]):].strip()
+        return any(p.match(rest) for p in (_PA_CORNER, _PA_EDGE, _PA_CENTRE, _PA_OFFSET, _PA_BETWEEN))
+
+    def _is_clause(self, text: str) -> bool:
+        t = _LEAD.sub("", text.strip(" ,")).strip()
+        return bool(t) and (t.split()[0] in self.verbs or bool(_HOME.fullmatch(t)))
+
+    def _hole_phrase(self, text: str) -> SymObject:
+        """The one hole a phrase names ("the centre hole of the square board", "it")."""
+        np_ = None
+        try:
+            np_ = parse_np(text)
+        except Refusal:
+            pass
+        if np_ is not None and np_.pronoun and self.ref.last and all(o.shape == "hole" for o in self.ref.last):
+            holes = list(self.ref.last)
+        else:
+            region_text, board_np = _board_phrase(text)
+            region = parse_region(region_text)
+            board = self._board(region, board_np)
+            holes = select_holes(self.world, board, region)
+        if len(holes) != 1:
+            raise Refusal("clarify", f"{text!r}: which hole? {describe_all(holes)}", [h.id for h in holes])
+        return holes[0]
+
+    def _again(self, text: str, prev: _Clause | None, last: list[Step]) -> list[Step]:
+        """"again", "once more", "repeat that": the previous clause's steps once more. Only presses and
+        pushes repeat (a second pick and place of the same object means nothing new: asked, not guessed)."""
+        if prev is None or not last:
+            raise Refusal("clarify", f"{text!r}: repeat what? nothing was done before it")
+        if any(s.primitive not in ("button_press", "push") for s in last):
+            raise Refusal("clarify", f"{text!r} after {prev.text!r}: repeat which part? say the action again")
+        self.ref.notes.append(f"{text!r} -> once more: {', '.join(str(s) for s in last)}")
+        return list(last)
 
     def _commit(self, steps: list[Step]) -> None:
         if not steps:
@@ -234,6 +429,10 @@ class _Run:
         w = c.split()[0]
         if w in self.verbs:
             return _Clause(c, self.verbs[w][0], w)
+        verbless = _verbless(c, self.verbs)
+        if verbless is not None:
+            self.ref.notes.append(f"{c!r} read as {verbless!r}")
+            return self._classify(verbless, prev)
         if prev is not None and prev.verb not in (None, "home") and prev.verb_word:
             # Ellipsis: "press the red button, the blue one" -> "press the blue one".
             return _Clause(prev.verb_word + " " + c, prev.verb, prev.verb_word)
@@ -282,6 +481,8 @@ class _Run:
             return self._place(rest, cl)
         if cl.verb == "fill":
             m = _WITH.search(rest)
+            if m and re.match(r"(?:the )?(?:most|fewest|least|largest|greatest|biggest|no)\b", m.group(1)):
+                m = None  # "the column with the most empty holes": a relative clause, not the pegs to use
             pegs = parse_np(m.group(1)) if m else None
             region_text = rest[:m.start()] if m else rest
             return self._fill(pegs, region_text, pool=True)
@@ -367,6 +568,14 @@ class _Run:
 
     def _push(self, obj_text: str, direction: str | None, dist: float | None, text: str) -> list[Step]:
         t = self._need("push")
+        times = 1
+        m = _TIMES.search(obj_text)
+        if m:
+            times = 1 if m.group(1) else 2 if m.group(2) else 3 if m.group(3) else int(m.group(4))
+            obj_text = (obj_text[:m.start()] + obj_text[m.end():]).strip()
+            self.ref.notes.append(f"{text!r}: the push {times} times")
+        if times < 1:
+            raise Refusal("infeasible", f"{text!r}: cannot push {times} times")
         np_ = parse_np(obj_text)
         objs = self._objects(np_, "push", "object", "to push")
         self.ref.last = objs
@@ -375,7 +584,8 @@ class _Run:
         s = t.slots["distance"]
         if (s.min is not None and dist < s.min) or (s.max is not None and dist > s.max):
             raise Refusal("infeasible", f"{text!r}: {dist:g} m is outside push's range [{s.min:g}, {s.max:g}] m")
-        return [Step(primitive="push", slots={"object": o.id, "direction": direction or "", "distance": dist}) for o in objs]
+        return [Step(primitive="push", slots={"object": o.id, "direction": direction or "", "distance": dist})
+                for o in objs for _ in range(times)]
 
     def _push_without_direction(self, rest: str, text: str) -> list[Step]:
         np_ = parse_np(rest)
@@ -477,9 +687,26 @@ class _Run:
         np_t = parse_np(target)
         if np_t.many:
             raise Refusal("clarify", f"{target!r}: put {describe_all(objs)} on one place, not several")
+        if np_t.pronoun and prep in ("in", "into", "inside") and self.ref.last and \
+                not all(o.shape in ("bowl", "tray", "hole") for o in self.ref.last):
+            # "put X in the bowl, then put Y in it": "it" is the object just moved or the bowl it went into.
+            cands = [o.id for o in self.ref.last] + ([int(self.steps[-1].slots["place_frame"])]
+                                                     if self.steps and "place_frame" in self.steps[-1].slots else [])
+            raise Refusal("clarify", f"{target!r}: into {describe_all(self.ref.last)} or into what it was put in? "
+                          "say which", cands)
         self._not_itself(np_t, objs, prep)
         (dest,) = self._objects(np_t, "pick_and_place", "place_frame", "the place to put it", prep=prep,
                                 exclude=tuple(o.id for o in objs))
+        if dest.shape == "hole" and np_obj is not None and np_obj.quant == "any" and not np_obj.count and \
+                not (np_obj.ids or np_obj.position or np_obj.size or np_obj.near or np_obj.side_of) and \
+                all(o.shape == "peg" for o in objs):
+            # "a peg" for a hole: a loose one (a seated peg is not free to take), the nearest.
+            loose = [self.world.objects[i] for i in self.world.loose_pegs()]
+            loose = [p for p in loose if not np_obj.colors or p.color in np_obj.colors]
+            if not loose:
+                raise Refusal("infeasible", f"{np_obj.text!r}: no loose peg to put in {describe(dest)}")
+            objs = [_assign(loose, [dest])[0][0]]
+            self.ref.notes.append(f"{np_obj.text!r} -> the loose peg nearest {describe(dest)}: {describe(objs[0])}")
         self.ref.last = objs
         steps = []
         for o in objs:
@@ -497,8 +724,25 @@ class _Run:
         pegs named are the ones to insert."""
         self._need("pick_and_place")
         region_text, board_np = _board_phrase(region_text)
+        ctx_board = None
+        last_holes = [o for o in self.ref.last if o.shape == "hole"]
+        if last_holes and len(last_holes) == len(self.ref.last) and len({h.board for h in last_holes}) == 1:
+            # "it" / "its neighbours" / "that hole" after a hole was named: that hole; "its corner": its board.
+            ctx_board = self.world.objects.get(last_holes[0].board if last_holes[0].board is not None else -1)
+            marks = " and ".join(f"mark@{h.id}" for h in last_holes)
+            t2 = re.sub(r"\bits (?:four |4 )?(neighbou?rs|adjacent holes)\b", rf"the \1 of {marks}", region_text)
+            t2 = re.sub(r"^\s*(?:it|that(?: hole| one)?|there|this(?: hole| one)?)\s*$", marks, t2)
+            t2 = re.sub(r"\b(around|next to|adjacent to|touching|beside|surrounding|neighbou?ring|of) it\b", rf"\1 {marks}", t2)
+            t2 = re.sub(r"\bits\b", "the", t2)
+            if t2 != region_text:
+                self.ref.notes.append(f"{region_text!r}: 'it' is {describe_all(last_holes)}")
+                region_text = t2
         region = parse_region(region_text)
-        board = self._board(region, board_np)
+        if _line_numbered(region):
+            base = number_base(region.text)
+            self.ref.notes.append(f"{region.text!r}: row and column numbers counted from {base}"
+                                  + (" (as people count: row 1 is the top row)" if base == 1 else " (a 0 was named)"))
+        board = self._board(region, board_np) if board_np is not None or ctx_board is None else ctx_board
         targets = select_holes(self.world, board, region)
         where = f"{region.text or 'the board'} of board {board.id}"
         if not targets:
@@ -530,6 +774,10 @@ class _Run:
                                   f"{describe_all(loose) or 'none'}")
                 loose = avail
                 want = pegs.count if pegs.count else (1 if pegs.quant == "any" else None)
+                if want == 1 and not pegs.count and re.search(r"\b(?:each|every|all)\b", region_text):
+                    # "a peg in each hole of X": distributive, one peg per hole of the region.
+                    want = None
+                    self.ref.notes.append(f"{pegs.text!r} in {region_text!r}: one peg per hole (distributive)")
                 if not pool and (pegs.quant == "all" or (pegs.colors and pegs.plural and not pegs.count)):
                     want = len(avail)
                 self.ref.notes.append(f"{pegs.text!r} -> loose pegs {describe_all(avail)}")
@@ -575,6 +823,21 @@ class _Run:
 
     def _board(self, region: Region, board_np: NounPhrase | None) -> SymObject:
         boards = [o for o in self.world.objects.values() if o.shape == "board"]
+        if board_np is not None and _BOARD_ADJ.search(board_np.text):
+            kind, dims, size, rest = _board_kinds(board_np.text)
+            if re.sub(r"\b(?:the|peg|pegboard|board|grid)\b", " ", rest).strip():
+                raise Refusal("infeasible", f"I do not understand {rest.strip()!r} in the board {board_np.text!r}")
+            fit = [b for b in boards if kind is None or board_kind(self.world, b) == kind]
+            if dims is not None:
+                fit = [b for b in fit if board_kind(self.world, b) == "grid" and _grid_dims(self.world, b) == dims]
+            if size is not None and len(fit) > 1:
+                fit = _ranked(board_np.text, fit, lambda o: float(o.extents[0] * o.extents[1]), size, 1, relative=True)
+            if len(fit) != 1:
+                raise Refusal("infeasible" if not fit else "clarify", f"{board_np.text!r}: "
+                              + (f"no such board; boards: {describe_all(boards)}" if not fit else
+                                 f"which board? {describe_all(fit)}"), [b.id for b in fit])
+            self.ref.notes.append(f"{board_np.text!r} -> board {describe(fit[0])}")
+            return fit[0]
         if board_np is not None:
             (b,) = self.ref.resolve(board_np, shapes=("board",), role="the pegboard")
             return b
@@ -605,15 +868,81 @@ def _split_place(rest: str, verb: str) -> tuple[str, str | None, str | None]:
         if target:
             return obj, m.group(1), target
     for m in _REGION_PREP.finditer(rest):
-        keep = m.group(1) not in ("onto", "into", "on", "in", "inside", "to", "over", "at")
+        keep = m.group(1) not in ("onto", "into", "on", "in", "inside", "to", "over", "at", "along", "across")
         target = rest[m.start() if keep else m.end():].strip()
         if is_region(target):
             return rest[:m.start()].strip(), m.group(1), target
     return rest.strip(), None, None
 
 
+#: A placement onto a named object ("on the plate in the middle": "in the middle" picks the plate).
+_OBJECT_TARGET = re.compile(r"\b(?:on|onto|in|into|inside) (?:the|a|an) (?:[\w-]+ )?(?:plate|plates|bowl|bowls|tray|box|dish|bin|"
+                            r"basket|container|cube|block|pad|mat|crate|cup)\b")
+_WANT = re.compile(r"^(?:i want|i'd like|i would like|i need|we need|we want)(?: you to)?\s+(.+)$")
+_GOES = re.compile(r"^(.+?)\s+(?:goes|go|should go|belongs|belong|should be|needs to go|must go|has to go)\s+"
+                   r"((?:in|into|on|onto|inside|in there)\b.*)$")
+_ARROW = re.compile(r"^(.+?)\s*->\s*(.+)$")
+_BARE_PLACE = re.compile(r"^(.+?)\s+(?:in|into|onto|on|inside)\s+(?:the|a|an|mark|#|it\b|every|each|all|both|row|column).+$")
+
+
+def _verbless(c: str, verbs: Mapping[str, Any]) -> str | None:
+    """A clause without a verb that still says a placement: "I'd like the red cube in the bowl",
+    "the green cube goes in the tray", "red cube -> red bowl", "both green blocks into the tray"."""
+    m = _WANT.match(c)
+    if m:
+        rest = m.group(1)
+        if rest.split()[0] in verbs:
+            return rest
+        rest = re.sub(r"\b(?:put|placed|moved|to be)\s+(?=(?:in|into|on|onto|inside)\b)", "", rest)
+        return "put " + rest if _BARE_PLACE.match(rest) else None
+    m = _GOES.match(c)
+    if m:
+        return f"put {m.group(1)} {m.group(2)}"
+    m = _ARROW.match(c)
+    if m and "->" not in m.group(2):
+        return f"move {m.group(1)} to {m.group(2)}"
+    if _BARE_PLACE.match(c) and not re.search(r"\b(?:if|when|unless|whether)\b", c):
+        return "put " + c
+    return None
+
+
+def _grid_dims(world: SymbolicWorld, board: SymObject) -> tuple[int, int]:
+    holes = holes_of(world, board)
+    return (max(h.index[0] for h in holes) + 1, max(h.index[1] for h in holes) + 1) if holes else (0, 0)  # type: ignore[index]
+
+
+def _line_numbered(region: Region) -> bool:
+    return any(a[0] in ("row_index", "col_index") for part in region.parts for a in part)
+
+
+_BOARD_ADJ = re.compile(r"\b(?:(square|grid|rectangular)|(round|circular|circle|ring)|(\d+)\s*(?:x|by|-by-)\s*(\d+)|"
+                        r"(one|two|three|four|five|six|seven|eight|nine|ten)-?\s*by-?\s*(one|two|three|four|five|six|seven|"
+                        r"eight|nine|ten)|(big|bigger|large|larger|biggest|largest|small|smaller|little|smallest|tiny))\b")
+
+
+def _board_kinds(text: str) -> tuple[str | None, tuple[int, int] | None, int | None, str]:
+    """Board adjectives: ("grid" | "circle" | None, (rows, cols) | None, size sign | None, the rest)."""
+    kind = dims = size = None
+    for m in _BOARD_ADJ.finditer(text):
+        if m.group(1):
+            kind = "grid"
+        elif m.group(2):
+            kind = "circle"
+        elif m.group(3):
+            dims = (int(m.group(3)), int(m.group(4)))
+        elif m.group(5):
+            dims = (NUMBERS[m.group(5)], NUMBERS[m.group(6)])
+        else:
+            size = 1 if m.group(7).startswith(("big", "large")) else -1
+    return kind, dims, size, _BOARD_ADJ.sub(" ", text)
+
+
 def _board_phrase(text: str) -> tuple[str, NounPhrase | None]:
     """Split "the top row of the blue board" into the region and the board's phrase."""
+    text = re.sub(r"\b(?:the |this )?(?:peg ?)?(?:ring|circle)(?: of holes)?\b", "the round board", text)
+    m = re.search(r"\s*\b(?:of|on|in|from|at)\s+((?:the\s+)?(?:[\w-]+\s+){0,3}(?:pegboard|board|grid))\s*$", text)
+    if m and _BOARD_ADJ.search(m.group(1)):
+        return text[:m.start()].strip(), NounPhrase(text=m.group(1), noun="pegboard")
     m = re.search(r"\s*\b(?:of|on|in|from)\s+((?:the\s+)?(?:\w+\s+)?(?:pegboard|board)|mark\s*\d+|#\d+)\s*$", text)
     if m:
         return text[:m.start()].strip(), parse_np(m.group(1).replace("pegboard", "board").replace("board", "pegboard"))
