@@ -182,12 +182,17 @@ def _perception_gate(trial: Trial, spec: Any, before: dict[str, Any], scene: Any
         if iou >= IOU_MIN:
             mapping[mid] = oid
     holes = gt_holes(spec)
+    # Perception numbers holes in the image frame (a circle from the hole nearest image-up): a hole
+    # mark matches the true hole at its place whose image-frame index it gives.
+    from semkin.bench.perception_bench import image_hole_indices
+
+    in_image = {o.id: image_hole_indices(o) for o in spec.objects if o.kind == "pegboard"}
     for m in scene.marks:
         if m.shape != "hole":
             continue
         key, d = min(((k, math.hypot(m.position[0] - v[2][0], m.position[1] - v[2][1])) for k, v in holes.items()),
                      key=lambda kv: kv[1], default=(None, 1.0))
-        if key is not None and d <= FRAME_TOL_M and holes[key][1] == tuple(m.index or ()):
+        if key is not None and d <= FRAME_TOL_M and in_image[holes[key][0]].get(holes[key][1]) == tuple(m.index or ()):
             mapping[m.id] = key
     by_object = {v: k for k, v in mapping.items()}
     for ref in trial.referred:

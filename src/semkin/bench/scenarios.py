@@ -416,7 +416,8 @@ def _grid_regions(rows: int, cols: int) -> list[tuple[str, set[tuple[int, int]]]
     if cols % 2:
         out.append(("the middle column", {(r, cols // 2) for r in range(rows)}))
     k = 1 + (rows // 2 if rows > 2 else 0)
-    out.append((f"row {k}", {(k, c) for c in range(cols)}) if k < rows else ("the top row", {(0, c) for c in range(cols)}))
+    # People count rows from 1 (DESIGN.md: "row 1" is the top row, index 0).
+    out.append((f"row {k + 1}", {(k, c) for c in range(cols)}) if k < rows else ("the top row", {(0, c) for c in range(cols)}))
     return out
 
 
@@ -442,13 +443,18 @@ def _pegboard(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
             adj = {(r0 + dr, c0 + dc) for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1))} & set(all_holes)
             options.append(("fill the holes next to the filled one", sorted(adj), False))
     else:
+        # Clock words mean the image (12 o'clock = image-up): count from the hole nearest image-up, as
+        # perception numbers a turned circle, and name the goal's holes by the board's own indices.
+        from semkin.bench.perception_bench import image_hole_indices
+
+        own = {img: h for h, img in image_hole_indices(board).items()}
         n = lay.holes
         for k in (2, 3, 4):
             for direction, step in (("clockwise", 1), ("counter-clockwise", -1)):
-                seq: list[tuple[int, ...]] = [(i * step % n,) for i in range(n)]
+                seq: list[tuple[int, ...]] = [own[(i * step % n,)] for i in range(n)]
                 seq = [h for h in seq if h not in filled][:k]
                 options.append((f"fill the first {k} empty holes {direction} from 12 o'clock", seq, True))
-        clock: list[tuple[int, ...]] = [(3,), (6,), (9,)]
+        clock: list[tuple[int, ...]] = [own[(3,)], own[(6,)], own[(9,)]]
         options.append(("fill the holes at 3, 6 and 9 o'clock", [h for h in clock if h not in filled], False))
     if len(empty) <= 6:
         options.append(("fill all the empty holes", sorted(empty), False))
