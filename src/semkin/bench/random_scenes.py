@@ -294,17 +294,24 @@ def _touching_pair(rng: np.random.Generator, placer: _Placer, names: Iterator[st
     return []
 
 
+def _add_object(rng: np.random.Generator, placer: _Placer, objs: list[dict[str, Any]], names: Iterator[str],
+                exclude: str) -> None:
+    """One random primitive object (any kind but ``exclude``), added where the placer finds room; it
+    takes the next id of ``names`` only when it is placed."""
+    kind = str(rng.choice([k for k in OBJECT_KINDS if k != exclude]))
+    size = _size(rng, kind)
+    pose = placer.place(size[0], size[1])
+    if pose is not None:
+        objs.append({"id": next(names), "kind": kind, "color": str(rng.choice(COLORS)), "size": _r(size),
+                     "pose": _r([pose[0], pose[1], 0.0, pose[2]])})
+
+
 def _pegboard(rng: np.random.Generator, family: str) -> list[dict[str, Any]]:
     placer = _Placer(rng)
     objs = _board_objects(rng, placer, family)
     names = _ids("obj")
     if rng.random() < 0.3:
-        kind = str(rng.choice([k for k in OBJECT_KINDS if k != "peg"]))
-        size = _size(rng, kind)
-        pose = placer.place(size[0], size[1])
-        if pose is not None:
-            objs.append({"id": next(names), "kind": kind, "color": str(rng.choice(COLORS)), "size": _r(size),
-                         "pose": _r([pose[0], pose[1], 0.0, pose[2]])})
+        _add_object(rng, placer, objs, names, exclude="peg")
     return objs
 
 
@@ -391,12 +398,7 @@ def _mesh_scene(rng: np.random.Generator) -> list[dict[str, Any]]:
             objs.append({"id": next(names), "kind": "mesh", "shape": shape, "color": str(rng.choice(COLORS)),
                          "size": _r(size), "pose": _r([pose[0], pose[1], 0.0, pose[2]])})
     for _ in range(int(rng.integers(0, 4))):
-        kind = str(rng.choice([k for k in OBJECT_KINDS if k != "button"]))
-        size = _size(rng, kind)
-        pose = placer.place(size[0], size[1])
-        if pose is not None:
-            objs.append({"id": next(names), "kind": kind, "color": str(rng.choice(COLORS)), "size": _r(size),
-                         "pose": _r([pose[0], pose[1], 0.0, pose[2]])})
+        _add_object(rng, placer, objs, names, exclude="button")
     return objs
 
 
@@ -472,12 +474,7 @@ def _any_board(rng: np.random.Generator) -> list[dict[str, Any]]:
             objs.append({"id": next(names), "kind": "rod", "color": peg_color, "size": [peg_h, peg_d, peg_d],
                          "pose": _r([pose[0] + c * lx, pose[1] + s * lx, 0.027, yaw + math.pi / 2])})
     if rng.random() < 0.3:
-        kind = str(rng.choice([k for k in OBJECT_KINDS if k != "peg"]))
-        size = _size(rng, kind)
-        p = placer.place(size[0], size[1])
-        if p is not None:
-            objs.append({"id": "obj_1", "kind": kind, "color": str(rng.choice(COLORS)), "size": _r(size),
-                         "pose": _r([p[0], p[1], 0.0, p[2]])})
+        _add_object(rng, placer, objs, iter(["obj_1"]), exclude="peg")
     return objs
 
 
