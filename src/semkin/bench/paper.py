@@ -84,6 +84,7 @@ def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str = "ideal",
 
     sensor_seed = trial.seed * 1000 + trial.index * 10 + (1 if trial.family == "open_world" else 2)
     world = SimWorld(spec, sensor=sensor_config(sensor, seed=sensor_seed))
+    report = orch = None  # set once the pipeline has run (a crash before leaves no record to write)
     rec: dict[str, Any] = {"family": trial.family, "index": trial.index, "seed": trial.seed, "command": trial.command,
                            "tags": trial.tags, "referred": trial.referred, "goal": trial.goal}
     try:
@@ -131,7 +132,7 @@ def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str = "ideal",
         world.close()
     rec["end_to_end"] = bool(rec.get("perception") and rec.get("translation") and rec.get("execution"))
     rec["category"] = _category(rec)
-    if record_dir is not None and not rec["end_to_end"] and "report" in locals():
+    if record_dir is not None and not rec["end_to_end"] and report is not None and orch is not None:
         from semkin.app.records import write_record
 
         try:

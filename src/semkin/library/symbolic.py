@@ -187,12 +187,16 @@ class SymbolicWorld:
         lib = default_library() if library is None else library
         w = self.copy()
         for i, s in enumerate(steps, start=1):
-            where = f"step {i} ({s})"
-            if s.primitive != "home":
-                w.at_home = False
-            p = lib.get(s.primitive)
-            if p is None:
-                raise SymbolicError(f"{where}: no symbolic effect for primitive {s.primitive!r}; "
-                                    f"primitives: {choices(lib)}")
-            p.effect(w, SymStep(p, s.slots, where))
+            w.apply_step(i, s, lib)
         return w
+
+    def apply_step(self, i: int, s: StepLike, library: Library) -> None:
+        """Step ``i`` (1-based) of a plan, in place: its primitive's ``effect`` from ``library``."""
+        where = f"step {i} ({s})"
+        if s.primitive != "home":
+            self.at_home = False
+        p = library.get(s.primitive)
+        if p is None:
+            raise SymbolicError(f"{where}: no symbolic effect for primitive {s.primitive!r}; "
+                                f"primitives: {choices(library)}")
+        p.effect(self, SymStep(p, s.slots, where))

@@ -193,20 +193,17 @@ class InstanceSchema:
         """Steps that contradict themselves or the scene, found by applying them in order to the
         symbolic world of the marks: pick and place on one mark, placing an object on something that
         rests on it, a peg into a hole already filled (by the scene or an earlier step), ..."""
-        from semkin.library import SymbolicError, SymbolicWorld, SymStep
+        from semkin.library import SymbolicError, SymbolicWorld
 
         world = SymbolicWorld.from_marks(self.marks)
         for o, under in _stacked(self.marks):  # what the scene tells rests on what
             if world.support.get(o) is None:
                 world.support[o] = under
         for i, st in enumerate(steps, start=1):
-            prim = self.library.get(st.primitive)
-            if prim is None:
+            if st.primitive not in self.library:  # a primitive of another library: nothing to check
                 continue
             try:
-                if st.primitive != "home":
-                    world.at_home = False
-                prim.effect(world, SymStep(prim, st.slots, f"step {i} ({st})"))
+                world.apply_step(i, st, self.library)
             except SymbolicError as e:
                 msg = str(e)
                 head = f"step {i} ({st}): "
