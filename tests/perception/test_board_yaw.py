@@ -5,7 +5,8 @@ import math
 
 import pytest
 
-from semkin.bench.perception_bench import evaluate_scene, image_hole_indices
+from semkin.bench.perception_bench import evaluate_scene
+from semkin.sim.builder import image_hole_indices
 from semkin.sim.scene_file import parse_scene
 from semkin.sim.sensor import sensor_config
 

@@ -185,7 +185,7 @@ def _perception_gate(trial: Trial, spec: Any, before: dict[str, Any], scene: Any
     holes = gt_holes(spec)
     # Perception numbers holes in the image frame (a circle from the hole nearest image-up): a hole
     # mark matches the true hole at its place whose image-frame index it gives.
-    from semkin.bench.perception_bench import image_hole_indices
+    from semkin.sim.builder import image_hole_indices
 
     in_image = {o.id: image_hole_indices(o) for o in spec.objects if o.kind == "pegboard"}
     for m in scene.marks:

@@ -45,7 +45,7 @@ from semkin.bench.random_scenes import STACK_SETTLE_S, random_board_scenes, rand
 from semkin.examples import scene_files  # noqa: E402
 from semkin.perception import PerceptionConfig, perceive  # noqa: E402
 from semkin.perception.types import PerceivedScene  # noqa: E402
-from semkin.sim.builder import BOARD_BASE_M, BUTTON_CAP_H_M, hole_world_xy  # noqa: E402
+from semkin.sim.builder import BOARD_BASE_M, BUTTON_CAP_H_M, hole_world_xy, image_hole_indices  # noqa: E402
 from semkin.sim.scene_file import CircleLayout, GridLayout, SceneSpec, footprint, load_scene  # noqa: E402
 from semkin.sim.sensor import SensorConfig, sensor_config  # noqa: E402
 from semkin.sim.world import SimWorld  # noqa: E402
@@ -229,33 +229,6 @@ def evaluate_scene(spec: SceneSpec, config: PerceptionConfig | None = None, pin_
 #: A board this close (deg) to a tie of the image-frame indexing (a grid at 45 deg, a circle with two
 #: holes equally near image-up) may be indexed either way: both labelings are geometric and valid.
 INDEX_TIE_DEG = 2.0
-
-
-def image_hole_indices(o: Any, yaw: float | None = None) -> dict[tuple[int, ...], tuple[int, ...]]:
-    """The board's own hole index -> its index in the image frame, as perception numbers holes
-    (DESIGN.md, "Scene files"): a grid is indexed in the board axis nearest world +x (image-up;
-    row 0 at largest x along it, column 0 at largest y), a circle from the hole nearest image-up,
-    clockwise seen from above. ``yaw``: the board's yaw (default: its pose's)."""
-    yaw = o.pose[3] if yaw is None else yaw
-    lay = o.layout
-    if isinstance(lay, GridLayout):
-        k = int(round(yaw / (np.pi / 2)))
-        eff = k * np.pi / 2  # own axes turned by k quarter turns give the axis nearest +x
-        rows, cols = (lay.rows, lay.cols) if k % 2 == 0 else (lay.cols, lay.rows)
-        out: dict[tuple[int, ...], tuple[int, ...]] = {}
-        c, s = np.cos(eff), np.sin(eff)
-        for r in range(lay.rows):
-            for col in range(lay.cols):
-                px, py = ((lay.rows - 1) / 2 - r) * lay.pitch, ((lay.cols - 1) / 2 - col) * lay.pitch
-                # The image-aligned board frame is the own frame turned by -eff: there the hole lies at R(eff)(px, py).
-                u, v = c * px - s * py, s * px + c * py
-                out[(r, col)] = (int(round((rows - 1) / 2 - u / lay.pitch)), int(round((cols - 1) / 2 - v / lay.pitch)))
-        return out
-    assert isinstance(lay, CircleLayout)
-    n = lay.holes
-    ang = [(yaw - 2 * np.pi * i / n + np.pi) % (2 * np.pi) - np.pi for i in range(n)]
-    i0 = int(np.argmin(np.abs(ang)))
-    return {(i,): ((i - i0) % n,) for i in range(n)}
 
 
 def _labelings(o: Any) -> list[dict[tuple[int, ...], tuple[int, ...]]]:

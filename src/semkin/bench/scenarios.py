@@ -445,7 +445,7 @@ def _pegboard(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
     else:
         # Clock words mean the image (12 o'clock = image-up): count from the hole nearest image-up, as
         # perception numbers a turned circle, and name the goal's holes by the board's own indices.
-        from semkin.bench.perception_bench import image_hole_indices
+        from semkin.sim.builder import image_hole_indices
 
         own = {img: h for h, img in image_hole_indices(board).items()}
         n = lay.holes

@@ -18,6 +18,7 @@ from semkin.sim.meshes import collision_parts, visual_mesh
 from semkin.sim.scene_file import (
     TABLE_X,
     TABLE_Y,
+    CircleLayout,
     GridLayout,
     SceneObject,
     SceneSpec,
@@ -253,3 +254,30 @@ def hole_world_xy(o: SceneObject) -> dict[tuple[int, ...], tuple[float, float]]:
 
 
 __all__ = ["build_mjcf", "hole_world_xy", "GridLayout"]
+
+
+def image_hole_indices(o: SceneObject, yaw: float | None = None) -> dict[tuple[int, ...], tuple[int, ...]]:
+    """The board's own hole index -> its index in the image frame, as perception numbers holes
+    (DESIGN.md, "Scene files"): a grid is indexed in the board axis nearest world +x (image-up;
+    row 0 at largest x along it, column 0 at largest y), a circle from the hole nearest image-up,
+    clockwise seen from above. ``yaw``: the board's yaw (default: its pose's)."""
+    yaw = o.pose[3] if yaw is None else yaw
+    lay = o.layout
+    if isinstance(lay, GridLayout):
+        k = int(round(yaw / (np.pi / 2)))
+        eff = k * np.pi / 2  # own axes turned by k quarter turns give the axis nearest +x
+        rows, cols = (lay.rows, lay.cols) if k % 2 == 0 else (lay.cols, lay.rows)
+        out: dict[tuple[int, ...], tuple[int, ...]] = {}
+        c, s = np.cos(eff), np.sin(eff)
+        for r in range(lay.rows):
+            for col in range(lay.cols):
+                px, py = ((lay.rows - 1) / 2 - r) * lay.pitch, ((lay.cols - 1) / 2 - col) * lay.pitch
+                # The image-aligned board frame is the own frame turned by -eff: there the hole lies at R(eff)(px, py).
+                u, v = c * px - s * py, s * px + c * py
+                out[(r, col)] = (int(round((rows - 1) / 2 - u / lay.pitch)), int(round((cols - 1) / 2 - v / lay.pitch)))
+        return out
+    assert isinstance(lay, CircleLayout)
+    n = lay.holes
+    ang = [(yaw - 2 * np.pi * i / n + np.pi) % (2 * np.pi) - np.pi for i in range(n)]
+    i0 = int(np.argmin(np.abs(ang)))
+    return {(i,): ((i - i0) % n,) for i in range(n)}
