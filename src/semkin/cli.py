@@ -25,7 +25,7 @@ from semkin import __version__  # noqa: E402
 from semkin.core.errors import SemkinError  # noqa: E402
 from semkin.core.secrets import redact  # noqa: E402
 from semkin.examples import resolve_scene, scene_names, scene_path  # noqa: E402
-from semkin.execution.registry import BACKENDS  # noqa: E402
+from semkin.execution.registry import BACKENDS, CAMERAS  # noqa: E402
 from semkin.perception.registry import SEGMENTERS  # noqa: E402
 from semkin.semantics.router import ROUTERS  # noqa: E402
 
@@ -225,9 +225,15 @@ def _make_router(router: str, base_url: str | None, model: str | None, deadline_
 @app.command("run")
 def run_cmd(
     command: Annotated[str, typer.Argument(help="The command, e.g. \"press the red button, then go home\".")],
-    scene: Annotated[str, typer.Option("--scene", help=SCENE_HELP)] = "open_world",
+    scene: Annotated[str | None, typer.Option("--scene", help=SCENE_HELP + " Default open_world; with --backend ur "
+                                              "only for --host loopback or --camera sim.")] = None,
     router: Annotated[str, typer.Option("--router", help=ROUTER_HELP)] = ROUTERS.names()[0],
     backend: Annotated[str, typer.Option("--backend", help=f"The robot. {BACKENDS.help()}.")] = BACKENDS.names()[0],
+    camera: Annotated[str, typer.Option("--camera", help=f"The wrist camera. {CAMERAS.help()}.")] = "sim",
+    camera_path: Annotated[Path | None, typer.Option("--camera-path", help="--camera file: the folder of recorded "
+                                                     "frames (one frame's files, or sub-folders of frames).")] = None,
+    hand_eye: Annotated[Path | None, typer.Option("--hand-eye", help="--camera file|realsense: the hand-eye file "
+                                                  "(tool0_T_camera, YAML/JSON; README 'A real UR5e').")] = None,
     base_url: Annotated[str | None, typer.Option(help="openai router: server base URL, e.g. http://127.0.0.1:8000/v1.")] = None,
     model: Annotated[str | None, typer.Option(help="openai router: model name.")] = None,
     deadline_s: Annotated[float | None, typer.Option("--deadline-s", help="openai router: the most seconds routing may "
@@ -260,20 +266,30 @@ def run_cmd(
     from semkin.app.session import run_in_sim
 
     BACKENDS.entry(backend)  # a typo lists the backends
+    CAMERAS.entry(camera)
     if backend not in ("sim", "ur"):  # every registered backend needs its run session
         raise SemkinError(f"--backend {backend!r}: semkin run has sessions for 'sim' and 'ur' only")
     if backend == "sim" and (dry_run or confirm or speed_scale != 0.25):
         raise SemkinError("--dry-run, --confirm and --speed-scale are options of --backend ur")
-    scene_file = resolve_scene(scene)
+    if backend == "sim" and camera != "sim":
+        raise SemkinError(f"--camera {camera!r} needs --backend ur: the sim backend sees through its scene's "
+                          "simulated wrist camera (--camera sim)")
+    cam_cfg = _camera_config(camera, camera_path, hand_eye)
     if backend == "ur":
         if video or record is not None or sensor is not None or sensor_seed is not None:
             raise SemkinError("--video, --record, --sensor and --sensor-seed are options of --backend sim")
+        loopback = host == "loopback"
+        if scene is not None and not loopback and camera != "sim":
+            raise SemkinError(f"--scene {scene!r}: with --backend ur a scene is the loopback arm's world (--host "
+                              f"loopback) or the stand-in camera's (--camera sim); --host {host!r} --camera {camera!r} "
+                              "uses neither")
+        scene_file = resolve_scene(scene or "open_world") if loopback or camera == "sim" else None
         r = _make_router(router, base_url, model, deadline_s=deadline_s)
-        cfg = BACKENDS.config("ur", host="127.0.0.1" if host == "loopback" else host, speed_scale=speed_scale,
+        cfg = BACKENDS.config("ur", host="127.0.0.1" if loopback else host, speed_scale=speed_scale,
                               dry_run=dry_run)
         with console.status("starting") as status:
-            report = _run_on_ur(scene_file, command, r, out, cfg, loopback=host == "loopback", confirm=confirm,
-                                on_phase=lambda p: status.update(f"{p} ..."), pause=status)
+            report = _run_on_ur(scene_file, command, r, out, cfg, loopback=loopback, confirm=confirm,
+                                on_phase=lambda p: status.update(f"{p} ..."), pause=status, camera=(camera, cam_cfg))
         if json_out:
             sys.stdout.write(redact(report.model_dump_json()) + "\n")
         else:
@@ -281,6 +297,7 @@ def run_cmd(
         if view:
             _serve_view(out, "127.0.0.1", port)
         raise typer.Exit(report.exit_code)
+    scene_file = resolve_scene(scene or "open_world")
     if deadline_s is not None and not (0 < deadline_s < float("inf")):
         raise SemkinError(f"--deadline-s must be a positive number of seconds, got {deadline_s}")
     if record is not None and record.suffix != ".mcap":
@@ -310,34 +327,62 @@ def run_cmd(
     raise typer.Exit(report.exit_code)
 
 
-def _run_on_ur(scene_file: Path, command: str, router: Any, out: Path, cfg: Any, loopback: bool, confirm: bool,
-               on_phase: Any, pause: Any) -> Any:
-    """One run with the ``ur`` backend. The camera: semkin has no real-camera seam yet, so the scene
-    file's simulated wrist camera stands in, posed at the arm's reported joints (in a dry run: where
-    the arm would be). ``loopback``: the scene's SimWorld runs behind a local RTDE + script + Hand-E
-    controller (real time) and, unless a dry run, the camera sees that same world. A real
-    controller runs only with --dry-run or --confirm."""
+def _camera_config(camera: str, path: Path | None, hand_eye: Path | None) -> Any:
+    """The camera's config from the CLI options; an option of another camera is an error."""
+    if camera != "file" and path is not None:
+        raise SemkinError(f"--camera-path is an option of --camera file (got --camera {camera!r})")
+    if camera == "sim":
+        if hand_eye is not None:
+            raise SemkinError("--hand-eye is an option of --camera file|realsense: the simulated camera's mount is "
+                              "the robot description's")
+        return CAMERAS.config("sim")
+    if camera == "file":
+        if path is None:
+            raise SemkinError("--camera file needs --camera-path DIR (a folder of recorded frames; README 'RGB-D files')")
+        return CAMERAS.config("file", path=path, hand_eye=hand_eye)
+    if hand_eye is None:
+        raise SemkinError(f"--camera {camera} needs --hand-eye FILE: where the camera sits on the flange "
+                          "(tool0_T_camera; README 'A real UR5e')")
+    return CAMERAS.config(camera, hand_eye=hand_eye)
+
+
+def _run_on_ur(scene_file: Path | None, command: str, router: Any, out: Path, cfg: Any, loopback: bool, confirm: bool,
+               on_phase: Any, pause: Any, camera: tuple[str, Any] = ("sim", None)) -> Any:
+    """One run with the ``ur`` backend.
+
+    The camera (``camera``: its registry name and config): ``file`` or ``realsense`` is a
+    :class:`~semkin.execution.cameras.WristCamera`, each frame posed from the joints the
+    controller reports and the hand-eye calibration, no scene needed; ``sim`` is the scene file's
+    simulated wrist camera (with ``loopback`` and not a dry run: the loopback arm's own world; else a
+    stand-in posed at the reported joints, in a dry run where the arm would be). ``loopback``: the
+    scene's SimWorld runs behind a local RTDE + script + Hand-E controller (real time). A real
+    controller runs only with --dry-run or --confirm, unless the camera is a live one (realsense)."""
     import numpy as np
 
     from semkin.app.orchestrator import Orchestrator, RunOptions
     from semkin.app.session import write_run_files
     from semkin.execution.base import Camera
-    from semkin.execution.sim import SimCamera
-    from semkin.sim.scene_file import load_scene
-    from semkin.sim.world import SimWorld
 
-    if not loopback and not (cfg.dry_run or confirm):
-        raise SemkinError(f"--host {cfg.host!r}: a real arm runs only with --dry-run or --confirm (the camera is "
-                          "the scene file's stand-in until a real camera seam exists); see README, 'A real UR5e'")
-    spec = load_scene(scene_file)
-    world = SimWorld(spec)  # the camera's world (in a dry run, posed where the arm would be)
+    kind, cam_cfg = camera
+    if not loopback and kind != "realsense" and not (cfg.dry_run or confirm):
+        why = "recorded frames do not see the arm's world now" if kind == "file" else \
+            "the camera is the scene file's stand-in"
+        raise SemkinError(f"--host {cfg.host!r} --camera {kind}: a real arm runs only with --dry-run or --confirm "
+                          f"({why}); see README, 'A real UR5e'")
+    world = None
     ctrl = None
-    if loopback:
-        from semkin.execution.ur_sim import LoopbackController
+    if scene_file is not None:
+        from semkin.sim.scene_file import load_scene
+        from semkin.sim.world import SimWorld
 
-        ctrl = LoopbackController(world if not cfg.dry_run else SimWorld(spec)).start()
-        cfg = cfg.model_copy(update={"rtde_port": ctrl.ports["rtde"], "script_port": ctrl.ports["script"],
-                                     "gripper_port": ctrl.ports["gripper"]})
+        spec = load_scene(scene_file)
+        world = SimWorld(spec)  # the loopback arm's world, and the sim camera's (in a dry run: posed where the arm would be)
+        if loopback:
+            from semkin.execution.ur_sim import LoopbackController
+
+            ctrl = LoopbackController(world if not cfg.dry_run else SimWorld(spec)).start()
+            cfg = cfg.model_copy(update={"rtde_port": ctrl.ports["rtde"], "script_port": ctrl.ports["script"],
+                                         "gripper_port": ctrl.ports["gripper"]})
 
     def ask(summary: str) -> bool:
         pause.stop()
@@ -347,34 +392,43 @@ def _run_on_ur(scene_file: Path, command: str, router: Any, out: Path, cfg: Any,
             pause.start()
 
     robot = BACKENDS.create("ur", cfg, confirm=ask if confirm else None)
+    cam: Camera
+    if kind != "sim":
+        cam = CAMERAS.create(kind, cam_cfg, robot_state=robot.state)
+    elif loopback and not cfg.dry_run:
+        cam = CAMERAS.create("sim", cam_cfg, world=world)
+    else:
+        assert world is not None
+        w = world
 
-    class _StandIn(Camera):
-        """The scene's wrist camera at the arm's reported joints (nothing in the scene moves)."""
+        class _StandIn(Camera):
+            """The scene's wrist camera at the arm's reported joints (nothing in the scene moves)."""
 
-        name = "scene-stand-in"
+            name = "scene-stand-in"
 
-        def _connect(self) -> None: ...
+            def _connect(self) -> None: ...
 
-        def _disconnect(self) -> None: ...
+            def _disconnect(self) -> None: ...
 
-        def _observe(self) -> Any:
-            q = robot.state().q
-            if float(np.abs(world.arm_q() - q).max()) > 1e-6:
-                world.reset(q=q)
-            return world.observation()
+            def _observe(self) -> Any:
+                q = robot.state().q
+                if float(np.abs(w.arm_q() - q).max()) > 1e-6:
+                    w.reset(q=q)
+                return w.observation()
 
-    camera: Camera = SimCamera(world) if loopback and not cfg.dry_run else _StandIn()
-    orch = Orchestrator(robot, camera, router, options=RunOptions(verify=not cfg.dry_run), on_phase=on_phase)
+        cam = _StandIn()
+    orch = Orchestrator(robot, cam, router, options=RunOptions(verify=not cfg.dry_run), on_phase=on_phase)
     try:
-        with robot, camera:
+        with robot, cam:
             report = orch.run(command)
     finally:
         if ctrl is not None:
             ctrl.close()
             if ctrl.world is not world:
                 ctrl.world.close()
-        world.close()
-    report.scene = str(scene_file)
+        if world is not None:
+            world.close()
+    report.scene = None if scene_file is None else str(scene_file)
     out.mkdir(parents=True, exist_ok=True)
     try:
         write_run_files(out, report, orch, [])
@@ -383,7 +437,9 @@ def _run_on_ur(scene_file: Path, command: str, router: Any, out: Path, cfg: Any,
     ur = robot  # the UrBackend: what it sent (or would have sent) and what the controller reported
     (out / "backend.json").write_text(json.dumps({
         "backend": "ur", "host": "loopback" if loopback else cfg.host, "dry_run": cfg.dry_run,
-        "speed_scale": cfg.speed_scale, "commands": getattr(ur, "commands", []),
+        "speed_scale": cfg.speed_scale, "camera": kind,
+        **({"camera_config": cam_cfg.model_dump(mode="json")} if cam_cfg is not None else {}),
+        "commands": getattr(ur, "commands", []),
         "executions": [r.as_dict() for r in getattr(ur, "reports", [])]}, indent=2))
     report.files.append("backend.json")
     (out / "report.json").write_text(report.model_dump_json(indent=2))

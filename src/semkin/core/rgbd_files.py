@@ -103,6 +103,12 @@ def _validated(model: type[BaseModel], data: dict[str, Any], path: Path, what: s
         raise ConfigError(f"{what} file {str(path)!r}: {errs}; keys: {', '.join(model.model_fields)}") from None
 
 
+def read_validated(path: str | Path, model: type[BaseModel], what: str) -> Any:
+    """A YAML or JSON mapping validated by ``model`` (errors name the file, the key and the valid keys)."""
+    p = Path(path)
+    return _validated(model, _load_mapping(p, what), p, what)
+
+
 def read_intrinsics(path: str | Path) -> IntrinsicsFile:
     p = Path(path)
     out: IntrinsicsFile = _validated(IntrinsicsFile, _load_mapping(p, "intrinsics"), p, "intrinsics")

@@ -24,9 +24,9 @@ from semkin.execution.base import (
     SegmentReport,
 )
 from semkin.execution.config import SimBackendConfig
-from semkin.execution.registry import BACKENDS
+from semkin.execution.registry import BACKENDS, CAMERAS
 
-__all__ = ["BACKENDS", "Backend", "Camera", "ExecutionError", "ExecutionReport", "FaultKind", "NotConnectedError", "RobotState",
+__all__ = ["BACKENDS", "CAMERAS", "Backend", "Camera", "ExecutionError", "ExecutionReport", "FaultKind", "NotConnectedError", "RobotState",
            "SegmentReport", "SimBackend", "SimBackendConfig", "SimCamera"]
 
 

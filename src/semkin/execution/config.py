@@ -5,6 +5,9 @@ Kept apart from the implementations so that choosing a backend by name imports n
 
 from __future__ import annotations
 
+from pathlib import Path
+from typing import Literal
+
 from pydantic import BaseModel, ConfigDict, Field
 
 
@@ -50,4 +53,38 @@ class UrBackendConfig(BaseModel):
     dry_run: bool = Field(default=False, description="check and record the commands, move nothing")
 
 
-__all__ = ["SimBackendConfig", "UrBackendConfig"]
+class SimCameraConfig(BaseModel):
+    """The simulated wrist camera of the scene's SimWorld (``--camera sim``)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    camera: Literal["wrist"] = Field(default="wrist", description="the SimWorld camera")
+
+
+class FileCameraConfig(BaseModel):
+    """Recorded RGB-D frames replayed as the wrist camera (``--camera file --camera-path DIR``):
+    DIR holds one frame's files or numbered sub-folders of frames (README, "RGB-D files"); each
+    observation takes the next frame, the last one repeating, posed from the robot's joints."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    path: Path = Field(description="the folder of frames")
+    hand_eye: Path | None = Field(default=None, description="hand-eye file (tool0_T_camera); default: the "
+                                                            "simulated camera's mount (examples/rgbd/hand_eye.yaml)")
+
+
+class RealSenseCameraConfig(BaseModel):
+    """An Intel RealSense D4xx on the flange (``--camera realsense``, extra ``realsense``)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    hand_eye: Path = Field(description="hand-eye file (tool0_T_camera) of this camera on this arm")
+    width_px: int = Field(default=640, gt=0, description="colour and depth width, px")
+    height_px: int = Field(default=480, gt=0, description="colour and depth height, px")
+    fps: int = Field(default=30, gt=0, description="frame rate, 1/s")
+    serial: str | None = Field(default=None, description="the camera's serial number (default: the first found)")
+    warmup_frames: int = Field(default=15, ge=0, description="frames dropped while auto exposure settles")
+    timeout_s: float = Field(default=5.0, gt=0, description="the most time to wait for a frame, s")
+
+
+__all__ = ["FileCameraConfig", "RealSenseCameraConfig", "SimBackendConfig", "SimCameraConfig", "UrBackendConfig"]
