@@ -52,6 +52,9 @@ log = logging.getLogger(__name__)
 
 CONTROLLER_VERSION = (5, 15, 0, 0)  # a PolyScope 5 e-series controller
 N_REGISTERS = 48
+#: Inputs other than registers that a client may set up (ur_rtde's control interface sets up
+#: external_force_torque); accepted and recorded, the arm does not act on them.
+OTHER_INPUTS = {"external_force_torque": "VECTOR6D", "speed_slider_mask": "UINT32", "speed_slider_fraction": "DOUBLE"}
 _REG_RE = re.compile(r"^(input|output)_(int|double)_register_(\d+)$")
 
 
@@ -73,6 +76,8 @@ class _RtdeConn:
     next_send_s: float = 0.0
     in_names: list[str] = field(default_factory=list)
     in_types: list[str] = field(default_factory=list)
+    #: every input recipe by id (ur_rtde's control interface sets up several over the same registers)
+    in_recipes: dict[int, tuple[list[str], list[str]]] = field(default_factory=dict)
     running: bool = False
     alive: bool = True
     wlock: threading.Lock = field(default_factory=threading.Lock)
@@ -85,12 +90,72 @@ class _Program:
     gain: float
 
 
+#: ur_rtde's rtde_control.script: command ids on input_int_register_<offset> (its process_cmd),
+#: the real-time ones (answered every cycle), and its states on output_int_register_<offset>.
+URRTDE_MOVEJ, URRTDE_SERVOJ, URRTDE_SERVO_STOP, URRTDE_STOPJ, URRTDE_STOP_SCRIPT = 1, 11, 16, 34, 255
+URRTDE_REALTIME = frozenset({24, 11, 9, 10, 6, 25, 26, 27, 38, 58, 66, 67, 68, 69, 70, 71})
+URRTDE_READY, URRTDE_DONE = 1, 2
+
+
+@dataclass
+class _MoveJ:
+    """URScript movej(q, a, v) from q0: a trapezoidal speed profile on the joint that moves
+    furthest (v rad/s, a rad/s^2), the others in proportion, all arriving together."""
+
+    q0: np.ndarray
+    q1: np.ndarray
+    v: float
+    a: float
+    duration_s: float
+    t_s: float = 0.0
+
+    @staticmethod
+    def of(q0: np.ndarray, q1: np.ndarray, v: float, a: float) -> _MoveJ:
+        dist = float(np.abs(q1 - q0).max())
+        v, a = max(v, 1e-3), max(a, 1e-3)
+        if dist < v * v / a:  # never reaches v: a triangle
+            v = (dist * a) ** 0.5
+        duration = 0.0 if dist == 0 else dist / v + v / a
+        return _MoveJ(q0.copy(), q1.copy(), v, a, duration)
+
+    def at(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        d = self.q1 - self.q0
+        dist = float(np.abs(d).max())
+        if dist == 0 or t >= self.duration_s:
+            return self.q1.copy(), np.zeros_like(self.q1)
+        ta, v, a, T = self.v / self.a, self.v, self.a, self.duration_s
+        if t < ta:
+            s, sd = 0.5 * a * t * t, a * t
+        elif t < T - ta:
+            s, sd = 0.5 * a * ta * ta + v * (t - ta), v
+        else:
+            r = T - t
+            s, sd = dist - 0.5 * a * r * r, a * r
+        return self.q0 + d * (s / dist), d * (sd / dist)
+
+
+@dataclass
+class _UrRtdeProgram:
+    """The state of ur_rtde's control script: register offset (0, or 24 with
+    FLAG_UPPER_RANGE_REGISTERS), the main loop's ``executing_cmd``, the servo thread's target."""
+
+    off: int
+    executing: bool = False
+    servo: bool = False
+    servo_target: np.ndarray = field(default_factory=lambda: np.zeros(6))
+    servo_dt_s: float = 0.008
+    motion: _MoveJ | None = None
+    motion_async: bool = False
+    stop_decel: float | None = None
+
+
 class LoopbackController:
     """RTDE + script port + Hand-E on 127.0.0.1 (port 0 = any free port; read ``.ports`` after
     ``start()``). Use as a context manager or call ``start()`` / ``close()``."""
 
     def __init__(self, world: SimWorld, rtde_port: int = 0, script_port: int = 0, gripper_port: int = 0,
-                 time_factor: float = 1.0, period_s: float = 0.002, lockstep: bool = False) -> None:
+                 time_factor: float = 1.0, period_s: float = 0.002, lockstep: bool = False,
+                 dashboard_port: int | None = None) -> None:
         self.world = world
         self.time_factor = time_factor
         #: While the program servos, wait (up to 0.1 s of wall time) for the client's answer to each
@@ -107,8 +172,11 @@ class LoopbackController:
         self.robot_mode = rtde.ROBOT_MODE_RUNNING
         self.safety_mode = rtde.SAFETY_NORMAL
         self.program: _Program | None = None
+        #: ur_rtde's rtde_control script, when that is the program the script port was sent
+        self.urrtde: _UrRtdeProgram | None = None
         self.time_s = 0.0
-        self.messages: list[str] = []  # text messages received and sent (the controller's log)
+        self.messages: list[str] = []
+        self.other_inputs: dict[str, Any] = {}  # text messages received and sent (the controller's log)
         self._target = world.arm_q()
         self._target_prev = self._target.copy()
         self._stop_v: np.ndarray | None = None
@@ -117,19 +185,27 @@ class LoopbackController:
         self._closing = False
         self._threads: list[threading.Thread] = []
         self._socks = {"rtde": _listen(rtde_port), "script": _listen(script_port)}
+        if dashboard_port is not None:
+            self._socks["dashboard"] = _listen(dashboard_port)
         self.hande = HandEServer(world=world, lock=self.lock, port=gripper_port, clock=lambda: self.time_s)
         self._stop_at_s: float | None = None
 
     @property
+    def program_running(self) -> bool:
+        """A program runs: the register-servo program or ur_rtde's control script."""
+        return self.program is not None or self.urrtde is not None
+
+    @property
     def ports(self) -> dict[str, int]:
-        return {"rtde": self._socks["rtde"].getsockname()[1], "script": self._socks["script"].getsockname()[1],
-                "gripper": self.hande.port}
+        return {**{k: v.getsockname()[1] for k, v in self._socks.items()}, "gripper": self.hande.port}
 
     # --- life ---------------------------------------------------------------------------------
     def start(self) -> LoopbackController:
         self.hande.start()
-        for name, fn in (("ctrl", self._control_loop), ("rtde-accept", self._accept_rtde),
-                         ("script-accept", self._accept_script)):
+        loops = [("ctrl", self._control_loop), ("rtde-accept", self._accept_rtde), ("script-accept", self._accept_script)]
+        if "dashboard" in self._socks:
+            loops.append(("dashboard-accept", lambda: self._accept("dashboard", self._serve_dashboard)))
+        for name, fn in loops:
             t = threading.Thread(target=fn, name=f"loopback-{name}", daemon=True)
             t.start()
             self._threads.append(t)
@@ -157,6 +233,7 @@ class LoopbackController:
         with self.lock:
             self.safety_mode = rtde.SAFETY_PROTECTIVE_STOP
             self.program = None
+            self.urrtde = None
             self._target = self.world.arm_q()
             self._target_prev = self._target.copy()
             self.world.set_arm_target(self._target)
@@ -202,6 +279,9 @@ class LoopbackController:
     def _program_cycle(self) -> None:
         """One controller cycle of the register-servo program (what its URScript loop does)."""
         w = self.world
+        if self.urrtde is not None:
+            self._urrtde_cycle(self.urrtde)
+            return
         if self.program is None:
             w.set_arm_target(self._target)
             return
@@ -268,7 +348,11 @@ class LoopbackController:
         if name == "safety_mode":
             return "INT32", self.safety_mode
         if name == "runtime_state":
-            return "UINT32", 2 if self.program is not None else 1
+            return "UINT32", 2 if self.program_running else 1
+        if name == "robot_status_bits":  # bit 0 power on, bit 1 program running
+            return "UINT32", 1 | (2 if self.program_running else 0)
+        if name == "safety_status_bits":  # bit 0 normal, bit 2 protective stop
+            return "UINT32", {rtde.SAFETY_NORMAL: 1, rtde.SAFETY_PROTECTIVE_STOP: 4}.get(self.safety_mode, 0)
         if name == "speed_scaling":
             return "DOUBLE", 1.0
         return "NOT_FOUND", None
@@ -358,18 +442,25 @@ class LoopbackController:
             with self.lock:
                 for n in names:
                     m = _REG_RE.match(n)
-                    if not m or m.group(1) != "input" or int(m.group(3)) >= N_REGISTERS:
+                    if n in OTHER_INPUTS:
+                        types.append(OTHER_INPUTS[n])
+                    elif not m or m.group(1) != "input" or int(m.group(3)) >= N_REGISTERS:
                         types.append("NOT_FOUND")
                     elif self._in_owner.get(n, c) is not c:
                         types.append("IN_USE")
                     else:
                         types.append("INT32" if m.group(2) == "int" else "DOUBLE")
-                ok = all(t in ("INT32", "DOUBLE") for t in types) and not c.running
+                ok = "NOT_FOUND" not in types and "IN_USE" not in types and not c.running
+                rid = 0
                 if ok:
+                    rid = len(c.in_recipes) + 1  # input recipes count from 1, in setup order (ur_rtde relies on it)
+                    c.in_recipes[rid] = (names, types)
                     c.in_names, c.in_types = names, types
                     for n in names:
                         self._in_owner[n] = c
-            return bytes([2 if ok else 0]) + ",".join(types).encode()
+                else:
+                    self.messages.append(f"RTDE: input recipe refused: {','.join(f'{n} {t}' for n, t in zip(names, types, strict=True) if t in ('NOT_FOUND', 'IN_USE'))}")
+            return bytes([rid]) + ",".join(types).encode()
         if ptype == rtde.START:
             ok = bool(c.out_names)
             with self.lock:
@@ -380,17 +471,80 @@ class LoopbackController:
             c.running = False
             return bytes([1])
         if ptype == rtde.DATA_PACKAGE:
-            if data and data[0] == 2 and c.in_names:
-                values = rtde.unpack_fields(c.in_types, data[1:])
+            if data and data[0] in c.in_recipes:
+                names, in_types = c.in_recipes[data[0]]
+                values = rtde.unpack_fields(in_types, data[1:])
                 with self.lock:
-                    for n, v in zip(c.in_names, values, strict=True):
+                    for n, v in zip(names, values, strict=True):
                         m = _REG_RE.match(n)
-                        assert m is not None
+                        if m is None:  # an input this arm does not act on (kept for the record)
+                            self.other_inputs[n] = v
+                            continue
                         bank = self.in_int if m.group(2) == "int" else self.in_double
                         bank[int(m.group(3))] = v
                 self._answered.set()
             return None
         return None
+
+    # --- the dashboard server (29999 on a robot) ----------------------------------------------------
+    def dashboard(self, line: str) -> str:
+        """The answer of the dashboard server to one command line (the ones ur_rtde's
+        DashboardClient sends on connect and stop; others answer as a robot does to an unknown one)."""
+        cmd = line.strip()
+        with self.lock:
+            if cmd == "PolyscopeVersion":
+                return "URSoftware {}.{}.{}.{} (loopback)".format(*CONTROLLER_VERSION)
+            if cmd == "get serial number":
+                return "20235500001"
+            if cmd == "get robot model":
+                return "UR5"
+            if cmd == "is in remote control":
+                return "true"
+            if cmd == "programState":
+                return "PLAYING rtde_control" if self.program_running else "STOPPED <unnamed>"
+            if cmd == "running":
+                return f"Program running: {'true' if self.program_running else 'false'}"
+            if cmd == "robotmode":
+                return f"Robotmode: {rtde.ROBOT_MODES.get(self.robot_mode, '?')}"
+            if cmd == "safetystatus":
+                return f"Safetystatus: {rtde.SAFETY_MODES.get(self.safety_mode, '?')}"
+            if cmd == "stop":
+                if self.program_running:
+                    self.program = None
+                    if self.urrtde is not None:
+                        self._end_urrtde("dashboard: stop")
+                    return "Stopped"
+                return "Failed to execute: stop"
+            if cmd == "unlock protective stop":
+                self.unlock_protective_stop()
+                return "Protective stop releasing"
+        return f"could not understand: '{cmd}'"
+
+    def _serve_dashboard(self, sock: socket.socket) -> None:
+        sock.settimeout(0.5)
+        buf = b""
+        try:
+            sock.sendall(b"Connected: Universal Robots Dashboard Server\n")
+            while not self._closing:
+                try:
+                    chunk = sock.recv(256)
+                except TimeoutError:
+                    continue
+                if not chunk:
+                    return
+                buf += chunk
+                while b"\n" in buf:
+                    line, _, buf = buf.partition(b"\n")
+                    text = line.decode(errors="replace")
+                    self.messages.append(f"dashboard: {text.strip()}")
+                    if text.strip() == "quit":
+                        sock.sendall(b"Disconnected\n")
+                        return
+                    sock.sendall(self.dashboard(text).encode() + b"\n")
+        except OSError:
+            pass
+        finally:
+            sock.close()
 
     # --- the script port ------------------------------------------------------------------------
     def _serve_script(self, sock: socket.socket) -> None:
@@ -410,7 +564,11 @@ class LoopbackController:
         self.run_script(buf.decode(errors="replace"))
 
     def run_script(self, text: str) -> None:
-        """Run a program sent to the script port: only the register-servo program is understood."""
+        """Run a program sent to the script port: the register-servo program, or ur_rtde's
+        ``rtde_control`` script (:meth:`_urrtde_cycle` does what its main loop does)."""
+        if "def rtde_control():" in text:
+            self._start_urrtde(text)
+            return
         m = re.search(r"servoj\(\[[^\]]*\], 0, 0, ([0-9.]+), ([0-9.]+), ([0-9.]+)\)", text)
         if f"def {PROGRAM_NAME}():" not in text or m is None:
             self.messages.append("loopback controller: program refused (only the semkin register-servo program runs)")
@@ -426,6 +584,126 @@ class LoopbackController:
             self.in_int[REG] = 0
             self.program = _Program(float(m.group(1)), float(m.group(2)), float(m.group(3)))
             self.messages.append("semkin: register servo started")
+
+    # --- ur_rtde's control script -----------------------------------------------------------------
+    def _start_urrtde(self, text: str) -> None:
+        # ur_rtde injects the offset after the marker comment: "reg_offset_int = # int register offset\n24"
+        m = re.search(r"reg_offset_int = (?:# int register offset\s*)?(\d+)", text)
+        off = int(m.group(1)) if m else 0
+        with self.lock:
+            if self.safety_mode != rtde.SAFETY_NORMAL:
+                self.messages.append("loopback controller: program refused in a protective stop")
+                return
+            self.program = None
+            self._target = self.world.arm_q()
+            self._target_prev = self._target.copy()
+            self.urrtde = _UrRtdeProgram(off)
+            self.out_int[off] = URRTDE_READY  # signal_ready()
+            self.messages.append("RTDE Control Script Loaded")
+
+    def _urrtde_cycle(self, p: _UrRtdeProgram) -> None:
+        """One cycle of ur_rtde's control script: its main loop reads the command register
+        (``input_int_register_<off>``), runs real-time commands at once (servoJ) and signals ready
+        (1 on ``output_int_register_<off>``); a regular command (moveJ, stopJ, servoStop) runs to its
+        end (the main thread blocks in movej / stopj), then signals done (2) and waits for the
+        client's clear command (0) before it signals ready again. What the script's threads do
+        (servo_thread's servoj to the latest target, move_thread for an async moveJ) runs here too."""
+        w, off = self.world, p.off
+        blocking = p.stop_decel is not None or (p.motion is not None and not p.motion_async)
+        if blocking:
+            if self._urrtde_motion_step(p):
+                self.out_int[off] = URRTDE_DONE  # signal_done_with_cmd()
+            return
+        cmd = self.in_int[off]
+        if cmd in URRTDE_REALTIME:
+            if not self._urrtde_process(p, cmd):
+                return
+            self.out_int[off] = URRTDE_READY
+        elif cmd == 0:
+            p.executing = False
+            self.out_int[off] = URRTDE_READY
+        else:
+            if not p.executing:
+                if not self._urrtde_process(p, cmd):
+                    return
+                if p.stop_decel is None and (p.motion is None or p.motion_async):
+                    self.out_int[off] = URRTDE_DONE
+            p.executing = True
+        if p.motion is not None:  # async moveJ (move_thread)
+            if self._urrtde_motion_step(p):
+                p.motion = None
+        elif p.servo:
+            q = p.servo_target
+            if np.abs(q - self._target).max() > 1e-12:
+                self._target_prev, self._target = self._target, q.copy()
+            w.set_arm_target(self._target, (self._target - self._target_prev) / p.servo_dt_s)
+        else:
+            self._target_prev = self._target.copy()
+            w.set_arm_target(self._target)
+
+    def _urrtde_process(self, p: _UrRtdeProgram, cmd: int) -> bool:
+        """process_cmd(cmd) for the commands emulated; False when the program ended."""
+        off, d = p.off, self.in_double
+        q = np.array(d[off:off + 6])
+        if cmd == URRTDE_MOVEJ:
+            p.servo = False
+            p.motion = _MoveJ.of(self.world.arm_q(), q, d[off + 6], d[off + 7])
+            p.motion_async = self.in_int[off + 1] == 1
+            self.messages.append("movej")
+        elif cmd == URRTDE_SERVOJ:
+            p.servo_target = q
+            p.servo_dt_s = max(1e-3, d[off + 8])
+            p.servo = True
+        elif cmd in (URRTDE_SERVO_STOP, URRTDE_STOPJ):
+            p.servo = False
+            p.motion = None
+            p.stop_decel = max(1e-3, d[off])
+            self._stop_v = None
+            self.messages.append("servo_stop" if cmd == URRTDE_SERVO_STOP else "stopj")
+        elif cmd == URRTDE_STOP_SCRIPT:
+            self._end_urrtde("Received stop script!")
+            return False
+        else:  # a command this controller cannot do: the program ends, the client sees it stop
+            self._end_urrtde(f"loopback controller: ur_rtde command {cmd} is not emulated; the program stopped")
+            return False
+        return True
+
+    def _urrtde_motion_step(self, p: _UrRtdeProgram) -> bool:
+        """One cycle of a blocking stop or a moveJ; True when it has ended."""
+        w = self.world
+        if p.stop_decel is not None:
+            if self._stop_v is None:
+                self._stop_v = w.arm_qd()
+            v = self._stop_v
+            speed = float(np.abs(v).max())
+            if speed > 0:
+                v = v * max(0.0, speed - p.stop_decel * self.period_s) / speed
+            self._stop_v = v
+            self._target = w.arm_q() + v * self.period_s
+            self._target_prev = self._target.copy()
+            w.set_arm_target(self._target, v)
+            if float(np.abs(v).max()) == 0.0:
+                p.stop_decel, self._stop_v = None, None
+                return True
+            return False
+        assert p.motion is not None
+        m = p.motion
+        m.t_s += self.period_s
+        q, qd = m.at(m.t_s)
+        self._target, self._target_prev = q, q.copy()
+        w.set_arm_target(q, qd)
+        if m.t_s >= m.duration_s and (float(np.abs(w.arm_q() - m.q1).max()) < 1e-3 or m.t_s > m.duration_s + 1.0):
+            if not p.motion_async:
+                p.motion = None
+            return True
+        return False
+
+    def _end_urrtde(self, why: str) -> None:
+        self._target = self.world.arm_q()
+        self._target_prev = self._target.copy()
+        self.world.set_arm_target(self._target)
+        self.urrtde = None
+        self.messages.append(why)
 
 
 class HandEServer:
