@@ -91,11 +91,18 @@ def test_ur_rtde_control_interface_moves_the_loopback_arm(controller: subprocess
         goal = home + np.array([0.2, 0.15, -0.15, 0.0, 0.1, 0.0])
         assert c.moveJ(goal.tolist(), 1.0, 2.0)
         assert np.abs(np.array(_ask(controller)["q"]) - goal).max() < 2e-3
-        # back home (moveJ), then stopJ while an async moveJ runs: the arm stops short of the goal.
-        # (servoJ: the arm follows the first ~200 streamed targets, then the command registers stop
-        # changing; not resolved, see README "A real UR5e".)
-        assert c.moveJ(home.tolist(), 1.0, 2.0)
-        assert np.abs(np.array(_ask(controller)["q"]) - home).max() < 2e-3
+        # servoJ (a real-time command) streamed at 500 Hz back home, then servoStop
+        for k in range(1, 401):  # the last 150 targets hold home: the arm settles there
+            t0 = c.initPeriod()
+            assert c.servoJ((goal + (home - goal) * min(1.0, k / 250)).tolist(), 0.0, 0.0, 0.002, 0.1, 300.0)
+            c.waitPeriod(t0)
+        # the child's clock may run behind the wall clock on a loaded machine: wait for the last target
+        deadline = time.monotonic() + 3.0
+        while np.abs(np.array(_ask(controller)["q"]) - home).max() > 0.003 and time.monotonic() < deadline:
+            c.servoJ(home.tolist(), 0.0, 0.0, 0.002, 0.1, 300.0)
+            time.sleep(0.01)
+        c.servoStop(4.0)
+        assert np.abs(np.array(_ask(controller)["q"]) - home).max() < 0.003
         # stopJ while an async moveJ runs: the arm stops short of the goal
         assert c.moveJ(goal.tolist(), 0.5, 1.0, True)
         time.sleep(0.3)
@@ -108,5 +115,5 @@ def test_ur_rtde_control_interface_moves_the_loopback_arm(controller: subprocess
     finally:
         c.disconnect()
     log = _ask(controller)["messages"]
-    assert "RTDE Control Script Loaded" in log and "movej" in log and "stopj" in log
+    assert "RTDE Control Script Loaded" in log and "movej" in log and "servo_stop" in log and "stopj" in log
     assert "Received stop script!" in log and "dashboard: PolyscopeVersion" in log

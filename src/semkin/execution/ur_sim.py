@@ -144,6 +144,7 @@ class _UrRtdeProgram:
     servo: bool = False
     servo_target: np.ndarray = field(default_factory=lambda: np.zeros(6))
     servo_dt_s: float = 0.008
+    target_at_s: float = 0.0
     motion: _MoveJ | None = None
     motion_async: bool = False
     stop_decel: float | None = None
@@ -180,6 +181,7 @@ class LoopbackController:
         self._target = world.arm_q()
         self._target_prev = self._target.copy()
         self._stop_v: np.ndarray | None = None
+        self._target_at_s = 0.0  # controller time the latest servo target arrived
         self._conns: list[_RtdeConn] = []
         self._in_owner: dict[str, _RtdeConn] = {}
         self._closing = False
@@ -296,9 +298,11 @@ class LoopbackController:
             q = np.array(self.in_double[REG:REG + 6])
             if np.abs(q - self._target).max() > 1e-12:
                 self._target_prev, self._target = self._target, q
-            # servoj: position target; the lookahead's smoothing acts like a velocity feed-forward
-            qd = (self._target - self._target_prev) / self.program.dt_s
-            w.set_arm_target(self._target, qd)
+                self._target_at_s = self.time_s
+            # servoj: position target; the lookahead's smoothing acts like a velocity feed-forward,
+            # for the step's time t only (a target held longer is a rest: the arm does not drift past it)
+            fresh = self.time_s - self._target_at_s < self.program.dt_s + 1e-9
+            w.set_arm_target(self._target, (self._target - self._target_prev) / self.program.dt_s if fresh else None)
             self._stop_v = None
         elif mode == MODE_STOP:
             a = max(1e-3, self.in_double[REG + 6])
@@ -636,7 +640,10 @@ class LoopbackController:
             q = p.servo_target
             if np.abs(q - self._target).max() > 1e-12:
                 self._target_prev, self._target = self._target, q.copy()
-            w.set_arm_target(self._target, (self._target - self._target_prev) / p.servo_dt_s)
+                p.target_at_s = self.time_s
+            # servoj(q, t): the step to a new target takes t; a target held longer is a rest
+            fresh = self.time_s - p.target_at_s < p.servo_dt_s + 1e-9
+            w.set_arm_target(self._target, (self._target - self._target_prev) / p.servo_dt_s if fresh else None)
         else:
             self._target_prev = self._target.copy()
             w.set_arm_target(self._target)
