@@ -1,11 +1,11 @@
 """A real UR5e + Robotiq Hand-E: :class:`UrBackend` (``--backend ur``).
 
-How it drives the arm. ur_rtde's ``RTDEControlInterface`` cannot be pointed at another RTDE port
-(it is fixed to 30004) and its control script needs a full URScript interpreter on the other side;
-so this backend speaks RTDE itself (:mod:`semkin.execution.rtde`) and sends the controller one small
-URScript program of its own, :data:`SERVO_SCRIPT`, on the script port (30002). The program reads
-RTDE input registers every cycle (the same scheme ur_rtde's script uses, in the upper register
-range 24..47 that fieldbus adapters leave free):
+How it drives the arm: this backend speaks RTDE itself (:mod:`semkin.execution.rtde`) and sends
+the controller one small URScript program of its own, :data:`SERVO_SCRIPT`, on the script port
+(30002); not ur_rtde's ``RTDEControlInterface`` (its ports are fixed, its constructor holds the GIL
+while it connects, and it would send the same servoj / stopj through the same kind of registers;
+README "A real UR5e"). The program reads RTDE input registers every cycle (the scheme of ur_rtde's
+script, in the upper register range 24..47 that fieldbus adapters leave free):
 
 =========================  ============================================================
 register                   meaning

@@ -4,14 +4,19 @@ For tests and for trying the ``ur`` backend without an arm. :class:`LoopbackCont
 
 * **RTDE** (protocol version 2, :mod:`semkin.execution.rtde`): version negotiation, URControl
   version, text messages, output recipes at a requested rate (actual_q, actual_qd, target_q,
-  actual_TCP_pose, timestamp, robot_mode, safety_mode, runtime_state, speed_scaling,
-  output_int/double_register_N, input_*_register_N), input recipes (input_int/double_register_N;
-  a register another connection holds answers ``IN_USE``), start and pause;
+  actual_TCP_pose, timestamp, robot_mode, safety_mode, runtime_state, robot_status_bits,
+  safety_status_bits, speed_scaling, output_int/double_register_N, input_*_register_N), input
+  recipes (input_int/double_register_N and external_force_torque; several per connection,
+  numbered 1.. in setup order; a register another connection holds answers ``IN_USE``), start and
+  pause;
 * the **script port** (secondary interface, 30002 on a robot): it accepts the backend's
   register-servo program (:func:`semkin.execution.ur.servo_script`) and runs what that program
   does each cycle (servoj to the register targets, stopj with the register deceleration, sync,
-  the counter echo); any other program is refused with a text message, as it cannot interpret
-  URScript in general;
+  the counter echo), and ur_rtde's ``rtde_control`` script (its command / ready / done register handshake for
+  moveJ, servoJ, servoStop, stopJ and stopScript; any other command ends the program); any other
+  program is refused with a text message, as it cannot interpret URScript in general;
+* optionally the **dashboard server** (``dashboard_port``, 29999 on a robot): what ur_rtde's
+  ``RTDEControlInterface`` asks while it connects (PolyscopeVersion, get serial number, ...);
 * the **Hand-E** URCap socket (:class:`HandEServer`): SET/GET ACT, GTO, POS, SPE, FOR, OBJ, STA.
 
 The controller steps the SimWorld every ``period_s`` of controller time (2 ms, the e-series
