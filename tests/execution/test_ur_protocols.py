@@ -141,3 +141,58 @@ def test_a_lost_connection_ends_the_run_with_its_report(world: SimWorld) -> None
     report = robot.execute(sol)
     robot.disconnect()
     assert not report.success and "connection lost" in report.message
+
+
+def _urrtde_script(offset: int) -> str:
+    """The parts of ur_rtde's rtde_control script the loopback reads, with the offset injected the way
+    ur_rtde's ScriptClient injects it (after the marker comment)."""
+    return ("def rtde_control():\n    global reg_offset_float = # float register offset\n"
+            f"{offset}    global reg_offset_int = # int register offset\n{offset}\n    textmsg(\"...\")\nend\n")
+
+
+def test_urrtde_script_register_handshake_without_urrtde(world: SimWorld) -> None:
+    """What ur_rtde's RTDEControlInterface does with the registers (here with our own RTDE client, in
+    the upper range: FLAG_UPPER_RANGE_REGISTERS): wait for ready (1), write moveJ (1) with its
+    arguments, wait for done (2) while the arm moves, write clear (0), ready again; an unknown
+    command ends the program."""
+    world.reset()
+    off = 24
+    with LoopbackController(world, time_factor=4.0) as ctrl:
+        ctrl.run_script(_urrtde_script(off))
+        assert ctrl.urrtde is not None and ctrl.urrtde.off == off and ctrl.program_running
+        c = RtdeClient("127.0.0.1", ctrl.ports["rtde"])
+        c.connect()
+        c.setup_outputs(["timestamp", "actual_q", "robot_status_bits", f"output_int_register_{off}"], 125.0)
+        names = [f"input_int_register_{off}", f"input_int_register_{off + 1}",
+                 *(f"input_double_register_{off + i}" for i in range(8))]
+        c.setup_inputs(names)
+        c.start()
+
+        def wait(state: int, timeout_s: float = 5.0) -> dict[str, object]:
+            deadline = time.monotonic() + timeout_s
+            while True:
+                p = c.receive()
+                if p[f"output_int_register_{off}"] == state or time.monotonic() > deadline:
+                    return p
+
+        def send(cmd: int, q: np.ndarray, v: float = 0.0, a: float = 0.0, flag: int = 0) -> None:
+            c.send({names[0]: cmd, names[1]: flag, **{names[2 + i]: float(q[i]) for i in range(6)},
+                    names[8]: v, names[9]: a})
+
+        assert wait(1)[f"output_int_register_{off}"] == 1 and int(c.receive()["robot_status_bits"]) & 2
+        goal = HOME + np.array([0.3, 0.0, 0.0, 0.0, 0.0, 0.0])
+        send(1, goal, v=1.0, a=2.0)
+        moving = c.receive()
+        assert moving[f"output_int_register_{off}"] != 2  # the main thread is in movej
+        done = wait(2)
+        assert done[f"output_int_register_{off}"] == 2
+        assert np.abs(np.array(done["actual_q"]) - goal).max() < 2e-3
+        send(0, goal)
+        assert wait(1)[f"output_int_register_{off}"] == 1
+        send(99, goal)  # not emulated: the program ends and says why
+        deadline = time.monotonic() + 2.0
+        while ctrl.urrtde is not None and time.monotonic() < deadline:
+            c.receive()
+        assert ctrl.urrtde is None and "command 99 is not emulated" in ctrl.messages[-1]
+        assert not int(c.receive()["robot_status_bits"]) & 2
+        c.close()
