@@ -11,6 +11,8 @@ import json
 import logging
 import os
 import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -684,6 +686,50 @@ def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
         Console().print(t)
 
 
+ExecutorOpt = Annotated[str, typer.Option("--executor", help="Where trials run: local (a process pool) | ray "
+                                           "(Ray tasks; needs the `ray` extra). Records do not depend on it.")]
+AddressOpt = Annotated[str | None, typer.Option("--address", help="--executor ray: the Ray cluster (e.g. ray://HOST:10001, "
+                                                "auto); default: a local Ray instance with --workers CPUs.")]
+ResumeOpt = Annotated[bool, typer.Option("--resume", help="Skip the trials already in OUT/trials.jsonl (refused if it "
+                                         "was made with other options).")]
+ProgressOpt = Annotated[bool | None, typer.Option("--progress/--no-progress", help="Progress bar with ETA on stderr "
+                                                  "(default: when stderr is a terminal).")]
+
+
+@contextmanager
+def _progress(label: str, enabled: bool | None) -> Iterator[Any]:
+    """A ``progress(done, total, record)`` callback drawing a bar with ETA on stderr (``enabled``
+    None: when stderr is a terminal), or None."""
+    if enabled is None:
+        enabled = sys.stderr.isatty()
+    if not enabled:
+        yield None
+        return
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                   TextColumn("ETA"), TimeRemainingColumn(), TextColumn("{task.fields[last]}"),
+                   console=Console(stderr=True, force_terminal=True), transient=False)
+    task: list[Any] = []
+
+    def progress(done: int, total: int, rec: dict[str, Any] | None) -> None:
+        if not task:  # the first call: resumed trials count as done, not into the rate
+            task.append(bar.add_task(label, total=total, completed=done, last=""))
+            return
+        last = "" if rec is None else escape(f"{rec.get('trial_id', '')}: {rec.get('category', '')}")
+        bar.update(task[0], completed=done, last=last)
+
+    with bar:
+        yield progress
+
+
 @bench_app.command("paper")
 def bench_paper(
     json_out: JsonOpt = False,
@@ -697,19 +743,23 @@ def bench_paper(
     out: Annotated[Path, typer.Option(help="Output directory: trials.jsonl, report.md, gates.png, summary.json.")] = Path("out/bench_paper"),
     sensor: BenchSensorOpt = "ideal",
     record: Annotated[bool, typer.Option("--record", help="Failed trials also write a ROS 2 record (MCAP) to OUT/records/.")] = False,
+    executor: ExecutorOpt = "local",
+    address: AddressOpt = None,
+    resume: ResumeOpt = False,
+    progress_bar: ProgressOpt = None,
 ) -> None:
     """The paper's study: open-world and pegboard scenarios with perception, translation and
     execution gates; prints the paper's table for this run."""
+    from semkin.bench.executor import make_executor
     from semkin.bench.paper import run_paper
 
     ROUTERS.entry(router)  # a typo lists the routers before any worker starts
     cfg = {k: v for k, v in {"base_url": base_url, "model": model}.items() if v}
-    with console.status("bench paper") as status:
-        def progress(n: int, total: int, rec: dict[str, Any]) -> None:
-            status.update(f"bench paper: {n}/{total} trials ({rec['family']} {rec['index']}: {rec['category']})")
-
+    ex = make_executor(executor, workers=workers, address=address)
+    with _progress("bench paper", progress_bar) as progress:
         res = run_paper(seed=seed, trials=trials, workers=workers, router=router, router_config=cfg, marks=marks,
-                        out=out, progress=progress, sensor=_sensor_name(sensor), record=record)
+                        out=out, progress=progress, sensor=_sensor_name(sensor), record=record, executor=ex,
+                        resume=resume)
     if json_out:
         emit_json(res)
         return

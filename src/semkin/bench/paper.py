@@ -23,15 +23,14 @@ from __future__ import annotations
 import json
 import logging
 import math
-import multiprocessing as mp
 import os
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from semkin.bench.executor import Executor, LocalExecutor, run_jobs
 from semkin.bench.scenarios import (
     FAMILIES,
     SimView,
@@ -41,6 +40,7 @@ from semkin.bench.scenarios import (
     gt_holes,
     initial_filled,
 )
+from semkin.bench.stream import TrialStream
 from semkin.core.errors import ConfigError
 from semkin.sim.builder import BUTTON_CAP_H_M
 
@@ -66,7 +66,7 @@ def _router(spec: dict[str, Any]) -> Any:
     return make_router(spec["name"], **cfg)
 
 
-def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str = "ideal",
+def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str | dict[str, Any] = "ideal",
               record_dir: Path | None = None) -> dict[str, Any]:
     """Run one trial end to end (the wrist camera through ``sensor``, seeded per trial); return its
     JSON record (gates, failure category, timings). With ``record_dir``, a trial that does not pass
@@ -340,36 +340,49 @@ def _translation_gate(trial: Trial, spec: Any, before: dict[str, Any], report: A
 # --- the study ---------------------------------------------------------------------------------
 
 
+def trial_id(trial: Trial) -> str:
+    """A trial's key in trials.jsonl (and for ``--resume``): ``family/seed/index``."""
+    return f"{trial.family}/{trial.seed}/{trial.index}"
+
+
 def run_paper(seed: int = 0, trials: int = 30, workers: int = 2, router: str = "rules", router_config: dict[str, Any] | None = None,
               marks: bool = True, out: Path | None = None, families: tuple[str, ...] = FAMILIES,
-              progress: Any = None, sensor: str = "ideal", record: bool = False) -> dict[str, Any]:
-    """Generate ``trials`` per family, run them in ``workers`` processes, score, and write the outputs.
-    ``record``: failed trials also write a ROS 2 record (MCAP) under ``out/records/``."""
+              progress: Any = None, sensor: str = "ideal", record: bool = False, executor: Executor | None = None,
+              resume: bool = False) -> dict[str, Any]:
+    """Generate ``trials`` per family, run them on ``executor`` (default: ``workers`` local processes),
+    score, and write the outputs (trials.jsonl streamed as trials finish; ``resume``: skip the trials
+    already in it). ``record``: failed trials also write a ROS 2 record (MCAP) under ``out/records/``."""
     t0 = time.perf_counter()
     all_trials = [generate(f, i, seed) for f in families for i in range(trials)]
     spec = {"name": router, "config": router_config or {}, "marks": marks}
     if not marks and router != "openai":
         raise ConfigError("--no-marks is an ablation of the VLM router: use it with --router openai")
-    records: list[dict[str, Any]] = [None] * len(all_trials)  # type: ignore[list-item]
     if record and out is None:
         raise ConfigError("bench paper --record needs --out (the records go to OUT/records/)")
+    if resume and out is None:
+        raise ConfigError("bench paper --resume needs --out (it reads OUT/trials.jsonl)")
     record_dir = None
     if record and out is not None:
         record_dir = out / "records"
         record_dir.mkdir(parents=True, exist_ok=True)
-    ctx = mp.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=max(1, workers), mp_context=ctx, max_tasks_per_child=1) as pool:
-        futures = {pool.submit(run_trial, t, spec, sensor, record_dir): k for k, t in enumerate(all_trials)}
-        for n_done, fut in enumerate(as_completed(futures), 1):
-            k = futures[fut]
-            records[k] = fut.result()
-            if progress:
-                progress(n_done, len(all_trials), records[k])
+    executor = executor or LocalExecutor(max(1, workers))
+    # The options that change a record: resuming with others is refused (see semkin.bench.stream).
+    options = {"bench": "paper", "seed": seed, "router": spec, "sensor": sensor, "record": record}
+    jobs = [(trial_id(t), (t, spec, sensor, record_dir)) for t in all_trials]
+    stream = TrialStream(out, options, resume=resume, default=_default) if out is not None else None
+    try:
+        by_id = run_jobs(run_trial, jobs, executor, stream, progress)
+    finally:
+        if stream is not None:
+            stream.close()
+    records = [by_id[k] for k, _ in jobs]
     summary = summarize(records, families)
-    result = {"bench": "paper", "seed": seed, "trials_per_family": trials, "workers": workers, "router": router,
-              "marks": marks, "sensor": sensor, "wall_s": round(time.perf_counter() - t0, 1), **summary}
-    if out is not None:
-        write_outputs(out, result, records)
+    result = {"bench": "paper", "seed": seed, "trials_per_family": trials, "workers": executor.workers, "router": router,
+              "marks": marks, "sensor": sensor, **executor.info(), "resumed": stream.resumed if stream else 0,
+              "wall_s": round(time.perf_counter() - t0, 1), **summary}
+    if out is not None and stream is not None:
+        stream.finish([k for k, _ in jobs])
+        write_outputs(out, result, records, trials_file=False)
         result["out"] = str(out)
     return result
 
@@ -402,11 +415,13 @@ def _rate(a: int, b: int) -> float | None:
     return round(a / b, 4) if b else None
 
 
-def write_outputs(out: Path, result: dict[str, Any], records: list[dict[str, Any]]) -> None:
+def write_outputs(out: Path, result: dict[str, Any], records: list[dict[str, Any]], trials_file: bool = True) -> None:
+    """summary.json, report.md, gates.png and (``trials_file``; run_paper streams it instead) trials.jsonl."""
     out.mkdir(parents=True, exist_ok=True)
-    with (out / "trials.jsonl").open("w") as f:
-        for r in records:
-            f.write(json.dumps(r, default=_default) + "\n")
+    if trials_file:
+        with (out / "trials.jsonl").open("w") as f:
+            for r in records:
+                f.write(json.dumps(r, default=_default) + "\n")
     (out / "summary.json").write_text(json.dumps(result, indent=2, default=_default))
     (out / "report.md").write_text(markdown_report(result, records))
     chart(out / "gates.png", result)
