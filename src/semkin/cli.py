@@ -774,6 +774,57 @@ def bench_paper(
     console.print(f"report: {_t(out / 'report.md')}, chart: {_t(out / 'gates.png')}")
 
 
+def _csv(option: str, text: str, kind: type) -> tuple[Any, ...]:
+    try:
+        vals = tuple(kind(v.strip()) for v in text.split(",") if v.strip())
+    except ValueError:
+        raise SemkinError(f"{option} {text!r}: a comma-separated list of {kind.__name__} values") from None
+    if not vals:
+        raise SemkinError(f"{option} {text!r}: give at least one value")
+    return vals
+
+
+@bench_app.command("sweep")
+def bench_sweep(
+    json_out: JsonOpt = False,
+    levels: Annotated[str, typer.Option(help="Sensor noise levels, comma-separated (0 = ideal, 1 = realistic, "
+                                             "L = L x the realistic model's magnitudes).")] = "0,0.5,1,2,3",
+    seeds: Annotated[str, typer.Option(help="Trial seeds, comma-separated (10 was never used for debugging).")] = "10",
+    families: Annotated[str | None, typer.Option(help="Trial families, comma-separated (default: all).")] = None,
+    trials: Annotated[int, typer.Option(help="Trials per family and seed (the same ones at every level).")] = 3,
+    workers: Annotated[int, typer.Option(help="Worker processes / Ray CPUs (results do not depend on it).")] = 2,
+    router: Annotated[str, typer.Option(help=ROUTER_HELP)] = ROUTERS.names()[0],
+    out: Annotated[Path, typer.Option(help="Output directory: trials.jsonl, sweep.json, sweep.png.")] = Path("out/bench_sweep"),
+    executor: ExecutorOpt = "local",
+    address: AddressOpt = None,
+    resume: ResumeOpt = False,
+    progress_bar: ProgressOpt = None,
+) -> None:
+    """Robustness: end-to-end success of the paper trials against the sensor's noise level
+    (levels x seeds x families); writes sweep.json and the plot sweep.png."""
+    from semkin.bench.executor import make_executor
+    from semkin.bench.scenarios import FAMILIES
+    from semkin.bench.sweep import run_sweep
+
+    ROUTERS.entry(router)
+    fams = FAMILIES if families is None else _csv("--families", families, str)
+    ex = make_executor(executor, workers=workers, address=address)
+    with _progress("bench sweep", progress_bar) as progress:
+        res = run_sweep(levels=_csv("--levels", levels, float), seeds=_csv("--seeds", seeds, int), families=fams,
+                        trials=trials, router=router, executor=ex, out=out, resume=resume, progress=progress)
+    if json_out:
+        emit_json(res)
+        return
+    t = Table(title=f"semkin bench sweep (seeds {seeds}, {trials} per family and seed, {res['wall_s']} s)")
+    for col in ("noise level", *[f.replace("_", " ") for f in fams], "overall", "overall 95% interval"):
+        t.add_column(col)
+    for lv, row in res["by_level"].items():
+        lo, hi = row["overall"]["end_to_end_wilson95"]
+        t.add_row(lv, *[row[f]["end_to_end_count"] for f in fams], row["overall"]["end_to_end_count"], f"{lo:.2f}-{hi:.2f}")
+    Console().print(t)
+    console.print(f"sweep: {_t(out / 'sweep.json')}, plot: {_t(out / 'sweep.png')}")
+
+
 def _print_bench(res: dict[str, Any]) -> None:
     t = Table(title=res.get("bench", "bench"))
     t.add_column("metric")

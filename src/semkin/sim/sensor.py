@@ -37,6 +37,14 @@ What ``realistic`` does, and where its numbers come from:
   hand-eye calibration; **intrinsics error** (per run): each of fx, fy, cx, cy of the reported K off by
   at most ``intrinsics_max_frac`` (1%) of its value, while the image is rendered with the true K.
 
+**Noise level** (the robustness sweep, ``semkin bench sweep``): ``noise_level(level)`` (or a
+mapping ``{preset: realistic, level: L}``) is ``realistic`` with every magnitude above (``SCALED``:
+depth subpixel RMS, the invalid-pixel and flying-pixel probabilities, RGB noise, exposure, white
+balance and light jitter, hand-eye and intrinsics errors) multiplied by ``level``; each is clipped
+to its field's bound (probabilities at 1, jitters at 0.95, intrinsics at 0.19). The sensor's
+properties (1 mm depth unit, occlusion shadow, shadows, a random light direction) are on for any
+level > 0. Level 0 is ``ideal`` exactly, level 1 is ``realistic`` exactly (the same config).
+
 Randomness: one ``numpy`` generator seeded by ``seed``; per-run draws (lights, hand-eye, K) come
 first, then each observation draws its noise in turn, so a run is reproducible for a seed.
 """
@@ -112,6 +120,24 @@ REALISTIC: dict[str, Any] = {
 }
 
 
+#: REALISTIC's magnitudes that a noise level scales, with the largest value each may take.
+SCALED: dict[str, float] = {
+    "depth_subpixel": math.inf, "invalid_base": 1.0, "invalid_edge": 1.0, "invalid_dark": 1.0, "invalid_shiny": 1.0,
+    "flying_p": 1.0, "rgb_noise_dn": math.inf, "exposure_jitter": 0.95, "wb_jitter": 0.95, "light_jitter": 0.95,
+    "hand_eye_max_m": math.inf, "hand_eye_max_deg": math.inf, "intrinsics_max_frac": 0.19,
+}
+
+
+def noise_level(level: float) -> dict[str, Any]:
+    """The sensor at noise ``level`` (0 = ideal, 1 = realistic, 2 = twice its magnitudes; the module
+    doc) as a mapping for :func:`sensor_config`."""
+    if not isinstance(level, int | float) or not math.isfinite(level) or level < 0:
+        raise ConfigError(f"sensor noise level {level!r}: a finite number >= 0 (0 = ideal, 1 = realistic)")
+    if level == 0:
+        return {"preset": "ideal"}
+    return {**REALISTIC, **{k: min(REALISTIC[k] * level, top) for k, top in SCALED.items()}}
+
+
 def sensor_config(spec: str | dict[str, Any] | SensorConfig | None, seed: int | None = None) -> SensorConfig:
     """A preset name, a mapping of overrides (``preset`` picks the base), or a config -> config;
     ``seed`` (if given) replaces the config's seed."""
@@ -123,6 +149,11 @@ def sensor_config(spec: str | dict[str, Any] | SensorConfig | None, seed: int | 
         if spec not in SENSORS:
             raise ConfigError(f"unknown sensor {spec!r}; sensors: {choices(SENSORS)}")
         cfg = SensorConfig(**(REALISTIC if spec == "realistic" else {}))
+    elif isinstance(spec, dict) and "level" in spec:
+        if spec.get("preset", "realistic") != "realistic":
+            raise ConfigError(f"sensor: a noise level scales the realistic preset, not {spec['preset']!r}")
+        rest = {k: v for k, v in spec.items() if k not in ("level", "preset")}
+        return sensor_config({**noise_level(spec["level"]), **rest}, seed=seed)
     elif isinstance(spec, dict):
         base = spec.get("preset", "ideal")
         if base not in SENSORS:
