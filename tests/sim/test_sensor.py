@@ -82,3 +82,22 @@ def test_scene_file_sensor_key_and_bad_values() -> None:
     with pytest.raises(ConfigError, match="depth_subpixle"):
         sensor_config({"preset": "realistic", "depth_subpixle": 0.1})
     assert SensorConfig().ideal and not sensor_config("realistic").ideal
+
+
+def test_noise_level_scales_the_realistic_model() -> None:
+    from semkin.sim.sensor import REALISTIC, SCALED, noise_level
+
+    assert sensor_config({"level": 1}) == sensor_config("realistic")  # level 1 is realistic exactly
+    assert sensor_config({"level": 0, "seed": 4}) == sensor_config("ideal", seed=4)
+    half, triple = sensor_config({"preset": "realistic", "level": 0.5}), sensor_config({"level": 3, "seed": 2})
+    assert half.depth_subpixel == pytest.approx(0.04) and half.hand_eye_max_m == pytest.approx(0.001)
+    assert triple.seed == 2 and triple.rgb_noise_dn == pytest.approx(6.0) and triple.occlusion_shadow
+    assert sensor_config({"level": 100}).invalid_edge == 1.0 and sensor_config({"level": 100}).exposure_jitter == 0.95
+    assert set(SCALED) <= set(REALISTIC) and noise_level(2)["depth_unit_m"] == REALISTIC["depth_unit_m"]
+    # The model's depth RMS grows with the level (the same draws, scaled).
+    assert half.depth_rms_m(0.6) < sensor_config("realistic").depth_rms_m(0.6) < triple.depth_rms_m(0.6)
+    for bad in (-1, math.nan, "high"):
+        with pytest.raises(ConfigError, match="noise level"):
+            sensor_config({"level": bad})
+    with pytest.raises(ConfigError, match="scales the realistic preset"):
+        sensor_config({"preset": "ideal", "level": 1})
