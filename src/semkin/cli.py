@@ -784,6 +784,22 @@ def _csv(option: str, text: str, kind: type) -> tuple[Any, ...]:
     return vals
 
 
+@bench_app.command("executor")
+def bench_executor(json_out: JsonOpt = False, seed: SeedOpt = 0,
+                   jobs: Annotated[int, typer.Option(help="No-op jobs per executor and repeat.")] = 8,
+                   workers: Annotated[int, typer.Option(help="Worker processes / Ray CPUs.")] = 2,
+                   repeats: Annotated[int, typer.Option(help="Repetitions (medians are reported).")] = 2) -> None:
+    """What --executor local|ray costs around a trial: Ray's start-up and shutdown, per-job overhead of
+    a fresh process per job on each (needs the `ray` extra)."""
+    from semkin.bench.executor_bench import run_executor_bench
+
+    res = run_executor_bench(jobs=jobs, workers=workers, repeats=repeats, seed=seed)
+    if json_out:
+        emit_json(res)
+    else:
+        _print_bench(res)
+
+
 @bench_app.command("sweep")
 def bench_sweep(
     json_out: JsonOpt = False,

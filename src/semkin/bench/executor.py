@@ -39,8 +39,9 @@ class Executor:
         if workers < 1:
             raise ConfigError(f"--workers {workers}: need at least 1")
         self.workers = workers
-        #: Seconds spent starting the engine (Ray: ``ray.init``), for the bench's JSON.
+        #: Seconds spent starting and stopping the engine (Ray: ``ray.init``, ``ray.shutdown``).
         self.startup_s = 0.0
+        self.shutdown_s = 0.0
 
     def map_unordered(self, fn: Callable[..., Any], jobs: Sequence[tuple[Any, tuple[Any, ...]]]) -> Iterator[tuple[Any, Any]]:
         raise NotImplementedError
@@ -131,7 +132,9 @@ class RayExecutor(Executor):
             for ref in in_flight:
                 ray.cancel(ref, force=True)
             if started:
+                t0 = time.perf_counter()
                 ray.shutdown()
+                self.shutdown_s = time.perf_counter() - t0
 
 
 def make_executor(name: str, workers: int = 2, address: str | None = None) -> Executor:
