@@ -148,3 +148,33 @@ def test_a_killed_run_resumes(tmp_path: Path) -> None:
     assert res["table"]["overall"]["trials"] == 2
     with pytest.raises(ConfigError, match="other options"):
         run_paper(seed=5, trials=2, families=("open_world",), out=out, resume=True, sensor="realistic")
+
+
+def test_progress_bar_with_eta_on_stderr_only_when_asked_or_a_terminal(capsys: pytest.CaptureFixture[str]) -> None:
+    from semkin.cli import _progress
+
+    with _progress("bench paper", None) as cb:  # stderr is not a terminal here
+        assert cb is None
+    with _progress("bench paper", True) as cb:
+        cb(1, 4, None)  # one resumed trial
+        cb(2, 4, {"trial_id": "open_world/0/3", "category": "passed"})
+    err = capsys.readouterr().err
+    assert "2/4" in err and "ETA" in err and "open_world/0/3: passed" in err
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["bench", "paper", "--executor", "dask", "--trials", "1"], "executors are 'local', 'ray'"),
+    (["bench", "paper", "--address", "auto", "--trials", "1"], "--address is an option of --executor ray"),
+    (["bench", "sweep", "--levels", "0,high"], "--levels '0,high': a comma-separated list of float values"),
+    (["bench", "sweep", "--levels", "0,-1"], "noise level -1.0"),
+    (["bench", "sweep", "--families", "kitchen"], "unknown families ['kitchen']"),
+])
+def test_cli_checks_the_executor_and_sweep_options(args: list[str], message: str, tmp_path: Path) -> None:
+    from typer.testing import CliRunner
+
+    from semkin.cli import app
+
+    r = CliRunner().invoke(app, [*args, "--out", str(tmp_path / "o")])
+    assert r.exit_code != 0
+    assert message in str(r.exception or "") + r.output
+    assert not (tmp_path / "o").exists()  # nothing ran, nothing was written
