@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 
+from semkin import __version__
 from semkin.bench.executor import LocalExecutor, RayExecutor, make_executor, run_jobs
 from semkin.bench.paper import run_paper, run_trial
 from semkin.bench.scenarios import Trial
@@ -79,7 +80,7 @@ def test_run_jobs_streams_each_record_and_resume_skips_the_finished(tmp_path: Pa
     recs = _records(tmp_path)
     assert [r["trial_id"] for r in recs] == ["t0", "t1", "t2", "t3"]
     assert recs[0] == first["t0"] and recs[1] == first["t1"]  # not run again (same worker pid)
-    assert all(r["options"] == opts for r in recs)
+    assert all(r["options"] == {**opts, "semkin": __version__} for r in recs)
 
 
 def test_resume_refuses_other_options_and_drops_a_cut_last_line(tmp_path: Path) -> None:

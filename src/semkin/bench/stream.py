@@ -4,7 +4,7 @@ back and runs only the others.
 
 Each line carries ``trial_id`` (unique in the run: e.g. ``open_world/0/3`` = family, seed, index)
 and ``options``: the run's options that change a record (seed, router and its config, marks,
-sensor, ...). Resuming with other options is refused (the error names each option that differs),
+sensor, ...; and the semkin version, as the gates change with it). Resuming with other options is refused (the error names each option that differs),
 so one file never mixes records made differently. A last line cut short by a kill is dropped (and
 that trial runs again). At the end :meth:`TrialStream.finish` rewrites the file atomically in the
 run's trial order (records of trials outside this run's set, e.g. after ``--trials`` was lowered,
@@ -20,6 +20,7 @@ from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import IO, Any
 
+from semkin import __version__
 from semkin.core.errors import ConfigError
 
 log = logging.getLogger(__name__)
@@ -37,7 +38,7 @@ class TrialStream:
     def __init__(self, out: Path, options: dict[str, Any], resume: bool = False,
                  default: Callable[[Any], Any] | None = None) -> None:
         self.path = Path(out) / FILE
-        self.options = _canonical(options)
+        self.options = _canonical({**options, "semkin": __version__})
         self.default = default
         #: trial id -> record, of trials finished by an earlier run (resume) or by this one.
         self.done: dict[str, dict[str, Any]] = {}
