@@ -59,15 +59,13 @@ class LocalExecutor(Executor):
         if not jobs:
             return
         ctx = mp.get_context("spawn")
-        with ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx, max_tasks_per_child=1) as pool:
+        pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx, max_tasks_per_child=1)
+        try:
             futures = {pool.submit(fn, *args): key for key, args in jobs}
-            try:
-                for fut in as_completed(futures):
-                    yield futures[fut], fut.result()
-            except BaseException:
-                for f in futures:
-                    f.cancel()
-                raise
+            for fut in as_completed(futures):
+                yield futures[fut], fut.result()
+        finally:  # also on an error or Ctrl-C: queued jobs are dropped, running ones end first
+            pool.shutdown(wait=True, cancel_futures=True)
 
 
 def _import_ray() -> Any:
