@@ -735,7 +735,7 @@ def bench_paper(
     json_out: JsonOpt = False,
     seed: SeedOpt = 0,
     trials: Annotated[int, typer.Option(help="Trials per scenario family (the paper: 30).")] = 30,
-    workers: Annotated[int, typer.Option(help="Worker processes (results do not depend on it).")] = 2,
+    workers: Annotated[int, typer.Option(help="Worker processes; --executor ray: its CPUs / trials in flight (results do not depend on it).")] = 2,
     router: Annotated[str, typer.Option(help=ROUTER_HELP)] = ROUTERS.names()[0],
     base_url: Annotated[str | None, typer.Option(help="openai router: server base URL.")] = None,
     model: Annotated[str | None, typer.Option(help="openai router: model name.")] = None,
