@@ -11,6 +11,8 @@ import json
 import logging
 import os
 import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -740,12 +742,56 @@ def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
         Console().print(t)
 
 
+ExecutorOpt = Annotated[str, typer.Option("--executor", help="Where trials run: local (a process pool) | ray "
+                                           "(Ray tasks; needs the `ray` extra). Records do not depend on it.")]
+AddressOpt = Annotated[str | None, typer.Option("--address", help="--executor ray: the Ray cluster (e.g. ray://HOST:10001, "
+                                                "auto); default: a local Ray instance with --workers CPUs.")]
+ResumeOpt = Annotated[bool, typer.Option("--resume", help="Skip the trials already in OUT/trials.jsonl (refused if it "
+                                         "was made with other options).")]
+ProgressOpt = Annotated[bool | None, typer.Option("--progress/--no-progress", help="Progress bar with ETA on stderr "
+                                                  "(default: when stderr is a terminal).")]
+
+
+@contextmanager
+def _progress(label: str, enabled: bool | None) -> Iterator[Any]:
+    """A ``progress(done, total, record)`` callback drawing a bar with ETA on stderr (``enabled``
+    None: when stderr is a terminal), or None."""
+    if enabled is None:
+        enabled = sys.stderr.isatty()
+    if not enabled:
+        yield None
+        return
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                   TextColumn("ETA"), TimeRemainingColumn(), TextColumn("{task.fields[last]}"),
+                   console=Console(stderr=True, force_terminal=True), transient=False)
+    task: list[Any] = []
+
+    def progress(done: int, total: int, rec: dict[str, Any] | None) -> None:
+        if not task:  # the first call: resumed trials count as done, not into the rate
+            task.append(bar.add_task(label, total=total, completed=done, last=""))
+            return
+        last = "" if rec is None else escape(f"{rec.get('trial_id', '')}: {rec.get('category', '')}")
+        bar.update(task[0], completed=done, last=last)
+
+    with bar:
+        yield progress
+
+
 @bench_app.command("paper")
 def bench_paper(
     json_out: JsonOpt = False,
     seed: SeedOpt = 0,
     trials: Annotated[int, typer.Option(help="Trials per scenario family (the paper: 30).")] = 30,
-    workers: Annotated[int, typer.Option(help="Worker processes (results do not depend on it).")] = 2,
+    workers: Annotated[int, typer.Option(help="Worker processes; --executor ray: its CPUs / trials in flight (results do not depend on it).")] = 2,
     router: Annotated[str, typer.Option(help=ROUTER_HELP)] = ROUTERS.names()[0],
     base_url: Annotated[str | None, typer.Option(help="openai router: server base URL.")] = None,
     model: Annotated[str | None, typer.Option(help="openai router: model name.")] = None,
@@ -753,19 +799,23 @@ def bench_paper(
     out: Annotated[Path, typer.Option(help="Output directory: trials.jsonl, report.md, gates.png, summary.json.")] = Path("out/bench_paper"),
     sensor: BenchSensorOpt = "ideal",
     record: Annotated[bool, typer.Option("--record", help="Failed trials also write a ROS 2 record (MCAP) to OUT/records/.")] = False,
+    executor: ExecutorOpt = "local",
+    address: AddressOpt = None,
+    resume: ResumeOpt = False,
+    progress_bar: ProgressOpt = None,
 ) -> None:
     """The paper's study: open-world and pegboard scenarios with perception, translation and
     execution gates; prints the paper's table for this run."""
+    from semkin.bench.executor import make_executor
     from semkin.bench.paper import run_paper
 
     ROUTERS.entry(router)  # a typo lists the routers before any worker starts
     cfg = {k: v for k, v in {"base_url": base_url, "model": model}.items() if v}
-    with console.status("bench paper") as status:
-        def progress(n: int, total: int, rec: dict[str, Any]) -> None:
-            status.update(f"bench paper: {n}/{total} trials ({rec['family']} {rec['index']}: {rec['category']})")
-
+    ex = make_executor(executor, workers=workers, address=address)
+    with _progress("bench paper", progress_bar) as progress:
         res = run_paper(seed=seed, trials=trials, workers=workers, router=router, router_config=cfg, marks=marks,
-                        out=out, progress=progress, sensor=_sensor_name(sensor), record=record)
+                        out=out, progress=progress, sensor=_sensor_name(sensor), record=record, executor=ex,
+                        resume=resume)
     if json_out:
         emit_json(res)
         return
@@ -778,6 +828,73 @@ def bench_paper(
                   row["execution_count"], f"{a}/{b}")
     Console().print(t)
     console.print(f"report: {_t(out / 'report.md')}, chart: {_t(out / 'gates.png')}")
+
+
+def _csv(option: str, text: str, kind: type) -> tuple[Any, ...]:
+    try:
+        vals = tuple(kind(v.strip()) for v in text.split(",") if v.strip())
+    except ValueError:
+        raise SemkinError(f"{option} {text!r}: a comma-separated list of {kind.__name__} values") from None
+    if not vals:
+        raise SemkinError(f"{option} {text!r}: give at least one value")
+    return vals
+
+
+@bench_app.command("executor")
+def bench_executor(json_out: JsonOpt = False, seed: SeedOpt = 0,
+                   jobs: Annotated[int, typer.Option(help="No-op jobs per executor and repeat.")] = 8,
+                   workers: Annotated[int, typer.Option(help="Worker processes / Ray CPUs.")] = 2,
+                   repeats: Annotated[int, typer.Option(help="Repetitions (medians are reported).")] = 2) -> None:
+    """What --executor local|ray costs around a trial: Ray's start-up and shutdown, per-job overhead of
+    a fresh process per job on each (needs the `ray` extra)."""
+    from semkin.bench.executor_bench import run_executor_bench
+
+    res = run_executor_bench(jobs=jobs, workers=workers, repeats=repeats, seed=seed)
+    if json_out:
+        emit_json(res)
+    else:
+        _print_bench(res)
+
+
+@bench_app.command("sweep")
+def bench_sweep(
+    json_out: JsonOpt = False,
+    levels: Annotated[str, typer.Option(help="Sensor noise levels, comma-separated (0 = ideal, 1 = realistic, "
+                                             "L = L x the realistic model's magnitudes).")] = "0,0.5,1,2,3",
+    seeds: Annotated[str, typer.Option(help="Trial seeds, comma-separated (10 was never used for debugging).")] = "10",
+    families: Annotated[str | None, typer.Option(help="Trial families, comma-separated (default: all).")] = None,
+    trials: Annotated[int, typer.Option(help="Trials per family and seed (the same ones at every level).")] = 3,
+    workers: Annotated[int, typer.Option(help="Worker processes / Ray CPUs (results do not depend on it).")] = 2,
+    router: Annotated[str, typer.Option(help=ROUTER_HELP)] = ROUTERS.names()[0],
+    out: Annotated[Path, typer.Option(help="Output directory: trials.jsonl, sweep.json, sweep.png.")] = Path("out/bench_sweep"),
+    executor: ExecutorOpt = "local",
+    address: AddressOpt = None,
+    resume: ResumeOpt = False,
+    progress_bar: ProgressOpt = None,
+) -> None:
+    """Robustness: end-to-end success of the paper trials against the sensor's noise level
+    (levels x seeds x families); writes sweep.json and the plot sweep.png."""
+    from semkin.bench.executor import make_executor
+    from semkin.bench.scenarios import FAMILIES
+    from semkin.bench.sweep import run_sweep
+
+    ROUTERS.entry(router)
+    fams = FAMILIES if families is None else _csv("--families", families, str)
+    ex = make_executor(executor, workers=workers, address=address)
+    with _progress("bench sweep", progress_bar) as progress:
+        res = run_sweep(levels=_csv("--levels", levels, float), seeds=_csv("--seeds", seeds, int), families=fams,
+                        trials=trials, router=router, executor=ex, out=out, resume=resume, progress=progress)
+    if json_out:
+        emit_json(res)
+        return
+    t = Table(title=f"semkin bench sweep (seeds {seeds}, {trials} per family and seed, {res['wall_s']} s)")
+    for col in ("noise level", *[f.replace("_", " ") for f in fams], "overall", "overall 95% interval"):
+        t.add_column(col)
+    for lv, row in res["by_level"].items():
+        lo, hi = row["overall"]["end_to_end_wilson95"]
+        t.add_row(lv, *[row[f]["end_to_end_count"] for f in fams], row["overall"]["end_to_end_count"], f"{lo:.2f}-{hi:.2f}")
+    Console().print(t)
+    console.print(f"sweep: {_t(out / 'sweep.json')}, plot: {_t(out / 'sweep.png')}")
 
 
 def _print_bench(res: dict[str, Any]) -> None:
