@@ -10,6 +10,7 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
 import pytest
 
+from semkin.semantics.strict import strict_issues
 from semkin.semantics.vlm import VLMConfig, VLMRouter, VLMRouterError, mark_at
 from tests.semantics.scenes import demo_scene
 
@@ -113,6 +114,7 @@ def test_sends_image_schema_and_facts():
     assert base64.b64decode(url.split(",", 1)[1])[:8] == b"\x89PNG\r\n\x1a\n"
     rf = body["response_format"]
     assert rf["type"] == "json_schema" and rf["json_schema"]["strict"] is True
+    assert strict_issues(rf["json_schema"]["schema"]) == []  # what OpenAI's strict mode accepts
     steps = {s["title"]: s for s in rf["json_schema"]["schema"]["properties"]["steps"]["items"]["anyOf"]}
     assert steps["button_press"]["properties"]["press"]["enum"] == [1]
 

@@ -124,21 +124,32 @@ class InstanceSchema:
             step_schemas.append({"type": "object", "title": t.primitive, "description": t.description,
                                  "properties": props, "required": ["primitive", *t.slots],
                                  "additionalProperties": False})
-        steps: dict[str, Any] = {"type": "array", "items": {"anyOf": step_schemas},
-                                 "maxItems": self.limits.max_steps} if step_schemas else {"type": "array", "maxItems": 0}
-        cand_items = dict(mark_value) if mark_value is not None else {"type": "integer", "enum": list(self.mark_ids)}
+        # An empty library (or a scene no primitive fits) still gets a valid strict schema: no steps.
+        item: dict[str, Any] = {"anyOf": step_schemas} if step_schemas else \
+            {"type": "object", "properties": {}, "required": [], "additionalProperties": False}
+        steps: dict[str, Any] = {"type": "array", "items": item,
+                                 "maxItems": self.limits.max_steps if step_schemas else 0}
+        if mark_value is not None:
+            candidates: dict[str, Any] = {"type": "array", "items": dict(mark_value)}
+        elif self.mark_ids:
+            candidates = {"type": "array", "items": {"type": "integer", "enum": list(self.mark_ids)}}
+        else:
+            candidates = {"type": "array", "items": {"type": "integer"}, "maxItems": 0}
+        candidates["maxItems"] = min(candidates.get("maxItems", self.limits.max_candidates), self.limits.max_candidates)
+        candidates["description"] = "for clarify: the marks the command could mean; else empty"
+        # OpenAI's strict mode (semkin.semantics.strict): every property required, an optional one nullable.
         return {
             "title": "TaskInstance",
             "type": "object",
             "properties": {
                 "reasoning": {"type": "string", "description": "which marks the command refers to and why; then the primitives"},
                 "status": {"type": "string", "enum": list(STATUSES)},
-                "reason": {"type": "string", "description": "required unless ok: what is ambiguous or impossible"},
-                "candidates": {"type": "array", "items": cand_items,
-                               "description": "for clarify: the marks the command could mean"},
+                "reason": {"type": ["string", "null"], "description": "unless ok: what is ambiguous or impossible; "
+                                                                        "null (or empty) when ok"},
+                "candidates": candidates,
                 "steps": steps,
             },
-            "required": ["reasoning", "status", "reason", "steps"],
+            "required": list(TOP_KEYS),
             "additionalProperties": False,
         }
 
