@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[1]
 SRC = ROOT / "src" / "semkin"
 #: Modules of optional extras that are not installed here: module -> distribution.
 NOT_INSTALLED = {"ultralytics": "ultralytics", "rtde_control": "ur-rtde", "rtde_receive": "ur-rtde",
-                 "rapidocr_onnxruntime": "rapidocr-onnxruntime", "pyrealsense2": "pyrealsense2"}
+                 "pyrealsense2": "pyrealsense2"}
 
 
 def _norm(name: str) -> str:

@@ -224,8 +224,12 @@ def _make_router(router: str, base_url: str | None, model: str | None, deadline_
 
 @app.command("run")
 def run_cmd(
-    command: Annotated[str, typer.Argument(help="The command, e.g. \"press the red button, then go home\".")],
+    command: Annotated[str | None, typer.Argument(help="The command, e.g. \"press the red button, then go home\" "
+                                                  "(or --from-screen).")] = None,
     scene: Annotated[str, typer.Option("--scene", help=SCENE_HELP)] = "open_world",
+    from_screen: Annotated[bool, typer.Option("--from-screen", help="Read the command from the display in view (the "
+                                              "largest bright panel framed by a dark bezel; signs and labels are "
+                                              "never read) with the ocr extra, instead of COMMAND.")] = False,
     router: Annotated[str, typer.Option("--router", help=ROUTER_HELP)] = ROUTERS.names()[0],
     backend: Annotated[str, typer.Option("--backend", help=f"The robot. {BACKENDS.help()}.")] = BACKENDS.names()[0],
     base_url: Annotated[str | None, typer.Option(help="openai router: server base URL, e.g. http://127.0.0.1:8000/v1.")] = None,
@@ -259,6 +263,8 @@ def run_cmd(
     143 SIGTERM (the arm is stopped first)."""
     from semkin.app.session import run_in_sim
 
+    if (command is None) == (not from_screen):
+        raise SemkinError("give a COMMAND or --from-screen (one of the two)")
     BACKENDS.entry(backend)  # a typo lists the backends
     if backend not in ("sim", "ur"):  # every registered backend needs its run session
         raise SemkinError(f"--backend {backend!r}: semkin run has sessions for 'sim' and 'ur' only")
@@ -266,8 +272,9 @@ def run_cmd(
         raise SemkinError("--dry-run, --confirm and --speed-scale are options of --backend ur")
     scene_file = resolve_scene(scene)
     if backend == "ur":
-        if video or record is not None or sensor is not None or sensor_seed is not None:
-            raise SemkinError("--video, --record, --sensor and --sensor-seed are options of --backend sim")
+        if video or record is not None or sensor is not None or sensor_seed is not None or from_screen:
+            raise SemkinError("--video, --record, --sensor, --sensor-seed and --from-screen are options of --backend sim")
+        assert command is not None
         r = _make_router(router, base_url, model, deadline_s=deadline_s)
         cfg = BACKENDS.config("ur", host="127.0.0.1" if host == "loopback" else host, speed_scale=speed_scale,
                               dry_run=dry_run)
@@ -416,7 +423,8 @@ def _serve_view(run_dir: Path, host: str, port: int) -> None:
 
 def _print_run(report: Any, out: Path) -> None:
     colour = {"succeeded": "green", "refused": "yellow", "failed": "red"}.get(report.status, "yellow")
-    console.print(f"[bold {colour}]{report.status}[/bold {colour}]: {_t(repr(report.command))}")
+    source = " (read from the screen)" if report.command_source == "screen" else ""
+    console.print(f"[bold {colour}]{report.status}[/bold {colour}]: {_t(repr(report.command))}{source}")
     if report.failure:
         console.print(f"  failed at [bold]{_t(report.failure.gate)}[/bold]: {_t(report.failure.message)}")
     if report.plan and report.plan.get("status") != "ok":

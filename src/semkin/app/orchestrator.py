@@ -77,6 +77,8 @@ class Orchestrator:
         self.signals = signals or StopSignals()
         self.signals.add_stop(backend.stop)
         self.artifacts = RunArtifacts()
+        #: Reads a command from the screen (``run(None)``): a ``semkin.semantics.ocr.ScreenReader``, made on first use.
+        self.screen_reader: Any = None
 
     # --- helpers ------------------------------------------------------------------------------
     def _update(self, report: RunReport, check: bool = True) -> None:
@@ -119,11 +121,16 @@ class Orchestrator:
         return self.backend.execute(sol)
 
     # --- the run ------------------------------------------------------------------------------
-    def run(self, command: str, report: RunReport | None = None) -> RunReport:
+    def run(self, command: str | None, report: RunReport | None = None) -> RunReport:
         """Run ``command``; fill ``report`` (a new one if None) and return it. A signal raises
-        :class:`RunInterrupted` (with the report recorded and attached) after the arm stopped."""
+        :class:`RunInterrupted` (with the report recorded and attached) after the arm stopped.
+
+        ``command=None``: the command is read from the designated display in the first observation
+        (``semkin.semantics.ocr``, the ``ocr`` extra); text anywhere else in view is not read."""
         if report is None:
-            report = RunReport(command=command, router=getattr(self.router, "name", type(self.router).__name__))
+            report = RunReport(command=command or "", router=getattr(self.router, "name", type(self.router).__name__))
+        if command is None:
+            report.command_source, report.command = "screen", ""
         report.status, report.failure = "running", None
         self._update(report)
         try:
@@ -149,7 +156,14 @@ class Orchestrator:
         self._update(report)
         return report
 
-    def _run(self, command: str, report: RunReport) -> None:
+    def _read_screen(self, scene: PerceivedScene) -> str:
+        from semkin.semantics.ocr import ScreenReader
+
+        if self.screen_reader is None:
+            self.screen_reader = ScreenReader()
+        return self.screen_reader.read_display(scene.observation.rgb)[0]
+
+    def _run(self, command: str | None, report: RunReport) -> None:
         # observe + perceive
         with self.signals.deferred():  # a signal stops the arm at once; the move's report comes back first
             ex0: ExecutionReport | None = self._timed(report, "observe", self._move_to_observe)
@@ -159,6 +173,14 @@ class Orchestrator:
         scene = self._timed(report, "perceive", self._perceive)
         self.artifacts.first = scene
         report.marks = {str(f["id"]): f for f in scene_facts(scene)}
+        if command is None:
+            try:
+                command = str(self._timed(report, "read", lambda: self._read_screen(scene)))
+            except SemkinError as e:
+                report.fail("perception", f"reading the command from the screen: {e}")
+                return
+            report.command = command
+            self._update(report)
         if not scene.marks:
             report.fail("perception", "perception found no objects in the workspace")
             return

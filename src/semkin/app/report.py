@@ -4,9 +4,11 @@ the simulator knows.
 Schema (all times in ms unless named ``t``, which is simulated seconds since the run began):
 
 - ``command`` (str), ``router`` (str), ``scene`` (str | null: the scene file, simulation only)
+- ``command_source``: ``argument`` (given) | ``screen`` (read from the designated display, ``--from-screen``;
+  ``command`` is what the OCR read, empty until then)
 - ``status``: ``running`` (the run is under way, or was killed past any handler) | ``succeeded`` |
   ``refused`` (the router answered clarify/infeasible) | ``failed``
-- ``phase``: the phase under way or last begun (observe, perceive, route, bind, plan, execute,
+- ``phase``: the phase under way or last begun (observe, perceive, read (the screen), route, bind, plan, execute,
   verify, write: the pictures are being written), null before the first
 - ``failure``: null, or ``{"gate": perception | translation | planning | execution | verification |
   interrupted (SIGINT / SIGTERM; ``signal`` names it) | internal (an unexpected exception),
@@ -86,6 +88,7 @@ class RunReport(BaseModel):
     model_config = ConfigDict(extra="forbid")
     command: str
     router: str
+    command_source: Literal["argument", "screen"] = "argument"
     scene: str | None = None
     status: Status = "failed"
     phase: str | None = None

@@ -35,11 +35,11 @@ VIDEO_SIZE = (480, 360)
 VIDEO_FPS = 10.0
 
 
-def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path | None = None, video: bool = False,
+def run_in_sim(scene_file: str | Path, command: str | None, router: Router, out: Path | None = None, video: bool = False,
                options: RunOptions | None = None, on_phase: Callable[[str], None] | None = None,
                library: Library | None = None, record: Path | None = None, sensor: str | None = None,
                sensor_seed: int | None = None, handle_signals: bool = True) -> RunReport:
-    """Run ``command`` on the scene; write the run's files to ``out`` (if given) and a ROS 2 record
+    """Run ``command`` on the scene (None: read it from the scene's screen, see ``Orchestrator.run``); write the run's files to ``out`` (if given) and a ROS 2 record
     (MCAP) to ``record`` (if given); return the report. ``sensor``: the wrist camera's model (default:
     the scene file's, else ideal).
 
@@ -52,8 +52,8 @@ def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path |
     from semkin.sim.sensor import sensor_config
 
     spec = load_scene(scene_file)
-    report = RunReport(command=command, router=getattr(router, "name", type(router).__name__), scene=str(scene_file),
-                       status="running")
+    report = RunReport(command=command or "", router=getattr(router, "name", type(router).__name__), scene=str(scene_file),
+                       status="running", command_source="argument" if command is not None else "screen")
     writer = ReportFile(out / "report.json") if out is not None else None
 
     def update(r: RunReport) -> None:

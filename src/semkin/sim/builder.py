@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 
+import cv2
 import numpy as np
 
 from semkin.core.palette import HOLE_RGB, TABLE_RGB, resolve_color
@@ -28,12 +29,20 @@ from semkin.sim.scene_file import (
 
 #: kg/m^3 per kind (light wood/plastic); plates and containers are heavier so a push moves what is meant.
 DENSITY = {"box": 600.0, "cylinder": 600.0, "sphere": 600.0, "rod": 700.0, "peg": 700.0,
-           "plate": 1500.0, "bowl": 1200.0, "tray": 1200.0, "mesh": 700.0}
+           "plate": 1500.0, "bowl": 1200.0, "tray": 1200.0, "mesh": 700.0, "screen": 1500.0}
 BOARD_BASE_M = 0.004
 BUTTON_STROKE_M = 0.008
 BUTTON_CAP_H_M = 0.012
 BUTTON_SPRING_NPM = 600.0
 WALL_M = 0.006
+#: A screen: a dark bezel around a bright display that shows the object's ``text`` (an emissive texture:
+#: lit from inside, as bright under any light). A box's or plate's ``text`` is printed on its top face.
+SCREEN_BEZEL_RGB = (0.03, 0.03, 0.035)
+SCREEN_BEZEL_M = 0.012
+SCREEN_EMISSION = 0.9
+PRINT_MARGIN_M = 0.003
+#: Texture pixels per metre of display (legible in the texture; the camera resolves far less).
+TEXTURE_PX_PER_M = 2500
 
 OVERVIEW = {"pos": (1.35, -0.95, 0.85), "target": (0.45, 0.0, 0.05), "fovy": 45.0}
 
@@ -55,12 +64,93 @@ def _lookat_xyaxes(pos, target) -> str:  # noqa: ANN001
     return _f((*x, *y))
 
 
+def build_assets(spec: SceneSpec) -> dict[str, bytes]:
+    """The files ``build_mjcf``'s model names (PNG textures of displayed and printed text), for
+    ``mujoco.MjModel.from_xml_string(xml, assets)``: nothing is written to disk."""
+    out: dict[str, bytes] = {}
+    for o in spec.objects:
+        if o.text is None:
+            continue
+        w_m, h_m = _text_area(o)
+        bg = (1.0, 1.0, 1.0) if o.kind == "screen" else o.rgb
+        img = text_image(o.text, int(w_m * TEXTURE_PX_PER_M), int(h_m * TEXTURE_PX_PER_M), bg)
+        ok, png = cv2.imencode(".png", cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+        assert ok
+        out[_texture_file(o)] = png.tobytes()
+    return out
+
+
+def _texture_file(o: SceneObject) -> str:
+    return f"{o.id}_text.png"
+
+
+def _text_area(o: SceneObject) -> tuple[float, float]:
+    """(width along the image's left-right = -y, height along image-up = +x) of the text area, m."""
+    ex, ey, _ = o.extents
+    m = SCREEN_BEZEL_M if o.kind == "screen" else PRINT_MARGIN_M
+    return ey - 2 * m, ex - 2 * m
+
+
+def text_image(text: str, width_px: int, height_px: int, bg_rgb: tuple[float, float, float]) -> np.ndarray:
+    """``text`` in dark letters on ``bg_rgb``, word-wrapped and as large as fits (RGB uint8)."""
+    bg = tuple(int(round(255 * c)) for c in bg_rgb)
+    fg = (0, 0, 0) if sum(bg) > 3 * 110 else (255, 255, 255)
+    img = np.empty((height_px, width_px, 3), np.uint8)
+    img[:] = bg
+    font = cv2.FONT_HERSHEY_SIMPLEX
+    words = text.split()
+    margin = int(0.06 * min(width_px, height_px))
+    for scale in np.arange(4.0, 0.3, -0.1):
+        thick = max(1, int(round(scale * 2)))
+        lines: list[str] = []
+        for w in words:  # greedy word wrap at this scale
+            trial = f"{lines[-1]} {w}" if lines else w
+            if lines and cv2.getTextSize(trial, font, scale, thick)[0][0] <= width_px - 2 * margin:
+                lines[-1] = trial
+            else:
+                lines.append(w)
+        (_, th), base = cv2.getTextSize("Ag", font, scale, thick)
+        line_h = int((th + base) * 1.5)
+        widest = max(cv2.getTextSize(ln, font, scale, thick)[0][0] for ln in lines)
+        if widest <= width_px - 2 * margin and line_h * len(lines) <= height_px - 2 * margin:
+            break
+    y = (height_px - line_h * len(lines)) // 2 + th + (line_h - th - base) // 2
+    for ln in lines:
+        tw = cv2.getTextSize(ln, font, scale, thick)[0][0]
+        cv2.putText(img, ln, ((width_px - tw) // 2, y), font, scale, fg, thick, cv2.LINE_AA)
+        y += line_h
+    return img
+
+
+def _panel_mesh(name: str, w_m: float, h_m: float, z0: float, z1: float) -> str:
+    """A thin slab (x: ``h_m``, y: ``w_m``, z0..z1) whose top carries the texture upright in the image:
+    the texture's left edge at +y, its top row at +x."""
+    hx, hy = h_m / 2, w_m / 2
+    v, tc = [], []
+    for z in (z0, z1):
+        for x, y in ((hx, hy), (hx, -hy), (-hx, -hy), (-hx, hy)):
+            v.append((x, y, z))
+            tc.append(((hy - y) / w_m, (hx - x) / h_m))
+    faces = [(4, 6, 5), (4, 7, 6), (0, 1, 2), (0, 2, 3), (0, 4, 5), (0, 5, 1), (1, 5, 6), (1, 6, 2), (2, 6, 7), (2, 7, 3),
+             (3, 7, 4), (3, 4, 0)]
+    return (f'<mesh name="{name}" vertex="{_f(np.ravel(v))}" texcoord="{_f(np.ravel(tc))}" '
+            f'face="{" ".join(str(i) for f in faces for i in f)}"/>')
+
+
 def build_mjcf(spec: SceneSpec, robot: RobotDescription = DEFAULT_ROBOT, timestep: float = 0.002) -> str:
     parts = robot.mjcf()
     bodies = []
     excludes = [parts.contact]
     assets = []
     for o in spec.objects:
+        if o.text is not None:
+            w_m, h_m = _text_area(o)
+            top = o.extents[2]
+            assets.append(_panel_mesh(f"{o.id}/panel", w_m, h_m, top, top + 0.0005))
+            assets.append(f'<texture name="{o.id}/text" type="2d" file="{_texture_file(o)}"/>')
+            emission = SCREEN_EMISSION if o.kind == "screen" else 0.0
+            assets.append(f'<material name="{o.id}/text" texture="{o.id}/text" emission="{emission}" specular="0" '
+                          f'shininess="0"/>')
         if o.kind == "mesh":
             assert o.shape is not None
             v, f = visual_mesh(o.shape, o.extents)
@@ -118,6 +208,8 @@ def _object_xml(o: SceneObject, spec: SceneSpec) -> tuple[str, list[str]]:
 
     if o.kind == "box" or o.kind == "plate":
         geom("body", "box", (0, 0, ez / 2), (ex / 2, ey / 2, ez / 2))
+    elif o.kind == "screen":
+        geom("body", "box", (0, 0, ez / 2), (ex / 2, ey / 2, ez / 2), color=_rgba(SCREEN_BEZEL_RGB))
     elif o.kind in ("cylinder", "peg"):
         geom("body", "cylinder", (0, 0, ez / 2), (ex / 2, ez / 2))
     elif o.kind == "sphere":
@@ -188,6 +280,9 @@ def _object_xml(o: SceneObject, spec: SceneSpec) -> tuple[str, list[str]]:
                 f'rgba="{peg_rgba}" density="{DENSITY["peg"]}"/></body>'
             )
         return head + "".join(g) + "</body>" + "".join(pegs), excludes
+    if o.text is not None:  # the display, or the print on the top: seen, never touched
+        g.append(f'<geom name="{name}/panel" type="mesh" mesh="{name}/panel" material="{name}/text" contype="0" '
+                 f'conaffinity="0" density="0" group="0"/>')
     body = head + ("" if o.is_fixture else free) + "".join(g) + "</body>"
     return body, excludes
 
@@ -253,7 +348,7 @@ def hole_world_xy(o: SceneObject) -> dict[tuple[int, ...], tuple[float, float]]:
     return {i: (x + c * px - s * py, y + s * px + c * py) for i, px, py in hole_centres(o)}
 
 
-__all__ = ["build_mjcf", "hole_world_xy", "GridLayout"]
+__all__ = ["build_assets", "build_mjcf", "hole_world_xy", "GridLayout"]
 
 
 def image_hole_indices(o: SceneObject, yaw: float | None = None) -> dict[tuple[int, ...], tuple[int, ...]]:

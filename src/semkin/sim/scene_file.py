@@ -28,7 +28,12 @@ from semkin.core.safe_yaml import YAMLLoadError, load_yaml, short_repr
 from semkin.robot.description import JOINT_NAMES, LINK_NAMES
 from semkin.sim.meshes import MESH_DEFAULT_SIZE, MESH_SHAPES
 
-KINDS = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "pegboard", "mesh")
+KINDS = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "pegboard", "mesh", "screen")
+#: Kinds that may carry ``text``: a screen shows it on its display; a box or a plate has it printed on its top
+#: (a label, a sign).
+TEXT_KINDS = ("screen", "box", "plate")
+#: The longest ``text`` (characters): what fits a display in a size an OCR reads from the observe pose.
+MAX_TEXT_CHARS = 120
 
 #: Table top (z = 0), in world coordinates: x from -0.25 to 0.95, y from -0.6 to 0.6.
 TABLE_X = (-0.25, 0.95)
@@ -61,6 +66,8 @@ DEFAULT_SIZE: dict[str, tuple[float, float, float]] = {
     "tray": (0.16, 0.12, 0.05),
     "button": (0.06, 0.06, 0.03),
     "peg": (0.02, 0.02, 0.05),
+    # A tablet-like display lying on the table: long side along y, so its text reads left to right in the image.
+    "screen": (0.13, 0.24, 0.012),
 }
 
 
@@ -121,7 +128,7 @@ class PegSpec(_Strict):
 
 class SceneObject(_Strict):
     id: str = Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_\-]+$")
-    kind: Literal["box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "pegboard", "mesh"]
+    kind: Literal["box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "pegboard", "mesh", "screen"]
     color: Color = "gray"
     #: kind ``mesh`` only: the named shape (``semkin.sim.meshes.MESH_SHAPES``)
     shape: Literal["mug", "bottle", "banana", "l_block", "ring", "screwdriver"] | None = None
@@ -133,6 +140,9 @@ class SceneObject(_Strict):
     filled: list[Any] | None = Field(default=None, max_length=24 * 12)
     hole_size: Num = Field(default=0.028, gt=0.005, le=0.08, description="square hole side, m (pegboard)")
     peg: PegSpec = PegSpec()
+    #: kinds screen (required: what its display shows), box and plate (printed on the top face)
+    text: str | None = Field(default=None, min_length=1, max_length=MAX_TEXT_CHARS,
+                             description="text shown on a screen's display, or printed on a box's or plate's top")
 
     _color = field_validator("color")(_check_color)
     _size = field_validator("size")(_check_size)
@@ -150,6 +160,15 @@ class SceneObject(_Strict):
             raise ValueError(f"a mesh needs 'shape' (one of {', '.join(MESH_SHAPES)})")
         if self.kind != "mesh" and self.shape is not None:
             raise ValueError(f"field 'shape' is only for kind 'mesh', not {self.kind!r}")
+        if self.text is not None:
+            if self.kind not in TEXT_KINDS:
+                raise ValueError(f"field 'text' is only for kinds {', '.join(TEXT_KINDS)}, not {self.kind!r}")
+            bad = sorted({c for c in self.text if not (" " <= c <= "~")})
+            if bad or not self.text.strip():
+                raise ValueError(f"field 'text' takes printable ASCII (letters, digits, punctuation, spaces), got "
+                                 f"{short_repr(self.text)}" + (f" with {', '.join(repr(c) for c in bad[:5])}" if bad else ""))
+        elif self.kind == "screen":
+            raise ValueError("a screen needs 'text': what its display shows (e.g. text: press the red button)")
         return self
 
     # --- derived geometry ----------------------------------------------------------------------
@@ -171,8 +190,8 @@ class SceneObject(_Strict):
 
     @property
     def is_fixture(self) -> bool:
-        """Fixtures are welded to the table: buttons and pegboards."""
-        return self.kind in ("button", "pegboard")
+        """Fixtures are welded to the table: buttons, pegboards and screens."""
+        return self.kind in ("button", "pegboard", "screen")
 
 
 def hole_centres(obj: SceneObject) -> list[tuple[tuple[int, ...], float, float]]:

@@ -23,7 +23,14 @@ from semkin.core.errors import ConfigError, choices  # noqa: E402
 from semkin.core.observation import CameraInfo, Observation  # noqa: E402
 from semkin.core.se3 import SE3, rot_x  # noqa: E402
 from semkin.robot.description import DEFAULT_ROBOT, RobotDescription  # noqa: E402
-from semkin.sim.builder import BOARD_BASE_M, BUTTON_STROKE_M, build_mjcf, hole_world_xy, seated_peg_id  # noqa: E402
+from semkin.sim.builder import (  # noqa: E402
+    BOARD_BASE_M,
+    BUTTON_STROKE_M,
+    build_assets,
+    build_mjcf,
+    hole_world_xy,
+    seated_peg_id,
+)
 from semkin.sim.scene_file import SceneObject, SceneSpec  # noqa: E402
 from semkin.sim.sensor import SensorConfig, SensorModel, sensor_config  # noqa: E402
 
@@ -78,7 +85,7 @@ class SimWorld:
         self.scene = scene
         self.robot = robot
         self.xml = build_mjcf(scene, robot, timestep)
-        self.model = mujoco.MjModel.from_xml_string(self.xml)
+        self.model = mujoco.MjModel.from_xml_string(self.xml, build_assets(scene))
         self.data = mujoco.MjData(self.model)
         m = self.model
         self.sensor = SensorModel(sensor_config(sensor if sensor is not None else scene.sensor))
