@@ -583,6 +583,20 @@ def bench_sim(json_out: JsonOpt = False, seed: SeedOpt = 0,
         _print_bench(res)
 
 
+@bench_app.command("screen")
+def bench_screen(json_out: JsonOpt = False, seed: SeedOpt = 0,
+                 trials: Annotated[int, typer.Option(help="Rendered scenes with a random command on a turned screen.")] = 12,
+                 sensor: BenchSensorOpt = "ideal") -> None:
+    """Reading the command on a screen (--from-screen): exact reads, no display without the screen, ms per frame."""
+    from semkin.bench.screen_bench import run_screen_bench
+
+    res = run_screen_bench(seed=seed, trials=trials, sensor=_sensor_name(sensor))
+    if json_out:
+        emit_json(res)
+    else:
+        _print_bench(res)
+
+
 @bench_app.command("router")
 def bench_router(json_out: JsonOpt = False, seed: SeedOpt = 0,
                  per_family: Annotated[int, typer.Option(help="Generated commands per family.")] = 30,

@@ -101,3 +101,10 @@ def test_a_blank_display_is_an_error(reader):
 def test_bad_image_is_refused():
     with pytest.raises(SemkinError, match=r"expected an RGB image"):
         find_display(np.zeros((10, 10), np.uint8))
+
+
+def test_a_display_cut_by_the_image_border_is_refused():
+    """Its text may be cut too ("press the red button" of "... then go home"): never read part of a command."""
+    img = np.roll(_screen_and_sign(), -70, axis=0)  # the screen's top leaves the image
+    img[-70:] = TABLE
+    assert find_display(img) is None

@@ -96,8 +96,9 @@ def find_display(image_rgb: NDArray[np.uint8], config: DisplayConfig | None = No
         cv2.fillPoly(inner, [corners.astype(np.int32)], 1)
         outer = cv2.dilate(inner, cv2.getStructuringElement(cv2.MORPH_RECT, (2 * ring + 1, 2 * ring + 1)))
         band = (outer > 0) & (inner == 0)
-        # A panel cut by the image border has no bezel there: it is not a whole display.
-        if not band.any() or _touches_border(corners, gray.shape, ring):
+        # A panel cut by the image border may be part of something larger: not a whole display. (Its
+        # bezel may be cut: the ring is measured where it is in view.)
+        if not band.any() or _touches_border(corners, gray.shape, 2):
             continue
         bezel = float(gray[band].mean())
         if bezel > c.bezel_max:
@@ -107,9 +108,10 @@ def find_display(image_rgb: NDArray[np.uint8], config: DisplayConfig | None = No
     return best
 
 
-def _touches_border(corners: NDArray[Any], shape: tuple[int, ...], ring: int) -> bool:
+def _touches_border(corners: NDArray[Any], shape: tuple[int, ...], margin_px: int) -> bool:
     h, w = shape[:2]
-    return bool((corners.min(axis=0) < ring).any() or corners[:, 0].max() > w - 1 - ring or corners[:, 1].max() > h - 1 - ring)
+    return bool((corners.min(axis=0) < margin_px).any() or corners[:, 0].max() > w - 1 - margin_px
+                or corners[:, 1].max() > h - 1 - margin_px)
 
 
 def _upright(corners: NDArray[Any]) -> NDArray[np.float64]:
