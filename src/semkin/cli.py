@@ -226,9 +226,13 @@ def _make_router(router: str, base_url: str | None, model: str | None, deadline_
 
 @app.command("run")
 def run_cmd(
-    command: Annotated[str, typer.Argument(help="The command, e.g. \"press the red button, then go home\".")],
+    command: Annotated[str | None, typer.Argument(help="The command, e.g. \"press the red button, then go home\" "
+                                                  "(or --from-screen).")] = None,
     scene: Annotated[str | None, typer.Option("--scene", help=SCENE_HELP + " Default open_world; with --backend ur "
                                               "only for --host loopback or --camera sim.")] = None,
+    from_screen: Annotated[bool, typer.Option("--from-screen", help="Read the command from the display in view (the "
+                                              "largest bright panel framed by a dark bezel; signs and labels are "
+                                              "never read) with the ocr extra, instead of COMMAND.")] = False,
     router: Annotated[str, typer.Option("--router", help=ROUTER_HELP)] = ROUTERS.names()[0],
     backend: Annotated[str, typer.Option("--backend", help=f"The robot. {BACKENDS.help()}.")] = BACKENDS.names()[0],
     camera: Annotated[str, typer.Option("--camera", help=f"The wrist camera. {CAMERAS.help()}.")] = "sim",
@@ -267,6 +271,8 @@ def run_cmd(
     143 SIGTERM (the arm is stopped first)."""
     from semkin.app.session import run_in_sim
 
+    if (command is None) == (not from_screen):
+        raise SemkinError("give a COMMAND or --from-screen (one of the two)")
     BACKENDS.entry(backend)  # a typo lists the backends
     CAMERAS.entry(camera)
     if backend not in ("sim", "ur"):  # every registered backend needs its run session
@@ -278,8 +284,9 @@ def run_cmd(
                           "simulated wrist camera (--camera sim)")
     cam_cfg = _camera_config(camera, camera_path, hand_eye)
     if backend == "ur":
-        if video or record is not None or sensor is not None or sensor_seed is not None:
-            raise SemkinError("--video, --record, --sensor and --sensor-seed are options of --backend sim")
+        if video or record is not None or sensor is not None or sensor_seed is not None or from_screen:
+            raise SemkinError("--video, --record, --sensor, --sensor-seed and --from-screen are options of --backend sim")
+        assert command is not None
         loopback = host == "loopback"
         if scene is not None and not loopback and camera != "sim":
             raise SemkinError(f"--scene {scene!r}: with --backend ur a scene is the loopback arm's world (--host "
@@ -474,7 +481,8 @@ def _serve_view(run_dir: Path, host: str, port: int) -> None:
 
 def _print_run(report: Any, out: Path) -> None:
     colour = {"succeeded": "green", "refused": "yellow", "failed": "red"}.get(report.status, "yellow")
-    console.print(f"[bold {colour}]{report.status}[/bold {colour}]: {_t(repr(report.command))}")
+    source = " (read from the screen)" if report.command_source == "screen" else ""
+    console.print(f"[bold {colour}]{report.status}[/bold {colour}]: {_t(repr(report.command))}{source}")
     if report.failure:
         console.print(f"  failed at [bold]{_t(report.failure.gate)}[/bold]: {_t(report.failure.message)}")
     if report.plan and report.plan.get("status") != "ok":
@@ -627,6 +635,20 @@ def bench_sim(json_out: JsonOpt = False, seed: SeedOpt = 0,
     from semkin.bench.sim_bench import run_sim_bench
 
     res = run_sim_bench(seed=seed, repeats=repeats, sensor=_sensor_name(sensor))
+    if json_out:
+        emit_json(res)
+    else:
+        _print_bench(res)
+
+
+@bench_app.command("screen")
+def bench_screen(json_out: JsonOpt = False, seed: SeedOpt = 0,
+                 trials: Annotated[int, typer.Option(help="Rendered scenes with a random command on a turned screen.")] = 12,
+                 sensor: BenchSensorOpt = "ideal") -> None:
+    """Reading the command on a screen (--from-screen): exact reads, no display without the screen, ms per frame."""
+    from semkin.bench.screen_bench import run_screen_bench
+
+    res = run_screen_bench(seed=seed, trials=trials, sensor=_sensor_name(sensor))
     if json_out:
         emit_json(res)
     else:
