@@ -85,13 +85,12 @@ def compute_geometry(obs: Observation, config: PerceptionConfig) -> SceneGeometr
         raise SemkinError(f"depth image is {w}x{h} but the camera info says {obs.camera.width}x{obs.camera.height}")
     depth, reliable = filter_depth(obs.depth, config.depth_median_px, config.edge_range_m)
     valid = np.isfinite(depth)
-    rx, ry = _camera_rays(obs.camera.K.tobytes(), w, h, config.pixel_offset_px)
+    rx, ry = _camera_rays(obs.camera.K, w, h, config.pixel_offset_px)
     world_T_camera = obs.world_T_camera
     # The table plane from a subsample first, so the camera pose can be corrected before the
     # full point image is computed (once).
     stride = 12
-    ds = depth[::stride, ::stride]
-    sub = _to_world(world_T_camera, ds * rx[::stride, ::stride], ds * ry[::stride, ::stride], ds)
+    sub = _to_world(world_T_camera, depth[::stride, ::stride], rx[::stride], ry[::stride])
     plane = fit_table_plane(sub, valid[::stride, ::stride], config.plane_inlier_m, stride=1)
     levelled = False
     if config.level_table:
@@ -104,7 +103,7 @@ def compute_geometry(obs: Observation, config: PerceptionConfig) -> SceneGeometr
             cam = PinholeCamera(obs.camera, world_T_camera, config.pixel_offset_px)
             plane = Plane(np.array([0.0, 0.0, 1.0]), 0.0)
             levelled = True
-    xyz = _to_world(world_T_camera, depth * rx, depth * ry, depth)
+    xyz = _to_world(world_T_camera, depth, rx, ry)
     if levelled:
         height = xyz[2]
     else:
@@ -121,9 +120,13 @@ def filter_depth(depth: NDArray[np.floating], ksize: int, edge_range_m: float
     depth edge, where stereo gives mixed "flying" depths). The median cuts depth noise (a D435's
     ~1.3 mm RMS at 0.6 m) by about the window's square root and keeps edges sharp. Runs on 0.1 mm
     integers (uint16, invalid = 0), exact for depths up to 6.5 m."""
-    d = np.asarray(depth, dtype=np.float32)
+    x = np.multiply(depth, np.float32(1e4), dtype=np.float32)
+    # Invalid (NaN, <= 0, beyond 6.5 m) -> 0 before the cast: casting NaN to an integer is ten
+    # times slower than the whole conversion.
     with np.errstate(invalid="ignore"):
-        mm = np.where(np.isfinite(d) & (d > 0) & (d < 6.5), d * np.float32(1e4), 0).astype(np.uint16)
+        x[~(x < np.float32(65000))] = 0
+        x[x < 0] = 0
+    mm = x.astype(np.uint16)
     if ksize > 1:
         med = cv2.medianBlur(mm, ksize)
         # Where half the window or more was invalid the median is 0: keep the pixel's own value.
@@ -161,33 +164,26 @@ def _levelling(plane: Plane, camera_xyz: F64, max_tilt_rad: float = 0.05) -> SE3
     return SE3(R, t)
 
 
-_RAYS: dict[tuple[bytes, int, int, float], tuple[NDArray[np.float32], NDArray[np.float32]]] = {}
+def _camera_rays(K: NDArray[np.float64], w: int, h: int, offset: float) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
+    """x / z of every column's ray (w,) and y / z of every row's (h,) in the camera frame: a
+    pinhole's rays are separable, so no per-pixel grid is built (each frame may bring its own
+    intrinsics)."""
+    rx = (np.arange(w, dtype=np.float64) + offset - K[0, 2]) / K[0, 0]
+    ry = (np.arange(h, dtype=np.float64) + offset - K[1, 2]) / K[1, 1]
+    return rx.astype(np.float32), ry.astype(np.float32)
 
 
-def _camera_rays(K_bytes: bytes, w: int, h: int, offset: float) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
-    """x / z and y / z of every pixel's ray in the camera frame, cached per intrinsics."""
-    key = (K_bytes, w, h, offset)
-    if key not in _RAYS:
-        K = np.frombuffer(K_bytes, dtype=np.float64).reshape(3, 3)
-        u, v = pixel_grid(w, h)
-        if len(_RAYS) > 4:
-            _RAYS.clear()
-        _RAYS[key] = (((u + offset - K[0, 2]) / K[0, 0]).astype(np.float32),
-                      ((v + offset - K[1, 2]) / K[1, 1]).astype(np.float32))
-    return _RAYS[key]
-
-
-def _to_world(world_T_camera: SE3, x: NDArray[np.float32], y: NDArray[np.float32], z: NDArray[np.float32]
+def _to_world(world_T_camera: SE3, depth: NDArray[np.float32], rx: NDArray[np.float32], ry: NDArray[np.float32]
               ) -> tuple[NDArray[np.float32], NDArray[np.float32], NDArray[np.float32]]:
-    """World x, y, z images of camera-frame point images (float32, in place where it can)."""
+    """World x, y, z images (float32) of a depth image whose column rays are ``rx`` and row rays
+    ``ry`` (``_camera_rays``): p = t + depth * R (rx, ry, 1), the ray direction per world axis an
+    outer sum of a row and a column vector."""
     R = world_T_camera.R.astype(np.float32)
     t = world_T_camera.t.astype(np.float32)
     out = []
-    tmp = np.empty_like(x)
     for i in range(3):
-        o = np.multiply(x, R[i, 0])
-        o += np.multiply(y, R[i, 1], out=tmp)
-        o += np.multiply(z, R[i, 2], out=tmp)
+        o = np.add.outer(R[i, 1] * ry + R[i, 2], R[i, 0] * rx)
+        o *= depth
         o += t[i]
         out.append(o)
     return out[0], out[1], out[2]

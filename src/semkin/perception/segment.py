@@ -188,27 +188,42 @@ _OFFSETS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1)
 
 def _assign_seams(lab: NDArray[np.int32], seam: NDArray[np.bool_], height: NDArray[np.float32], rounds: int = 3) -> None:
     """Give each seam pixel the label of the labelled neighbour closest to it in height, so a seam
-    pixel on a hole's wall joins the board, not the peg standing in the hole (in place)."""
+    pixel on a hole's wall joins the board, not the peg standing in the hole (in place).
+
+    Works on flat indices into copies padded by one pixel (label 0, height NaN): a neighbour is
+    the pixel's index plus a constant, with no clipping at the border."""
+    H, W = lab.shape
     rows, cols = np.nonzero(seam)
     if len(rows) == 0:
         return
-    H, W = lab.shape
-    hs = height[rows, cols]
+    Wp = W + 2
+    lp = np.zeros((H + 2, Wp), np.int32)
+    lp[1:-1, 1:-1] = lab
+    hp = np.full((H + 2, Wp), np.nan, np.float32)
+    hp[1:-1, 1:-1] = height
+    lflat, hflat = lp.reshape(-1), hp.reshape(-1)
+    idx = (rows + 1) * Wp + (cols + 1)
+    steps = [dr * Wp + dc for dr, dc in _OFFSETS]
+    hs = hflat[idx]
     for _ in range(rounds):
-        best_cost = np.full(len(rows), np.inf, dtype=np.float32)
-        best_lab = np.zeros(len(rows), dtype=np.int32)
-        for dr, dc in _OFFSETS:
-            nr, nc = np.clip(rows + dr, 0, H - 1), np.clip(cols + dc, 0, W - 1)
-            nl = lab[nr, nc]
-            cost = np.where(nl > 0, np.abs(height[nr, nc] - hs), np.inf).astype(np.float32)
+        best_cost = np.full(len(idx), np.inf, dtype=np.float32)
+        best_lab = np.zeros(len(idx), dtype=np.int32)
+        for st in steps:
+            nb = idx + st
+            nl = lflat[nb]
+            cost = np.abs(hflat[nb] - hs)
+            # A neighbour without depth (NaN) or without a label never wins.
+            cost[np.isnan(cost)] = np.float32(np.inf)
+            cost[nl <= 0] = np.float32(np.inf)
             better = cost < best_cost
             best_cost[better] = cost[better]
             best_lab[better] = nl[better]
         got = best_lab > 0
-        lab[rows[got], cols[got]] = best_lab[got]
-        rows, cols, hs = rows[~got], cols[~got], hs[~got]
-        if len(rows) == 0:
-            return
+        lflat[idx[got]] = best_lab[got]
+        idx, hs = idx[~got], hs[~got]
+        if len(idx) == 0:
+            break
+    lab[:] = lp[1:-1, 1:-1]
 
 
 def _adjacency(labels: NDArray[np.int32], n: int) -> dict[tuple[int, int], int]:
