@@ -260,11 +260,14 @@ def _ring_light(region: Region, geometry: SceneGeometry, rgb: NDArray[np.uint8],
     r0, c0, r1, c1 = region.box
     R0, C0, R1, C1 = max(r0 - outer_px, 0), max(c0 - outer_px, 0), min(r1 + outer_px, H), min(c1 + outer_px, W)
     hb = geometry.height[R0:R1:stride, C0:C1:stride]
-    rr, cc = np.mgrid[R0:R1:stride, C0:C1:stride]
     with np.errstate(invalid="ignore"):
         table = np.abs(hb) < 0.002
-    table &= ~((rr >= r0 - inner_px) & (rr < r1 + inner_px) & (cc >= c0 - inner_px) & (cc < c1 + inner_px))
-    light = table_light(rgb, rr[table], cc[table])
+    # Sample k of the strided frame is pixel R0 + k * stride: cut out the grown box.
+    ka, kb = -(-(r0 - inner_px - R0) // stride), -(-(r1 + inner_px - R0) // stride)
+    la, lb = -(-(c0 - inner_px - C0) // stride), -(-(c1 + inner_px - C0) // stride)
+    table[max(ka, 0):max(kb, 0), max(la, 0):max(lb, 0)] = False
+    kr, kc = np.nonzero(table)
+    light = table_light(rgb, R0 + stride * kr, C0 + stride * kc)
     if light is None:
         # Once per frame (kept on the geometry, which belongs to this frame only).
         if "_table_light" not in geometry.__dict__:

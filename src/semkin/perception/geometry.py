@@ -56,20 +56,39 @@ class SceneGeometry:
     #: (H, W) depth away from depth edges (see ``filter_depth``): the pixels to measure from.
     reliable: NDArray[np.bool_] | None = None
 
+    def _padded(self) -> tuple[NDArray[np.float32], int]:
+        """The world points as one (H + 4) x (W + 4) x 3 image, flattened to (N, 3), its border
+        replicating the image's outer pixels (what clipping an index to the image gives), and its
+        row stride: every per-pixel lookup below is one gather of flat indices. Built once per frame."""
+        cached = self.__dict__.get("_xyz_padded")
+        if cached is None:
+            h, w = self.height.shape
+            P = np.empty((h + 4, w + 4, 3), np.float32)
+            for k in range(3):
+                P[2:-2, 2:-2, k] = self.xyz[k]
+            P[:2, 2:-2] = P[2:3, 2:-2]
+            P[-2:, 2:-2] = P[-3:-2, 2:-2]
+            P[:, :2] = P[:, 2:3]
+            P[:, -2:] = P[:, -3:-2]
+            cached = (P.reshape(-1, 3), w + 4)
+            self.__dict__["_xyz_padded"] = cached
+        return cached
+
     def points(self, rows: NDArray[np.intp], cols: NDArray[np.intp]) -> NDArray[np.float64]:
         """World points (N, 3) of the given pixels."""
-        return np.stack([c[rows, cols] for c in self.xyz], axis=-1).astype(np.float64)
+        P, wp = self._padded()
+        return P[(np.asarray(rows) + 2) * wp + (np.asarray(cols) + 2)].astype(np.float64)
 
     def up_facing(self, rows: NDArray[np.intp], cols: NDArray[np.intp], min_cos: float = 0.9) -> NDArray[np.bool_]:
         """Whether the surface at each pixel faces up (normal within acos(min_cos) of the plane's)."""
-        h, w = self.height.shape
         # Differences over 4 pixels: over 2, a D435's depth noise alone tilts a flat top's normal
-        # past the threshold.
-        r0, r1 = np.clip(rows - 2, 0, h - 1), np.clip(rows + 2, 0, h - 1)
-        c0, c1 = np.clip(cols - 2, 0, w - 1), np.clip(cols + 2, 0, w - 1)
-        X, Y, Z = self.xyz
-        ax, ay, az = X[rows, c1] - X[rows, c0], Y[rows, c1] - Y[rows, c0], Z[rows, c1] - Z[rows, c0]
-        bx, by, bz = X[r1, cols] - X[r0, cols], Y[r1, cols] - Y[r0, cols], Z[r1, cols] - Z[r0, cols]
+        # past the threshold. Indices beyond the image repeat its border pixels.
+        P, wp = self._padded()
+        i = (np.asarray(rows) + 2) * wp + (np.asarray(cols) + 2)
+        a = P[i + 2] - P[i - 2]
+        b = P[i + 2 * wp] - P[i - 2 * wp]
+        ax, ay, az = a[:, 0], a[:, 1], a[:, 2]
+        bx, by, bz = b[:, 0], b[:, 1], b[:, 2]
         nx, ny, nz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
         u = self.plane.normal
         with np.errstate(invalid="ignore"):

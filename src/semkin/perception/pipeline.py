@@ -170,8 +170,14 @@ def _board_drafts(b: Board, regions: list[Region], meas: list[Measurement | None
                   world_T_table: SE3, obs: Observation, offset: int, cfg: PerceptionConfig) -> list[_Draft]:
     colors = color_model()
     assert b.mask is not None
-    reg = Region.from_mask(b.mask)
     board_region = regions[b.region]
+    # The board's mask lies inside its region's box and those of the regions it absorbed.
+    bbs = [board_region.box, *(regions[j].box for j in b.absorbed)]
+    R0, C0 = min(x[0] for x in bbs), min(x[1] for x in bbs)
+    reg = Region.from_mask(b.mask[R0:max(x[2] for x in bbs), C0:max(x[3] for x in bbs)])
+    if reg.crop.size:
+        r0, c0, r1, c1 = reg.box
+        reg = Region((r0 + R0, c0 + C0, r1 + R0, c1 + C0), reg.crop, b.mask.shape)  # type: ignore[arg-type]
     color, conf = region_color(board_region, geom, colors, obs.rgb, naming=cfg.color_naming)
     pose = world_T_table @ SE3.from_xyz_yaw(float(b.centre_xy[0]), float(b.centre_xy[1]), b.top, b.yaw)
     out = [_Draft(reg.crop, (reg.box[0], reg.box[1]), pose, (b.long, b.short, b.top), color, "board", conf,
@@ -235,9 +241,12 @@ def _number_and_place(drafts: list[_Draft], obs: Observation, cfg: PerceptionCon
     placements = place_labels(crops, sizes, (W, H), deepest=[drafts[i].deepest for i in order])
     marks: list[Mark] = []
     boxes: dict[int, tuple[int, int, int, int]] = {}
-    for i, pl in zip(order, placements, strict=True):
+    # Every mark's full-image mask is a plane of one zeroed block: one allocation, and only the
+    # pages under a mark are ever written (a board's holes are many small masks).
+    planes = np.zeros((len(order), H, W), dtype=bool)
+    for k, (i, pl) in enumerate(zip(order, placements, strict=True)):
         d = drafts[i]
-        full = np.zeros((H, W), dtype=bool)
+        full = planes[k]
         r0, c0 = d.origin
         full[r0:r0 + d.crop.shape[0], c0:c0 + d.crop.shape[1]] = d.crop
         bx, by, bw, bh = cv2.boundingRect(d.crop.astype(np.uint8))

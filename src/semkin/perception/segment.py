@@ -64,7 +64,12 @@ class Region:
 
     @property
     def area(self) -> int:
-        return int(self.crop.sum())
+        """Pixel count (computed once: a region's crop is never changed after it is made)."""
+        cached = self.__dict__.get("_area")
+        if cached is None:
+            cached = int(np.count_nonzero(self.crop))
+            self.__dict__["_area"] = cached
+        return cached
 
     @property
     def slices(self) -> tuple[slice, slice]:
