@@ -174,13 +174,10 @@ def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float
     nu, nv = max(int(math.ceil(long / cell)), 1), max(int(math.ceil(short / cell)), 1)
     iu = np.clip(((u + long / 2) / cell).astype(int), 0, nu - 1)
     iv = np.clip(((v + short / 2) / cell).astype(int), 0, nv - 1)
-    # Highest point per cell: sort by (cell, -height), keep each cell's first.
+    # Highest point per cell.
     cell_id = iu * nv + iv
-    order = np.lexsort((-pts[:, 2], cell_id))
-    first = np.ones(len(order), dtype=bool)
-    first[1:] = cell_id[order][1:] != cell_id[order][:-1]
     flat_max = np.full(nu * nv, -np.inf)
-    flat_max[cell_id[order][first]] = pts[order[first], 2]
+    np.maximum.at(flat_max, cell_id, pts[:, 2])
     hmax = flat_max.reshape(nu, nv)
     occ = np.isfinite(hmax)
     n_occ = max(int(occ.sum()), 1)

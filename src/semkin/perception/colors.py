@@ -159,8 +159,9 @@ def table_light(rgb: NDArray[np.uint8], rows: NDArray[np.intp], cols: NDArray[np
     px = rgb[rows, cols].astype(np.float64)
     lum = px.sum(axis=1)
     k = min(max(int(round(q * (len(lum) - 1))), 0), len(lum) - 1)
-    ref = px[np.argpartition(lum, k)[k]]  # one pixel: its channels stay together
-    top = px[lum >= lum[np.argpartition(lum, k)[k]]]
+    j = np.argpartition(lum, k)[k]
+    ref = px[j]  # one pixel: its channels stay together
+    top = px[lum >= lum[j]]
     ref = np.median(top, axis=0) if len(top) >= 5 else ref
     return ref / np.array(TABLE_RGB)
 

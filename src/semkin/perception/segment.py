@@ -141,11 +141,11 @@ class RGBDSegmenter:
         smooth = np.asarray(cv2.medianBlur(np.ascontiguousarray(observation.rgb[r0:r1, c0:c1]), 3), dtype=np.uint8)
         cls = self.colors.classify(smooth, gains)
         grp = self.colors.group[cls]
-        labels, n = _split_by_group(fg, grp, geometry.height[r0:r1, c0:c1])
+        labels, n, boxes = _split_by_group(fg, grp, geometry.height[r0:r1, c0:c1])
         if n == 0:
             return []
-        labels, n = _merge_fragments(labels, n, cfg.fragment_px)
-        regions = _regions(labels, n, cls, cfg.min_object_px, (r0, c0), fg_full.shape)
+        labels, n, boxes = _merge_fragments(labels, n, cfg.fragment_px, boxes)
+        regions = _regions(labels, n, cls, cfg.min_object_px, (r0, c0), fg_full.shape, boxes)
         regions = _join_buttons(regions, geometry, self.colors.is_neutral, cfg.plate_max_height_m)
         regions = split_by_footprint(regions, geometry, cfg.min_object_px)
         log.debug("rgbd segmenter: %d regions", len(regions))
@@ -170,9 +170,11 @@ def table_gains(rgb: NDArray[np.uint8], geometry: SceneGeometry, colors: ColorMo
     return np.asarray(colors.table_rgb / np.maximum(med, 1.0), dtype=np.float64)
 
 
-def _split_by_group(fg: NDArray[np.bool_], grp: NDArray[np.uint8],
-                    height: NDArray[np.float32]) -> tuple[NDArray[np.int32], int]:
-    """Connected components of ``fg`` that never cross a change of colour group."""
+def _split_by_group(fg: NDArray[np.bool_], grp: NDArray[np.uint8], height: NDArray[np.float32],
+                    rounds: int = 3) -> tuple[NDArray[np.int32], int, NDArray[np.int64]]:
+    """Connected components of ``fg`` that never cross a change of colour group, and a box
+    (row0, col0, row1, col1) per label 0..n holding all its pixels: the component's own, grown by
+    the ``rounds`` pixels its seams may add."""
     g = np.where(fg, grp.astype(np.int16), -1)
     seam = np.zeros_like(fg)
     dh = (g[:, 1:] != g[:, :-1]) & (g[:, 1:] >= 0) & (g[:, :-1] >= 0)
@@ -182,10 +184,15 @@ def _split_by_group(fg: NDArray[np.bool_], grp: NDArray[np.uint8],
     seam[1:, :] |= dv
     seam[:-1, :] |= dv
     core = fg & ~seam
-    n, lab_any = cv2.connectedComponents(core.astype(np.uint8), connectivity=4)
+    n, lab_any, st, _ = cv2.connectedComponentsWithStats(core.astype(np.uint8), connectivity=4)
     lab: NDArray[np.int32] = np.asarray(lab_any, dtype=np.int32)
-    _assign_seams(lab, seam & fg, height)
-    return lab, int(n) - 1
+    _assign_seams(lab, seam & fg, height, rounds)
+    H, W = fg.shape
+    x, y = st[:, cv2.CC_STAT_LEFT].astype(np.int64), st[:, cv2.CC_STAT_TOP].astype(np.int64)
+    boxes = np.column_stack([np.maximum(y - rounds, 0), np.maximum(x - rounds, 0),
+                             np.minimum(y + st[:, cv2.CC_STAT_HEIGHT] + rounds, H),
+                             np.minimum(x + st[:, cv2.CC_STAT_WIDTH] + rounds, W)])
+    return lab, int(n) - 1, boxes
 
 
 _OFFSETS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))
@@ -247,12 +254,14 @@ def _adjacency(labels: NDArray[np.int32], n: int) -> dict[tuple[int, int], int]:
     return out
 
 
-def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int) -> tuple[NDArray[np.int32], int]:
-    """Merge regions smaller than ``fragment_px`` into the neighbour sharing the most border."""
+def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int, boxes: NDArray[np.int64]
+                     ) -> tuple[NDArray[np.int32], int, NDArray[np.int64]]:
+    """Merge regions smaller than ``fragment_px`` into the neighbour sharing the most border;
+    ``boxes`` (one per label, see ``_split_by_group``) are merged alike."""
     area = np.bincount(labels.ravel(), minlength=n + 1)
     small = [i for i in range(1, n + 1) if 0 < area[i] < fragment_px]
     if not small:
-        return labels, n
+        return labels, n, boxes
     adj = _adjacency(labels, n)
     nbrs: dict[int, dict[int, int]] = {}
     for (a, b), c in adj.items():
@@ -283,20 +292,39 @@ def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int) -> tup
         area[r] = 0
     roots = np.array([find(i) for i in range(n + 1)])
     uniq, inv = np.unique(roots, return_inverse=True)
+    m = len(uniq)
+    merged = np.column_stack([np.full(m, np.iinfo(np.int64).max), np.full(m, np.iinfo(np.int64).max),
+                              np.zeros(m, np.int64), np.zeros(m, np.int64)])
+    for k, fn in ((0, np.minimum), (1, np.minimum), (2, np.maximum), (3, np.maximum)):
+        fn.at(merged[:, k], inv, boxes[:, k])
     # label 0 stays 0 (roots[0] == 0 is the smallest value)
-    return inv[labels].astype(np.int32), len(uniq) - 1
+    return inv.astype(np.int32)[labels], m - 1, merged
 
 
 def _regions(labels: NDArray[np.int32], n: int, cls: NDArray[np.uint8], min_px: int,
-             origin: tuple[int, int] = (0, 0), shape: tuple[int, ...] | None = None) -> list[Region]:
-    """Regions of a label image cut from a larger image at ``origin`` (row, col) of ``shape``."""
+             origin: tuple[int, int] = (0, 0), shape: tuple[int, ...] | None = None,
+             boxes: NDArray[np.int64] | None = None) -> list[Region]:
+    """Regions of a label image cut from a larger image at ``origin`` (row, col) of ``shape``;
+    ``boxes`` (row0, col0, row1, col1 per label 0..n), if given, hold each label's pixels (its
+    tight box is found inside), saving a pass over the whole label image."""
     full = tuple(shape) if shape is not None else labels.shape
     out = []
     n_cls = int(cls.max()) + 1
-    for i, sl in enumerate(bounding_slices(labels, n), start=1):
+    if boxes is None:
+        slices = bounding_slices(labels, n)
+    else:
+        slices = [(slice(int(b[0]), int(b[2])), slice(int(b[1]), int(b[3]))) for b in boxes[1:n + 1]]
+    for i, sl in enumerate(slices, start=1):
         if sl is None:
             continue
         crop = labels[sl] == i
+        if boxes is not None:
+            rs, cs = np.flatnonzero(crop.any(axis=1)), np.flatnonzero(crop.any(axis=0))
+            if len(rs) == 0:
+                continue
+            r0, c0 = sl[0].start, sl[1].start
+            sl = (slice(r0 + int(rs[0]), r0 + int(rs[-1]) + 1), slice(c0 + int(cs[0]), c0 + int(cs[-1]) + 1))
+            crop = crop[int(rs[0]):int(rs[-1]) + 1, int(cs[0]):int(cs[-1]) + 1]
         if int(crop.sum()) < min_px:
             continue
         counts = np.bincount(cls[sl][crop], minlength=n_cls)

@@ -60,21 +60,22 @@ def place_labels(crops: list[tuple[NDArray[np.bool_], tuple[int, int]]], sizes: 
     ``deepest`` may give a mask's deepest point (row, col in its crop) when it is known already
     (the centre of a hole's square), saving its distance transform when that point has room."""
     W, H = image_wh
-    order = sorted(range(len(crops)), key=lambda i: int(crops[i][0].sum()))
-    placed = np.zeros((0, 4), dtype=np.int64)
+    order = sorted(range(len(crops)), key=lambda i: int(np.count_nonzero(crops[i][0])))
+    boxes_all = np.zeros((len(crops), 4), dtype=np.int64)
     out: dict[int, Placement] = {}
-    for i in order:
+    for n_placed, i in enumerate(order):
+        placed = boxes_all[:n_placed]
         crop, (r0, c0) = crops[i]
         bw, bh = sizes[i]
         choice = None
         hint = deepest[i] if deepest is not None else None
         if hint is not None and 0 <= hint[0] < crop.shape[0] and 0 <= hint[1] < crop.shape[1] and crop[hint]:
-            choice = _try(np.array([hint[1] + c0]), np.array([hint[0] + r0]), bw, bh, W, H, placed, anchors=[(0, 0)])
+            choice = _try_point(hint[1] + c0, hint[0] + r0, bw, bh, W, H, placed)
         dt = _dt(crop) if choice is None else None
         if choice is None and dt is not None:
             # The deepest point usually has room: try it alone before ranking the whole mask.
             y, x = _deepest(crop, dt)
-            choice = _try(np.array([x + c0]), np.array([y + r0]), bw, bh, W, H, placed, anchors=[(0, 0)])
+            choice = _try_point(x + c0, y + r0, bw, bh, W, H, placed)
             if choice is None:
                 score = _score(crop, dt)
                 pts = _candidates(crop, score, max_candidates)
@@ -89,7 +90,7 @@ def place_labels(crops: list[tuple[NDArray[np.bool_], tuple[int, int]]], sizes: 
         elif choice is None:
             choice = Placement((c0, r0), _clamp(c0 - bw // 2, r0 - bh // 2, bw, bh, W, H), True)
         out[i] = choice
-        placed = np.vstack([placed, np.array(choice.box, dtype=np.int64)[None]])
+        boxes_all[n_placed] = choice.box
     return [out[i] for i in range(len(crops))]
 
 
@@ -149,6 +150,21 @@ def _try(xs: NDArray[np.intp], ys: NDArray[np.intp], bw: int, bh: int, W: int, H
             k = int(ok[0])
             return Placement((int(xs[k]), int(ys[k])), tuple(int(v) for v in boxes[k]))  # type: ignore[arg-type]
     return None
+
+
+def _try_point(x: int, y: int, bw: int, bh: int, W: int, H: int, placed: NDArray[np.int64]) -> Placement | None:
+    """``_try`` for one point and the centred anchor only (the common case), without arrays."""
+    x, y = int(x), int(y)
+    box = _clamp(x - bw // 2, y - bh // 2, bw, bh, W, H)
+    if not (box[0] <= x < box[2] and box[1] <= y < box[3]):
+        return None
+    if len(placed):
+        gap = 1
+        p = placed
+        sep = (box[2] + gap <= p[:, 0]) | (p[:, 2] + gap <= box[0]) | (box[3] + gap <= p[:, 1]) | (p[:, 3] + gap <= box[1])
+        if not sep.all():
+            return None
+    return Placement((x, y), box)
 
 
 def _anchors(bw: int, bh: int) -> list[tuple[int, int]]:
