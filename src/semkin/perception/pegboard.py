@@ -38,6 +38,9 @@ from semkin.perception.segment import Region
 
 log = logging.getLogger(__name__)
 F64 = NDArray[np.float64]
+#: Longest footprint side over the shortest of a peg's part above the board that may be seated in
+#: a hole (a standing peg ~1-1.2; a peg lying across the board ~3).
+SEATED_MAX_ELONGATION = 1.6
 
 
 @dataclass
@@ -210,7 +213,9 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     px_m = float(np.nanmedian(geometry.camera.world_T_camera.inverse().apply(
         world_T_table.apply(np.array([[*centre, top]])))[:, 2])) / geometry.camera.info.fx
     # Pegs standing in the outline, rising above the top: their part above the board gives the
-    # peg's axis (whatever the colour seam around it in the hole).
+    # peg's axis (whatever the colour seam around it in the hole). A standing peg's part above the
+    # board is round in the footprint; a peg (or anything) lying on the board is long and thin,
+    # stands in no hole, and the pits beside it are empty holes, not pieces of a filled one.
     peg_cand: list[tuple[int, F64, float, F64, float]] = []  # region, uv, long side, centre, diameter
     for j in range(len(regions)):
         mj = meas[j]
@@ -222,7 +227,8 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
             continue
         peg_c, _, peg_l, peg_s = footprint(above_pts[:, :2])
         uv = to_board(peg_c)
-        if peg_l < 0.08 and abs(uv[0]) < half_u - 0.003 and abs(uv[1]) < half_v - 0.003:
+        if peg_l < 0.08 and peg_l < SEATED_MAX_ELONGATION * peg_s and abs(uv[0]) < half_u - 0.003 \
+                and abs(uv[1]) < half_v - 0.003:
             peg_cand.append((j, uv, peg_l, peg_c, (peg_l + peg_s) / 2))
     # A filled hole shows only pieces of the gap between its peg and its walls: pits touching a
     # peg (centre within the peg's radius plus the piece's half size) are those pieces. The hole

@@ -127,8 +127,11 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
         in_board.update(b.absorbed)
         for j in b.seated:
             seated[j] = b
-    # Objects resting on other objects (on a plate, in a bowl): measured from their support's top.
-    supports = find_supports(regions, geom, skip=in_board | set(seated), min_base_m=cfg.support_min_m)
+    # Objects resting on other objects (on a plate, in a bowl, lying on a board's top): measured
+    # from their support's top. A board carries, but its pits and seated pegs are its own.
+    board_regions = {b.region for b in boards}
+    supports = find_supports(regions, geom, skip=(in_board - board_regions) | set(seated), min_base_m=cfg.support_min_m,
+                             carriers=board_regions)
     if any(s.pieces for s in supports.values()):
         regions = list(regions)
         joined = join_pieces(regions, supports)

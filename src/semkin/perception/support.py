@@ -71,10 +71,14 @@ def label_image(regions: list[Region], shape: tuple[int, int]) -> NDArray[np.int
 
 
 def find_supports(regions: list[Region], geometry: SceneGeometry, skip: set[int] | None = None,
-                  min_base_m: float = 0.003, min_step_m: float = 0.004) -> dict[int, Support]:
+                  min_base_m: float = 0.003, min_step_m: float = 0.004,
+                  carriers: set[int] | None = None) -> dict[int, Support]:
     """Region index -> what it rests on, for the regions that rest on another region (see module doc).
-    Regions in ``skip`` (boards and the pegs seated in them) neither rest on nor carry anything."""
+    Regions in ``skip`` (a board's pits, the pegs seated in its holes) neither rest on nor carry
+    anything; regions in ``carriers`` (boards) rest on nothing but may carry others (a peg lying
+    on a board's top), and are never joined with pieces."""
     skip = skip or set()
+    carriers = carriers or set()
     if len(regions) < 2:
         return {}
     H, W = geometry.height.shape
@@ -83,7 +87,7 @@ def find_supports(regions: list[Region], geometry: SceneGeometry, skip: set[int]
     kernel = np.ones((2 * RING_PX + 1, 2 * RING_PX + 1), np.uint8)
     out: dict[int, Support] = {}
     for i, reg in enumerate(regions):
-        if i in skip or reg.area == 0:
+        if i in skip or i in carriers or reg.area == 0:
             continue
         r0, c0, r1, c1 = reg.box
         box = (max(r0 - RING_PX, 0), max(c0 - RING_PX, 0), min(r1 + RING_PX, H), min(c1 + RING_PX, W))
@@ -120,7 +124,7 @@ def find_supports(regions: list[Region], geometry: SceneGeometry, skip: set[int]
             continue
         # Pieces of one support cut apart by the object (a pen lying across a plate): other regions
         # of the support's colour class whose ring pixels lie at the same height.
-        pieces = _pieces(regions, i, j, counts, lab_ring, hr, skip)
+        pieces = _pieces(regions, i, j, counts, lab_ring, hr, skip | carriers) if j not in carriers else []
         frac = float(counts[j + 1] + sum(counts[k + 1] for k in pieces)) / max(float(counts.sum()), 1e-9)
         if frac < RING_FRAC:
             continue
