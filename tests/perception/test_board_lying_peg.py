@@ -37,3 +37,30 @@ def test_peg_lying_on_the_board_top_hides_no_hole(color, rows, cols, pitch, yaw_
     assert row["found"] and row["shape"] == "rod", row
     assert row["size_error_m"] < 0.006, row
     assert [m.shape for m in scene.marks].count("board") == 1
+
+
+def test_plate_level_is_the_plate_not_merged_peg_tops_nor_hole_bottoms():
+    import numpy as np
+
+    from semkin.perception.pegboard import plate_level
+
+    rng = np.random.default_rng(0)
+    top = 0.025 + rng.normal(0, 0.0008, 600)  # the plate
+    pegs = 0.057 + rng.normal(0, 0.0008, 90)  # tops of pegs merged into the region
+    bottoms = 0.005 + rng.normal(0, 0.0008, 500)  # hole bottoms (more of them than plate is fine)
+    level = plate_level(np.concatenate([top, pegs, bottoms]))
+    assert level is not None and abs(level - 0.025) < 0.001
+    assert plate_level(np.full(10, 0.02)) is None  # too few points
+
+
+def test_board_with_pegs_of_its_own_colour_is_a_board():
+    """Pegs of the board's colour merge into its region (their tops then are the region's highest
+    points); the board is still found from its plate, with every hole's index."""
+    spec = parse_scene({"name": "same_colour", "objects": [
+        {"id": "board", "kind": "pegboard", "color": "yellow", "hole_size": 0.026, "filled": [[0, 0], [0, 2], [1, 1]],
+         "layout": {"type": "grid", "rows": 3, "cols": 3, "pitch": 0.04},
+         "peg": {"size": [0.02, 0.02, 0.055], "color": "yellow"}, "pose": [0.47, -0.05, 0.0, math.radians(20)]}]})
+    res, scene = evaluate_scene(spec, pin_core=False, sensor=sensor_config("realistic", seed=3))
+    assert [m.shape for m in scene.marks].count("board") == 1
+    holes = res["holes"]
+    assert len(holes) == 9 and all(h["ok"] for h in holes), [(h["index"], h.get("got_index")) for h in holes if not h["ok"]]

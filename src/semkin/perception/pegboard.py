@@ -125,25 +125,30 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     assert m is not None
     sl = reg.slices
     h = geometry.height[sl]
+    rows, cols = reg.pixels()
+    step = max(len(rows) // 4000, 1)
+    rows_s, cols_s = rows[::step], cols[::step]
+    hr = geometry.height[rows_s, cols_s]
+    up = geometry.up_facing(rows_s, cols_s)
+    # The plate's level, not the region's highest points: pegs of a like colour standing in the
+    # holes (their sides shaded into the board's colour class) may belong to the region.
+    level = plate_level(hr[up])
+    if level is None:
+        level = m.height
     # Cheap test first: at least two pits (pixels well below the top) inside the outline.
     contours, _ = cv2.findContours(reg.crop.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
     filled = np.zeros(reg.crop.shape, np.uint8)
     cv2.drawContours(filled, contours, -1, 1, thickness=-1)
     outline = filled.astype(bool)
     with np.errstate(invalid="ignore"):
-        low = outline & (h < m.height - config.hole_min_depth_m) & geometry.valid[sl]
+        low = outline & (h < level - config.hole_min_depth_m) & geometry.valid[sl]
     n_low, _, st_low, _ = cv2.connectedComponentsWithStats(low.astype(np.uint8), connectivity=8)
     areas = st_low[1:, cv2.CC_STAT_AREA]
     # Several pits, none of them most of the outline (a tray's or bowl's inside is one big pit).
     if int((areas >= 15).sum()) < 2 or areas.max() > 0.3 * float(outline.sum()):
         log.debug("region %d: no board (pits %s of outline %d)", i, sorted(areas.tolist())[-4:], int(outline.sum()))
         return None
-    rows, cols = reg.pixels()
-    step = max(len(rows) // 4000, 1)
-    rows_s, cols_s = rows[::step], cols[::step]
-    hr = geometry.height[rows_s, cols_s]
-    up = geometry.up_facing(rows_s, cols_s)
-    tops = hr[up & (hr > 0.5 * m.height)]
+    tops = hr[up & (hr > 0.5 * level)]
     if len(tops) < 50 or float(up.mean()) < 0.25:  # a board's top is mostly flat plate, unlike a tray's rim
         log.debug("region %d: no board (top not flat: %d points, %.2f up-facing)", i, len(tops), float(up.mean()))
         return None
@@ -321,6 +326,29 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
         full[regions[j].slices] |= regions[j].crop
     seated = {j: pegs[j] for j in peg_sites.values()}
     return Board(i, absorbed, centre, yaw, long, short, top, size, hole_depth, layout, hole_list, full, seated)
+
+
+def plate_level(h_up: NDArray[np.floating], min_share: float = 0.25, bin_m: float = 0.0015,
+                min_m: float = 0.004) -> float | None:
+    """The height of the highest level holding at least ``min_share`` of a region's up-facing
+    points (those ``min_m`` or more above the table), in windows of three ``bin_m`` bins: a board's
+    plate, not the tops of pegs merged into it (a small share) nor its hole bottoms (lower). None
+    with fewer than 50 such points."""
+    v = np.asarray(h_up, dtype=np.float64)
+    v = v[np.isfinite(v) & (v >= min_m)]
+    if len(v) < 50:
+        return None
+    k = np.floor(v / bin_m).astype(np.int64)
+    k -= int(k.min())
+    counts = np.bincount(k)
+    win = counts.copy()
+    win[1:] += counts[:-1]
+    win[:-1] += counts[1:]
+    ok = np.flatnonzero(win >= min_share * len(v))
+    if len(ok) == 0:
+        return None
+    c = int(ok[-1])
+    return float(np.median(v[np.abs(k - c) <= 1]))
 
 
 def _rises(m: Measurement, level: float) -> bool:
