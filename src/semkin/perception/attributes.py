@@ -29,7 +29,7 @@ from numpy.typing import NDArray
 from semkin.core.se3 import SE3
 from semkin.perception.colors import ColorModel, name_by_reflectance, table_light
 from semkin.perception.config import PerceptionConfig
-from semkin.perception.geometry import SceneGeometry, quantile
+from semkin.perception.geometry import SceneGeometry, median, quantile
 from semkin.perception.segment import Region
 
 F64 = NDArray[np.float64]
@@ -239,8 +239,8 @@ def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rg
         # The better-lit half: a bowl's floor or a corner in a shadow the ring does not share
         # would make a white thing grey.
         lum = px.astype(np.int32).sum(axis=1)
-        px = px[lum >= np.median(lum)]
-    med = np.median(px, axis=0)
+        px = px[lum >= median(lum)]
+    med = median(px, axis=0)
     if naming == "reflectance":
         light = _ring_light(region, geometry, rgb)
         if light is not None:

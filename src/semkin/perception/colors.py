@@ -162,8 +162,19 @@ def table_light(rgb: NDArray[np.uint8], rows: NDArray[np.intp], cols: NDArray[np
     j = np.argpartition(lum, k)[k]
     ref = px[j]  # one pixel: its channels stay together
     top = px[lum >= lum[j]]
-    ref = np.median(top, axis=0) if len(top) >= 5 else ref
+    ref = _median0(top) if len(top) >= 5 else ref
     return ref / np.array(TABLE_RGB)
+
+
+def _median0(a: NDArray[np.floating]) -> NDArray[np.float64]:
+    """``np.median(a, axis=0)`` by partial sort (see ``semkin.perception.geometry.median``; not
+    imported from there: colours stay free of geometry)."""
+    n = len(a)
+    k = n // 2
+    if n % 2:
+        return np.partition(a, k, axis=0)[k].astype(np.float64)
+    part = np.partition(a, (k - 1, k), axis=0)
+    return (part[k - 1].astype(np.float64) + part[k]) / 2
 
 
 def write_lut(path: str | Path = CALIBRATION_FILE) -> Path:

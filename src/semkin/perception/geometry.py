@@ -28,6 +28,24 @@ def quantile(a: NDArray[np.floating], q: float) -> float:
     return float(np.partition(v, k)[k])
 
 
+def median(a: NDArray[np.generic], axis: int | None = None) -> NDArray[np.float64] | float:
+    """``np.median`` of ``a`` (flattened, or along ``axis``) by partial sort: the same values
+    (the mean of the two middle ones for an even count), a fraction of the per-call cost on the
+    small arrays perception uses it on. ``a`` holds no NaN."""
+    v = np.asarray(a)
+    if axis is None:
+        v = v.ravel()
+        axis = 0
+    n = v.shape[axis]
+    if n == 0:
+        return np.median(v, axis=axis)  # NaN, with numpy's warning
+    k = n // 2
+    if n % 2:
+        return np.take(np.partition(v, k, axis=axis), k, axis=axis).astype(np.float64)
+    part = np.partition(v, (k - 1, k), axis=axis)
+    return (np.take(part, k - 1, axis=axis).astype(np.float64) + np.take(part, k, axis=axis)) / 2
+
+
 @dataclass(frozen=True)
 class Plane:
     """``normal . p = offset`` with a unit ``normal`` pointing up (towards the camera)."""
@@ -56,39 +74,24 @@ class SceneGeometry:
     #: (H, W) depth away from depth edges (see ``filter_depth``): the pixels to measure from.
     reliable: NDArray[np.bool_] | None = None
 
-    def _padded(self) -> tuple[NDArray[np.float32], int]:
-        """The world points as one (H + 4) x (W + 4) x 3 image, flattened to (N, 3), its border
-        replicating the image's outer pixels (what clipping an index to the image gives), and its
-        row stride: every per-pixel lookup below is one gather of flat indices. Built once per frame."""
-        cached = self.__dict__.get("_xyz_padded")
-        if cached is None:
-            h, w = self.height.shape
-            P = np.empty((h + 4, w + 4, 3), np.float32)
-            for k in range(3):
-                P[2:-2, 2:-2, k] = self.xyz[k]
-            P[:2, 2:-2] = P[2:3, 2:-2]
-            P[-2:, 2:-2] = P[-3:-2, 2:-2]
-            P[:, :2] = P[:, 2:3]
-            P[:, -2:] = P[:, -3:-2]
-            cached = (P.reshape(-1, 3), w + 4)
-            self.__dict__["_xyz_padded"] = cached
-        return cached
-
     def points(self, rows: NDArray[np.intp], cols: NDArray[np.intp]) -> NDArray[np.float64]:
         """World points (N, 3) of the given pixels."""
-        P, wp = self._padded()
-        return P[(np.asarray(rows) + 2) * wp + (np.asarray(cols) + 2)].astype(np.float64)
+        i = np.asarray(rows) * self.height.shape[1] + np.asarray(cols)
+        return np.stack([c.ravel().take(i) for c in self.xyz], axis=-1).astype(np.float64)
 
     def up_facing(self, rows: NDArray[np.intp], cols: NDArray[np.intp], min_cos: float = 0.9) -> NDArray[np.bool_]:
         """Whether the surface at each pixel faces up (normal within acos(min_cos) of the plane's)."""
+        h, w = self.height.shape
         # Differences over 4 pixels: over 2, a D435's depth noise alone tilts a flat top's normal
-        # past the threshold. Indices beyond the image repeat its border pixels.
-        P, wp = self._padded()
-        i = (np.asarray(rows) + 2) * wp + (np.asarray(cols) + 2)
-        a = P[i + 2] - P[i - 2]
-        b = P[i + 2 * wp] - P[i - 2 * wp]
-        ax, ay, az = a[:, 0], a[:, 1], a[:, 2]
-        bx, by, bz = b[:, 0], b[:, 1], b[:, 2]
+        # past the threshold. Gathers of flat indices (rows and columns clipped to the image).
+        rows, cols = np.asarray(rows), np.asarray(cols)
+        r0, r1 = np.clip(rows - 2, 0, h - 1) * w, np.clip(rows + 2, 0, h - 1) * w
+        c0, c1 = np.clip(cols - 2, 0, w - 1), np.clip(cols + 2, 0, w - 1)
+        rw = rows * w
+        il, ir, iu, id_ = rw + c0, rw + c1, r0 + cols, r1 + cols
+        X, Y, Z = (c.ravel() for c in self.xyz)
+        ax, ay, az = X.take(ir) - X.take(il), Y.take(ir) - Y.take(il), Z.take(ir) - Z.take(il)
+        bx, by, bz = X.take(id_) - X.take(iu), Y.take(id_) - Y.take(iu), Z.take(id_) - Z.take(iu)
         nx, ny, nz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
         u = self.plane.normal
         with np.errstate(invalid="ignore"):

@@ -98,7 +98,7 @@ def _dt(crop: NDArray[np.bool_]) -> NDArray[np.float32] | None:
     """Distance of each mask pixel to the mask border (the crop's edge counts as border)."""
     if crop.size == 0 or not crop.any():
         return None
-    m = np.pad(crop.astype(np.uint8), 1)
+    m = cv2.copyMakeBorder(crop.astype(np.uint8), 1, 1, 1, 1, cv2.BORDER_CONSTANT, value=0)
     return np.asarray(cv2.distanceTransform(m, cv2.DIST_L2, 5)[1:-1, 1:-1], dtype=np.float32)
 
 
