@@ -114,8 +114,9 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
         stride = int(math.ceil(len(rows) / MAX_POINTS))
         rows, cols = rows[::stride], cols[::stride]
     world = geometry.points(rows, cols)
-    ok = np.isfinite(world).all(axis=1)
-    if ok.sum() < 8:
+    ok = np.isfinite(world[:, 0])  # a point is NaN in all three coordinates or none (no depth)
+    n_ok = int(np.count_nonzero(ok))
+    if n_ok < 8:
         return None
     pts = table_T_world.apply(world[ok])
     if base:
@@ -126,8 +127,9 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
     trimmed = False
     keep = None
     if geometry.reliable is not None:
-        keep = geometry.reliable[rows[ok], cols[ok]]
-        if keep.sum() >= max(8, len(keep) // 4) and not keep.all():
+        keep = geometry.reliable.ravel().take(rows[ok] * geometry.height.shape[1] + cols[ok])
+        n_keep = int(np.count_nonzero(keep))
+        if n_keep >= max(8, len(keep) // 4) and n_keep < len(keep):
             sel, trimmed = pts[keep], True
     centre, yaw, long, short = footprint(sel[:, :2])
     height = quantile(sel[:, 2], 0.99)
@@ -138,7 +140,7 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
         gsd = max(cam_h - base - height, 0.05) / geometry.camera.info.fx
         _, _, long_all, short_all = footprint(pts[:, :2])
         long, short = min(long + 2 * gsd, long_all), min(short + 2 * gsd, short_all)
-    return Measurement(centre, yaw, long, short, height, int(ok.sum()), pts, base,
+    return Measurement(centre, yaw, long, short, height, n_ok, pts, base,
                        reliable=keep if trimmed else None)
 
 

@@ -420,15 +420,18 @@ def split_by_footprint(regions: list[Region], geometry: SceneGeometry, min_px: i
     kernel = np.ones((3, 3), np.uint8)
     for reg in regions:
         rows, cols = reg.pixels()
-        x, y = geometry.xyz[0][rows, cols], geometry.xyz[1][rows, cols]
-        ok = np.isfinite(x) & np.isfinite(y)
+        flat = rows * geometry.height.shape[1] + cols
+        x, y = geometry.xyz[0].ravel().take(flat), geometry.xyz[1].ravel().take(flat)
+        ok = np.isfinite(x)  # x and y are NaN together (no depth)
         if geometry.reliable is not None:
-            ok &= geometry.reliable[rows, cols]  # edge pixels (mixed depths) go with the main piece
-        if ok.sum() < min_px:
+            ok &= geometry.reliable.ravel().take(flat)  # edge pixels (mixed depths) go with the main piece
+        n_ok = int(np.count_nonzero(ok))
+        if n_ok < min_px:
             out.append(reg)
             continue
-        ix = np.floor((x[ok] - x[ok].min()) / cell_m).astype(np.int32)
-        iy = np.floor((y[ok] - y[ok].min()) / cell_m).astype(np.int32)
+        xo, yo = x[ok], y[ok]
+        ix = ((xo - xo.min()) / np.float32(cell_m)).astype(np.int32)
+        iy = ((yo - yo.min()) / np.float32(cell_m)).astype(np.int32)
         grid = np.zeros((int(ix.max()) + 1, int(iy.max()) + 1), np.uint8)
         grid[ix, iy] = 1
         n, lab = cv2.connectedComponents(cv2.dilate(grid, kernel), connectivity=8)
@@ -438,7 +441,7 @@ def split_by_footprint(regions: list[Region], geometry: SceneGeometry, min_px: i
         piece = lab[ix, iy]
         sizes = np.bincount(piece, minlength=n)
         big = [k for k in range(1, n) if sizes[k] >= min_px]
-        if len(big) <= 1 and sizes.max() >= ok.sum() - min_px:
+        if len(big) <= 1 and sizes.max() >= n_ok - min_px:
             # one object plus a few stray pixels: drop the strays
             keep = piece == int(np.argmax(sizes))
             crop = np.zeros_like(reg.crop)
