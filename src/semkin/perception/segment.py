@@ -33,7 +33,7 @@ from numpy.typing import NDArray
 from semkin.core.observation import Observation
 from semkin.perception.colors import ColorModel, color_model
 from semkin.perception.config import PerceptionConfig
-from semkin.perception.geometry import SceneGeometry, quantile
+from semkin.perception.geometry import SceneGeometry, median, quantile
 
 log = logging.getLogger(__name__)
 
@@ -166,7 +166,7 @@ def table_gains(rgb: NDArray[np.uint8], geometry: SceneGeometry, colors: ColorMo
         on = (np.abs(h) < 0.0015) & geometry.roi[::stride, ::stride]
     if on.sum() < 50:
         return None
-    med = np.median(rgb[::stride, ::stride][on].astype(np.float64), axis=0)
+    med = median(rgb[::stride, ::stride][on], axis=0)
     return np.asarray(colors.table_rgb / np.maximum(med, 1.0), dtype=np.float64)
 
 
