@@ -34,6 +34,7 @@ from semkin.perception.segment import Region
 
 F64 = NDArray[np.float64]
 MAX_POINTS = 2500
+_K3 = np.ones((3, 3), np.uint8)
 
 
 def table_frame(geometry: SceneGeometry) -> SE3:
@@ -172,10 +173,11 @@ def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float
     d = pts[:, :2] - centre
     u = c * d[:, 0] + s * d[:, 1]
     v = -s * d[:, 0] + c * d[:, 1]
-    cell = float(np.clip(min(long, short) / 12.0, 0.001, 0.01))
+    cell = min(max(min(long, short) / 12.0, 0.001), 0.01)
     nu, nv = max(int(math.ceil(long / cell)), 1), max(int(math.ceil(short / cell)), 1)
-    iu = np.clip(((u + long / 2) / cell).astype(int), 0, nu - 1)
-    iv = np.clip(((v + short / 2) / cell).astype(int), 0, nv - 1)
+    # (np.clip's per-call checks cost more than these small arrays)
+    iu = np.minimum(np.maximum(((u + long / 2) / cell).astype(int), 0), nu - 1)
+    iv = np.minimum(np.maximum(((v + short / 2) / cell).astype(int), 0), nv - 1)
     # Highest point per cell.
     cell_id = iu * nv + iv
     flat_max = np.full(nu * nv, -np.inf)
@@ -223,7 +225,7 @@ def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rg
     (against the light measured on the table round the region, ``colors.name_by_reflectance``) or
     "calibrated" (nearest calibrated rendered colour; confidence 1)."""
     crop = part if part is not None else (region.cap if region.cap is not None else region.crop)
-    inner = cv2.erode(crop.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
+    inner = cv2.erode(crop.astype(np.uint8), _K3).astype(bool)
     if inner.sum() >= 10:
         crop = inner
     r, c = np.nonzero(crop)

@@ -85,8 +85,8 @@ class SceneGeometry:
         # Differences over 4 pixels: over 2, a D435's depth noise alone tilts a flat top's normal
         # past the threshold. Gathers of flat indices (rows and columns clipped to the image).
         rows, cols = np.asarray(rows), np.asarray(cols)
-        r0, r1 = np.clip(rows - 2, 0, h - 1) * w, np.clip(rows + 2, 0, h - 1) * w
-        c0, c1 = np.clip(cols - 2, 0, w - 1), np.clip(cols + 2, 0, w - 1)
+        r0, r1 = np.maximum(rows - 2, 0) * w, np.minimum(rows + 2, h - 1) * w
+        c0, c1 = np.maximum(cols - 2, 0), np.minimum(cols + 2, w - 1)
         rw = rows * w
         il, ir, iu, id_ = rw + c0, rw + c1, r0 + cols, r1 + cols
         X, Y, Z = (c.ravel() for c in self.xyz)

@@ -259,7 +259,7 @@ def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int, boxes:
     """Merge regions smaller than ``fragment_px`` into the neighbour sharing the most border;
     ``boxes`` (one per label, see ``_split_by_group``) are merged alike."""
     area = np.bincount(labels.ravel(), minlength=n + 1)
-    small = [i for i in range(1, n + 1) if 0 < area[i] < fragment_px]
+    small = [i for i in np.flatnonzero((area > 0) & (area < fragment_px)).tolist() if i > 0]
     if not small:
         return labels, n, boxes
     adj = _adjacency(labels, n)
@@ -267,17 +267,19 @@ def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int, boxes:
     for (a, b), c in adj.items():
         nbrs.setdefault(a, {})[b] = c
         nbrs.setdefault(b, {})[a] = c
-    parent = np.arange(n + 1)
+    # Union-find on Python lists (numpy scalars are slow to index one by one).
+    parent = list(range(n + 1))
+    size = area.tolist()
 
     def find(i: int) -> int:
         while parent[i] != i:
             parent[i] = parent[parent[i]]
-            i = int(parent[i])
+            i = parent[i]
         return i
 
-    for i in sorted(small, key=lambda k: area[k]):
+    for i in sorted(small, key=lambda k: size[k]):
         r = find(i)
-        if area[r] >= fragment_px:
+        if size[r] >= fragment_px:
             continue
         cand: dict[int, int] = {}
         for j, c in nbrs.get(i, {}).items():
@@ -286,10 +288,10 @@ def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int, boxes:
                 cand[rj] = cand.get(rj, 0) + c
         if not cand:
             continue
-        best = max(cand, key=lambda k: (cand[k], area[k]))
+        best = max(cand, key=lambda k: (cand[k], size[k]))
         parent[r] = best
-        area[best] += area[r]
-        area[r] = 0
+        size[best] += size[r]
+        size[r] = 0
     roots = np.array([find(i) for i in range(n + 1)])
     uniq, inv = np.unique(roots, return_inverse=True)
     m = len(uniq)

@@ -180,8 +180,8 @@ def _clamp(x0: int, y0: int, bw: int, bh: int, W: int, H: int) -> Box:
 
 
 def _clamp_many(x0: NDArray[np.intp], y0: NDArray[np.intp], bw: int, bh: int, W: int, H: int) -> NDArray[np.int64]:
-    x = np.clip(x0, 0, max(W - bw, 0)).astype(np.int64)
-    y = np.clip(y0, 0, max(H - bh, 0)).astype(np.int64)
+    x = np.minimum(np.maximum(x0, 0), max(W - bw, 0)).astype(np.int64)
+    y = np.minimum(np.maximum(y0, 0), max(H - bh, 0)).astype(np.int64)
     return np.column_stack([x, y, x + bw, y + bh])
 
 
