@@ -191,10 +191,13 @@ def _board_drafts(b: Board, regions: list[Region], meas: list[Measurement | None
     c, sn = np.cos(b.yaw), np.sin(b.yaw)
     Rb = np.array([[c, -sn], [sn, c]])
     H, W = obs.rgb.shape[:2]
-    for hole in b.holes:
-        xy = hole.centre_xy + corners @ Rb.T
-        world = world_T_table.apply(np.column_stack([xy, np.full(4, b.top)]))
-        uv, _ = geom.camera.project(world)
+    # Every hole's four corners projected in one go.
+    if b.holes:
+        xy_all = (np.array([h.centre_xy for h in b.holes])[:, None, :] + (corners @ Rb.T)[None]).reshape(-1, 2)
+        uv_all, _ = geom.camera.project(world_T_table.apply(np.column_stack([xy_all, np.full(len(xy_all), b.top)])))
+        uv_all = uv_all.reshape(len(b.holes), 4, 2)
+    for k_hole, hole in enumerate(b.holes):
+        uv = uv_all[k_hole]
         poly = np.rint(uv).astype(np.int32)
         c0, r0 = max(int(poly[:, 0].min()), 0), max(int(poly[:, 1].min()), 0)
         c1, r1 = min(int(poly[:, 0].max()) + 1, W), min(int(poly[:, 1].max()) + 1, H)
