@@ -10,7 +10,13 @@ from semkin.core.observation import CameraInfo
 from semkin.core.se3 import SE3
 from semkin.perception.camera import PinholeCamera
 from semkin.perception.geometry import Plane, SceneGeometry, _camera_rays, _to_world, filter_depth, median
-from semkin.perception.segment import _assign_seams, _merge_fragments, _regions, _split_by_group, bounding_slices
+from semkin.perception.segment import (
+    _assign_seams,
+    _merge_fragments,
+    _regions,
+    _split_by_group,
+    bounding_slices,
+)
 
 
 def _pose(rng: np.random.Generator) -> SE3:

@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 from semkin.core.errors import SemkinError
 from semkin.core.observation import Observation
 from semkin.core.se3 import SE3
-from semkin.perception.camera import PinholeCamera, pixel_grid
+from semkin.perception.camera import PinholeCamera
 from semkin.perception.config import PerceptionConfig
 
 F64 = NDArray[np.float64]
