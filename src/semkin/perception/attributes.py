@@ -29,11 +29,12 @@ from numpy.typing import NDArray
 from semkin.core.se3 import SE3
 from semkin.perception.colors import ColorModel, name_by_reflectance, table_light
 from semkin.perception.config import PerceptionConfig
-from semkin.perception.geometry import SceneGeometry, quantile
+from semkin.perception.geometry import SceneGeometry, median, quantile
 from semkin.perception.segment import Region
 
 F64 = NDArray[np.float64]
 MAX_POINTS = 2500
+_K3 = np.ones((3, 3), np.uint8)
 
 
 def table_frame(geometry: SceneGeometry) -> SE3:
@@ -114,8 +115,9 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
         stride = int(math.ceil(len(rows) / MAX_POINTS))
         rows, cols = rows[::stride], cols[::stride]
     world = geometry.points(rows, cols)
-    ok = np.isfinite(world).all(axis=1)
-    if ok.sum() < 8:
+    ok = np.isfinite(world[:, 0])  # a point is NaN in all three coordinates or none (no depth)
+    n_ok = int(np.count_nonzero(ok))
+    if n_ok < 8:
         return None
     pts = table_T_world.apply(world[ok])
     if base:
@@ -126,8 +128,9 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
     trimmed = False
     keep = None
     if geometry.reliable is not None:
-        keep = geometry.reliable[rows[ok], cols[ok]]
-        if keep.sum() >= max(8, len(keep) // 4) and not keep.all():
+        keep = geometry.reliable.ravel().take(rows[ok] * geometry.height.shape[1] + cols[ok])
+        n_keep = int(np.count_nonzero(keep))
+        if n_keep >= max(8, len(keep) // 4) and n_keep < len(keep):
             sel, trimmed = pts[keep], True
     centre, yaw, long, short = footprint(sel[:, :2])
     height = quantile(sel[:, 2], 0.99)
@@ -138,7 +141,7 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
         gsd = max(cam_h - base - height, 0.05) / geometry.camera.info.fx
         _, _, long_all, short_all = footprint(pts[:, :2])
         long, short = min(long + 2 * gsd, long_all), min(short + 2 * gsd, short_all)
-    return Measurement(centre, yaw, long, short, height, int(ok.sum()), pts, base,
+    return Measurement(centre, yaw, long, short, height, n_ok, pts, base,
                        reliable=keep if trimmed else None)
 
 
@@ -170,17 +173,15 @@ def _shape_features(pts: F64, centre: F64, yaw: float, long: float, short: float
     d = pts[:, :2] - centre
     u = c * d[:, 0] + s * d[:, 1]
     v = -s * d[:, 0] + c * d[:, 1]
-    cell = float(np.clip(min(long, short) / 12.0, 0.001, 0.01))
+    cell = min(max(min(long, short) / 12.0, 0.001), 0.01)
     nu, nv = max(int(math.ceil(long / cell)), 1), max(int(math.ceil(short / cell)), 1)
-    iu = np.clip(((u + long / 2) / cell).astype(int), 0, nu - 1)
-    iv = np.clip(((v + short / 2) / cell).astype(int), 0, nv - 1)
-    # Highest point per cell: sort by (cell, -height), keep each cell's first.
+    # (np.clip's per-call checks cost more than these small arrays)
+    iu = np.minimum(np.maximum(((u + long / 2) / cell).astype(int), 0), nu - 1)
+    iv = np.minimum(np.maximum(((v + short / 2) / cell).astype(int), 0), nv - 1)
+    # Highest point per cell.
     cell_id = iu * nv + iv
-    order = np.lexsort((-pts[:, 2], cell_id))
-    first = np.ones(len(order), dtype=bool)
-    first[1:] = cell_id[order][1:] != cell_id[order][:-1]
     flat_max = np.full(nu * nv, -np.inf)
-    flat_max[cell_id[order][first]] = pts[order[first], 2]
+    np.maximum.at(flat_max, cell_id, pts[:, 2])
     hmax = flat_max.reshape(nu, nv)
     occ = np.isfinite(hmax)
     n_occ = max(int(occ.sum()), 1)
@@ -224,7 +225,7 @@ def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rg
     (against the light measured on the table round the region, ``colors.name_by_reflectance``) or
     "calibrated" (nearest calibrated rendered colour; confidence 1)."""
     crop = part if part is not None else (region.cap if region.cap is not None else region.crop)
-    inner = cv2.erode(crop.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
+    inner = cv2.erode(crop.astype(np.uint8), _K3).astype(bool)
     if inner.sum() >= 10:
         crop = inner
     r, c = np.nonzero(crop)
@@ -242,8 +243,8 @@ def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rg
         # The better-lit half: a bowl's floor or a corner in a shadow the ring does not share
         # would make a white thing grey.
         lum = px.astype(np.int32).sum(axis=1)
-        px = px[lum >= np.median(lum)]
-    med = np.median(px, axis=0)
+        px = px[lum >= median(lum)]
+    med = median(px, axis=0)
     if naming == "reflectance":
         light = _ring_light(region, geometry, rgb)
         if light is not None:
@@ -260,11 +261,14 @@ def _ring_light(region: Region, geometry: SceneGeometry, rgb: NDArray[np.uint8],
     r0, c0, r1, c1 = region.box
     R0, C0, R1, C1 = max(r0 - outer_px, 0), max(c0 - outer_px, 0), min(r1 + outer_px, H), min(c1 + outer_px, W)
     hb = geometry.height[R0:R1:stride, C0:C1:stride]
-    rr, cc = np.mgrid[R0:R1:stride, C0:C1:stride]
     with np.errstate(invalid="ignore"):
         table = np.abs(hb) < 0.002
-    table &= ~((rr >= r0 - inner_px) & (rr < r1 + inner_px) & (cc >= c0 - inner_px) & (cc < c1 + inner_px))
-    light = table_light(rgb, rr[table], cc[table])
+    # Sample k of the strided frame is pixel R0 + k * stride: cut out the grown box.
+    ka, kb = -(-(r0 - inner_px - R0) // stride), -(-(r1 + inner_px - R0) // stride)
+    la, lb = -(-(c0 - inner_px - C0) // stride), -(-(c1 + inner_px - C0) // stride)
+    table[max(ka, 0):max(kb, 0), max(la, 0):max(lb, 0)] = False
+    kr, kc = np.nonzero(table)
+    light = table_light(rgb, R0 + stride * kr, C0 + stride * kc)
     if light is None:
         # Once per frame (kept on the geometry, which belongs to this frame only).
         if "_table_light" not in geometry.__dict__:

@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 from semkin.core.errors import SemkinError
 from semkin.core.observation import Observation
 from semkin.core.se3 import SE3
-from semkin.perception.camera import PinholeCamera, pixel_grid
+from semkin.perception.camera import PinholeCamera
 from semkin.perception.config import PerceptionConfig
 
 F64 = NDArray[np.float64]
@@ -26,6 +26,24 @@ def quantile(a: NDArray[np.floating], q: float) -> float:
         return float("nan")
     k = min(max(int(round(q * (len(v) - 1))), 0), len(v) - 1)
     return float(np.partition(v, k)[k])
+
+
+def median(a: NDArray[np.generic], axis: int | None = None) -> NDArray[np.float64] | float:
+    """``np.median`` of ``a`` (flattened, or along ``axis``) by partial sort: the same values
+    (the mean of the two middle ones for an even count), a fraction of the per-call cost on the
+    small arrays perception uses it on. ``a`` holds no NaN."""
+    v = np.asarray(a)
+    if axis is None:
+        v = v.ravel()
+        axis = 0
+    n = v.shape[axis]
+    if n == 0:
+        return np.median(v, axis=axis)  # NaN, with numpy's warning
+    k = n // 2
+    if n % 2:
+        return np.take(np.partition(v, k, axis=axis), k, axis=axis).astype(np.float64)
+    part = np.partition(v, (k - 1, k), axis=axis)
+    return (np.take(part, k - 1, axis=axis).astype(np.float64) + np.take(part, k, axis=axis)) / 2
 
 
 @dataclass(frozen=True)
@@ -58,18 +76,22 @@ class SceneGeometry:
 
     def points(self, rows: NDArray[np.intp], cols: NDArray[np.intp]) -> NDArray[np.float64]:
         """World points (N, 3) of the given pixels."""
-        return np.stack([c[rows, cols] for c in self.xyz], axis=-1).astype(np.float64)
+        i = np.asarray(rows) * self.height.shape[1] + np.asarray(cols)
+        return np.stack([c.ravel().take(i) for c in self.xyz], axis=-1).astype(np.float64)
 
     def up_facing(self, rows: NDArray[np.intp], cols: NDArray[np.intp], min_cos: float = 0.9) -> NDArray[np.bool_]:
         """Whether the surface at each pixel faces up (normal within acos(min_cos) of the plane's)."""
         h, w = self.height.shape
         # Differences over 4 pixels: over 2, a D435's depth noise alone tilts a flat top's normal
-        # past the threshold.
-        r0, r1 = np.clip(rows - 2, 0, h - 1), np.clip(rows + 2, 0, h - 1)
-        c0, c1 = np.clip(cols - 2, 0, w - 1), np.clip(cols + 2, 0, w - 1)
-        X, Y, Z = self.xyz
-        ax, ay, az = X[rows, c1] - X[rows, c0], Y[rows, c1] - Y[rows, c0], Z[rows, c1] - Z[rows, c0]
-        bx, by, bz = X[r1, cols] - X[r0, cols], Y[r1, cols] - Y[r0, cols], Z[r1, cols] - Z[r0, cols]
+        # past the threshold. Gathers of flat indices (rows and columns clipped to the image).
+        rows, cols = np.asarray(rows), np.asarray(cols)
+        r0, r1 = np.maximum(rows - 2, 0) * w, np.minimum(rows + 2, h - 1) * w
+        c0, c1 = np.maximum(cols - 2, 0), np.minimum(cols + 2, w - 1)
+        rw = rows * w
+        il, ir, iu, id_ = rw + c0, rw + c1, r0 + cols, r1 + cols
+        X, Y, Z = (c.ravel() for c in self.xyz)
+        ax, ay, az = X.take(ir) - X.take(il), Y.take(ir) - Y.take(il), Z.take(ir) - Z.take(il)
+        bx, by, bz = X.take(id_) - X.take(iu), Y.take(id_) - Y.take(iu), Z.take(id_) - Z.take(iu)
         nx, ny, nz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
         u = self.plane.normal
         with np.errstate(invalid="ignore"):
@@ -85,13 +107,12 @@ def compute_geometry(obs: Observation, config: PerceptionConfig) -> SceneGeometr
         raise SemkinError(f"depth image is {w}x{h} but the camera info says {obs.camera.width}x{obs.camera.height}")
     depth, reliable = filter_depth(obs.depth, config.depth_median_px, config.edge_range_m)
     valid = np.isfinite(depth)
-    rx, ry = _camera_rays(obs.camera.K.tobytes(), w, h, config.pixel_offset_px)
+    rx, ry = _camera_rays(obs.camera.K, w, h, config.pixel_offset_px)
     world_T_camera = obs.world_T_camera
     # The table plane from a subsample first, so the camera pose can be corrected before the
     # full point image is computed (once).
     stride = 12
-    ds = depth[::stride, ::stride]
-    sub = _to_world(world_T_camera, ds * rx[::stride, ::stride], ds * ry[::stride, ::stride], ds)
+    sub = _to_world(world_T_camera, depth[::stride, ::stride], rx[::stride], ry[::stride])
     plane = fit_table_plane(sub, valid[::stride, ::stride], config.plane_inlier_m, stride=1)
     levelled = False
     if config.level_table:
@@ -104,7 +125,7 @@ def compute_geometry(obs: Observation, config: PerceptionConfig) -> SceneGeometr
             cam = PinholeCamera(obs.camera, world_T_camera, config.pixel_offset_px)
             plane = Plane(np.array([0.0, 0.0, 1.0]), 0.0)
             levelled = True
-    xyz = _to_world(world_T_camera, depth * rx, depth * ry, depth)
+    xyz = _to_world(world_T_camera, depth, rx, ry)
     if levelled:
         height = xyz[2]
     else:
@@ -121,9 +142,13 @@ def filter_depth(depth: NDArray[np.floating], ksize: int, edge_range_m: float
     depth edge, where stereo gives mixed "flying" depths). The median cuts depth noise (a D435's
     ~1.3 mm RMS at 0.6 m) by about the window's square root and keeps edges sharp. Runs on 0.1 mm
     integers (uint16, invalid = 0), exact for depths up to 6.5 m."""
-    d = np.asarray(depth, dtype=np.float32)
+    x = np.multiply(depth, np.float32(1e4), dtype=np.float32)
+    # Invalid (NaN, <= 0, beyond 6.5 m) -> 0 before the cast: casting NaN to an integer is ten
+    # times slower than the whole conversion.
     with np.errstate(invalid="ignore"):
-        mm = np.where(np.isfinite(d) & (d > 0) & (d < 6.5), d * np.float32(1e4), 0).astype(np.uint16)
+        x[~(x < np.float32(65000))] = 0
+        x[x < 0] = 0
+    mm = x.astype(np.uint16)
     if ksize > 1:
         med = cv2.medianBlur(mm, ksize)
         # Where half the window or more was invalid the median is 0: keep the pixel's own value.
@@ -161,33 +186,26 @@ def _levelling(plane: Plane, camera_xyz: F64, max_tilt_rad: float = 0.05) -> SE3
     return SE3(R, t)
 
 
-_RAYS: dict[tuple[bytes, int, int, float], tuple[NDArray[np.float32], NDArray[np.float32]]] = {}
+def _camera_rays(K: NDArray[np.float64], w: int, h: int, offset: float) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
+    """x / z of every column's ray (w,) and y / z of every row's (h,) in the camera frame: a
+    pinhole's rays are separable, so no per-pixel grid is built (each frame may bring its own
+    intrinsics)."""
+    rx = (np.arange(w, dtype=np.float64) + offset - K[0, 2]) / K[0, 0]
+    ry = (np.arange(h, dtype=np.float64) + offset - K[1, 2]) / K[1, 1]
+    return rx.astype(np.float32), ry.astype(np.float32)
 
 
-def _camera_rays(K_bytes: bytes, w: int, h: int, offset: float) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
-    """x / z and y / z of every pixel's ray in the camera frame, cached per intrinsics."""
-    key = (K_bytes, w, h, offset)
-    if key not in _RAYS:
-        K = np.frombuffer(K_bytes, dtype=np.float64).reshape(3, 3)
-        u, v = pixel_grid(w, h)
-        if len(_RAYS) > 4:
-            _RAYS.clear()
-        _RAYS[key] = (((u + offset - K[0, 2]) / K[0, 0]).astype(np.float32),
-                      ((v + offset - K[1, 2]) / K[1, 1]).astype(np.float32))
-    return _RAYS[key]
-
-
-def _to_world(world_T_camera: SE3, x: NDArray[np.float32], y: NDArray[np.float32], z: NDArray[np.float32]
+def _to_world(world_T_camera: SE3, depth: NDArray[np.float32], rx: NDArray[np.float32], ry: NDArray[np.float32]
               ) -> tuple[NDArray[np.float32], NDArray[np.float32], NDArray[np.float32]]:
-    """World x, y, z images of camera-frame point images (float32, in place where it can)."""
+    """World x, y, z images (float32) of a depth image whose column rays are ``rx`` and row rays
+    ``ry`` (``_camera_rays``): p = t + depth * R (rx, ry, 1), the ray direction per world axis an
+    outer sum of a row and a column vector."""
     R = world_T_camera.R.astype(np.float32)
     t = world_T_camera.t.astype(np.float32)
     out = []
-    tmp = np.empty_like(x)
     for i in range(3):
-        o = np.multiply(x, R[i, 0])
-        o += np.multiply(y, R[i, 1], out=tmp)
-        o += np.multiply(z, R[i, 2], out=tmp)
+        o = np.add.outer(R[i, 1] * ry + R[i, 2], R[i, 0] * rx)
+        o *= depth
         o += t[i]
         out.append(o)
     return out[0], out[1], out[2]

@@ -127,8 +127,11 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
         in_board.update(b.absorbed)
         for j in b.seated:
             seated[j] = b
-    # Objects resting on other objects (on a plate, in a bowl): measured from their support's top.
-    supports = find_supports(regions, geom, skip=in_board | set(seated), min_base_m=cfg.support_min_m)
+    # Objects resting on other objects (on a plate, in a bowl, lying on a board's top): measured
+    # from their support's top. A board carries, but its pits and seated pegs are its own.
+    board_regions = {b.region for b in boards}
+    supports = find_supports(regions, geom, skip=(in_board - board_regions) | set(seated), min_base_m=cfg.support_min_m,
+                             carriers=board_regions)
     if any(s.pieces for s in supports.values()):
         regions = list(regions)
         joined = join_pieces(regions, supports)
@@ -170,8 +173,14 @@ def _board_drafts(b: Board, regions: list[Region], meas: list[Measurement | None
                   world_T_table: SE3, obs: Observation, offset: int, cfg: PerceptionConfig) -> list[_Draft]:
     colors = color_model()
     assert b.mask is not None
-    reg = Region.from_mask(b.mask)
     board_region = regions[b.region]
+    # The board's mask lies inside its region's box and those of the regions it absorbed.
+    bbs = [board_region.box, *(regions[j].box for j in b.absorbed)]
+    R0, C0 = min(x[0] for x in bbs), min(x[1] for x in bbs)
+    reg = Region.from_mask(b.mask[R0:max(x[2] for x in bbs), C0:max(x[3] for x in bbs)])
+    if reg.crop.size:
+        r0, c0, r1, c1 = reg.box
+        reg = Region((r0 + R0, c0 + C0, r1 + R0, c1 + C0), reg.crop, b.mask.shape)  # type: ignore[arg-type]
     color, conf = region_color(board_region, geom, colors, obs.rgb, naming=cfg.color_naming)
     pose = world_T_table @ SE3.from_xyz_yaw(float(b.centre_xy[0]), float(b.centre_xy[1]), b.top, b.yaw)
     out = [_Draft(reg.crop, (reg.box[0], reg.box[1]), pose, (b.long, b.short, b.top), color, "board", conf,
@@ -182,10 +191,13 @@ def _board_drafts(b: Board, regions: list[Region], meas: list[Measurement | None
     c, sn = np.cos(b.yaw), np.sin(b.yaw)
     Rb = np.array([[c, -sn], [sn, c]])
     H, W = obs.rgb.shape[:2]
-    for hole in b.holes:
-        xy = hole.centre_xy + corners @ Rb.T
-        world = world_T_table.apply(np.column_stack([xy, np.full(4, b.top)]))
-        uv, _ = geom.camera.project(world)
+    # Every hole's four corners projected in one go.
+    if b.holes:
+        xy_all = (np.array([h.centre_xy for h in b.holes])[:, None, :] + (corners @ Rb.T)[None]).reshape(-1, 2)
+        uv_all, _ = geom.camera.project(world_T_table.apply(np.column_stack([xy_all, np.full(len(xy_all), b.top)])))
+        uv_all = uv_all.reshape(len(b.holes), 4, 2)
+    for k_hole, hole in enumerate(b.holes):
+        uv = uv_all[k_hole]
         poly = np.rint(uv).astype(np.int32)
         c0, r0 = max(int(poly[:, 0].min()), 0), max(int(poly[:, 1].min()), 0)
         c1, r1 = min(int(poly[:, 0].max()) + 1, W), min(int(poly[:, 1].max()) + 1, H)
@@ -235,9 +247,12 @@ def _number_and_place(drafts: list[_Draft], obs: Observation, cfg: PerceptionCon
     placements = place_labels(crops, sizes, (W, H), deepest=[drafts[i].deepest for i in order])
     marks: list[Mark] = []
     boxes: dict[int, tuple[int, int, int, int]] = {}
-    for i, pl in zip(order, placements, strict=True):
+    # Every mark's full-image mask is a plane of one zeroed block: one allocation, and only the
+    # pages under a mark are ever written (a board's holes are many small masks).
+    planes = np.zeros((len(order), H, W), dtype=bool)
+    for k, (i, pl) in enumerate(zip(order, placements, strict=True)):
         d = drafts[i]
-        full = np.zeros((H, W), dtype=bool)
+        full = planes[k]
         r0, c0 = d.origin
         full[r0:r0 + d.crop.shape[0], c0:c0 + d.crop.shape[1]] = d.crop
         bx, by, bw, bh = cv2.boundingRect(d.crop.astype(np.uint8))

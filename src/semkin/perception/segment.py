@@ -33,7 +33,7 @@ from numpy.typing import NDArray
 from semkin.core.observation import Observation
 from semkin.perception.colors import ColorModel, color_model
 from semkin.perception.config import PerceptionConfig
-from semkin.perception.geometry import SceneGeometry, quantile
+from semkin.perception.geometry import SceneGeometry, median, quantile
 
 log = logging.getLogger(__name__)
 
@@ -64,7 +64,12 @@ class Region:
 
     @property
     def area(self) -> int:
-        return int(self.crop.sum())
+        """Pixel count (computed once: a region's crop is never changed after it is made)."""
+        cached = self.__dict__.get("_area")
+        if cached is None:
+            cached = int(np.count_nonzero(self.crop))
+            self.__dict__["_area"] = cached
+        return cached
 
     @property
     def slices(self) -> tuple[slice, slice]:
@@ -136,11 +141,11 @@ class RGBDSegmenter:
         smooth = np.asarray(cv2.medianBlur(np.ascontiguousarray(observation.rgb[r0:r1, c0:c1]), 3), dtype=np.uint8)
         cls = self.colors.classify(smooth, gains)
         grp = self.colors.group[cls]
-        labels, n = _split_by_group(fg, grp, geometry.height[r0:r1, c0:c1])
+        labels, n, boxes = _split_by_group(fg, grp, geometry.height[r0:r1, c0:c1])
         if n == 0:
             return []
-        labels, n = _merge_fragments(labels, n, cfg.fragment_px)
-        regions = _regions(labels, n, cls, cfg.min_object_px, (r0, c0), fg_full.shape)
+        labels, n, boxes = _merge_fragments(labels, n, cfg.fragment_px, boxes)
+        regions = _regions(labels, n, cls, cfg.min_object_px, (r0, c0), fg_full.shape, boxes)
         regions = _join_buttons(regions, geometry, self.colors.is_neutral, cfg.plate_max_height_m)
         regions = split_by_footprint(regions, geometry, cfg.min_object_px)
         log.debug("rgbd segmenter: %d regions", len(regions))
@@ -161,13 +166,15 @@ def table_gains(rgb: NDArray[np.uint8], geometry: SceneGeometry, colors: ColorMo
         on = (np.abs(h) < 0.0015) & geometry.roi[::stride, ::stride]
     if on.sum() < 50:
         return None
-    med = np.median(rgb[::stride, ::stride][on].astype(np.float64), axis=0)
+    med = median(rgb[::stride, ::stride][on], axis=0)
     return np.asarray(colors.table_rgb / np.maximum(med, 1.0), dtype=np.float64)
 
 
-def _split_by_group(fg: NDArray[np.bool_], grp: NDArray[np.uint8],
-                    height: NDArray[np.float32]) -> tuple[NDArray[np.int32], int]:
-    """Connected components of ``fg`` that never cross a change of colour group."""
+def _split_by_group(fg: NDArray[np.bool_], grp: NDArray[np.uint8], height: NDArray[np.float32],
+                    rounds: int = 3) -> tuple[NDArray[np.int32], int, NDArray[np.int64]]:
+    """Connected components of ``fg`` that never cross a change of colour group, and a box
+    (row0, col0, row1, col1) per label 0..n holding all its pixels: the component's own, grown by
+    the ``rounds`` pixels its seams may add."""
     g = np.where(fg, grp.astype(np.int16), -1)
     seam = np.zeros_like(fg)
     dh = (g[:, 1:] != g[:, :-1]) & (g[:, 1:] >= 0) & (g[:, :-1] >= 0)
@@ -177,10 +184,15 @@ def _split_by_group(fg: NDArray[np.bool_], grp: NDArray[np.uint8],
     seam[1:, :] |= dv
     seam[:-1, :] |= dv
     core = fg & ~seam
-    n, lab_any = cv2.connectedComponents(core.astype(np.uint8), connectivity=4)
+    n, lab_any, st, _ = cv2.connectedComponentsWithStats(core.astype(np.uint8), connectivity=4)
     lab: NDArray[np.int32] = np.asarray(lab_any, dtype=np.int32)
-    _assign_seams(lab, seam & fg, height)
-    return lab, int(n) - 1
+    _assign_seams(lab, seam & fg, height, rounds)
+    H, W = fg.shape
+    x, y = st[:, cv2.CC_STAT_LEFT].astype(np.int64), st[:, cv2.CC_STAT_TOP].astype(np.int64)
+    boxes = np.column_stack([np.maximum(y - rounds, 0), np.maximum(x - rounds, 0),
+                             np.minimum(y + st[:, cv2.CC_STAT_HEIGHT] + rounds, H),
+                             np.minimum(x + st[:, cv2.CC_STAT_WIDTH] + rounds, W)])
+    return lab, int(n) - 1, boxes
 
 
 _OFFSETS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))
@@ -188,27 +200,42 @@ _OFFSETS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1)
 
 def _assign_seams(lab: NDArray[np.int32], seam: NDArray[np.bool_], height: NDArray[np.float32], rounds: int = 3) -> None:
     """Give each seam pixel the label of the labelled neighbour closest to it in height, so a seam
-    pixel on a hole's wall joins the board, not the peg standing in the hole (in place)."""
+    pixel on a hole's wall joins the board, not the peg standing in the hole (in place).
+
+    Works on flat indices into copies padded by one pixel (label 0, height NaN): a neighbour is
+    the pixel's index plus a constant, with no clipping at the border."""
+    H, W = lab.shape
     rows, cols = np.nonzero(seam)
     if len(rows) == 0:
         return
-    H, W = lab.shape
-    hs = height[rows, cols]
+    Wp = W + 2
+    lp = np.zeros((H + 2, Wp), np.int32)
+    lp[1:-1, 1:-1] = lab
+    hp = np.full((H + 2, Wp), np.nan, np.float32)
+    hp[1:-1, 1:-1] = height
+    lflat, hflat = lp.reshape(-1), hp.reshape(-1)
+    idx = (rows + 1) * Wp + (cols + 1)
+    steps = [dr * Wp + dc for dr, dc in _OFFSETS]
+    hs = hflat[idx]
     for _ in range(rounds):
-        best_cost = np.full(len(rows), np.inf, dtype=np.float32)
-        best_lab = np.zeros(len(rows), dtype=np.int32)
-        for dr, dc in _OFFSETS:
-            nr, nc = np.clip(rows + dr, 0, H - 1), np.clip(cols + dc, 0, W - 1)
-            nl = lab[nr, nc]
-            cost = np.where(nl > 0, np.abs(height[nr, nc] - hs), np.inf).astype(np.float32)
+        best_cost = np.full(len(idx), np.inf, dtype=np.float32)
+        best_lab = np.zeros(len(idx), dtype=np.int32)
+        for st in steps:
+            nb = idx + st
+            nl = lflat[nb]
+            cost = np.abs(hflat[nb] - hs)
+            # A neighbour without depth (NaN) or without a label never wins.
+            cost[np.isnan(cost)] = np.float32(np.inf)
+            cost[nl <= 0] = np.float32(np.inf)
             better = cost < best_cost
             best_cost[better] = cost[better]
             best_lab[better] = nl[better]
         got = best_lab > 0
-        lab[rows[got], cols[got]] = best_lab[got]
-        rows, cols, hs = rows[~got], cols[~got], hs[~got]
-        if len(rows) == 0:
-            return
+        lflat[idx[got]] = best_lab[got]
+        idx, hs = idx[~got], hs[~got]
+        if len(idx) == 0:
+            break
+    lab[:] = lp[1:-1, 1:-1]
 
 
 def _adjacency(labels: NDArray[np.int32], n: int) -> dict[tuple[int, int], int]:
@@ -227,28 +254,32 @@ def _adjacency(labels: NDArray[np.int32], n: int) -> dict[tuple[int, int], int]:
     return out
 
 
-def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int) -> tuple[NDArray[np.int32], int]:
-    """Merge regions smaller than ``fragment_px`` into the neighbour sharing the most border."""
+def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int, boxes: NDArray[np.int64]
+                     ) -> tuple[NDArray[np.int32], int, NDArray[np.int64]]:
+    """Merge regions smaller than ``fragment_px`` into the neighbour sharing the most border;
+    ``boxes`` (one per label, see ``_split_by_group``) are merged alike."""
     area = np.bincount(labels.ravel(), minlength=n + 1)
-    small = [i for i in range(1, n + 1) if 0 < area[i] < fragment_px]
+    small = [i for i in np.flatnonzero((area > 0) & (area < fragment_px)).tolist() if i > 0]
     if not small:
-        return labels, n
+        return labels, n, boxes
     adj = _adjacency(labels, n)
     nbrs: dict[int, dict[int, int]] = {}
     for (a, b), c in adj.items():
         nbrs.setdefault(a, {})[b] = c
         nbrs.setdefault(b, {})[a] = c
-    parent = np.arange(n + 1)
+    # Union-find on Python lists (numpy scalars are slow to index one by one).
+    parent = list(range(n + 1))
+    size = area.tolist()
 
     def find(i: int) -> int:
         while parent[i] != i:
             parent[i] = parent[parent[i]]
-            i = int(parent[i])
+            i = parent[i]
         return i
 
-    for i in sorted(small, key=lambda k: area[k]):
+    for i in sorted(small, key=lambda k: size[k]):
         r = find(i)
-        if area[r] >= fragment_px:
+        if size[r] >= fragment_px:
             continue
         cand: dict[int, int] = {}
         for j, c in nbrs.get(i, {}).items():
@@ -257,26 +288,45 @@ def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int) -> tup
                 cand[rj] = cand.get(rj, 0) + c
         if not cand:
             continue
-        best = max(cand, key=lambda k: (cand[k], area[k]))
+        best = max(cand, key=lambda k: (cand[k], size[k]))
         parent[r] = best
-        area[best] += area[r]
-        area[r] = 0
+        size[best] += size[r]
+        size[r] = 0
     roots = np.array([find(i) for i in range(n + 1)])
     uniq, inv = np.unique(roots, return_inverse=True)
+    m = len(uniq)
+    merged = np.column_stack([np.full(m, np.iinfo(np.int64).max), np.full(m, np.iinfo(np.int64).max),
+                              np.zeros(m, np.int64), np.zeros(m, np.int64)])
+    for k, fn in ((0, np.minimum), (1, np.minimum), (2, np.maximum), (3, np.maximum)):
+        fn.at(merged[:, k], inv, boxes[:, k])
     # label 0 stays 0 (roots[0] == 0 is the smallest value)
-    return inv[labels].astype(np.int32), len(uniq) - 1
+    return inv.astype(np.int32)[labels], m - 1, merged
 
 
 def _regions(labels: NDArray[np.int32], n: int, cls: NDArray[np.uint8], min_px: int,
-             origin: tuple[int, int] = (0, 0), shape: tuple[int, ...] | None = None) -> list[Region]:
-    """Regions of a label image cut from a larger image at ``origin`` (row, col) of ``shape``."""
+             origin: tuple[int, int] = (0, 0), shape: tuple[int, ...] | None = None,
+             boxes: NDArray[np.int64] | None = None) -> list[Region]:
+    """Regions of a label image cut from a larger image at ``origin`` (row, col) of ``shape``;
+    ``boxes`` (row0, col0, row1, col1 per label 0..n), if given, hold each label's pixels (its
+    tight box is found inside), saving a pass over the whole label image."""
     full = tuple(shape) if shape is not None else labels.shape
     out = []
     n_cls = int(cls.max()) + 1
-    for i, sl in enumerate(bounding_slices(labels, n), start=1):
+    if boxes is None:
+        slices = bounding_slices(labels, n)
+    else:
+        slices = [(slice(int(b[0]), int(b[2])), slice(int(b[1]), int(b[3]))) for b in boxes[1:n + 1]]
+    for i, sl in enumerate(slices, start=1):
         if sl is None:
             continue
         crop = labels[sl] == i
+        if boxes is not None:
+            rs, cs = np.flatnonzero(crop.any(axis=1)), np.flatnonzero(crop.any(axis=0))
+            if len(rs) == 0:
+                continue
+            r0, c0 = sl[0].start, sl[1].start
+            sl = (slice(r0 + int(rs[0]), r0 + int(rs[-1]) + 1), slice(c0 + int(cs[0]), c0 + int(cs[-1]) + 1))
+            crop = crop[int(rs[0]):int(rs[-1]) + 1, int(cs[0]):int(cs[-1]) + 1]
         if int(crop.sum()) < min_px:
             continue
         counts = np.bincount(cls[sl][crop], minlength=n_cls)
@@ -372,15 +422,18 @@ def split_by_footprint(regions: list[Region], geometry: SceneGeometry, min_px: i
     kernel = np.ones((3, 3), np.uint8)
     for reg in regions:
         rows, cols = reg.pixels()
-        x, y = geometry.xyz[0][rows, cols], geometry.xyz[1][rows, cols]
-        ok = np.isfinite(x) & np.isfinite(y)
+        flat = rows * geometry.height.shape[1] + cols
+        x, y = geometry.xyz[0].ravel().take(flat), geometry.xyz[1].ravel().take(flat)
+        ok = np.isfinite(x)  # x and y are NaN together (no depth)
         if geometry.reliable is not None:
-            ok &= geometry.reliable[rows, cols]  # edge pixels (mixed depths) go with the main piece
-        if ok.sum() < min_px:
+            ok &= geometry.reliable.ravel().take(flat)  # edge pixels (mixed depths) go with the main piece
+        n_ok = int(np.count_nonzero(ok))
+        if n_ok < min_px:
             out.append(reg)
             continue
-        ix = np.floor((x[ok] - x[ok].min()) / cell_m).astype(np.int32)
-        iy = np.floor((y[ok] - y[ok].min()) / cell_m).astype(np.int32)
+        xo, yo = x[ok], y[ok]
+        ix = ((xo - xo.min()) / np.float32(cell_m)).astype(np.int32)
+        iy = ((yo - yo.min()) / np.float32(cell_m)).astype(np.int32)
         grid = np.zeros((int(ix.max()) + 1, int(iy.max()) + 1), np.uint8)
         grid[ix, iy] = 1
         n, lab = cv2.connectedComponents(cv2.dilate(grid, kernel), connectivity=8)
@@ -390,7 +443,7 @@ def split_by_footprint(regions: list[Region], geometry: SceneGeometry, min_px: i
         piece = lab[ix, iy]
         sizes = np.bincount(piece, minlength=n)
         big = [k for k in range(1, n) if sizes[k] >= min_px]
-        if len(big) <= 1 and sizes.max() >= ok.sum() - min_px:
+        if len(big) <= 1 and sizes.max() >= n_ok - min_px:
             # one object plus a few stray pixels: drop the strays
             keep = piece == int(np.argmax(sizes))
             crop = np.zeros_like(reg.crop)
