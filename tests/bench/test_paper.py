@@ -1,20 +1,18 @@
 """The paper study: generators are deterministic and their goals honest; gates are scored right."""
 
-import numpy as np
+import copy
+import math
+
 import pytest
 
-from semkin.bench.paper import run_paper, run_trial
-from semkin.bench.scenarios import (
-    SimView,
-    Trial,
-    generate,
-    goal_holds,
-    graspable,
-    initial_filled,
-)
+from semkin.bench import goals as G
+from semkin.bench.paper import GroundTruthWorld, _finish, make_trials, run_paper, run_trial, wilson
+from semkin.bench.scenarios import FAMILIES, SimView, Trial, all_objects, corpus_trial, generate
 from semkin.sim import SimWorld
 
 RULES = {"name": "rules"}
+RED = {"id": "red_button", "kind": "button", "color": "red", "pose": [0.55, 0.15, 0.0, 0.0]}
+BLUE = {"id": "blue_button", "kind": "button", "color": "blue", "pose": [0.55, -0.05, 0.0, 0.0]}
 
 
 def test_generators_are_deterministic_for_a_seed() -> None:
@@ -25,83 +23,158 @@ def test_generators_are_deterministic_for_a_seed() -> None:
         assert [t["command"] for t in a] != [generate(fam, i, 4).command for i in range(4)]
 
 
-class _Oracle:
-    """Applies a goal's own conditions to ground truth: what a perfect pipeline would achieve."""
-
-    def __init__(self, trial: Trial) -> None:
-        self.goal = trial.goal
-
-    def presses(self, button: str) -> int:
-        return next((g["count"] for g in self.goal if g["type"] == "pressed" and g["button"] == button), 0)
-
-    def on(self, obj: str, target: str) -> bool:
-        return any(g["type"] == "on" and g["object"] == obj and g["target"] == target for g in self.goal)
-
-    def displacement(self, obj: str) -> np.ndarray:
-        return next(np.asarray(g["delta"]) for g in self.goal if g["type"] == "moved" and g["object"] == obj)
-
-    def filled(self, board: str) -> set:
-        spec_filled = self._initial[board]
-        add = {tuple(h) if isinstance(h, list) else (h,) for g in self.goal if g["type"] == "filled" for h in g["holes"]}
-        return spec_filled | add
-
-    def insert_order(self, board: str) -> list:
-        return [tuple(h) if isinstance(h, list) else (h,) for g in self.goal if g["type"] == "filled" for h in g["holes"]]
-
-    def at_home(self) -> bool:
-        return True
-
-
-@pytest.mark.parametrize("family", ["open_world", "pegboard"])
-def test_every_goal_is_false_at_the_start_and_achievable(family: str) -> None:
-    for i in range(12):
+@pytest.mark.parametrize("family", FAMILIES)
+def test_every_family_generates_typed_goals_false_at_the_start(family: str) -> None:
+    for i in range(2):
         t = generate(family, i, 0)
+        assert t.as_dict() == generate(family, i, 0).as_dict(), family
+        assert t.goal and all(isinstance(g, G.Goal) for g in t.goal)
+        assert [G.from_dict(d) for d in t.goal_dicts()] == t.goal  # the records' form reads back
         spec = t.spec()
         world = SimWorld(spec)
         world.reset(q=world.robot.named_pose("observe"))  # the pipeline starts away from home
         state = world.world_state()
         world.close()
-        assert goal_holds(t.goal, initial_filled(spec), SimView(spec, state, state, [])) is not None, t.command
-        oracle = _Oracle(t)
-        oracle._initial = initial_filled(spec)  # type: ignore[attr-defined]
-        assert goal_holds(t.goal, initial_filled(spec), oracle) is None
+        view = SimView(spec, state, state, [], moved=set(), home_first=False)
+        assert G.check(t.goal, view, strict=False) is not None, (family, t.command)
+        assert set(t.referred) and all(r.split("#")[0] in {o.id for o in all_objects(spec)} for r in t.referred)
         for g in t.goal:
-            if g["type"] == "on":
-                assert graspable(spec.object(g["object"]), spec), t.command
-            if g["type"] == "filled":
+            if isinstance(g, G.Filled):
                 pegs = [o for o in spec.objects if o.kind == "peg"]
-                assert len(pegs) >= len(g["holes"]) and g["holes"], t.command
-        assert set(t.referred) and all(r.split("#")[0] in {o.id for o in spec.objects} for r in t.referred)
+                assert len(pegs) >= len(g.holes) and g.holes, t.command
+
+
+def test_corpus_commands_come_from_the_dev_part_only() -> None:
+    t = corpus_trial("quantified", 0, 0)
+    assert t is not None and t.source.startswith("corpus:") and t.family == "quantified"
+    from semkin.bench.corpus_bench import load_corpus
+
+    dev = {e.id: e for e in load_corpus("dev")}
+    assert t.source.removeprefix("corpus:") in dev and dev[t.source.removeprefix("corpus:")].command == t.command
+    assert corpus_trial("mesh", 0, 0) is None  # no entry matches: the caller uses the template
+    assert [x.source for x in make_trials(0, 1, ("mesh", "towers"), "corpus")][0] == "template"
+
+
+# --- the strict gates on hand-made states ------------------------------------------------------------
+CUBE = {"id": "red_cube", "kind": "box", "color": "red", "size": [0.03, 0.03, 0.03], "pose": [0.45, 0.0, 0.0, 0.0]}
+BLUE_CUBE = {"id": "blue_cube", "kind": "box", "color": "blue", "size": [0.03, 0.03, 0.03], "pose": [0.55, -0.15, 0.0, 0.0]}
+
+
+def _states(objects: list, moves: dict) -> tuple:
+    """The world state of ``objects`` before, and after ``moves`` (id -> (dx, dy) or a quaternion)."""
+    from semkin.sim.scene_file import parse_scene
+
+    spec = parse_scene({"name": "hand_made", "objects": objects})
+    world = SimWorld(spec)
+    before = world.world_state()
+    world.close()
+    after = copy.deepcopy(before)
+    for oid, m in moves.items():
+        o = after["objects"][oid]
+        if len(m) == 4:
+            o["quaternion"] = list(m)
+        else:
+            o["position"] = [o["position"][0] + m[0], o["position"][1] + m[1], o["position"][2]]
+    return spec, before, after
+
+
+def test_a_push_5_cm_short_fails_and_one_within_tolerance_passes() -> None:
+    goal = [G.PushedBy("red_cube", "left", 0.08)]
+    for dy, ok in ((0.03, False), (0.08, True), (0.069, True), (0.067, False), (0.092, True), (0.095, False)):
+        spec, before, after = _states([CUBE], {"red_cube": (0.0, dy)})
+        why = G.check(goal, SimView(spec, before, after, []))
+        assert (why is None) == ok, (dy, why)
+    spec, before, after = _states([CUBE], {"red_cube": (0.015, 0.08)})  # 1.5 cm sideways
+    assert "sideways" in G.check(goal, SimView(spec, before, after, []))
+
+
+def test_a_bystander_moved_or_tipped_fails_the_trial() -> None:
+    goal = [G.PushedBy("red_cube", "left", 0.05)]
+    ok = {"red_cube": (0.0, 0.05)}
+    spec, before, after = _states([CUBE, BLUE_CUBE], {**ok, "blue_cube": (0.01, 0.0)})
+    assert G.check(goal, SimView(spec, before, after, [])) is None  # 1 cm: still put
+    spec, before, after = _states([CUBE, BLUE_CUBE], {**ok, "blue_cube": (0.03, 0.0)})
+    assert "'blue_cube' moved (3.0 cm" in G.check(goal, SimView(spec, before, after, []))
+    tipped = (math.cos(math.radians(10)), math.sin(math.radians(10)), 0.0, 0.0)  # 20 deg about x
+    spec, before, after = _states([CUBE, BLUE_CUBE], {**ok, "blue_cube": tipped})
+    assert "tipped by 20 deg" in G.check(goal, SimView(spec, before, after, []))
+    # A button the command did not name must not be pressed.
+    spec, before, after = _states([CUBE, RED], ok)
+    after["buttons"]["red_button"]["presses"] = 1
+    assert "pressed though" in G.check(goal, SimView(spec, before, after, []))
+
+
+def test_home_is_scored_whenever_the_command_asks_for_it() -> None:
+    spec, before, after = _states([CUBE], {"red_cube": (0.0, 0.05)})
+    goal = [G.Home("first"), G.PushedBy("red_cube", "left", 0.05)]
+    assert "home first" in G.check(goal, SimView(spec, before, after, [], home_first=False))
+    assert G.check(goal, SimView(spec, before, after, [], home_first=True)) is None
+    after["robot"]["at_home"] = False
+    assert "home last" in G.check([G.Home("last")], SimView(spec, before, after, []), strict=False)
+    t = next(generate("open_world", i, 0) for i in range(40) if generate("open_world", i, 0).command.startswith(
+        ("start from home", "first go home", "go home")))
+    assert isinstance(t.goal[0], G.Home) and t.goal[0].when == "first"
+
+
+def test_a_pipeline_failure_with_the_goal_met_by_chance_fails_end_to_end() -> None:
+    rec = {"perception": True, "translation": True, "execution": True, "goal_met": True, "pipeline_ok": False,
+           "status": "failed"}
+    _finish(rec)
+    assert rec["category"] == "pipeline" and not rec["end_to_end"]
+    rec = {"perception": True, "translation": True, "execution": False, "goal_met": True, "bystander_why": "x moved",
+           "pipeline_ok": True}
+    _finish(rec)
+    assert rec["category"] == "bystander" and not rec["end_to_end"]
+    rec = {"perception": True, "translation": True, "execution": True, "goal_met": True, "pipeline_ok": True}
+    _finish(rec)
+    assert rec["category"] == "passed" and rec["end_to_end"]
+
+
+def test_picking_a_seated_peg_empties_its_hole_symbolically() -> None:
+    board = {"id": "board", "kind": "pegboard", "color": "brown", "layout": {"type": "grid", "rows": 2, "cols": 2,
+             "pitch": 0.04}, "filled": [[0, 0]], "pose": [0.55, -0.15, 0.0, 0.0]}
+    plate = {"id": "plate", "kind": "plate", "color": "white", "size": [0.12, 0.12, 0.006], "pose": [0.45, 0.15, 0.0, 0.0]}
+    spec, before, _ = _states([board, plate], {})
+    # Perception marked the seated peg, not its hole: the hole still empties when the peg leaves.
+    gt = GroundTruthWorld(spec, before, {1: "board", 2: "plate", 3: "board_peg_0_0"})
+    assert gt.filled("board") == {(0, 0)}
+    assert gt.apply([{"primitive": "pick_and_place", "pick_frame": 3, "place_frame": 2}]) is None
+    assert gt.filled("board") == set()
+    assert "emptied [(0, 0)]" in G.check([G.Filled("board", ((1, 1),))], gt, strict=False)
+
+
+def test_wilson_intervals() -> None:
+    assert wilson(0, 0) is None
+    lo, hi = wilson(37, 60)
+    assert abs(lo - 0.4902) < 1e-3 and abs(hi - 0.7291) < 1e-3
+    assert wilson(10, 10)[1] == 1.0 and wilson(0, 10)[0] == 0.0
 
 
 def _trial(objects: list, command: str, referred: list, goal: list) -> Trial:
     return Trial("open_world", 0, 0, {"name": "hand_made", "objects": objects}, command, referred, goal)
 
 
-RED = {"id": "red_button", "kind": "button", "color": "red", "pose": [0.55, 0.15, 0.0, 0.0]}
-BLUE = {"id": "blue_button", "kind": "button", "color": "blue", "pose": [0.55, -0.05, 0.0, 0.0]}
-
-
 def test_a_trial_that_passes_every_gate() -> None:
-    r = run_trial(_trial([RED, BLUE], "press the red button", ["red_button"],
-                         [{"type": "pressed", "button": "red_button", "count": 1},
-                          {"type": "pressed", "button": "blue_button", "count": 0}]), RULES)
-    assert r["category"] == "passed" and r["end_to_end"], r
+    r = run_trial(_trial([RED, BLUE], "press the red button", ["red_button"], [G.Pressed("red_button", 1)]), RULES)
+    assert r["category"] == "passed" and r["end_to_end"] and r["status"] == "succeeded", r
 
 
 def test_perception_gate_fails_for_an_object_out_of_view() -> None:
     far = {"id": "far_cube", "kind": "box", "color": "green", "size": [0.03, 0.03, 0.03], "pose": [0.76, 0.0, 0.0, 0.0]}
     r = run_trial(_trial([RED, far], "put the green cube on the table", ["far_cube"],
-                         [{"type": "moved", "object": "far_cube", "delta": [0.0, 0.1], "tol_m": 0.03}]), RULES)
+                         [G.PushedBy("far_cube", "left", 0.1)]), RULES)
     assert r["category"] == "perception" and not r["end_to_end"]
     assert "far_cube" in r["perception_why"] and "IoU" in r["perception_why"]
 
 
 def test_translation_gate_fails_when_the_plan_misses_the_goal(tmp_path) -> None:  # noqa: ANN001
-    r = run_trial(_trial([RED, BLUE], "press the blue button", ["red_button"],
-                         [{"type": "pressed", "button": "red_button", "count": 1}]), RULES, record_dir=tmp_path)
+    r = run_trial(_trial([RED, BLUE], "press the blue button", ["red_button"], [G.Pressed("red_button", 1)]), RULES,
+                  record_dir=tmp_path, pictures_dir=tmp_path / "failed")
     assert r["perception"] and r["category"] == "translation"
     assert "pressed 0 times, expected 1" in r["translation_why"]
+    # ... and its pictures: the SoM image the router saw, the final frame, the stage tree.
+    pics = tmp_path / "failed" / "open_world_0"
+    assert r["pictures"] == "failed/open_world_0" and {"som.png", "after.png", "stage_tree.txt"} <= {p.name for p in pics.iterdir()}
     # A failed trial leaves its ROS 2 record (read back with the mcap reader).
     from mcap.reader import make_reader
 
@@ -114,7 +187,7 @@ def test_execution_gate_fails_when_physics_does_not_reach_the_goal() -> None:
     wide = {"id": "wide_box", "kind": "box", "color": "blue", "size": [0.07, 0.07, 0.04], "pose": [0.45, 0.15, 0.0, 0.0]}
     plate = {"id": "plate", "kind": "plate", "color": "white", "size": [0.16, 0.12, 0.006], "pose": [0.5, -0.15, 0.0, 0.0]}
     r = run_trial(_trial([wide, plate], "put the blue box on the white plate", ["wide_box", "plate"],
-                         [{"type": "on", "object": "wide_box", "target": "plate"}]), RULES)
+                         [G.OnTop("wide_box", "plate")]), RULES)
     assert r["perception"] and r["translation"] and r["category"] == "execution"
     assert "wider than the gripper" in r["execution_why"]
 

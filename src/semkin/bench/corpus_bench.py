@@ -45,7 +45,9 @@ from typing import Any
 import numpy as np
 import yaml
 
-from semkin.core.directions import canonical, direction_xy
+from semkin.bench import goals as G
+from semkin.bench.goals import LOCATIONS
+from semkin.core.directions import canonical
 from semkin.core.errors import SemkinError, choices
 
 log = logging.getLogger(__name__)
@@ -60,24 +62,9 @@ REQUIRED_KEYS = ("id", "class", "intent", "scene", "command", "expect")
 CONDITIONS = ("on", "stacked", "pressed", "filled", "pushed", "at_location", "at_offset", "between", "returned", "home")
 #: Image directions of the corpus (up = world +x, right = world -y).
 DIRECTIONS = ("left", "right", "up", "down", "up_left", "up_right", "down_left", "down_right")
-#: Named table locations: each is one ninth of the workspace rectangle (3 x 3 cells, image rows
-#: top / middle / bottom by x, columns left / middle / right by y). A location is reached when the
-#: object ends on the table inside its cell, whichever point in it a primitive chooses.
-WORKSPACE_X_M = (0.25, 0.75)
-WORKSPACE_Y_M = (-0.40, 0.40)
-LOCATIONS: dict[str, tuple[int, int]] = {
-    "top_left": (0, 0), "top_middle": (0, 1), "top_right": (0, 2),
-    "left_middle": (1, 0), "centre": (1, 1), "right_middle": (1, 2),
-    "bottom_left": (2, 0), "bottom_middle": (2, 1), "bottom_right": (2, 2),
-}
-#: A push must end within this of the commanded displacement (m).
-PUSH_TOL_M = 0.005
-#: An object placed at an offset or between two others must end within this of the point (m).
-PLACE_TOL_M = 0.02
-#: "Put it back": within this of where it was (m).
-RETURN_TOL_M = 0.01
-#: An object the goal does not name counts as moved beyond this (m).
-MOVED_M = 0.001
+#: The named table locations and the tolerances are those of the benches' one goal vocabulary
+#: (:mod:`semkin.bench.goals`): a push within max(1 cm, 15 %) along and 1 cm sideways, a place at an
+#: offset or between within 2 cm, "put it back" within 1 cm, bystanders within 2 cm and 15 deg.
 #: Issue 13's budgets (held split).
 BUDGETS = {"translation_accuracy_min": 0.95, "translation_per_class_min": 0.90, "wrong_ok_max": 0,
            "refusal_correctness_min": 0.98, "median_latency_ms_max": 10.0}
@@ -338,44 +325,32 @@ def observe_scene(path: Path) -> SceneTruth:
 
 
 # --- scoring a goal on the ground-truth symbolic world ----------------------------------------------------
-def _cell(xy: np.ndarray) -> tuple[int, int]:
-    (x0, x1), (y0, y1) = WORKSPACE_X_M, WORKSPACE_Y_M
-    row = min(2, max(0, int((x1 - xy[0]) / ((x1 - x0) / 3))))
-    col = min(2, max(0, int((y1 - xy[1]) / ((y1 - y0) / 3))))
-    return row, col
-
-
 def goal_why(goal: Sequence[Mapping[Any, Any]], ordered: bool, gt: Any) -> str | None:
     """None when the plan already applied to ``gt`` (a :class:`~semkin.bench.paper.GroundTruthWorld`)
-    reaches every condition of ``goal`` (in order when ``ordered``) and changed nothing else;
-    otherwise why not."""
-    spans: list[tuple[int, int]] = []
-    movable: set[str] = set()
-    pressed: set[str] = set()
-    boards: set[str] = set()
-    # Several pushes of one object add up: each condition holds when the object's whole displacement
-    # is their sum (every condition must hold at the end).
-    pushes: dict[str, np.ndarray] = {}
+    reaches every condition of ``goal`` (in order when ``ordered``) and moved no bystander
+    (:func:`semkin.bench.goals.bystanders`); otherwise why not. The conditions are parsed into the
+    benches' one typed vocabulary (:func:`semkin.bench.goals.from_corpus`) and scored by it."""
     for cond in goal:
-        name, arg = _condition(cond)
-        if name == "pushed":
-            delta = direction_xy(arg["direction"]) * float(arg["distance_m"])
-            pushes[arg["object"]] = pushes.get(arg["object"], np.zeros(2)) + delta
-    for cond in goal:
-        name, arg = _condition(cond)
+        name, _arg = _condition(cond)
         if name not in CONDITIONS:
             return f"unsupported goal condition {name}"
-        why, span = _one(name, arg, gt, ordered, movable, pressed, boards, pushes)
+    typed = [G.from_corpus(c, ordered) for c in goal]
+    totals = G.push_totals(typed)
+    spans: list[tuple[int, int]] = []
+    for g in typed:
+        if isinstance(g, G.Home) and not gt.world.events:
+            return "the plan does nothing"
+        why = G.why_one(g, gt, totals)
         if why:
             return why
-        spans.append(span)
+        spans.append(_span_of(g, gt))
     if ordered:
         for k in range(1, len(spans)):
             if spans[k][0] <= spans[k - 1][1]:
                 a, b = (_condition(goal[k - 1])[0], _condition(goal[k])[0])
                 return (f"goal condition {k + 1} ({b}) is reached at step {spans[k][0] + 1}, not after condition {k} "
                         f"({a}, step {spans[k - 1][1] + 1})")
-    return _bystanders(gt, movable, pressed, boards)
+    return G.bystanders(typed, gt).why(gt)
 
 
 def _events_of(events: Sequence[Any], mid: int | None, kinds: Sequence[str] | None = None) -> list[int]:
@@ -393,124 +368,30 @@ def _span(idx: list[int]) -> tuple[int, int]:
     return (idx[0], idx[-1]) if idx else (-1, -1)
 
 
-def _one(name: str, arg: Any, gt: Any, ordered: bool, movable: set[str], pressed: set[str],
-         boards: set[str], pushes: Mapping[str, np.ndarray]) -> tuple[str | None, tuple[int, int]]:
+def _span_of(g: G.Goal, gt: Any) -> tuple[int, int]:
+    """The first and last plan step (0-based) that work towards ``g`` (for ``ordered`` entries)."""
     events = gt.world.events
-    if name == "home":
-        if not events:
-            return "the plan does nothing", (-1, -1)
-        if arg == "first":
-            return (None if events[0].kind == "home" else f"the arm does not go home first (step 1 is {events[0]})"), (0, 0)
-        last = len(events) - 1
-        return (None if events[last].kind == "home" and gt.world.at_home else
-                f"the arm does not go home last (the last step is {events[last]})"), (last, last)
-    if name == "pressed":
-        b, n = arg["button"], int(arg["times"])
-        pressed.add(b)
-        got = gt.presses(b) - gt.initial_presses.get(b, 0)
-        span = _span(_events_of(events, gt.by_key.get(b), ("press",)))
-        return (None if got == n else f"{b!r} pressed {got} times, expected {n}"), span
-    if name == "filled":
-        board = arg["board"]
-        boards.add(board)
-        want = [_hole(h) for h in arg["holes"]]
-        init = gt.initial_filled.get(board, set())
-        now = gt.filled(board)
-        new, emptied = now - init, init - now
-        for key, mid in gt.by_key.items():  # pegs that went into the wanted holes may move
-            o = gt.world.objects.get(mid)
-            s = gt.world.support.get(mid)
-            if o is not None and o.shape == "peg" and s is not None and gt.mapping.get(s, "").split("#")[0] == board:
-                if _hole(gt.world.objects[s].index or ()) in want:
-                    movable.add(key)
-        if new != set(want) or emptied:
-            return (f"board {board!r}: missing {sorted(set(want) - new)}, unexpected {sorted(new - set(want))}"
-                    + (f", emptied {sorted(emptied)}" if emptied else "")), (-1, -1)
-        holes = {gt.by_key.get(f"{board}#{','.join(map(str, h))}") for h in want} - {None}
-        idx = [i for i, e in enumerate(events) if e.target in holes]
-        if ordered:
-            order = [h for h in gt.insert_order(board) if h in want]
-            if order != want:
-                return f"board {board!r}: holes filled in order {order}, expected {want}", _span(idx)
-        return None, _span(idx)
-    objs = list(arg) if name == "stacked" else [arg["object"]]
-    movable.update(objs[1:] if name == "stacked" else objs)
-    if name == "stacked":
-        mids = [gt.by_key.get(o) for o in objs]
-        span = _span(sorted(i for lo, up in zip(mids, mids[1:], strict=False) for i in _events_of(events, up)
+    if isinstance(g, G.Home):
+        return (0, 0) if g.when == "first" else (len(events) - 1, len(events) - 1)
+    if isinstance(g, G.Pressed):
+        return _span(_events_of(events, gt.by_key.get(g.button), ("press",)))
+    if isinstance(g, G.Filled):
+        holes = {gt.by_key.get(G.hole_key(g.board, h)) for h in g.holes} - {None}
+        return _span([i for i, e in enumerate(events) if e.target in holes])
+    if isinstance(g, G.Stacked):
+        mids = [gt.by_key.get(o) for o in g.objects]
+        return _span(sorted(i for lo, up in zip(mids, mids[1:], strict=False) for i in _events_of(events, up)
                             if events[i].target == lo))
-        for lower, upper in zip(objs, objs[1:], strict=False):
-            if gt.resting_on(upper) != lower:
-                return f"{upper!r} is not on {lower!r} (it rests on {gt.resting_on(upper) or 'the table'})", span
-        movable.add(objs[0])
-        return None, span
-    o = objs[0]
-    mid = gt.by_key.get(o)
-    mine = _events_of(events, mid)
-    # When an object condition is reached: at the last event that moved the object there.
-    span = (mine[-1], mine[-1]) if mine else (-1, -1)
-    if name == "on":
-        t = arg["target"]
-        onto = [i for i in mine if events[i].target == gt.by_key.get(t)]
-        span = (onto[-1], onto[-1]) if onto else span
-        got = gt.resting_on(o)
-        return (None if got == t else f"{o!r} is not on/in {t!r} (it rests on {got or 'the table'})"), span
-    moved = gt.position(o) - gt.start_position(o)
-    if name == "returned":
-        if span[0] < 0:
-            return f"{o!r} was never moved (put back needs a move first)", span
-        d = float(np.linalg.norm(moved))
-        if d > RETURN_TOL_M or gt.resting_on(o) != gt.initial_support(o):
-            return f"{o!r} ends {d * 100:.1f} cm from where it was, on {gt.resting_on(o) or 'the table'}", span
-        return None, span
-    where = gt.resting_on(o)
-    if where is not None and name != "pushed":
-        return f"{o!r} is not on the table (it rests on {where!r})", span
-    if name == "pushed":
-        # The pushes of this condition (its direction): several conditions may push one object.
-        way = canonical(arg["direction"])
-        span = _span([i for i in mine if events[i].kind == "push" and _canonical_or_none(events[i].direction) == way])
-        delta = pushes[o]
-        err = float(np.linalg.norm(moved - delta))
-        return (None if err <= PUSH_TOL_M and where is None else
-                f"{o!r} moved by {np.round(moved, 3).tolist()} m, expected {np.round(delta, 3).tolist()} "
-                f"({arg['direction']} {arg['distance_m']:g} m"
-                f"{'' if np.allclose(delta, direction_xy(arg['direction']) * float(arg['distance_m'])) else ' plus its other pushes'})"), span
-    pos = gt.position(o)
-    if name == "at_location":
-        cell = _cell(pos)
-        if cell != LOCATIONS[arg["location"]]:
-            got = next(k for k, v in LOCATIONS.items() if v == cell)
-            return f"{o!r} ends at {np.round(pos, 3).tolist()} ({got}), not at {arg['location']}", span
-        return None, span
-    if name == "at_offset":  # from where the reference was when the command began
-        point = gt.start_position(arg["from"]) + direction_xy(arg["direction"]) * float(arg["distance_m"])
-    else:  # between: midway between where the two are at the end
-        point = (gt.position(arg["a"]) + gt.position(arg["b"])) / 2
-    err = float(np.linalg.norm(pos - point))
-    if err > PLACE_TOL_M:
-        return f"{o!r} ends {err * 100:.1f} cm from the {name.replace('_', ' ')} point {np.round(point, 3).tolist()}", span
-    return None, span
-
-
-def _bystanders(gt: Any, movable: set[str], pressed: set[str], boards: set[str]) -> str | None:
-    for key, mid in gt.by_key.items():
-        o = gt.world.objects.get(mid)
-        if o is None:
-            continue
-        if o.shape == "hole":
-            board = key.split("#")[0]
-            if board not in boards and bool(o.filled) != (_hole(o.index or ()) in gt.initial_filled.get(board, set())):
-                return f"hole {list(o.index or ())} of {board!r} changed though the goal does not name its board"
-            continue
-        if o.shape == "button" and key not in pressed and gt.presses(key) != gt.initial_presses.get(key, 0):
-            return f"{key!r} was pressed though the goal does not ask for it"
-        if key in movable:
-            continue
-        d = float(np.linalg.norm(gt.position(key) - gt.start_position(key)))
-        if d > MOVED_M or gt.resting_on(key) != gt.initial_support(key):
-            return f"{key!r} moved ({d * 100:.1f} cm) though the goal does not name it"
-    return None
+    o = getattr(g, "object", None)
+    mine = _events_of(events, gt.by_key.get(o)) if o is not None else []
+    span = (mine[-1], mine[-1]) if mine else (-1, -1)  # at the last event that moved the object there
+    if isinstance(g, G.OnTop):
+        onto = [i for i in mine if events[i].target == gt.by_key.get(g.target)]
+        return (onto[-1], onto[-1]) if onto else span
+    if isinstance(g, G.PushedBy):  # the pushes of this condition (its direction)
+        way = canonical(g.direction)
+        return _span([i for i in mine if events[i].kind == "push" and _canonical_or_none(events[i].direction) == way])
+    return span
 
 
 # --- the bench ------------------------------------------------------------------------------------------

@@ -32,16 +32,16 @@ from typing import Any
 
 import numpy as np
 
+from semkin.bench import goals as G
 from semkin.bench.scenarios import (
     FAMILIES,
+    PAPER_FAMILIES,
     SimView,
     Trial,
     generate,
-    goal_holds,
     gt_holes,
-    initial_filled,
 )
-from semkin.core.errors import ConfigError
+from semkin.core.errors import ConfigError, choices
 from semkin.sim.builder import BUTTON_CAP_H_M
 
 log = logging.getLogger(__name__)
@@ -66,32 +66,74 @@ def _router(spec: dict[str, Any]) -> Any:
     return make_router(spec["name"], **cfg)
 
 
+def _seed_of(trial: Trial) -> int:
+    """The trial's OMPL and sensor seed (the paper's two families keep their seeds of old)."""
+    fam = {"open_world": 1, "pegboard": 2}.get(trial.family)
+    if fam is None:
+        from semkin.bench.scenarios import FAMILY_SEED
+
+        fam = 100 + FAMILY_SEED.get(trial.family, 0)
+    return trial.seed * 1000 + trial.index * 10 + fam
+
+
+class _Trace:
+    """A step hook recording, during the run, which objects moved more than 5 mm at some time and
+    whether the arm was at home before anything changed (the ``Home("first")`` condition)."""
+
+    MOVED_M = 0.005
+
+    def __init__(self, world: Any, before: dict[str, Any]) -> None:
+        self.start = {k: np.asarray(v["position"], float) for k, v in before["objects"].items()}
+        self.presses = {k: int(v["presses"]) for k, v in before["buttons"].items()}
+        self.home_q = world.robot.named_pose("home")
+        self.moved: set[str] = set()
+        self.changed = False
+        self.home_first = False
+
+    def __call__(self, w: Any) -> None:
+        from semkin.sim.world import AT_HOME_TOL_RAD
+
+        for oid, p0 in self.start.items():
+            if oid not in self.moved and float(np.linalg.norm(w.object_pose(oid).t - p0)) > self.MOVED_M:
+                self.moved.add(oid)
+        if not self.changed:
+            if not self.home_first and float(np.abs(w.arm_q() - self.home_q).max()) < AT_HOME_TOL_RAD:
+                self.home_first = True
+            self.changed = bool(self.moved) or any(b.presses != self.presses.get(b.id, 0) for b in w.buttons.values())
+
+
 def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str = "ideal",
-              record_dir: Path | None = None) -> dict[str, Any]:
+              record_dir: Path | None = None, pictures_dir: Path | None = None) -> dict[str, Any]:
     """Run one trial end to end (the wrist camera through ``sensor``, seeded per trial); return its
-    JSON record (gates, failure category, timings). With ``record_dir``, a trial that does not pass
-    end to end also leaves its ROS 2 record there (``<family>_<index>.mcap``)."""
+    JSON record (gates, failure category, timings). A pure function of its arguments: it runs the
+    same in any executor. With ``record_dir``, a trial that does not pass end to end also leaves its
+    ROS 2 record there (``<family>_<index>.mcap``); with ``pictures_dir``, its pictures
+    (``<family>_<index>/``: ``som.png``, ``after.png``, ``stage_tree.txt``, ``plan.yaml``)."""
     os.environ.setdefault("MUJOCO_GL", "egl")
     from semkin.app.orchestrator import Orchestrator
     from semkin.execution.sim import SimBackend, SimCamera
     from semkin.motion import seed_ompl
     from semkin.sim.world import SimWorld
 
-    seed_ompl(trial.seed * 1000 + trial.index * 10 + (1 if trial.family == "open_world" else 2))
+    seed_ompl(_seed_of(trial))
     t0 = time.perf_counter()
     spec = trial.spec()
     from semkin.sim.sensor import sensor_config
 
-    sensor_seed = trial.seed * 1000 + trial.index * 10 + (1 if trial.family == "open_world" else 2)
-    world = SimWorld(spec, sensor=sensor_config(sensor, seed=sensor_seed))
+    world = SimWorld(spec, sensor=sensor_config(sensor, seed=_seed_of(trial)))
     report = orch = None  # set once the pipeline has run (a crash before leaves no record to write)
+    after_rgb = None
     rec: dict[str, Any] = {"family": trial.family, "index": trial.index, "seed": trial.seed, "command": trial.command,
-                           "tags": trial.tags, "referred": trial.referred, "goal": trial.goal}
+                           "source": trial.source, "tags": trial.tags, "referred": trial.referred,
+                           "goal": trial.goal_dicts()}
     try:
         world.reset(q=world.robot.named_pose("observe"))
         world.run_for(0.5)  # let objects settle before the robot looks
         seg, ids = world.segmentation()  # ground truth of the frame the pipeline is about to see
         before = world.world_state()
+        support_before = {o: world.resting_on(o) for o in before["objects"]}
+        trace = _Trace(world, before)
+        world.add_step_hook(trace, 0.05)
         joints = None
         if record_dir is not None:
             from semkin.app.records import JOINT_LOG_DT_S, JointLog
@@ -104,6 +146,7 @@ def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str = "ideal",
             report = orch.run(trial.command)
         world.flush_events()
         after = world.world_state()
+        support_after = {o: world.resting_on(o) for o in after["objects"]}
         scene = orch.artifacts.first
         rec["status"] = report.status
         rec["pipeline_failure"] = report.failure.model_dump() if report.failure else None
@@ -118,20 +161,28 @@ def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str = "ideal",
             why = _translation_gate(trial, spec, before, report, scene, mapping)
             rec["translation"] = why is None
             rec["translation_why"] = why
-        # Gate 3: execution (physics).
+        # Gate 3: execution (physics): the goal, then the bystanders, on the final state.
+        view = SimView(spec, before, after, world.events, support_before, support_after, trace.moved, trace.home_first)
+        goal_why = G.check(trial.goal, view, strict=False)
+        by_why = G.bystanders(trial.goal, view).why(view)
+        rec["goal_met"] = goal_why is None  # in the final state, whatever the gates before said
+        rec["bystander_why"] = by_why
         if rec.get("translation"):
-            why = goal_holds(trial.goal, initial_filled(spec), SimView(spec, before, after, world.events))
+            why = goal_why or by_why
             rec["execution"] = why is None
             rec["execution_why"] = why
             if why is not None and report.failure is not None:
                 rec["execution_why"] = f"{why} (pipeline: {report.failure.gate}: {report.failure.message})"
+        # Gate 4: the pipeline itself must report success (a goal met by chance does not count).
+        rec["pipeline_ok"] = report.status == "succeeded"
+        if pictures_dir is not None and not (rec.get("execution") and rec["pipeline_ok"]):
+            after_rgb = world.render_rgb("overview")
     except Exception as e:  # a crash is a failure of the trial, recorded with its category
         log.exception("trial crashed")
         rec["crash"] = f"{type(e).__name__}: {e}"
     finally:
         world.close()
-    rec["end_to_end"] = bool(rec.get("perception") and rec.get("translation") and rec.get("execution"))
-    rec["category"] = _category(rec)
+    _finish(rec)
     if record_dir is not None and not rec["end_to_end"] and report is not None and orch is not None:
         from semkin.app.records import write_record
 
@@ -142,16 +193,60 @@ def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str = "ideal",
         except Exception as e:  # the trial's figures stand even when its record cannot be written
             log.exception("writing the trial's record failed")
             rec["record_error"] = f"{type(e).__name__}: {e}"
+    if pictures_dir is not None and not rec["end_to_end"]:
+        try:
+            rec["pictures"] = _write_pictures(Path(pictures_dir) / f"{trial.family}_{trial.index}", report, orch, after_rgb)
+        except Exception as e:  # the trial's figures stand even when its pictures cannot be written
+            log.exception("writing the trial's pictures failed")
+            rec["pictures_error"] = f"{type(e).__name__}: {e}"
     rec["wall_s"] = round(time.perf_counter() - t0, 2)
     return rec
 
 
+def _write_pictures(out: Path, report: Any, orch: Any, after_rgb: np.ndarray | None) -> str:
+    """A failed trial's pictures: the Set-of-Mark image the router saw, the last SoM image (after a
+    re-observation) or the overview camera's final frame, the stage tree and the task instance."""
+    import yaml
+
+    from semkin.sim.render_files import write_png
+
+    out.mkdir(parents=True, exist_ok=True)
+    art = orch.artifacts if orch is not None else None
+    if art is not None and art.first is not None:
+        write_png(out / "som.png", art.first.som_image)
+    if art is not None and art.last is not None:
+        write_png(out / "after_som.png", art.last.som_image)
+    if after_rgb is not None:
+        write_png(out / "after.png", after_rgb)
+    if report is not None:
+        tree = (report.planning or {}).get("stage_tree")
+        if tree:
+            (out / "stage_tree.txt").write_text(tree + "\n")
+        if report.plan is not None:
+            (out / "plan.yaml").write_text(yaml.safe_dump(report.plan, sort_keys=False))
+    return f"{out.parent.name}/{out.name}"
+
+
+def _finish(rec: dict[str, Any]) -> None:
+    """Score a trial's record: end to end needs every gate and the pipeline's own ``succeeded``."""
+    rec["end_to_end"] = bool(rec.get("perception") and rec.get("translation") and rec.get("execution")
+                             and rec.get("pipeline_ok"))
+    rec["category"] = _category(rec)
+
+
 def _category(rec: dict[str, Any]) -> str:
+    """The first gate a trial failed: crash, perception, translation, execution (``bystander`` when
+    the goal held but an object the command did not name moved or tipped), pipeline (every gate
+    passed but the pipeline did not report ``succeeded``), or passed."""
     if rec.get("crash"):
         return "crash"
     for gate in ("perception", "translation", "execution"):
         if not rec.get(gate):
+            if gate == "execution" and rec.get("goal_met") and rec.get("bystander_why"):
+                return "bystander"
             return gate
+    if not rec.get("pipeline_ok"):
+        return "pipeline"
     return "passed"
 
 
@@ -224,11 +319,13 @@ class GroundTruthWorld:
     """The ground-truth world as a symbolic world: each mark the perception gate matched stands for
     the object (or hole) it covers, with that object's true kind, size, position and filled state.
     A plan is applied with the primitives' own effects (the registry), so the check is the same
-    one routers are scored with; this class then answers the goal conditions (``WorldView``)."""
+    one routers are scored with; this class then answers the goal conditions
+    (:class:`semkin.bench.goals.GoalView`)."""
 
     def __init__(self, spec: Any, before: dict[str, Any], mapping: dict[int, str], library: Any = None) -> None:
         from semkin.bench.scenarios import all_objects, gt_holes
         from semkin.library import SymbolicWorld, SymObject
+        from semkin.sim.scene_file import seated_peg_id
 
         self.mapping = mapping
         self.library = library
@@ -237,6 +334,10 @@ class GroundTruthWorld:
                                for b, v in before["pegboards"].items()}
         self.initial_presses = {b: int(v["presses"]) for b, v in before["buttons"].items()}
         objs = {o.id: o for o in all_objects(spec)}
+        self._kinds = {k: o.kind for k, o in objs.items()}
+        #: Seated pegs (their scene ids) -> (board, hole): picking one empties its hole, even when
+        #: perception gave the hole no mark of its own.
+        self._seated = {seated_peg_id(b, idx): (b, idx) for b, filled in self.initial_filled.items() for idx in filled}
         holes = gt_holes(spec)
         sym: dict[int, SymObject] = {}
         for mid, key in mapping.items():
@@ -265,10 +366,19 @@ class GroundTruthWorld:
             return str(e)
         return None
 
-    # --- WorldView ------------------------------------------------------------------------------
+    # --- GoalView ----------------------------------------------------------------------------------
+    def objects(self) -> list[str]:
+        return [k for k in self.by_key if "#" not in k]
+
+    def kind(self, obj: str) -> str:
+        return self._kinds[obj]
+
     def presses(self, button: str) -> int:
         mid = self.by_key.get(button)
         return self.initial_presses.get(button, 0) + (self.world.presses.get(mid, 0) if mid is not None else 0)
+
+    def presses_at_start(self, button: str) -> int:
+        return self.initial_presses.get(button, 0)
 
     def on(self, obj: str, target: str) -> bool:
         o, t = self.by_key.get(obj), self.by_key.get(target)
@@ -280,6 +390,13 @@ class GroundTruthWorld:
             return np.zeros(2)
         return (self.world.objects[mid].position - self.world.start[mid])[:2]
 
+    def tilt_rad(self, obj: str) -> float:
+        return 0.0  # the symbolic world does not tip things over
+
+    def moved_ever(self, obj: str) -> bool:
+        mid = self.by_key.get(obj)
+        return mid is not None and any(e.object == mid for e in self.world.events)
+
     def filled(self, board: str) -> set[tuple[int, ...]]:
         out = set(self.initial_filled.get(board, set()))
         for key, mid in self.by_key.items():
@@ -287,7 +404,12 @@ class GroundTruthWorld:
             if h is not None and h.shape == "hole" and key.split("#")[0] == board:
                 idx = tuple(h.index or ())
                 (out.add if h.filled else out.discard)(idx)
+            elif key in self._seated and self._seated[key][0] == board and self.moved_ever(key):
+                out.discard(self._seated[key][1])  # a seated peg taken out empties its hole
         return out
+
+    def filled_at_start(self, board: str) -> set[tuple[int, ...]]:
+        return set(self.initial_filled.get(board, set()))
 
     def insert_order(self, board: str) -> list[tuple[int, ...]]:
         order = []
@@ -297,10 +419,19 @@ class GroundTruthWorld:
                 order.append(tuple(t.index or ()))
         return order
 
+    def occupant(self, board: str, hole: tuple[int, ...]) -> str | None:
+        h = self.by_key.get(G.hole_key(board, hole))
+        if h is None:
+            return None
+        return next((self.mapping[o] for o, s in self.world.support.items() if s == h), None)
+
     def at_home(self) -> bool:
         return self.world.at_home
 
-    # --- positions and supports (the corpus bench's conditions) ----------------------------------
+    def home_first(self) -> bool:
+        return bool(self.world.events) and self.world.events[0].kind == "home"
+
+    # --- positions and supports ----------------------------------------------------------------------
     def position(self, obj: str) -> np.ndarray:
         """Where ``obj`` is now (world xy of its top centre, m)."""
         return np.asarray(self.world.objects[self.by_key[obj]].position[:2], float)
@@ -333,33 +464,59 @@ def _translation_gate(trial: Trial, spec: Any, before: dict[str, Any], report: A
     why = world.apply(report.plan["steps"])
     if why:
         return why
-    why = goal_holds(trial.goal, initial_filled(spec), world)
+    for g in trial.goal:  # a condition naming an object perception did not match cannot hold
+        missing = [n for n in g.names() if n not in world.by_key]
+        if missing:
+            return f"the goal names {missing}, which no mark stands for"
+    why = G.check(trial.goal, world)
     return None if why is None else f"the plan, applied to ground truth, misses the goal: {why}"
 
 
 # --- the study ---------------------------------------------------------------------------------
 
 
+COMMANDS = ("template", "corpus")
+
+
+def make_trials(seed: int, trials: int, families: tuple[str, ...], commands: str = "template") -> list[Trial]:
+    """``trials`` per family; with ``commands='corpus'`` the wording (and its scene and goal) comes
+    from the dev corpus where an entry matches the family (:func:`semkin.bench.scenarios.corpus_trial`)."""
+    bad = [f for f in families if f not in FAMILIES]
+    if bad:
+        raise ConfigError(f"unknown scenario families {bad}; families: {choices(FAMILIES)}")
+    if commands not in COMMANDS:
+        raise ConfigError(f"unknown --commands {commands!r}; valid: {choices(COMMANDS)}")
+    if commands == "corpus":
+        from semkin.bench.scenarios import corpus_trial
+
+        return [corpus_trial(f, i, seed) or generate(f, i, seed) for f in families for i in range(trials)]
+    return [generate(f, i, seed) for f in families for i in range(trials)]
+
+
 def run_paper(seed: int = 0, trials: int = 30, workers: int = 2, router: str = "rules", router_config: dict[str, Any] | None = None,
-              marks: bool = True, out: Path | None = None, families: tuple[str, ...] = FAMILIES,
-              progress: Any = None, sensor: str = "ideal", record: bool = False) -> dict[str, Any]:
+              marks: bool = True, out: Path | None = None, families: tuple[str, ...] = PAPER_FAMILIES,
+              progress: Any = None, sensor: str = "ideal", record: bool = False,
+              commands: str = "template") -> dict[str, Any]:
     """Generate ``trials`` per family, run them in ``workers`` processes, score, and write the outputs.
-    ``record``: failed trials also write a ROS 2 record (MCAP) under ``out/records/``."""
+    ``record``: failed trials also write a ROS 2 record (MCAP) under ``out/records/``; with ``out``,
+    failed trials keep their pictures under ``out/failed/``."""
     t0 = time.perf_counter()
-    all_trials = [generate(f, i, seed) for f in families for i in range(trials)]
+    all_trials = make_trials(seed, trials, families, commands)
     spec = {"name": router, "config": router_config or {}, "marks": marks}
     if not marks and router != "openai":
         raise ConfigError("--no-marks is an ablation of the VLM router: use it with --router openai")
     records: list[dict[str, Any]] = [None] * len(all_trials)  # type: ignore[list-item]
     if record and out is None:
         raise ConfigError("bench paper --record needs --out (the records go to OUT/records/)")
-    record_dir = None
-    if record and out is not None:
-        record_dir = out / "records"
-        record_dir.mkdir(parents=True, exist_ok=True)
+    record_dir = pictures_dir = None
+    if out is not None:
+        pictures_dir = out / "failed"
+        if record:
+            record_dir = out / "records"
+            record_dir.mkdir(parents=True, exist_ok=True)
     ctx = mp.get_context("spawn")
     with ProcessPoolExecutor(max_workers=max(1, workers), mp_context=ctx, max_tasks_per_child=1) as pool:
-        futures = {pool.submit(run_trial, t, spec, sensor, record_dir): k for k, t in enumerate(all_trials)}
+        futures = {pool.submit(run_trial, t, spec, sensor, record_dir, pictures_dir): k for k, t in enumerate(all_trials)}
         for n_done, fut in enumerate(as_completed(futures), 1):
             k = futures[fut]
             records[k] = fut.result()
@@ -367,14 +524,32 @@ def run_paper(seed: int = 0, trials: int = 30, workers: int = 2, router: str = "
                 progress(n_done, len(all_trials), records[k])
     summary = summarize(records, families)
     result = {"bench": "paper", "seed": seed, "trials_per_family": trials, "workers": workers, "router": router,
-              "marks": marks, "sensor": sensor, "wall_s": round(time.perf_counter() - t0, 1), **summary}
+              "marks": marks, "sensor": sensor, "commands": commands, "families": list(families),
+              "wall_s": round(time.perf_counter() - t0, 1), **summary}
     if out is not None:
         write_outputs(out, result, records)
         result["out"] = str(out)
     return result
 
 
-def summarize(records: list[dict[str, Any]], families: tuple[str, ...] = FAMILIES) -> dict[str, Any]:
+#: z for a two-sided 95 % interval.
+Z95 = 1.959964
+
+
+def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float] | None:
+    """The Wilson score interval of ``k`` successes in ``n`` trials (95 % by default)."""
+    if n <= 0:
+        return None
+    p = k / n
+    d = 1 + z * z / n
+    c = (p + z * z / (2 * n)) / d
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return round(max(0.0, c - h), 4), round(min(1.0, c + h), 4)
+
+
+def summarize(records: list[dict[str, Any]], families: tuple[str, ...] = PAPER_FAMILIES) -> dict[str, Any]:
+    """Per family and overall: each gate's pass rate (of the gate before), end to end with its 95 %
+    Wilson interval, and the failure categories."""
     table: dict[str, Any] = {}
     groups = {f: [r for r in records if r["family"] == f] for f in families}
     groups["overall"] = list(records)
@@ -383,15 +558,19 @@ def summarize(records: list[dict[str, Any]], families: tuple[str, ...] = FAMILIE
         p = [r for r in rs if r.get("perception")]
         t = [r for r in p if r.get("translation")]
         e = [r for r in t if r.get("execution")]
+        ok = [r for r in e if r.get("pipeline_ok")]
         cats: dict[str, int] = {}
         for r in rs:
             cats[r["category"]] = cats.get(r["category"], 0) + 1
         table[name] = {
             "trials": n,
-            "end_to_end": _rate(len(e), n), "end_to_end_count": f"{len(e)}/{n}",
+            "end_to_end": _rate(len(ok), n), "end_to_end_count": f"{len(ok)}/{n}",
+            "end_to_end_ci95": wilson(len(ok), n),
             "perception": _rate(len(p), n), "perception_count": f"{len(p)}/{n}",
             "translation": _rate(len(t), len(p)), "translation_count": f"{len(t)}/{len(p)}",
             "execution": _rate(len(e), len(t)), "execution_count": f"{len(e)}/{len(t)}",
+            "pipeline_reported_success": _rate(len(ok), len(e)), "pipeline_count": f"{len(ok)}/{len(e)}",
+            "goal_met_in_sim": _rate(sum(bool(r.get("goal_met")) for r in rs), n),
             "failures": cats,
             "median_trial_s": round(float(np.median([r["wall_s"] for r in rs])), 2) if rs else None,
         }
@@ -410,6 +589,8 @@ def write_outputs(out: Path, result: dict[str, Any], records: list[dict[str, Any
     (out / "summary.json").write_text(json.dumps(result, indent=2, default=_default))
     (out / "report.md").write_text(markdown_report(result, records))
     chart(out / "gates.png", result)
+    if set(result.get("families", PAPER_FAMILIES)) - set(PAPER_FAMILIES):
+        _family_chart(out / "families.png", result)
 
 
 def _default(o: Any) -> Any:
@@ -424,17 +605,24 @@ def _pct(v: float | None) -> str:
     return "n/a" if v is None else f"{100 * v:.1f}%"
 
 
+def _ci(row: dict[str, Any]) -> str:
+    ci = row.get("end_to_end_ci95")
+    return "" if not ci else f"[{100 * ci[0]:.0f}, {100 * ci[1]:.0f}]"
+
+
 def markdown_report(result: dict[str, Any], records: list[dict[str, Any]]) -> str:
     lines = [f"# semkin paper study (seed {result['seed']}, {result['trials_per_family']} trials per scenario, "
              f"router {result['router']}{'' if result['marks'] else ', no marks'})", "",
-             "| scenario | end to end | perception | translation (of perception passes) | execution (of translation passes) |",
-             "|---|---|---|---|---|"]
+             "| family | end to end [95% CI] | perception | translation (of perception passes) | "
+             "execution (of translation passes) | pipeline reported success |",
+             "|---|---|---|---|---|---|"]
     names = {"open_world": "open-world sequential manipulation", "pegboard": "dense spatial reasoning (pegboards)",
              "overall": "overall"}
     for k, row in result["table"].items():
-        lines.append(f"| {names.get(k, k)} | {_pct(row['end_to_end'])} ({row['end_to_end_count']}) | "
+        lines.append(f"| {names.get(k, k)} | {_pct(row['end_to_end'])} ({row['end_to_end_count']}) {_ci(row)} | "
                      f"{_pct(row['perception'])} ({row['perception_count']}) | {_pct(row['translation'])} "
-                     f"({row['translation_count']}) | {_pct(row['execution'])} ({row['execution_count']}) |")
+                     f"({row['translation_count']}) | {_pct(row['execution'])} ({row['execution_count']}) | "
+                     f"{_pct(row['pipeline_reported_success'])} ({row['pipeline_count']}) |")
     lines += ["", "The paper (60 real trials):", "",
               "| scenario | end to end | perception | translation | execution |", "|---|---|---|---|---|"]
     for k, row in PAPER.items():
@@ -446,8 +634,13 @@ def markdown_report(result: dict[str, Any], records: list[dict[str, Any]]) -> st
     if not failed:
         lines.append("None.")
     for r in failed:
-        why = r.get("crash") or r.get(f"{r['category']}_why") or ""
-        lines.append(f"- **{r['family']} {r['index']}** ({r['category']}): `{r['command']}`: {why}")
+        cat = r["category"]
+        why = r.get("crash") or r.get(f"{'execution' if cat == 'bystander' else cat}_why") or ""
+        if cat == "pipeline" and r.get("pipeline_failure"):
+            f = r["pipeline_failure"]
+            why = f"the pipeline reported {r.get('status')} ({f.get('gate')}: {f.get('message')}) though the goal holds"
+        pics = f" (pictures: `failed/{r['pictures'].split('/')[-1]}/`)" if r.get("pictures") else ""
+        lines.append(f"- **{r['family']} {r['index']}** ({cat}): `{r['command']}`: {why}{pics}")
     return "\n".join(lines) + "\n"
 
 
@@ -459,6 +652,9 @@ def chart(path: Path, result: dict[str, Any]) -> None:
 
     gates = ["end_to_end", "perception", "translation", "execution"]
     scen = [k for k in ("open_world", "pegboard", "overall") if k in result["table"]]
+    if len(scen) < 2:  # the wider families: one panel of end to end per family
+        _family_chart(path, result)
+        return
     fig, axes = plt.subplots(1, len(scen), figsize=(4.2 * len(scen), 3.8), sharey=True, constrained_layout=True)
     axes = np.atleast_1d(axes)
     for ax, s in zip(axes, scen, strict=True):
@@ -476,5 +672,24 @@ def chart(path: Path, result: dict[str, Any]) -> None:
     axes[0].set_ylabel("pass rate")
     handles, labels = axes[0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside lower center", ncol=2, fontsize=8)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _family_chart(path: Path, result: dict[str, Any]) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = list(result["table"])
+    v = [result["table"][k]["end_to_end"] or 0.0 for k in names]
+    lo = [v[i] - (result["table"][k]["end_to_end_ci95"] or (0, 0))[0] for i, k in enumerate(names)]
+    hi = [(result["table"][k]["end_to_end_ci95"] or (0, 0))[1] - v[i] for i, k in enumerate(names)]
+    fig, ax = plt.subplots(figsize=(max(6.0, 0.55 * len(names)), 3.8), constrained_layout=True)
+    ax.bar(range(len(names)), v, yerr=[lo, hi], color="#2a7ab9", capsize=3)
+    ax.set_xticks(range(len(names)), names, rotation=45, ha="right", fontsize=8)
+    ax.set_ylim(0, 1.05)
+    ax.set_ylabel("end to end (95% Wilson)")
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -16,9 +16,13 @@ Two families, as in the source paper:
   the only filled one, or (circle) the next N holes clockwise or counter-clockwise from 12 o'clock.
   Pegs are added so that there are enough for the region.
 
-A trial's goal is a list of conditions over the world (:func:`goal_holds`), checked on the
+The wider families (quantified, arrangements, positions, return, repetition, conditionals,
+containers, spread scenes, boards of any kind, meshes) are in :mod:`semkin.bench.wide_families`;
+:func:`corpus_trial` draws a family's wording, scene and goal from the dev corpus instead.
+
+A trial's goal is a list of typed conditions (:mod:`semkin.bench.goals`), checked on the
 simulator's final state for the execution gate and on the symbolically updated ground truth for
-the translation gate. Every goal is false at the start and achievable (reachable, graspable).
+the translation gate; the strict gate adds the bystanders (objects the command does not name). Every goal is false at the start and achievable (reachable, graspable).
 Trial ``i`` of family ``f`` depends only on ``(seed, f, i)``.
 """
 
@@ -26,10 +30,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, field
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 
+from semkin.bench import goals as G
+from semkin.bench.goals import hole as _hole
+from semkin.bench.goals import hole_key
 from semkin.bench.random_scenes import random_scene
 from semkin.core.errors import SceneError
 from semkin.core.polygons import penetration as _penetration
@@ -37,8 +44,12 @@ from semkin.core.polygons import rectangle as _rect
 from semkin.sim.builder import hole_world_xy
 from semkin.sim.scene_file import SceneObject, SceneSpec, footprint, hole_centres, parse_scene
 
-FAMILIES = ("open_world", "pegboard")
-FAMILY_SEED = {"open_world": 1, "pegboard": 2}
+#: The paper's two scenarios (``semkin bench paper``'s default, comparable with the paper's table).
+PAPER_FAMILIES = ("open_world", "pegboard")
+#: Every family: the paper's two and the wider ones of :mod:`semkin.bench.wide_families`.
+FAMILIES = (*PAPER_FAMILIES, "quantified", "colour_match", "towers", "rows", "corners", "positions", "offsets", "return",
+            "repetition", "conditionals", "containers", "spread", "boards_any", "mesh")
+FAMILY_SEED = {f: k for k, f in enumerate(FAMILIES, start=1)}
 GRIPPER_FIT_M = 0.042
 VIEW_X = (0.29, 0.67)
 VIEW_Y = (-0.26, 0.26)
@@ -57,7 +68,8 @@ DIRECTION_XY = {"left": (0.0, 1.0), "right": (0.0, -1.0), "forward": (1.0, 0.0),
 @dataclass
 class Trial:
     """One generated trial: the scene (a scene-file mapping), the command, the ground-truth objects
-    the command refers to (holes as ``"<board>#<index>"``) and the goal conditions."""
+    the command refers to (holes as ``"<board>#<index>"``) and the goal conditions (typed,
+    :mod:`semkin.bench.goals`; the strict gate adds the bystanders when it scores)."""
 
     family: str
     index: int
@@ -65,15 +77,20 @@ class Trial:
     scene: dict[str, Any]
     command: str
     referred: list[str]
-    goal: list[dict[str, Any]]
+    goal: list[G.Goal]
     notes: str = ""
     tags: list[str] = field(default_factory=list)
+    #: Where the wording came from: ``template`` (the generator's) or ``corpus:<entry id>`` (the dev corpus).
+    source: str = "template"
 
     def spec(self) -> SceneSpec:
         return parse_scene(self.scene, source=f"trial {self.family}/{self.index}")
 
+    def goal_dicts(self) -> list[dict[str, Any]]:
+        return [g.as_dict() for g in self.goal]
+
     def as_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        return {**{k: v for k, v in asdict(self).items() if k != "goal"}, "goal": self.goal_dicts()}
 
 
 def trial_rng(seed: int, family: str, index: int) -> np.random.Generator:
@@ -85,8 +102,14 @@ def generate(family: str, index: int, seed: int, max_tries: int = 40) -> Trial:
     if family not in FAMILIES:
         raise SceneError(f"unknown scenario family {family!r}; families: {', '.join(FAMILIES)}")
     rng = trial_rng(seed, family, index)
+    if family in PAPER_FAMILIES:
+        gen = _open_world if family == "open_world" else _pegboard
+    else:
+        from semkin.bench.wide_families import GENERATORS
+
+        gen = GENERATORS[family]
     for _ in range(max_tries):
-        t = _open_world(rng, index, seed) if family == "open_world" else _pegboard(rng, index, seed)
+        t = gen(rng, index, seed)
         if t is not None:
             return t
     raise SceneError(f"could not generate a {family} trial {index} for seed {seed} in {max_tries} tries")
@@ -104,17 +127,18 @@ def _objects(data: dict[str, Any]) -> list[dict[str, Any]]:
 
 
 def _try_add(data: dict[str, Any], obj: dict[str, Any], rng: np.random.Generator, clearance: float = 0.015,
-             tries: int = 60) -> dict[str, Any] | None:
-    """Place ``obj`` at a random free spot in view (its pose x, y drawn here); None if none found."""
+             tries: int = 60, region: tuple[tuple[float, float], tuple[float, float]] = (VIEW_X, VIEW_Y)) -> dict[str, Any] | None:
+    """Place ``obj`` at a random free spot in ``region`` (x, y ranges, m; default: the observe view;
+    its pose x, y drawn here); None if none found."""
     spec = parse_scene(data)
     others = [footprint(o) for o in spec.objects]
+    (x0, x1), (y0, y1) = region
     for _ in range(tries):
-        x, y = float(rng.uniform(*VIEW_X)), float(rng.uniform(*VIEW_Y))
+        x, y = float(rng.uniform(x0, x1)), float(rng.uniform(y0, y1))
         cand = dict(obj, pose=[round(x, 4), round(y, 4), 0.0, obj["pose"][3]])
         so = SceneObject.model_validate(cand)
         fp = footprint(so)
-        if not (VIEW_X[0] <= fp[:, 0].min() and fp[:, 0].max() <= VIEW_X[1]
-                and VIEW_Y[0] <= fp[:, 1].min() and fp[:, 1].max() <= VIEW_Y[1]):
+        if not (x0 <= fp[:, 0].min() and fp[:, 0].max() <= x1 and y0 <= fp[:, 1].min() and fp[:, 1].max() <= y1):
             continue
         grown = _grow(fp, clearance)
         if all(_penetration(grown, o) <= 0 for o in others):
@@ -141,7 +165,7 @@ def _volume(o: SceneObject) -> float:
 
 def _fits_gripper(o: SceneObject) -> bool:
     ex, ey, _ = o.extents
-    return (min(ex, ey) if o.kind in ("box", "rod") else ex) <= GRIPPER_FIT_M and o.extents[2] >= 0.012
+    return (min(ex, ey) if o.kind in ("box", "rod", "mesh") else ex) <= GRIPPER_FIT_M and o.extents[2] >= 0.012
 
 
 def graspable(o: SceneObject, spec: SceneSpec) -> bool:
@@ -158,7 +182,7 @@ def graspable(o: SceneObject, spec: SceneSpec) -> bool:
     def free(zone: np.ndarray, above_z: float = -1.0) -> bool:
         return all(_penetration(zone, fp) <= 0 for fp, top in others if top > above_z)
 
-    if o.kind in ("box", "rod"):
+    if o.kind in ("box", "rod", "mesh"):  # a mesh by its bounding box
         options = [(yaw + math.pi / 2, ey), (yaw, ex)]  # (closing direction, width across it)
     else:
         options = [(yaw + k * math.pi / 4, ex) for k in range(4)]
@@ -224,7 +248,7 @@ def all_objects(spec: SceneSpec) -> list[SceneObject]:
 def _refer(o: SceneObject, spec: SceneSpec, rng: np.random.Generator, noun: str | None = None) -> str | None:
     """A phrase naming ``o`` uniquely among the objects of its kind, from ground truth; None if none."""
     noun = noun or str(rng.choice(NOUNS[o.kind]))
-    same = [p for p in all_objects(spec) if p.kind == o.kind]
+    same = [p for p in all_objects(spec) if p.kind == o.kind and p.shape == o.shape]
     same_color = [p for p in same if p.color == o.color]
     color = o.color if isinstance(o.color, str) else None
     if len(same) == 1 and rng.random() < 0.3:
@@ -316,7 +340,7 @@ def _open_world(rng: np.random.Generator, index: int, seed: int) -> Trial | None
         twins = [o for o in picks if o.id.endswith("_twin")]
         pair = [o for o in picks if twins and o.id == twins[0].id.removesuffix("_twin")] + twins[:1]
         picks = pair or picks
-    clauses: list[tuple[str, list[str], list[dict[str, Any]]]] = []
+    clauses: list[tuple[str, list[str], list[G.Goal]]] = []
     used: set[str] = set()
     kinds = ["press", "place", "push"]
     rng.shuffle(kinds)
@@ -329,7 +353,7 @@ def _open_world(rng: np.random.Generator, index: int, seed: int) -> Trial | None
             ref = _refer(b, spec, rng)
             if ref:
                 verb = str(rng.choice(["press", "push", "hit"]))
-                clauses.append((f"{verb} {ref}", [b.id], [{"type": "pressed", "button": b.id, "count": 1}]))
+                clauses.append((f"{verb} {ref}", [b.id], [G.Pressed(b.id, 1)]))
                 used.add(b.id)
         elif kind == "place" and picks and targets:
             o = picks[int(rng.integers(len(picks)))]
@@ -344,7 +368,7 @@ def _open_world(rng: np.random.Generator, index: int, seed: int) -> Trial | None
             phrase = [f"put {ro} {prep} {rt}", f"pick {ro} and place it {prep}{'to' if prep == 'in' else ''} {rt}",
                       f"move {ro} {'onto' if prep == 'on' else 'into'} {rt}",
                       f"pick up {ro} and drop it {'onto' if prep == 'on' else 'into'} {rt}"][form]
-            clauses.append((phrase, [o.id, t.id], [{"type": "on", "object": o.id, "target": t.id}]))
+            clauses.append((phrase, [o.id, t.id], [G.OnTop(o.id, t.id)]))
             used.update({o.id, t.id})
         elif kind == "push" and pushes:
             o = pushes[int(rng.integers(len(pushes)))]
@@ -358,24 +382,21 @@ def _open_world(rng: np.random.Generator, index: int, seed: int) -> Trial | None
             if not ro:
                 continue
             verb = str(rng.choice(["push", "slide"]))
-            d = [DIRECTION_XY[dname][0] * dist, DIRECTION_XY[dname][1] * dist]
-            clauses.append((f"{verb} {ro} {dname} {round(dist * 100)} cm", [o.id],
-                            [{"type": "moved", "object": o.id, "delta": d, "tol_m": 0.03}]))
+            clauses.append((f"{verb} {ro} {dname} {round(dist * 100)} cm", [o.id], [G.PushedBy(o.id, dname, dist)]))
             used.add(o.id)
     if not clauses:
         return None
     goal = [g for _, _, gs in clauses for g in gs]
-    # Buttons not pressed by the command stay unpressed.
-    pressed = {g["button"] for g in goal if g["type"] == "pressed"}
-    goal += [{"type": "pressed", "button": b.id, "count": 0} for b in buttons if b.id not in pressed]
+    # Buttons not pressed by the command stay unpressed: the strict gate's bystanders.
     texts = [c[0] for c in clauses]
     start_home = rng.random() < 0.4
     end_home = rng.random() < 0.6
     if start_home:
         texts.insert(0, str(rng.choice(["start from home", "first go home", "go home"])))
+        goal.insert(0, G.Home("first"))
     if end_home:
         texts.append(str(rng.choice(["return home", "go back home", "finally go home"])))
-        goal.append({"type": "at_home"})
+        goal.append(G.Home("last"))
     command = _join(texts, rng)
     referred = sorted({oid for c in clauses for oid in c[1]})
     tags = ["twin"] if twin else []
@@ -421,9 +442,17 @@ def _grid_regions(rows: int, cols: int) -> list[tuple[str, set[tuple[int, int]]]
     return out
 
 
-def _pegboard(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
-    fam = str(rng.choice(["pegboard_3x3", "pegboard_5x5", "pegboard_circle12"]))
-    spec = random_scene(rng, fam, name=f"{fam}_{seed}_{index}")
+def _pegboard(rng: np.random.Generator, index: int, seed: int, spec: SceneSpec | None = None,
+              family: str = "pegboard") -> Trial | None:
+    """A board-region trial on a ``pegboard_3x3|5x5|circle12`` scene (the paper's family), or on
+    ``spec`` (``boards_any``: any colour, yaw, fill, layout). Region words are the image's (DESIGN.md:
+    row 0 is the image's top row whatever the board's yaw); the goal names the board's own holes."""
+    from semkin.sim.builder import image_hole_indices
+
+    fam = family
+    if spec is None:
+        fam = str(rng.choice(["pegboard_3x3", "pegboard_5x5", "pegboard_circle12"]))
+        spec = random_scene(rng, fam, name=f"{fam}_{seed}_{index}")
     boards = [o for o in spec.objects if o.kind == "pegboard"]
     if not boards:
         return None
@@ -434,41 +463,44 @@ def _pegboard(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
     assert lay is not None
     all_holes = [idx for idx, _, _ in hole_centres(board)]
     empty = [h for h in all_holes if h not in filled]
+    own = {img: h for h, img in image_hole_indices(board).items()}
     options: list[tuple[str, list[tuple[int, ...]], bool]] = []  # (phrase, target holes in order, ordered)
     if lay.type == "grid":
-        for phrase, region in _grid_regions(lay.rows, lay.cols):
-            options.append((f"fill {phrase}", sorted(h for h in region if h not in filled), False))
+        quarter = int(round(board.pose[3] / (math.pi / 2)))
+        rows, cols = (lay.rows, lay.cols) if quarter % 2 == 0 else (lay.cols, lay.rows)
+        for phrase, region in _grid_regions(rows, cols):
+            options.append((f"fill {phrase}", sorted(own[h] for h in region if own[h] not in filled), False))
         if len(filled) == 1:
-            (r0, c0), = filled  # type: ignore[misc]
-            adj = {(r0 + dr, c0 + dc) for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1))} & set(all_holes)
-            options.append(("fill the holes next to the filled one", sorted(adj), False))
+            (f0,) = filled
+            inv = image_hole_indices(board)
+            r0, c0 = inv[f0]
+            adj = {(r0 + dr, c0 + dc) for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1))} & set(own)
+            options.append(("fill the holes next to the filled one", sorted(own[h] for h in adj), False))
     else:
         # Clock words mean the image (12 o'clock = image-up): count from the hole nearest image-up, as
         # perception numbers a turned circle, and name the goal's holes by the board's own indices.
-        from semkin.sim.builder import image_hole_indices
-
-        own = {img: h for h, img in image_hole_indices(board).items()}
         n = lay.holes
         for k in (2, 3, 4):
             for direction, step in (("clockwise", 1), ("counter-clockwise", -1)):
                 seq: list[tuple[int, ...]] = [own[(i * step % n,)] for i in range(n)]
                 seq = [h for h in seq if h not in filled][:k]
                 options.append((f"fill the first {k} empty holes {direction} from 12 o'clock", seq, True))
-        clock: list[tuple[int, ...]] = [own[(3,)], own[(6,)], own[(9,)]]
-        options.append(("fill the holes at 3, 6 and 9 o'clock", [h for h in clock if h not in filled], False))
+        if n % 4 == 0:
+            clock: list[tuple[int, ...]] = [own[(n // 4,)], own[(n // 2,)], own[(3 * n // 4,)]]
+            options.append(("fill the holes at 3, 6 and 9 o'clock", [h for h in clock if h not in filled], False))
     if len(empty) <= 6:
         options.append(("fill all the empty holes", sorted(empty), False))
     options = [o for o in options if 1 <= len(o[1]) <= 6]
     if not options:
         return None
     phrase, target, ordered = options[int(rng.integers(len(options)))]
-    # The router may take any loose peg: every one must be graspable (room for fingers, palm, camera).
-    if not all(graspable(o, spec) for o in spec.objects if o.kind == "peg"):
+    # The paper's family: every loose peg graspable (the router may take any). boards_any keeps them all.
+    if family == "pegboard" and not all(graspable(o, spec) for o in spec.objects if o.kind == "peg"):
         return None
-    # Enough loose pegs: add some beside the board if needed.
+    # Enough graspable loose pegs: add some beside the board if needed.
     peg_size = list(board.peg.size)
     peg_color = board.peg.color
-    loose = [o for o in spec.objects if o.kind == "peg"]
+    loose = [o for o in spec.objects if o.kind == "peg" and graspable(o, spec)]
     k = 0
     while len(loose) + k < len(target):
         peg = {"id": f"extra_peg_{k + 1}", "kind": "peg", "color": peg_color, "size": peg_size, "pose": [0, 0, 0, 0.0]}
@@ -479,83 +511,49 @@ def _pegboard(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
         k += 1
     if k == 0 and rng.random() < 0.2:
         phrase = phrase.replace("fill", str(rng.choice(["put pegs in", "insert pegs into", "fill up"])), 1)
-    board_id = board.id
-    goal = [{"type": "filled", "board": board_id, "holes": [list(h) if len(h) > 1 else h[0] for h in target],
-             "ordered": ordered}]
-    referred = [board_id, *[f"{board_id}#{','.join(str(i) for i in h)}" for h in target]]
-    return Trial("pegboard", index, seed, data, phrase, referred, goal, tags=[fam])
+    goal: list[G.Goal] = [G.Filled(board.id, tuple(target), ordered)]
+    return Trial(family, index, seed, data, phrase, G.names(goal), goal, tags=[fam])
 
 
-# --- goals -------------------------------------------------------------------------------------
-
-
-class WorldView(Protocol):
-    """What goal conditions read: implemented for the simulator's state and for the symbolic world."""
-
-    def presses(self, button: str) -> int: ...
-
-    def on(self, obj: str, target: str) -> bool: ...
-
-    def displacement(self, obj: str) -> np.ndarray: ...
-
-    def filled(self, board: str) -> set[tuple[int, ...]]: ...
-
-    def insert_order(self, board: str) -> list[tuple[int, ...]]: ...
-
-    def at_home(self) -> bool: ...
-
-
-def _hole(v: Any) -> tuple[int, ...]:
-    return tuple(v) if isinstance(v, list | tuple) else (int(v),)
-
-
-def goal_holds(goal: list[dict[str, Any]], initial_filled: dict[str, set[tuple[int, ...]]], view: WorldView) -> str | None:
-    """None when every condition holds, else why the first one does not."""
-    for g in goal:
-        t = g["type"]
-        if t == "pressed":
-            n = view.presses(g["button"])
-            if n != g["count"]:
-                return f"button {g['button']!r} pressed {n} times, expected {g['count']}"
-        elif t == "on":
-            if not view.on(g["object"], g["target"]):
-                return f"{g['object']!r} is not on/in {g['target']!r}"
-        elif t == "moved":
-            d = view.displacement(g["object"])
-            err = float(np.linalg.norm(d[:2] - np.asarray(g["delta"])))
-            if err > g["tol_m"]:
-                return f"{g['object']!r} moved by {np.round(d[:2], 3).tolist()} m, expected {g['delta']} (off by {err:.3f} m)"
-        elif t == "filled":
-            want = initial_filled.get(g["board"], set()) | {_hole(h) for h in g["holes"]}
-            got = view.filled(g["board"])
-            if got != want:
-                missing, extra = sorted(want - got), sorted(got - want)
-                return f"board {g['board']!r}: missing {missing}, unexpected {extra}"
-            if g.get("ordered"):
-                order = [h for h in view.insert_order(g["board"]) if h in {_hole(x) for x in g["holes"]}]
-                if order != [_hole(h) for h in g["holes"]]:
-                    return f"board {g['board']!r}: holes filled in order {order}, expected {[_hole(h) for h in g['holes']]}"
-        elif t == "at_home":
-            if not view.at_home():
-                return "the arm is not at home at the end"
-        else:
-            raise SceneError(f"unknown goal condition {t!r}")
-    return None
+# --- the simulator's state as a goal view ------------------------------------------------------
 
 
 class SimView:
-    """Goal conditions on the simulator's world state (``before`` and ``after`` exports, event log)."""
+    """Goal conditions (:mod:`semkin.bench.goals`) on the simulator's world state: the ``before`` and
+    ``after`` exports, the event log, what each object rests on (contacts) before and after, and a
+    trace of the run (``moved``: objects that moved more than 5 mm at some time; ``home_first``:
+    whether the arm was at home before anything changed)."""
 
-    def __init__(self, spec: SceneSpec, before: dict[str, Any], after: dict[str, Any], events: list[dict[str, Any]]) -> None:
+    def __init__(self, spec: SceneSpec, before: dict[str, Any], after: dict[str, Any], events: list[dict[str, Any]],
+                 support_before: dict[str, str | None] | None = None, support_after: dict[str, str | None] | None = None,
+                 moved: set[str] | None = None, home_first: bool | None = None) -> None:
         self.spec, self.before, self.after, self.events = spec, before, after, events
+        self.support_before = support_before
+        self.support_after = support_after
+        self.moved = moved
+        self._home_first = home_first
+        self._kinds = {k: v["kind"] for k, v in after["objects"].items()}
+        self._holes = gt_holes(spec)
+
+    def objects(self) -> list[str]:
+        return list(self.after["objects"])
+
+    def kind(self, obj: str) -> str:
+        return str(self._kinds[obj])
 
     def presses(self, button: str) -> int:
         return int(self.after["buttons"][button]["presses"])
 
+    def presses_at_start(self, button: str) -> int:
+        return int(self.before["buttons"][button]["presses"])
+
     def on(self, obj: str, target: str) -> bool:
+        if "#" in target:
+            b, idx = target.split("#")
+            return self.occupant(b, _hole([int(i) for i in idx.split(",")])) == obj
         o = self.after["objects"][obj]
         t = self.after["objects"][target]
-        tspec = self.spec.object(target)
+        tspec = next(x for x in all_objects(self.spec) if x.id == target)
         if self.after["robot"]["holding"] == obj:
             return False
         p, c = np.asarray(o["position"]), np.asarray(t["position"])
@@ -566,17 +564,70 @@ class SimView:
         ex, ey, ez = tspec.extents
         return bool(abs(local[0]) <= ex / 2 + 0.005 and abs(local[1]) <= ey / 2 + 0.005 and -0.01 <= local[2] <= ez + 0.03)
 
+    def _support(self, obj: str, state: dict[str, Any], contacts: dict[str, str | None] | None) -> str | None:
+        for key, (board, _idx, xy, top) in self._holes.items():  # a peg seated in a hole rests on the hole
+            if self.kind(obj) == "peg" and self._in_hole(state, obj, board, xy, top):
+                return key
+        if contacts is not None:
+            s = contacts.get(obj)
+            return None if s in (None, "table") else s
+        return None
+
+    def resting_on(self, obj: str) -> str | None:
+        if self.after["robot"]["holding"] == obj:
+            return "the gripper"
+        return self._support(obj, self.after, self.support_after)
+
+    def initial_support(self, obj: str) -> str | None:
+        return self._support(obj, self.before, self.support_before)
+
+    def position(self, obj: str) -> np.ndarray:
+        return np.asarray(self.after["objects"][obj]["position"], float)[:2]
+
+    def start_position(self, obj: str) -> np.ndarray:
+        return np.asarray(self.before["objects"][obj]["position"], float)[:2]
+
     def displacement(self, obj: str) -> np.ndarray:
-        return np.asarray(self.after["objects"][obj]["position"]) - np.asarray(self.before["objects"][obj]["position"])
+        return self.position(obj) - self.start_position(obj)
+
+    def tilt_rad(self, obj: str) -> float:
+        from semkin.core.se3 import quat_to_matrix
+
+        a = quat_to_matrix(self.before["objects"][obj]["quaternion"])[:, 2]
+        b = quat_to_matrix(self.after["objects"][obj]["quaternion"])[:, 2]
+        return float(math.acos(max(-1.0, min(1.0, float(a @ b)))))
+
+    def moved_ever(self, obj: str) -> bool:
+        if self.moved is not None:
+            return obj in self.moved
+        return any(e.get("object") == obj for e in self.events) or float(np.linalg.norm(self.displacement(obj))) > 0.005
 
     def filled(self, board: str) -> set[tuple[int, ...]]:
         return {_hole(h) for h in self.after["pegboards"][board]["filled"]}
 
+    def filled_at_start(self, board: str) -> set[tuple[int, ...]]:
+        return {_hole(h) for h in self.before["pegboards"][board]["filled"]}
+
     def insert_order(self, board: str) -> list[tuple[int, ...]]:
         return [_hole(e["hole"]) for e in self.events if e["type"] == "insert" and e.get("on") == board]
 
+    def _in_hole(self, state: dict[str, Any], obj: str, board: str, xy: tuple[float, float], top: float) -> bool:
+        p = np.asarray(state["objects"][obj]["position"], float)
+        r = self.spec.object(board).hole_size / 2
+        return bool(math.hypot(p[0] - xy[0], p[1] - xy[1]) <= r and p[2] < top)
+
+    def occupant(self, board: str, hole: tuple[int, ...]) -> str | None:
+        _b, _idx, xy, top = self._holes[hole_key(board, hole)]
+        for oid, k in self._kinds.items():
+            if k == "peg" and self._in_hole(self.after, oid, board, xy, top):
+                return oid
+        return None
+
     def at_home(self) -> bool:
         return bool(self.after["robot"]["at_home"])
+
+    def home_first(self) -> bool:
+        return bool(self._home_first)
 
 
 def initial_filled(spec: SceneSpec) -> dict[str, set[tuple[int, ...]]]:
@@ -592,3 +643,63 @@ def gt_holes(spec: SceneSpec) -> dict[str, tuple[str, tuple[int, ...], tuple[flo
             for idx, xy in hole_world_xy(o).items():
                 out[f"{o.id}#{','.join(str(i) for i in idx)}"] = (o.id, idx, xy, top)
     return out
+
+
+# --- the dev corpus's wording --------------------------------------------------------------------------------
+#: Which dev-corpus entries (expect ok) match a family: by class, or by the kind of their conditions.
+CORPUS_MATCH: dict[str, Any] = {
+    "open_world": lambda e, k: e.cls == "basic",
+    "pegboard": lambda e, k: e.cls == "pegboard",
+    "boards_any": lambda e, k: e.cls == "pegboard",
+    "quantified": lambda e, k: e.cls == "quantified",
+    "colour_match": lambda e, k: e.cls == "filters",
+    "towers": lambda e, k: "stacked" in k,
+    "rows": lambda e, k: "between" in k,
+    "corners": lambda e, k: "at_location" in k and any("_" in str(_arg(c).get("location", "")) and
+                                                       "middle" not in str(_arg(c).get("location", ""))
+                                                       for c in e.goal if isinstance(_arg(c), dict)),
+    "positions": lambda e, k: "at_location" in k,
+    "offsets": lambda e, k: "at_offset" in k,
+    "return": lambda e, k: "returned" in k,
+    "repetition": lambda e, k: e.cls == "repetition",
+    "conditionals": lambda e, k: e.cls == "conditionals",
+    "containers": lambda e, k: k.count("on") >= 2,
+}
+
+
+def _arg(cond: Any) -> Any:
+    (_k, v), = cond.items()
+    return v
+
+
+def corpus_trial(family: str, index: int, seed: int) -> Trial | None:
+    """Trial ``index`` of ``family`` worded by the dev corpus (``semkin/bench/corpus/dev``; the held
+    part is never read): an expect-ok entry that matches the family, drawn for (seed, family), with
+    its own scene file and its goal as typed conditions. None when no entry matches (spread scenes
+    and meshes have none): the caller falls back to the generator's template."""
+    from semkin.bench.corpus_bench import CORPUS_DIR, _condition, scene_path
+
+    match = CORPUS_MATCH.get(family)
+    if match is None:
+        return None
+    entries = [e for e in _dev_corpus() if e.expect == "ok" and match(e, [_condition(c)[0] for c in e.goal])]
+    if not entries:
+        return None
+    order = np.random.default_rng([seed, FAMILY_SEED[family], 7]).permutation(len(entries))
+    e = entries[int(order[index % len(entries)])]
+    import yaml
+
+    data = yaml.safe_load(scene_path(e.scene, CORPUS_DIR).read_text())
+    goal = [G.from_corpus(c, e.ordered) for c in e.goal]
+    return Trial(family, index, seed, data, e.command, G.names(goal), goal, tags=[e.cls], source=f"corpus:{e.id}")
+
+
+_DEV: list[Any] = []
+
+
+def _dev_corpus() -> list[Any]:
+    from semkin.bench.corpus_bench import load_corpus
+
+    if not _DEV:
+        _DEV.extend(load_corpus("dev"))
+    return _DEV
