@@ -697,10 +697,14 @@ def bench_paper(
     out: Annotated[Path, typer.Option(help="Output directory: trials.jsonl, report.md, gates.png, summary.json.")] = Path("out/bench_paper"),
     sensor: BenchSensorOpt = "ideal",
     record: Annotated[bool, typer.Option("--record", help="Failed trials also write a ROS 2 record (MCAP) to OUT/records/.")] = False,
+    families: Annotated[str, typer.Option(help="'paper' (open_world, pegboard), 'all', 'wide' (all but the paper's "
+                                                "two), or a comma-separated list of family names.")] = "paper",
+    commands: Annotated[str, typer.Option(help="Wording: 'template' (the generators') or 'corpus' (the dev corpus's, "
+                                                "where an entry matches the family).")] = "template",
 ) -> None:
-    """The paper's study: open-world and pegboard scenarios with perception, translation and
-    execution gates; prints the paper's table for this run."""
-    from semkin.bench.paper import run_paper
+    """The paper's study: open-world and pegboard scenarios (and the wider families) with
+    perception, translation, execution and pipeline gates; prints the per-family table."""
+    from semkin.bench.paper import parse_families, run_paper
 
     ROUTERS.entry(router)  # a typo lists the routers before any worker starts
     cfg = {k: v for k, v in {"base_url": base_url, "model": model}.items() if v}
@@ -709,17 +713,21 @@ def bench_paper(
             status.update(f"bench paper: {n}/{total} trials ({rec['family']} {rec['index']}: {rec['category']})")
 
         res = run_paper(seed=seed, trials=trials, workers=workers, router=router, router_config=cfg, marks=marks,
-                        out=out, progress=progress, sensor=_sensor_name(sensor), record=record)
+                        out=out, progress=progress, sensor=_sensor_name(sensor), record=record,
+                        families=parse_families(families), commands=commands)
     if json_out:
         emit_json(res)
         return
-    t = Table(title=f"semkin bench paper (seed {seed}, {trials} per scenario, {res['wall_s']} s)")
-    for col in ("scenario", "end to end", "perception", "translation", "execution", "paper end to end"):
+    t = Table(title=f"semkin bench paper (seed {seed}, {trials} per family, {res['wall_s']} s)")
+    for col in ("family", "end to end", "95% CI", "perception", "translation", "execution", "pipeline ok",
+                "paper end to end"):
         t.add_column(col)
     for k, row in res["table"].items():
-        a, b = res["paper"][k]["end_to_end"]
-        t.add_row(k, f"{row['end_to_end_count']}", row["perception_count"], row["translation_count"],
-                  row["execution_count"], f"{a}/{b}")
+        paper = res["paper"].get(k)
+        ci = row["end_to_end_ci95"]
+        t.add_row(k, f"{row['end_to_end_count']}", f"{100 * ci[0]:.0f}-{100 * ci[1]:.0f}%" if ci else "n/a",
+                  row["perception_count"], row["translation_count"], row["execution_count"], row["pipeline_count"],
+                  f"{paper['end_to_end'][0]}/{paper['end_to_end'][1]}" if paper else "")
     Console().print(t)
     console.print(f"report: {_t(out / 'report.md')}, chart: {_t(out / 'gates.png')}")
 

@@ -134,7 +134,7 @@ class Goal:
         return set()
 
     def as_dict(self) -> dict[str, Any]:
-        d = {"type": self.TYPE}
+        d: dict[str, Any] = {"type": self.TYPE}
         for f in fields(self):
             v = getattr(self, f.name)
             d[f.name] = [list(h) for h in v] if f.name == "holes" else (list(v) if isinstance(v, tuple) else v)

@@ -478,6 +478,22 @@ def _translation_gate(trial: Trial, spec: Any, before: dict[str, Any], report: A
 COMMANDS = ("template", "corpus")
 
 
+def parse_families(text: str) -> tuple[str, ...]:
+    """``paper`` (the paper's two), ``all``, ``wide`` (all but the paper's two) or a comma list."""
+    if text == "paper":
+        return PAPER_FAMILIES
+    if text == "all":
+        return FAMILIES
+    if text == "wide":
+        return tuple(f for f in FAMILIES if f not in PAPER_FAMILIES)
+    names = tuple(f.strip() for f in text.split(",") if f.strip())
+    bad = [f for f in names if f not in FAMILIES]
+    if bad or not names:
+        raise ConfigError(f"--families: unknown families {bad or [text]}; valid: paper, all, wide, or a comma list "
+                          f"of {choices(FAMILIES)}")
+    return names
+
+
 def make_trials(seed: int, trials: int, families: tuple[str, ...], commands: str = "template") -> list[Trial]:
     """``trials`` per family; with ``commands='corpus'`` the wording (and its scene and goal) comes
     from the dev corpus where an entry matches the family (:func:`semkin.bench.scenarios.corpus_trial`)."""

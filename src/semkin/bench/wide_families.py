@@ -144,10 +144,20 @@ def quantified_from(rng: np.random.Generator, index: int, seed: int, data: dict[
     return None
 
 
+def _room_for(objs: list[SceneObject], t: SceneObject) -> bool:
+    """Whether ``objs`` can all lie on / in ``t`` side by side: each fits (``fits_on``), and their
+    footprints take at most half of its top (a container's floor, inside the walls)."""
+    ex, ey = t.extents[0], t.extents[1]
+    inner = (ex - 0.024) * (ey - 0.024) if t.kind in ("tray", "bowl") else ex * ey
+    if t.kind == "bowl":
+        inner *= math.pi / 4
+    return sum(o.extents[0] * o.extents[1] for o in objs) <= 0.5 * inner
+
+
 def _all_into(rng: np.random.Generator, index: int, seed: int, family: str, data: dict[str, Any], spec: SceneSpec,
               phrase: str, members: list[SceneObject], t: SceneObject) -> Trial | None:
     rt = _refer(t, spec, rng)
-    if rt is None or len(members) > 4 or not all(fits_on(o, t, spec) for o in members):
+    if rt is None or len(members) > 4 or not all(fits_on(o, t, spec) for o in members) or not _room_for(members, t):
         return None
     verb = str(rng.choice(["put", "move", "place"]))
     prep = _prep(t) if verb != "move" else {"on": "onto", "in": "into"}[_prep(t)]
@@ -196,6 +206,8 @@ def containers(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
         return None
     k = min(len(picks), int(rng.integers(2, 4)))
     chosen = [picks[int(i)] for i in rng.choice(len(picks), size=k, replace=False)]
+    if not _room_for(chosen, t):
+        return None
     refs = [_refer(o, spec, rng) for o in chosen]
     rt = _refer(t, spec, rng)
     if rt is None or any(r is None for r in refs):
@@ -400,7 +412,8 @@ def conditionals(rng: np.random.Generator, index: int, seed: int) -> Trial | Non
         if not cands:
             return None
         o = _pick(rng, cands)
-        color, goal = str(o.color), [G.OnTop(o.id, t.id)]
+        goal: list[G.Goal] = [G.OnTop(o.id, t.id)]
+        color = str(o.color)
     else:
         absent = [c for c in ("red", "green", "blue", "yellow", "orange", "purple") if c not in present]
         if not absent:
