@@ -458,8 +458,6 @@ def spread(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
 
 
 def boards_any(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
-    from semkin.bench.scenarios import _pegboard
-
     spec = random_scene(rng, "pegboard_any", name=f"boards_any_{seed}_{index}")
     t = _pegboard(rng, index, seed, spec=spec, family="boards_any")
     return t
