@@ -44,6 +44,7 @@ from semkin.bench.scenarios import (
     PUSH_KINDS,
     Trial,
     _join,
+    _pegboard,
     _push_clear,
     _refer,
     _try_add,
