@@ -108,11 +108,14 @@ def generate(family: str, index: int, seed: int, max_tries: int = 40) -> Trial:
         from semkin.bench.wide_families import GENERATORS
 
         gen = GENERATORS[family]
-    for _ in range(max_tries):
+    # A mesh scene has a mesh the graspability test passes (by its bounding box: mostly screwdrivers)
+    # in about one draw in ten: more draws.
+    tries = max_tries * (5 if family == "mesh" else 1)
+    for _ in range(tries):
         t = gen(rng, index, seed)
         if t is not None:
             return t
-    raise SceneError(f"could not generate a {family} trial {index} for seed {seed} in {max_tries} tries")
+    raise SceneError(f"could not generate a {family} trial {index} for seed {seed} in {tries} tries")
 
 
 def generate_trials(seed: int, per_family: int, families: tuple[str, ...] = FAMILIES) -> list[Trial]:
