@@ -427,14 +427,15 @@ def _grid_regions(rows: int, cols: int) -> list[tuple[str, set[tuple[int, int]]]
         ("the bottom row", {(rows - 1, c) for c in range(cols)}),
         ("the left column", {(r, 0) for r in range(rows)}),
         ("the right column", {(r, cols - 1) for r in range(rows)}),
-        ("the diagonal from the top left to the bottom right", {(i, i) for i in range(min(rows, cols))}),
-        ("the other diagonal, from the top right to the bottom left", {(i, cols - 1 - i) for i in range(min(rows, cols))}),
         ("the four corners", {(0, 0), (0, cols - 1), (rows - 1, 0), (rows - 1, cols - 1)}),
         ("the upper half", {(r, c) for r, c in cells if r < rows // 2}),
         ("the lower half", {(r, c) for r, c in cells if r >= rows - rows // 2}),
         ("the left half", {(r, c) for r, c in cells if c < cols // 2}),
         ("the right half", {(r, c) for r, c in cells if c >= cols - cols // 2}),
     ]
+    if rows == cols:  # a non-square board has no diagonal (its corner-to-corner line misses holes)
+        out[4:4] = [("the diagonal from the top left to the bottom right", {(i, i) for i in range(rows)}),
+                    ("the other diagonal, from the top right to the bottom left", {(i, cols - 1 - i) for i in range(rows)})]
     if rows % 2:
         out.append(("the middle row", {(rows // 2, c) for c in range(cols)}))
     if cols % 2:
