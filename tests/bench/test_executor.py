@@ -15,6 +15,7 @@ from pathlib import Path
 import pytest
 
 from semkin import __version__
+from semkin.bench import goals as G
 from semkin.bench.executor import LocalExecutor, RayExecutor, make_executor, run_jobs
 from semkin.bench.paper import run_paper, run_trial
 from semkin.bench.scenarios import Trial
@@ -38,7 +39,7 @@ BLUE = {"id": "blue_button", "kind": "button", "color": "blue", "pose": [0.55, -
 
 
 def _press(index: int, button: dict, other: dict) -> Trial:
-    goal = [{"type": "pressed", "button": button["id"], "count": 1}, {"type": "pressed", "button": other["id"], "count": 0}]
+    goal = [G.Pressed(button["id"], 1), G.Pressed(other["id"], 0)]
     return Trial("open_world", index, 0, {"name": "hand_made", "objects": [RED, BLUE]},
                  f"press the {button['color']} button", [button["id"]], goal)
 
