@@ -4,10 +4,19 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from semkin.core.errors import ConfigError
-from semkin.library.positions import NAMED_LOCATIONS, REACH_MAX_M, REACH_MIN_M, check_position, parse_position
+from semkin.library.positions import (
+    FORMS,
+    NAMED_LOCATIONS,
+    REACH_MAX_M,
+    REACH_MIN_M,
+    check_position,
+    parse_position,
+    resolve_xy,
+)
 from semkin.semantics import InstanceSchema, InstanceValidationError
 from tests.semantics.scenes import demo_scene
 
@@ -52,3 +61,28 @@ def test_place_at_off_the_table_or_out_of_reach_is_refused_at_validation(positio
 def test_out_of_reach_inside_the_rectangle_is_refused() -> None:
     p = parse_position("xy 0.74 0.39")
     assert "out of its reach" in (check_position(p, frozenset()) or "")
+
+
+def test_start_of_a_mark_is_a_position_form() -> None:
+    for text in ("start of 4", "start of mark 4", "Start of mark_4"):
+        p = parse_position(text)
+        assert (p.kind, p.marks) == ("start", (4,)), text
+    assert "'start of MARK'" in FORMS
+
+
+def test_start_of_validates_and_is_refused_for_an_unknown_mark() -> None:
+    ok = {"status": "ok", "steps": [{"primitive": "place_at", "object": PEN, "position": "left 0.10 of 1"},
+                                    {"primitive": "place_at", "object": PEN, "position": f"start of {PEN}"}]}
+    inst = InstanceSchema(SCENE).validate(ok)
+    assert inst.steps[1].slots["position"] == f"start of {PEN}"
+    bad = {"status": "ok", "steps": [{"primitive": "place_at", "object": PEN, "position": "start of 99"}]}
+    with pytest.raises(InstanceValidationError, match="mark 99 is not in the scene"):
+        InstanceSchema(SCENE).validate(bad)
+
+
+def test_start_of_resolves_to_the_recorded_start_not_the_current_pose() -> None:
+    p = parse_position("start of 2")
+    now = {2: np.array([0.40, 0.10])}
+    start = {2: np.array([0.55, -0.05, 0.02])}
+    assert np.allclose(resolve_xy(p, now.__getitem__, lambda i: start[i][:2]), [0.55, -0.05])
+    assert np.allclose(resolve_xy(p, now.__getitem__), [0.40, 0.10])  # no record: the scene is the first

@@ -159,6 +159,8 @@ class Orchestrator:
         scene = self._timed(report, "perceive", self._perceive)
         self.artifacts.first = scene
         report.marks = {str(f["id"]): f for f in scene_facts(scene)}
+        #: Where every mark was when the command began: what ``start of MARK`` names, for the whole run.
+        start = {m.id: np.asarray(m.position, float).copy() for m in scene.marks}
         if not scene.marks:
             report.fail("perception", "perception found no objects in the workspace")
             return
@@ -185,7 +187,7 @@ class Orchestrator:
         declared: dict[int, dict[str, str]] = {}
         try:
             task = self._timed(report, "bind", lambda: interpret(steps, scene, self.library, name=command[:60],
-                                                                 events=declared))
+                                                                 events=declared, start=start))
         except BindingError as e:
             report.fail("translation", str(e))
             return
@@ -223,7 +225,7 @@ class Orchestrator:
                 self.artifacts.last = after
             verdict = prim.verify(StepCheck(slots=dict(inst_step.slots), before=before, after=after,
                                             robot_state=self.backend.state(), robot=self.robot, executed_ok=ex.success,
-                                            segments=tuple(ex.segments)))
+                                            segments=tuple(ex.segments), start=start))
             rec.verified = verdict.ok
             rec.message = verdict.message
             if not verdict.ok:

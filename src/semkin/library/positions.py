@@ -7,7 +7,10 @@ Forms (``parse_position``):
 - ``xy X Y``: world metres (``xy 0.45 -0.10``);
 - ``DIRECTION DISTANCE of MARK``: an offset in metres from a mark (``left 0.10 of 4``: 10 cm image-left
   of mark 4);
-- ``between A B``: midway between two marks.
+- ``between A B``: midway between two marks;
+- ``start of MARK``: where the mark was when the command began (``start of 4``): "put it back". The
+  orchestrator records every mark's pose at its first perception; the binder resolves the form to that
+  pose however often the closed loop re-perceives (``semkin.tasks.binding``).
 
 Named locations are the points of the workspace rectangle (x 0.25-0.75 m, y -0.40-0.40 m: DESIGN.md)
 pulled along the ray from the robot's base until they lie inside its reach less a margin
@@ -65,7 +68,8 @@ _CENTRE_WORDS = ("centre", "center", "middle")
 @dataclass(frozen=True)
 class Position:
     """A parsed position: ``kind`` is ``named`` (``name``), ``xy`` (``xy``), ``offset`` (``direction``,
-    ``distance_m`` from ``marks[0]``) or ``between`` (``marks``)."""
+    ``distance_m`` from ``marks[0]``), ``between`` (``marks``) or ``start`` (where ``marks[0]`` was when
+    the command began)."""
 
     kind: str
     text: str
@@ -77,7 +81,8 @@ class Position:
 
 
 FORMS = ("a named location (" + ", ".join(NAMED_LOCATIONS) + "), 'xy X Y' (world metres), "
-         "'DIRECTION DISTANCE_M of MARK' (e.g. 'left 0.10 of 4') or 'between A B' (two marks)")
+         "'DIRECTION DISTANCE_M of MARK' (e.g. 'left 0.10 of 4'), 'between A B' (two marks) or "
+         "'start of MARK' (where the mark was when the command began)")
 
 
 def parse_position(value: object) -> Position:
@@ -94,6 +99,9 @@ def parse_position(value: object) -> Position:
             if len(ids) == 2:
                 a, b = (int(re.sub(r"^mark_?", "", w)) for w in ids)
                 return Position("between", text, marks=(a, b))
+        m = re.fullmatch(r"start\s+(?:of|from)\s+(?:mark\s*_?)?(\d+)", text)
+        if m:
+            return Position("start", text, marks=(int(m.group(1)),))
         m = re.fullmatch(r"([a-z_\- ]+?)\s+(\d+(?:\.\d+)?)\s*m?\s+(?:of|from)\s+(?:mark\s*_?)?(\d+)", text)
         if m:
             return Position("offset", text, direction=canonical(m.group(1)), distance_m=float(m.group(2)),
@@ -127,10 +135,15 @@ def check_position(p: Position, mark_ids: set[int] | frozenset[int]) -> str | No
     return None
 
 
-def resolve_xy(p: Position, xy_of: Callable[[int], np.ndarray]) -> np.ndarray:
-    """The world xy (m) a position names; ``xy_of(mark id)`` gives a mark's xy."""
+def resolve_xy(p: Position, xy_of: Callable[[int], np.ndarray],
+               start_xy_of: Callable[[int], np.ndarray] | None = None) -> np.ndarray:
+    """The world xy (m) a position names; ``xy_of(mark id)`` gives a mark's xy now, ``start_xy_of(mark
+    id)`` where it was when the command began (``start of MARK``; ``xy_of`` when not given: the scene is
+    the command's first)."""
     if p.kind in ("named", "xy"):
         return np.asarray(p.xy, dtype=float)
+    if p.kind == "start":
+        return np.asarray((start_xy_of or xy_of)(p.marks[0]), float)
     if p.kind == "between":
         return 0.5 * (np.asarray(xy_of(p.marks[0]), float) + np.asarray(xy_of(p.marks[1]), float))
     return np.asarray(xy_of(p.marks[0]), float) + direction_xy(p.direction) * p.distance_m

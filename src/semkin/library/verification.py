@@ -9,7 +9,7 @@ report. Marks are matched across observations by shape, colour and size.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -47,6 +47,15 @@ class StepCheck:
     executed_ok: bool
     #: The executed segments (stage name, backend time, gripper opening), as the robot reported them.
     segments: Sequence[Any] = ()
+    #: Where each mark was when the command began (mark id -> world xyz, m; the command's first
+    #: perception): what ``start of MARK`` names. Empty: ``before`` is the first perception.
+    start: Mapping[int, Any] = field(default_factory=dict)
+
+    def start_xy(self, mark_id: int) -> np.ndarray:
+        """Where mark ``mark_id`` was when the command began (world xy, m)."""
+        if mark_id in self.start:
+            return np.asarray(self.start[mark_id], float)[:2]
+        return xy(self.before.mark(mark_id))
 
     def mark(self, slot: str) -> Mark:
         return self.before.mark(int(self.slots[slot]))

@@ -133,6 +133,9 @@ class Binder:
     #: Where earlier steps of the same task put objects (mark id -> Placed), shared by the task's
     #: binders and filled as they bind, so that a later step sees a target as it will be then.
     planned: dict[int, Placed] = field(default_factory=dict)
+    #: Where each mark was when the command began (mark id -> world xyz, m): what ``start of MARK``
+    #: resolves to. Empty: this scene is the command's first perception.
+    start: Mapping[int, Any] = field(default_factory=dict)
 
     def mark(self, slot: str) -> Mark:
         v = self.slots.get(slot)
@@ -318,16 +321,23 @@ def _place_at(b: Binder, e: Mapping[str, Any]) -> SE3:
         pos = parse_position(text)
     except ConfigError as err:
         raise BindingError(f"{b.where}: {err}") from None
-    why = check_position(pos, frozenset(m.id for m in b.scene.marks))
+    known = frozenset(b.start) if pos.kind == "start" and b.start else frozenset(m.id for m in b.scene.marks)
+    why = check_position(pos, known)
     if why is not None:
-        raise BindingError(f"{b.where}: position {text!r}: {why}")
+        raise BindingError(f"{b.where}: position {text!r}: {why}"
+                           + (" when the command began" if pos.kind == "start" and b.start else ""))
 
     def xy_of(mid: int) -> np.ndarray:
         if mid in b.planned:
             return b.planned[mid].xy
         return np.asarray(b.scene.mark(mid).position[:2], float)
 
-    want = resolve_xy(pos, xy_of)
+    def start_xy_of(mid: int) -> np.ndarray:
+        if b.start:
+            return np.asarray(b.start[mid], float)[:2]
+        return np.asarray(b.scene.mark(mid).position[:2], float)
+
+    want = resolve_xy(pos, xy_of, start_xy_of)
     try:
         xy = table_spot(b.scene, want, carried, planned=b.planned)
     except NoRoom as err:

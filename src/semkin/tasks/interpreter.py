@@ -44,10 +44,12 @@ def step_done_name(index: int) -> str:
 
 
 def interpret(steps: Sequence[BoundStep], scene: PerceivedScene, library: Mapping[str, Primitive],
-              name: str = "task", events: dict[int, dict[str, str]] | None = None) -> Task:
+              name: str = "task", events: dict[int, dict[str, str]] | None = None,
+              start: Mapping[int, Any] | None = None) -> Task:
     """The whole task's stage tree, ready to plan from the current state. ``events``, when given, is
     filled with each step's declared events (``{step index: {stage name: event}}``) for the stages
-    the bound templates kept."""
+    the bound templates kept. ``start``: where each mark was when the command began (mark id -> world
+    xyz, m), what ``start of MARK`` resolves to; None: ``scene`` is the command's first perception."""
     tree = frame_tree(scene)
     planned: dict[int, Placed] = {}  # what earlier steps put where, for the free spots of later ones
     stages: list[Stage] = [CurrentState("current state")]
@@ -56,7 +58,7 @@ def interpret(steps: Sequence[BoundStep], scene: PerceivedScene, library: Mappin
             raise ConfigError(f"step {step.index}: unknown primitive {step.primitive!r}; primitives: {choices(library)}")
         t = library[step.primitive]
         where = f"step {step.index} ({t.primitive}, {t.source})"
-        binder = Binder(scene, t, step.slots, tree, where, planned=planned)
+        binder = Binder(scene, t, step.slots, tree, where, planned=planned, start=dict(start or {}))
         if events is not None:
             events[step.index] = declared_events(t.template, binder)
         stages += [c for c in (build_stage(s, binder, where) for s in t.stages) if c is not None]

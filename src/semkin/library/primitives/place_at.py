@@ -33,9 +33,10 @@ def effect(world: SymbolicWorld, step: SymStep) -> None:
     why = check_position(pos, frozenset(world.objects))
     if why is not None:
         raise step.fail(f"position {step.slots['position']!r}: {why}")
-    if o.id in pos.marks:
+    if o.id in pos.marks and pos.kind != "start":
         raise step.fail(f"the position is given relative to the object it moves ({o.describe()})")
-    p = resolve_xy(pos, lambda i: world.get(i, step.where).position[:2])
+    p = resolve_xy(pos, lambda i: world.get(i, step.where).position[:2],
+                   lambda i: world.start[i][:2] if i in world.start else world.get(i, step.where).position[:2])
     world.lift(o.id)
     o.position = np.array([p[0], p[1], o.extents[2]])
     world.support[o.id] = None
@@ -56,7 +57,7 @@ def verify(check: StepCheck) -> Verdict:
     obj = check.mark("object")
     after = check.observed()
     pos = parse_position(check.slots["position"])
-    want = resolve_xy(pos, lambda i: xy(check.before.mark(i)))
+    want = resolve_xy(pos, lambda i: xy(check.before.mark(i)), check.start_xy)
     cands = candidates(obj, after)
     if not cands:
         where = "" if in_view(after, want) else (f"; ({want[0]:.3f}, {want[1]:.3f}) m lies outside the camera's view, "
