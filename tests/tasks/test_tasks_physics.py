@@ -141,11 +141,12 @@ def test_pushes_in_image_directions_land_within_a_centimetre(tmp_path: Path, obj
 
 
 class _Fault:
-    """Perception for planning with the button's mark raised 3 cm (a cap perceived too high); the
-    re-observations after the step are left as they are."""
+    """Perception for planning with the button's mark raised 3 cm (a cap perceived too high) in the
+    first ``times`` perceptions; the later ones are left as they are."""
 
-    def __init__(self) -> None:
+    def __init__(self, times: int = 1) -> None:
         self.calls = 0
+        self.times = times
 
     def __call__(self, scene):  # noqa: ANN001, ANN204
         import dataclasses
@@ -153,22 +154,24 @@ class _Fault:
         from semkin.core.se3 import SE3
 
         self.calls += 1
-        if self.calls > 1:
+        if self.calls > self.times:
             return scene
         marks = tuple(dataclasses.replace(m, world_T_mark=SE3.from_translation([0, 0, 0.03]) @ m.world_T_mark)
                       if m.shape == "button" else m for m in scene.marks)
         return dataclasses.replace(scene, marks=marks)
 
 
-def _press(tmp_path: Path, fault: _Fault | None):  # noqa: ANN202
+def _press(tmp_path: Path, fault: _Fault | None, misses: int = 0):  # noqa: ANN202
     from semkin.app.orchestrator import Orchestrator
+    from semkin.bench.faults import FaultySimBackend, PressMiss
     from semkin.execution.sim import SimBackend, SimCamera
     from semkin.sim.scene_file import load_scene
     from semkin.sim.world import SimWorld
 
     scene = _scene(tmp_path, "{id: b, kind: button, color: red, size: [0.05, 0.05, 0.03], pose: [0.45, 0.15, 0.0, 0.0]}")
     world = SimWorld(load_scene(scene))
-    backend, camera = SimBackend(world), SimCamera(world)
+    backend = FaultySimBackend(world, PressMiss(times=misses)) if misses else SimBackend(world)
+    camera = SimCamera(world)
     orch = Orchestrator(backend, camera, RulesRouter())
     if fault is not None:
         perceive = orch._perceive
@@ -185,14 +188,26 @@ def test_a_press_is_verified_from_the_depth_the_fingertips_reached(tmp_path: Pat
     assert r.status == "succeeded", r.failure
     assert presses == 1
     assert "mm below the red button's cap" in r.steps[0].message
+    assert r.steps[0].attempts == 1 and r.loop["retries"] == []
 
 
-def test_a_press_that_stops_above_the_cap_fails_verification(tmp_path: Path) -> None:
-    r, presses = _press(tmp_path, _Fault())
+def test_a_missed_press_is_caught_by_verification_and_retried_once_from_the_new_observation(tmp_path: Path) -> None:
+    r, presses = _press(tmp_path, _Fault(times=1))  # planned on a cap seen too high; re-observed as it is
+    assert r.status == "succeeded", r.failure
+    assert presses == 1, "the first press stopped above the cap, the retry pressed it"
+    assert r.steps[0].attempts == 2 and r.steps[0].verified and r.steps[0].planned_on == 1
+    (retry,) = r.loop["retries"]
+    assert retry["step"] == 1 and retry["attempt"] == 2 and "a press needs 4 mm" in retry["reason"]
+    assert [p["reason"][:16] for p in r.loop["replans"]] == ["retry of step 1:"] and r.loop["replans"][0]["ok"]
+
+
+def test_a_failed_verification_is_retried_once_then_the_run_stops(tmp_path: Path) -> None:
+    r, presses = _press(tmp_path, None, misses=2)  # the arm stops above the cap in both attempts
     assert presses == 0, "the fingers never reached the cap"
     assert r.status == "failed" and r.failure is not None and r.failure.gate == "verification", r.failure
-    assert r.steps[0].executed and not r.steps[0].verified
-    assert "a press needs 4 mm" in r.failure.message
+    assert r.steps[0].executed and not r.steps[0].verified and r.steps[0].attempts == 2
+    assert "a press needs 4 mm" in r.failure.message and "(after 2 attempts)" in r.failure.message
+    assert len(r.loop["retries"]) == 1 and r.loop["observations"] == 3
 
 
 class _PlaceAtRouter:
@@ -250,3 +265,76 @@ def test_the_rules_router_puts_a_box_next_to_a_can(tmp_path: Path) -> None:
     assert r.plan is not None and r.plan["steps"][0]["primitive"] == "place_at"
     x, y, _z = r.evaluation["after"]["objects"]["cube"]["position"]
     assert np.hypot(x - 0.55, y - 0.0) < 0.01
+
+
+TOWER = ("{id: red, kind: box, color: red, size: [0.04, 0.04, 0.04], pose: [0.45, 0.12, 0.0, 0.0]}",
+         "{id: blue, kind: box, color: blue, size: [0.04, 0.04, 0.04], pose: [0.55, -0.10, 0.0, 0.3]}",
+         "{id: yellow, kind: box, color: yellow, size: [0.04, 0.04, 0.04], pose: [0.40, -0.15, 0.0, -0.2]}")
+TOWER_COMMAND = "put the blue cube on the red cube, then put the yellow cube on the blue cube"
+
+
+def _tower_stands(after: dict, names: tuple[str, ...], side_m: float = 0.04, within_m: float = 0.003) -> None:
+    for k, (low, high) in enumerate(zip(names, names[1:], strict=False)):
+        a, b = after[low]["position"], after[high]["position"]
+        assert np.hypot(b[0] - a[0], b[1] - a[1]) < within_m, (low, high, a, b)
+        assert abs(b[2] - (k + 1) * side_m) < 0.004, (high, b)
+        assert _upright(after[high]["quaternion"]), high
+
+
+def test_the_tower_command_builds_a_tower_of_three(tmp_path: Path) -> None:
+    r = run_in_sim(_scene(tmp_path, *TOWER), TOWER_COMMAND, RulesRouter())
+    assert r.status == "succeeded", r.failure
+    _tower_stands(r.evaluation["after"]["objects"], ("red", "blue", "yellow"))
+    # Step 2 was bound and planned on the re-perception after step 1 (where blue then stood).
+    assert [s.planned_on for s in r.steps] == [0, 1] and all(s.verified for s in r.steps)
+    (replan,) = r.loop["replans"]
+    assert replan["ok"] and replan["steps"] == [2] and replan["observation"] == 1
+    blue = r.steps[0].slots["pick_frame"]
+    track1 = r.loop["tracking"][0]
+    assert blue in track1["kept"] and str(blue) in track1["moved_m"]
+    red = r.steps[0].slots["place_frame"]
+    assert track1["gone"] == [f"{red} (red box): under mark {blue}"]
+
+
+class _Nudge:
+    """A SimBackend whose world gets a shove after the first step: ``body`` slides 3 cm along +y."""
+
+    def __init__(self, body: str) -> None:
+        self.body = body
+
+    def __call__(self, world):  # noqa: ANN001, ANN204
+        from semkin.bench.faults import FaultySimBackend, Nudge
+
+        return FaultySimBackend(world, Nudge(self.body, after_step=1, offset_m=(0.0, 0.03)))
+
+
+def test_a_nudged_object_is_re_found_with_its_mark_id_and_the_rest_of_the_plan_adapts(tmp_path: Path) -> None:
+    r = run_in_sim(_scene(tmp_path, *TOWER), TOWER_COMMAND, RulesRouter(), make_backend=_Nudge("yellow"))
+    assert r.status == "succeeded", r.failure
+    after = r.evaluation["after"]["objects"]
+    _tower_stands(after, ("red", "blue", "yellow"))
+    yellow = r.steps[1].slots["pick_frame"]
+    seen = r.loop["tracking"][0]
+    assert yellow in seen["kept"] and abs(seen["moved_m"][str(yellow)] - 0.03) < 0.006, seen
+    assert r.steps[1].planned_on == 1
+
+
+class _PlaceAtThenBack:
+    """place_at of the blue box to the centre, then back to where it was (``start of N``)."""
+
+    name = "start-of"
+
+    def route(self, command: str, scene):  # noqa: ANN001, ANN201
+        from semkin.semantics import TaskInstance
+
+        box = next(m.id for m in scene.marks if m.shape == "box")
+        return TaskInstance(steps=[{"primitive": "place_at", "object": box, "position": "centre"},  # type: ignore[list-item]
+                                   {"primitive": "place_at", "object": box, "position": f"start of {box}"}])
+
+
+def test_start_of_a_mark_puts_the_object_back_within_a_centimetre_and_a_half(tmp_path: Path) -> None:
+    r = run_in_sim(_scene(tmp_path, *PLACE_AT_SCENE), "move it to the centre and put it back", _PlaceAtThenBack())
+    assert r.status == "succeeded", r.failure
+    before, after = r.evaluation["before"]["objects"]["cube"], r.evaluation["after"]["objects"]["cube"]
+    assert np.hypot(after["position"][0] - before["position"][0], after["position"][1] - before["position"][1]) < 0.015
+    assert r.steps[1].planned_on == 1 and "start of" in r.steps[1].message

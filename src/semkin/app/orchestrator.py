@@ -30,18 +30,23 @@ from semkin.library import EventContext, PipelineEvent, Primitive, StepCheck, as
 from semkin.motion import CollisionObject, MoveTo, PlanningFailure, PlanningScene, Solution, State, Task
 from semkin.motion.solution import SubSolution
 from semkin.perception import PerceptionConfig, perceive, scene_facts
+from semkin.perception.tracking import track
 from semkin.perception.types import PerceivedScene
 from semkin.robot.description import DEFAULT_ROBOT, RobotDescription
 from semkin.semantics import InstanceSchema, InstanceValidationError, Router, RouterError, TaskInstance
-from semkin.tasks.binding import BindingError, planning_scene
+from semkin.tasks.binding import TABLE_ON, BindingError, Placed, planning_scene
 from semkin.tasks.interpreter import BoundStep, interpret, split_by_step
 
 log = logging.getLogger(__name__)
 
+#: A step is executed at most this often: a failed verification is retried once from a new observation.
+MAX_ATTEMPTS = 2
+
 
 @dataclass
 class RunOptions:
-    """``plan_timeout_s``: for the whole task; ``verify``: re-perceive after each step."""
+    """``plan_timeout_s``: for the whole task (and each re-plan); ``verify``: close the loop: re-perceive,
+    track, verify and re-plan the remaining steps after each step (False: execute the first plan open loop)."""
 
     plan_timeout_s: float = 30.0
     verify: bool = True
@@ -160,7 +165,7 @@ class Orchestrator:
         self.artifacts.first = scene
         report.marks = {str(f["id"]): f for f in scene_facts(scene)}
         #: Where every mark was when the command began: what ``start of MARK`` names, for the whole run.
-        start = {m.id: np.asarray(m.position, float).copy() for m in scene.marks}
+        start_poses = {m.id: np.asarray(m.position, float).copy() for m in scene.marks}
         if not scene.marks:
             report.fail("perception", "perception found no objects in the workspace")
             return
@@ -187,7 +192,7 @@ class Orchestrator:
         declared: dict[int, dict[str, str]] = {}
         try:
             task = self._timed(report, "bind", lambda: interpret(steps, scene, self.library, name=command[:60],
-                                                                 events=declared, start=start))
+                                                                 events=declared, start=start_poses))
         except BindingError as e:
             report.fail("translation", str(e))
             return
@@ -205,34 +210,139 @@ class Orchestrator:
         self.artifacts.solution = sol
         report.planning = {"solutions": len(solutions), "cost": round(sol.cost, 4), "duration_s": round(sol.duration, 3),
                            "plan_time_s": round(task.plan_time_s, 4), "stage_tree": task.describe()}
-        # execute and verify, step by step
-        per_step = split_by_step(sol, len(steps))
-        before = scene
-        for step, parts, rec, inst_step in zip(steps, per_step, report.steps, instance.steps, strict=True):
+        # execute and verify, step by step; after each step re-perceive, track and re-plan the rest
+        self._execute_closed_loop(report, steps, instance, scene, split_by_step(sol, len(steps)), declared, start_poses)
+
+    def _execute_closed_loop(self, report: RunReport, steps: list[BoundStep], instance: TaskInstance,
+                             first: PerceivedScene, plan: list[list[SubSolution]], declared: dict[int, dict[str, str]],
+                             start: Mapping[int, np.ndarray]) -> None:
+        """Execute the planned steps one at a time. With ``options.verify`` the loop is closed: after
+        each executed step (but ``home``, which ends away from the observe pose and moves no object)
+        the scene is re-perceived, its marks tracked (``semkin.perception.tracking``: the same object
+        keeps its id), the step verified on it, and the remaining steps re-bound and re-planned in full
+        from it before the next one moves. A step whose verification fails is retried once (``RETRY``
+        of the primitive, ``MAX_ATTEMPTS``) from the new observation; then the run stops. Every
+        decision lands in ``report.loop`` and the steps' ``attempts`` / ``planned_on``."""
+        loop: dict[str, Any] = {"observations": 1, "tracking": [], "replans": [], "retries": []}
+        report.loop = loop
+        current, plan_obs = first, 0  # the latest perception (tracked ids), the one ``plan`` was made on
+        next_id = max(m.id for m in first.marks) + 1
+        expected: dict[int, np.ndarray] = {}  # where the planned steps put objects (mark id -> top xyz)
+        self._expected_from(steps, current, expected)
+        k = 0
+        while k < len(steps):
+            step, rec, parts = steps[k], report.steps[k], plan[0]
+            rec.attempts += 1
+            rec.planned_on = plan_obs
             with self.signals.deferred():  # a signal stops the arm at once but lets this step be recorded
                 ex: ExecutionReport = self._timed(report, "execute", partial(self.backend.execute, Solution.of(parts)))
-                self._record_execution(report, step, parts, rec, ex, before, declared.get(step.index, {}))
+                self._record_execution(report, step, parts, rec, ex, current, declared.get(step.index, {}))
                 self._update(report)
             if not ex.success:
                 report.fail("execution", f"step {step.index} ({step.primitive}): {rec.message}")
                 return
             if not self.options.verify:
+                plan.pop(0)
+                k += 1
                 continue
             prim = self.library[step.primitive]
             after = None
-            if prim.observe:
-                after = self._timed(report, "verify", self._perceive)
+            if step.primitive != "home":
+                raw = self._timed(report, "verify", self._perceive)
+                tr = track(current, raw, {i: expected[i] for i in expected}, next_id=next_id)
+                next_id = max([next_id - 1, *(m.id for m in tr.scene.marks)]) + 1
+                after = tr.scene
+                loop["tracking"].append({"observation": loop["observations"], "after_step": step.index,
+                                         "attempt": rec.attempts, **tr.summary(current)})
+                loop["observations"] += 1
                 self.artifacts.last = after
-            verdict = prim.verify(StepCheck(slots=dict(inst_step.slots), before=before, after=after,
+            verdict = prim.verify(StepCheck(slots=dict(instance.steps[k].slots), before=current, after=after,
                                             robot_state=self.backend.state(), robot=self.robot, executed_ok=ex.success,
                                             segments=tuple(ex.segments), start=start))
             rec.verified = verdict.ok
             rec.message = verdict.message
+            if after is not None:
+                current = after
             if not verdict.ok:
-                report.fail("verification", f"step {step.index} ({step.primitive}): {verdict.message}")
+                if rec.attempts < MAX_ATTEMPTS and prim.retry:
+                    loop["retries"].append({"step": step.index, "attempt": rec.attempts + 1, "reason": verdict.message})
+                    log.info("step %d failed verification (%s); retrying it from observation %d", step.index,
+                             verdict.message, loop["observations"] - 1)
+                    why = self._replan(report, steps[k:], current, declared, start, expected, plan,
+                                       f"retry of step {step.index}: {verdict.message}")
+                    if why is None:
+                        plan_obs = loop["observations"] - 1
+                        self._update(report)
+                        continue
+                    report.fail("verification", f"step {step.index} ({step.primitive}): {verdict.message}; "
+                                                f"its retry could not be planned: {why}")
+                    return
+                tried = f" (after {rec.attempts} attempts)" if rec.attempts > 1 else \
+                    ("" if prim.retry else f" ({step.primitive} is not retried)")
+                report.fail("verification", f"step {step.index} ({step.primitive}): {verdict.message}{tried}")
                 return
             self._update(report)
+            plan.pop(0)
+            k += 1
+            if k < len(steps) and after is not None:
+                why = self._replan(report, steps[k:], current, declared, start, expected, plan,
+                                   f"step {step.index} done; steps {steps[k].index}-{steps[-1].index} from the new observation")
+                if why is not None:
+                    report.fail("planning", f"re-planning steps {steps[k].index}-{steps[-1].index} from observation "
+                                            f"{loop['observations'] - 1}: {why}")
+                    return
+                plan_obs = loop["observations"] - 1
         report.status = "succeeded"
+
+    def _replan(self, report: RunReport, steps: list[BoundStep], scene: PerceivedScene,
+                declared: dict[int, dict[str, str]], start: Mapping[int, np.ndarray], expected: dict[int, np.ndarray],
+                plan: list[list[SubSolution]], reason: str) -> str | None:
+        """Re-bind and re-plan ``steps`` (all that remain) in full from ``scene`` and the arm's state
+        now; replace ``plan`` with the new parts. None when it planned; otherwise why not (``plan`` is
+        left as it was, and nothing moves)."""
+        entry: dict[str, Any] = {"observation": report.loop["observations"] - 1,
+                                 "steps": [s.index for s in steps], "reason": reason}
+        report.loop["replans"].append(entry)
+        events: dict[int, dict[str, str]] = {}
+        try:
+            task = self._timed(report, "bind", lambda: interpret(steps, scene, self.library, name=report.command[:60],
+                                                                 events=events, start=start))
+            s0 = self.backend.state()
+            st = State(s0.q, s0.gripper_m, planning_scene(scene, self.robot))
+            sol = self._timed(report, "plan", lambda: task.plan(st, max_solutions=1,
+                                                                timeout_s=self.options.plan_timeout_s))[0]
+            parts = split_by_step(sol, len(steps), first=steps[0].index)
+        except (BindingError, PlanningFailure, SemkinError) as e:
+            entry.update(ok=False, message=f"{type(e).__name__}: {e}")
+            return f"{type(e).__name__}: {e}"
+        entry.update(ok=True, plan_time_s=round(task.plan_time_s, 4))
+        declared.update(events)
+        expected.clear()
+        self._expected_from(steps, scene, expected)
+        plan[:] = parts
+        self.artifacts.task, self.artifacts.solution = task, sol
+        return None
+
+    def _expected_from(self, steps: list[BoundStep], scene: PerceivedScene, out: dict[int, np.ndarray]) -> None:
+        """Where ``steps`` mean to put objects (mark id -> world xyz of the top centre), for tracking:
+        the binder's record of the places it chose, re-bound here without planning."""
+        planned: dict[int, Placed] = {}
+        try:
+            interpret(steps, scene, self.library, events=None, planned=planned)
+        except SemkinError:
+            return
+        for mid, p in planned.items():
+            try:
+                m = scene.mark(mid)
+            except SemkinError:
+                continue
+            base = 0.0
+            if p.on != TABLE_ON:
+                try:
+                    base = float(scene.mark(p.on).position[2])
+                except SemkinError:
+                    base = 0.0
+            out[mid] = np.array([p.xy[0], p.xy[1], base + float(m.extents_m[2])])
 
     def _record_execution(self, report: RunReport, step: BoundStep, parts: list[SubSolution], rec: StepRecord,
                           ex: ExecutionReport, before: PerceivedScene, declared: Mapping[str, str]) -> None:

@@ -12,7 +12,8 @@ Schema (all times in ms unless named ``t``, which is simulated seconds since the
   interrupted (SIGINT / SIGTERM; ``signal`` names it) | internal (an unexpected exception),
   "message": str, "signal": str | null}``
 - ``plan``: the task instance (status, reason, reasoning, steps) or null
-- ``marks``: {id: {shape, color, size_cm, position_m, quaternion, board, index, filled}}
+- ``marks``: {id: {shape, color, size_cm, position_m, quaternion, board, index, filled}} of the first
+  perception: where every mark was when the command began (what ``start of MARK`` names)
 - ``timings_ms``: {phase: ms} for observe, perceive, route, bind, plan, execute, verify
 - ``events``: time-ordered grasp / release / press / insert / home as the pipeline saw them
   (from its own commands and the robot's joint and gripper state), each ``{"t", "type", ...}``
@@ -20,7 +21,13 @@ Schema (all times in ms unless named ``t``, which is simulated seconds since the
   (``none`` | ``partial`` | ``full``), "segments" (the stages that ran in full), "fault" (null, or
   the segment a fault or a stop cut: {"stage", "kind", "reason": tracking | start_state |
   exception | stopped, "duration_s", "max_tracking_error_rad", "note"}), "max_tracking_error_rad",
-  "verified", "message"}
+  "verified", "message", "attempts" (how often it was executed: 2 after a retry), "planned_on" (the
+  observation its executed motion was bound and planned on: 0 the first, k the re-perception after
+  the k-th executed attempt)}
+- ``loop``: the closed loop's decisions: {"observations" (perceptions taken), "tracking" (per
+  re-perception: {"observation", "after_step", "kept", "moved_m", "new", "gone", "renumbered"}),
+  "replans" ({"observation", "steps", "reason", "ok", "plan_time_s"|"message"}), "retries" ({"step",
+  "attempt", "reason"})}
 - ``planning``: {"solutions", "cost", "stage_tree"} (the stage tree as text)
 - ``files``: names of the pictures written next to the report
 - ``evaluation``: simulation only, never read by the pipeline: {"before", "after"} world states
@@ -75,6 +82,10 @@ class StepRecord(BaseModel):
     max_tracking_error_rad: float | None = None
     verified: bool | None = None
     message: str = ""
+    #: How often the step was executed (a failed verification is retried once: 2).
+    attempts: int = 0
+    #: The observation the executed motion was bound and planned on (0: the first perception).
+    planned_on: int | None = None
 
 
 #: The process exit code per run status. 2 is the CLI framework's usage error (a bad option), so a
@@ -96,6 +107,7 @@ class RunReport(BaseModel):
     events: list[PipelineEvent] = Field(default_factory=list)
     steps: list[StepRecord] = Field(default_factory=list)
     planning: dict[str, Any] = Field(default_factory=dict)
+    loop: dict[str, Any] = Field(default_factory=dict)
     files: list[str] = Field(default_factory=list)
     evaluation: dict[str, Any] = Field(default_factory=dict)
 

@@ -38,7 +38,8 @@ VIDEO_FPS = 10.0
 def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path | None = None, video: bool = False,
                options: RunOptions | None = None, on_phase: Callable[[str], None] | None = None,
                library: Library | None = None, record: Path | None = None, sensor: str | None = None,
-               sensor_seed: int | None = None, handle_signals: bool = True) -> RunReport:
+               sensor_seed: int | None = None, handle_signals: bool = True,
+               make_backend: Callable[[SimWorld], SimBackend] | None = None) -> RunReport:
     """Run ``command`` on the scene; write the run's files to ``out`` (if given) and a ROS 2 record
     (MCAP) to ``record`` (if given); return the report. ``sensor``: the wrist camera's model (default:
     the scene file's, else ideal).
@@ -48,7 +49,8 @@ def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path |
     ``handle_signals`` (main thread only) SIGINT and SIGTERM stop the arm at once, the run ends,
     the files are written on the way out where possible, and :class:`RunInterrupted` (carrying the
     report) goes on up: the caller exits 130 or 143. Another exception is recorded
-    (``failure.gate: internal``) and goes on up too."""
+    (``failure.gate: internal``) and goes on up too. ``make_backend``: makes the arm's backend from the
+    world (default ``SimBackend``; the recovery bench's fault-injecting wrapper)."""
     from semkin.sim.sensor import sensor_config
 
     spec = load_scene(scene_file)
@@ -79,7 +81,7 @@ def run_in_sim(scene_file: str | Path, command: str, router: Router, out: Path |
             if video:
                 w.add_step_hook(lambda w: frames.append(w.render_rgb("overview", size=VIDEO_SIZE)), 1.0 / VIDEO_FPS)
             before = w.world_state()
-            backend, camera = SimBackend(w), SimCamera(w)
+            backend, camera = (make_backend or SimBackend)(w), SimCamera(w)
             orch = Orchestrator(backend, camera, router, library=library, options=options, on_phase=on_phase,
                                 on_update=update, signals=signals)
             with backend, camera:

@@ -10,7 +10,10 @@ beside it holds:
   the robot's own record;
 - ``OBSERVE: bool``: whether ``verify`` needs a re-observation after the step;
 - ``ROUTER: RouterHook``: the words the built-in router knows the primitive by;
-- optionally ``event(kind, segment, context) -> PipelineEvent | None`` to refine its events.
+- optionally ``event(kind, segment, context) -> PipelineEvent | None`` to refine its events;
+- optionally ``RETRY: bool`` (default True): whether the closed loop may retry the step once, from a
+  new observation, when its verification fails (False for a primitive whose goal is relative to
+  where the object was: a second push would push it further).
 
 Loading fails with an error naming the primitive and the missing part. Everything that dispatches
 on a primitive (the schema and the prompt, the symbolic world, verification, the pipeline's events,
@@ -72,6 +75,7 @@ class Primitive:
     router: RouterHook
     event_fn: EventFn | None = None
     module: str = ""
+    retry: bool = True
 
     # The template's parts, as every consumer reads them.
     @property
@@ -166,7 +170,8 @@ def load_primitive(yaml_path: Path) -> Primitive:
     if not declared_events(t):
         raise ConfigError(f"{where}: no stage declares the event it stands for (add `emits: <event>` to a stage)")
     return Primitive(template=t, effect_fn=mod.effect, verify_fn=mod.verify, observe=bool(mod.OBSERVE),
-                     router=mod.ROUTER, event_fn=getattr(mod, "event", None), module=mod.__name__)
+                     router=mod.ROUTER, event_fn=getattr(mod, "event", None), module=mod.__name__,
+                     retry=bool(getattr(mod, "RETRY", True)))
 
 
 def load_library(*directories: str | Path) -> Library:

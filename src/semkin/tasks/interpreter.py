@@ -45,13 +45,15 @@ def step_done_name(index: int) -> str:
 
 def interpret(steps: Sequence[BoundStep], scene: PerceivedScene, library: Mapping[str, Primitive],
               name: str = "task", events: dict[int, dict[str, str]] | None = None,
-              start: Mapping[int, Any] | None = None) -> Task:
+              start: Mapping[int, Any] | None = None, planned: dict[int, Placed] | None = None) -> Task:
     """The whole task's stage tree, ready to plan from the current state. ``events``, when given, is
     filled with each step's declared events (``{step index: {stage name: event}}``) for the stages
     the bound templates kept. ``start``: where each mark was when the command began (mark id -> world
-    xyz, m), what ``start of MARK`` resolves to; None: ``scene`` is the command's first perception."""
+    xyz, m), what ``start of MARK`` resolves to; None: ``scene`` is the command's first perception.
+    ``planned``, when given, is filled with where the steps put objects (mark id -> ``Placed``)."""
     tree = frame_tree(scene)
-    planned: dict[int, Placed] = {}  # what earlier steps put where, for the free spots of later ones
+    if planned is None:
+        planned = {}  # what earlier steps put where, for the free spots of later ones
     stages: list[Stage] = [CurrentState("current state")]
     for step in steps:
         if step.primitive not in library:
@@ -68,15 +70,16 @@ def interpret(steps: Sequence[BoundStep], scene: PerceivedScene, library: Mappin
     return Task(name, stages)
 
 
-def split_by_step(solution: Solution, n_steps: int) -> list[list[SubSolution]]:
-    """The solution's parts per step (the markers ``step <k> done`` close each step)."""
+def split_by_step(solution: Solution, n_steps: int, first: int = 1) -> list[list[SubSolution]]:
+    """The solution's parts per step (the markers ``step <k> done`` close each step); ``first``: the
+    index of its first step (a re-plan of the remaining steps starts later)."""
     out: list[list[SubSolution]] = [[] for _ in range(n_steps)]
     k = 0
     for p in solution.parts:
         if k >= n_steps:
             raise ConfigError(f"solution has parts after the last step marker: {p.stage!r}")
         out[k].append(p)
-        if p.stage == step_done_name(k + 1):
+        if p.stage == step_done_name(first + k):
             k += 1
     if k != n_steps:
         raise ConfigError(f"solution closes {k} of {n_steps} steps")

@@ -20,6 +20,9 @@ PUSH_TOLERANCE_M = 0.015
 FELL_OVER_M = 0.006
 
 OBSERVE = True
+#: A failed push is not retried: its goal is relative to where the object was, and a second push
+#: from the new observation would push it further (the closed loop stops with the report instead).
+RETRY = False
 ROUTER = RouterHook(verbs={"push": ("push", "slide", "shove", "nudge", "drag", "shift"), "move": ("move",)},
                     object_slot="object")
 
