@@ -632,12 +632,17 @@ def bench_motion(json_out: JsonOpt = False, seed: SeedOpt = 0,
                  execute: Annotated[bool, typer.Option("--execute/--no-execute",
                                                        help="Execute pick-and-place plans in physics.")] = True,
                  task_trials: Annotated[int, typer.Option(help="Whole runs per task family (0 skips the tasks "
-                                                               "section).")] = 10) -> None:
+                                                               "section).")] = 10,
+                 task_families: Annotated[str, typer.Option(help="Comma-separated task families to run (default: "
+                                                                 "all).")] = "") -> None:
     """Joint-space planning in clutter; pick-and-place planned as one task and executed in physics;
-    whole task runs in physics (45 mm cubes, three objects into a bowl, pushes)."""
+    whole task runs in physics (45 mm cubes, three objects into a bowl, pushes, place_at, towers,
+    recovery under injected faults)."""
     from semkin.bench.motion_bench import run_motion_bench
 
-    res = run_motion_bench(seed=seed, queries=queries, trials=trials, execute=execute, task_trials=task_trials)
+    only = tuple(f.strip() for f in task_families.split(",") if f.strip())
+    res = run_motion_bench(seed=seed, queries=queries, trials=trials, execute=execute, task_trials=task_trials,
+                           task_families=only)
     if json_out:
         emit_json(res)
     else:

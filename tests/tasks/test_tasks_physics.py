@@ -338,3 +338,14 @@ def test_start_of_a_mark_puts_the_object_back_within_a_centimetre_and_a_half(tmp
     before, after = r.evaluation["before"]["objects"]["cube"], r.evaluation["after"]["objects"]["cube"]
     assert np.hypot(after["position"][0] - before["position"][0], after["position"][1] - before["position"][1]) < 0.015
     assert r.steps[1].planned_on == 1 and "start of" in r.steps[1].message
+
+
+def test_the_stale_plan_check_catches_an_open_loop_run_after_a_nudge(tmp_path: Path) -> None:
+    from semkin.app.orchestrator import RunOptions
+    from semkin.bench.faults import FaultLog, FaultySimBackend, Nudge
+
+    log = FaultLog()
+    r = run_in_sim(_scene(tmp_path, *TOWER), TOWER_COMMAND, RulesRouter(), options=RunOptions(verify=False),
+                   make_backend=lambda w: FaultySimBackend(w, Nudge("yellow", after_step=1), log))
+    assert log.injected and [(c, o) for c, o, _d in log.stale] == [(2, "yellow")], log
+    assert r.loop["replans"] == [] and [s.planned_on for s in r.steps] == [0, 0]

@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from semkin.core.errors import ConfigError, choices
 from semkin.core.se3 import SE3
 from semkin.library import default_library
 from semkin.motion import (
@@ -357,7 +358,7 @@ def run_pick_place(rng: np.random.Generator, trials: int, execute: bool = True) 
 
 
 def run_motion_bench(seed: int = 0, queries: int = 200, trials: int = 50, execute: bool = True,
-                     paths: int = 40, task_trials: int = 10) -> dict[str, Any]:
+                     paths: int = 40, task_trials: int = 10, task_families: tuple[str, ...] = ()) -> dict[str, Any]:
     seed_ompl(seed)
     t0 = time.perf_counter()
     rng = np.random.default_rng(seed)
@@ -373,7 +374,7 @@ def run_motion_bench(seed: int = 0, queries: int = 200, trials: int = 50, execut
               and (not execute or (b["execution_success_rate"] or 0) >= 0.95)
               and c["duration_vs_rest_to_rest"]["median"] <= 0.8 and c["duration_vs_toppra_optimum"]["median"] <= 1.1
               and c["dense_check_failures"] == 0 and c["limit_violations"] == 0)
-    d = run_tasks(seed, task_trials) if task_trials > 0 else None
+    d = run_tasks(seed, task_trials, only=task_families) if task_trials > 0 else None
     passed = passed and (d is None or d["passed"])
     return {"bench": "motion", "seed": seed, "passed": passed, "joint_queries": a, "pick_place": b,
             "time_parameterization": c, "tasks": d,
@@ -571,6 +572,123 @@ def judge_place_at(case: dict[str, Any], after: dict[str, Any]) -> tuple[bool, f
     return bool(err <= PLACE_AT_SUCCESS_M and p["position"][2] < 0.005 and _tilt_ok(p["quaternion"])), err
 
 
+#: Tower cubes (bottom first; each stack picks the next onto the one below), 3-4.5 cm each.
+_TOWER_COLORS = ("red", "blue", "yellow", "green")
+#: A tower stands when every cube is upright, within half its smaller side (xy) of the one below and at
+#: its stacked height (within this, m); "placement" is the xy offset of a cube from the one below.
+TOWER_HEIGHT_TOL_M = 0.005
+TOWER_PLACEMENT_M = 0.003
+
+
+def case_tower(rng: np.random.Generator, n: int) -> dict[str, Any]:
+    """``n`` cubes of 3-4.5 cm (random order of sizes, random yaw) apart on the table: stack each on the
+    one before (``n - 1`` pick-and-place steps onto a box)."""
+    taken: list[tuple[float, float, float]] = []
+    objs, steps = [], []
+    for k in range(n):
+        w = float(rng.uniform(0.03, 0.045))
+        x, y = _free_xy(rng, taken, w * 0.75)
+        objs.append({"id": f"cube{k}", "kind": "box", "color": _TOWER_COLORS[k], "size": [w, w, w],
+                     "pose": [x, y, 0.0, float(rng.uniform(-0.7, 0.7))]})
+        if k:
+            steps.append({"primitive": "pick_and_place", "pick_frame": ("box", _TOWER_COLORS[k]),
+                          "place_frame": ("box", _TOWER_COLORS[k - 1])})
+    return {"objects": objs, "steps": steps}
+
+
+def judge_tower(case: dict[str, Any], after: dict[str, Any], upto: int | None = None) -> tuple[bool, float]:
+    """Whether the tower (its first ``upto`` cubes) stands; the worst placement offset (m)."""
+    cubes = case["objects"][:upto]
+    z = 0.0
+    worst = 0.0
+    ok = True
+    for k, c in enumerate(cubes):
+        a = after["objects"][c["id"]]
+        z += c["size"][2]
+        ok = ok and _tilt_ok(a["quaternion"], 5.0) and abs(a["position"][2] + c["size"][2] - z) < TOWER_HEIGHT_TOL_M
+        if k:
+            b = after["objects"][cubes[k - 1]["id"]]
+            off = math.hypot(a["position"][0] - b["position"][0], a["position"][1] - b["position"][1])
+            worst = max(worst, off)
+            ok = ok and off < 0.5 * min(c["size"][0], cubes[k - 1]["size"][0])
+    return bool(ok), worst
+
+
+def _clear(report: Any) -> bool:
+    """A stop with a clear report: the run failed at a named gate with a message saying why."""
+    return bool(report.status == "failed" and report.failure is not None and report.failure.gate != "internal"
+                and len(report.failure.message) > 20)
+
+
+def case_nudge(rng: np.random.Generator) -> dict[str, Any]:
+    """A tower of 3; after step 1 the cube step 2 picks slides 3 cm in one of the 8 image directions
+    (the one leaving the most room)."""
+    from semkin.core.directions import DIRECTIONS, direction_xy
+
+    case = case_tower(rng, 3)
+    o = case["objects"][2]
+    others = [np.asarray(c["pose"][:2]) for c in case["objects"][:2]]
+    dirs = list(DIRECTIONS)
+    rng.shuffle(dirs)
+
+    def room(d: str) -> float:
+        p = np.asarray(o["pose"][:2]) + 0.03 * direction_xy(d)
+        inside = TASK_X_M[0] <= p[0] <= TASK_X_M[1] and TASK_Y_M[0] <= p[1] <= TASK_Y_M[1]
+        return min(float(np.linalg.norm(p - q)) for q in others) - (0.0 if inside else 1.0)
+
+    d = max(dirs, key=room)
+    case["fault"] = ("nudge", o["id"], (0.03 * direction_xy(d)).tolist())
+    case["direction"], case["distance_m"] = d, 0.03
+    return case
+
+
+def case_drop(rng: np.random.Generator) -> dict[str, Any]:
+    """A tower of 2 whose one pick-and-place drops the cube right after the lift."""
+    case = case_tower(rng, 2)
+    case["fault"] = ("drop",)
+    return case
+
+
+def case_press_miss(rng: np.random.Generator) -> dict[str, Any]:
+    """A button (and a cube beside it); the first press stops above the cap."""
+    taken: list[tuple[float, float, float]] = []
+    bx, by = _free_xy(rng, taken, 0.035)
+    cx, cy = _free_xy(rng, taken, 0.03)
+    objs = [{"id": "button", "kind": "button", "color": "red", "size": [0.05, 0.05, 0.03], "pose": [bx, by, 0.0, 0.0]},
+            {"id": "cube", "kind": "box", "color": "blue", "size": [0.04, 0.04, 0.04], "pose": [cx, cy, 0.0, 0.0]}]
+    return {"objects": objs, "fault": ("press_miss",),
+            "steps": [{"primitive": "button_press", "press": ("button", "red")}]}
+
+
+def judge_recovery(case: dict[str, Any], after: dict[str, Any], report: Any) -> tuple[bool, float, str]:
+    """``recovered`` (the task's effect is in the final state and the pipeline says so), ``stopped``
+    (a clear report, and no false success) or ``failed``; and the family's error (m)."""
+    if case["fault"][0] == "press_miss":
+        presses = after["buttons"]["button"]["presses"]
+        done, err = presses == 1, 0.0
+    else:
+        done, err = judge_tower(case, after)
+    if done and report.status == "succeeded":
+        return True, err, "recovered"
+    if report.status != "succeeded" and _clear(report):
+        return True, err, "stopped"
+    return False, err, "false success" if report.status == "succeeded" else "unclear stop"
+
+
+def _make_backend(case: dict[str, Any], log: Any) -> Any:
+    from semkin.bench.faults import Drop, Fault, FaultySimBackend, Nudge, PressMiss
+
+    f = case.get("fault")
+    fault: Fault | None = None
+    if f is not None and f[0] == "nudge":
+        fault = Nudge(f[1], after_step=1, offset_m=tuple(f[2]))
+    elif f is not None and f[0] == "drop":
+        fault = Drop()
+    elif f is not None and f[0] == "press_miss":
+        fault = PressMiss()
+    return lambda world: FaultySimBackend(world, fault, log)
+
+
 def _what(case: dict[str, Any]) -> str:
     return f" ({case['position']})" if "position" in case else (f" ({case['direction']} {case['distance_m']:.3f} m)"
                                                                  if "direction" in case else "")
@@ -597,6 +715,7 @@ def run_tasks(seed: int, trials: int, only: tuple[str, ...] = ()) -> dict[str, A
     import yaml
 
     from semkin.app.session import run_in_sim
+    from semkin.bench.faults import FaultLog
 
     families: dict[str, Any] = {
         "cube45_pick_place": (case_cube45, lambda c, b, a: judge_cube45(c, a), "placement_error_mm"),
@@ -605,7 +724,15 @@ def run_tasks(seed: int, trials: int, only: tuple[str, ...] = ()) -> dict[str, A
         "push_cylinder": (lambda r: case_push(r, "cylinder"), judge_push, "push_error_mm"),
         "push_bowl": (lambda r: case_push(r, "bowl"), judge_push, "push_error_mm"),
         "place_at": (case_place_at, lambda c, b, a: judge_place_at(c, a), "place_at_error_mm"),
+        "tower_3": (lambda r: case_tower(r, 3), lambda c, b, a: judge_tower(c, a), "placement_error_mm"),
+        "tower_4": (lambda r: case_tower(r, 4), lambda c, b, a: judge_tower(c, a), "placement_error_mm"),
+        "recover_nudge": (case_nudge, None, "placement_error_mm"),
+        "recover_drop": (case_drop, None, "placement_error_mm"),
+        "recover_press_miss": (case_press_miss, None, "error_mm"),
     }
+    unknown = [f for f in only if f not in families]
+    if unknown:
+        raise ConfigError(f"task family {unknown[0]!r} is unknown; families: {choices(families)}")
     out: dict[str, Any] = {"seed": seed, "trials_per_family": trials}
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="semkin_tasks_") as tmp:
@@ -616,13 +743,24 @@ def run_tasks(seed: int, trials: int, only: tuple[str, ...] = ()) -> dict[str, A
             ok = pipeline_ok = 0
             errs: list[float] = []
             fails: list[str] = []
+            outcomes: dict[str, int] = {}
+            stale: list[str] = []
+            retries = replans = 0
             for trial in range(trials):
                 case = make(rng)
                 path = Path(tmp) / f"{name}_{trial}.yaml"
                 path.write_text(yaml.safe_dump({"name": f"{name}_{trial}", "objects": case["objects"]}))
                 router = (_PlaceAtRouter if name == "place_at" else _AttrRouter)(case["steps"])
-                report = run_in_sim(path, name, router)
-                good, err = judge(case, report.evaluation["before"], report.evaluation["after"])
+                flog = FaultLog()
+                report = run_in_sim(path, name, router, make_backend=_make_backend(case, flog))
+                if judge is None:
+                    good, err, outcome = judge_recovery(case, report.evaluation["after"], report)
+                    outcomes[outcome] = outcomes.get(outcome, 0) + 1
+                else:
+                    good, err = judge(case, report.evaluation["before"], report.evaluation["after"])
+                stale += [f"trial {trial}, step call {c}: {o} {d * 1000:.0f} mm from the plan" for c, o, d in flog.stale]
+                retries += len(report.loop.get("retries", []))
+                replans += len(report.loop.get("replans", []))
                 ok += good
                 pipeline_ok += report.status == "succeeded"
                 errs.append(err)
@@ -632,9 +770,17 @@ def run_tasks(seed: int, trials: int, only: tuple[str, ...] = ()) -> dict[str, A
                                  f"{err * 1000:.1f}; {report.status}: {why}")
             out[name] = {"success_rate": round(ok / max(trials, 1), 4),
                          "pipeline_succeeded_rate": round(pipeline_ok / max(trials, 1), 4),
-                         metric: _stats([e * 1000 for e in errs], 2), "failures": fails[:5]}
+                         metric: _stats([e * 1000 for e in errs], 2), "failures": fails[:5],
+                         "stale_plans": len(stale), "retries": retries, "replans": replans}
+            if stale:
+                out[name]["stale_examples"] = stale[:3]
+            if judge is None:
+                out[name]["outcomes"] = outcomes
+            if name.startswith("tower"):
+                out[name]["placement_within_3mm_rate"] = round(sum(e <= TOWER_PLACEMENT_M for e in errs) / max(trials, 1), 4)
     out["time_s"] = round(time.perf_counter() - t0, 2)
     out["budget"] = {"success_min": 0.95, "push_success_within_m": PUSH_SUCCESS_M,
                      "place_at_success_within_m": PLACE_AT_SUCCESS_M}
-    out["passed"] = all(out[n]["success_rate"] >= 0.95 for n in families if n in out)
+    out["budget"]["tower_placement_within_m"] = TOWER_PLACEMENT_M
+    out["passed"] = all(out[n]["success_rate"] >= 0.95 and out[n]["stale_plans"] == 0 for n in families if n in out)
     return out

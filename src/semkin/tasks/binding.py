@@ -232,6 +232,8 @@ TABLE_ON = -1
 CONTAINER_GAP_M = 0.003
 PLANNED_GAP_M = 0.006
 SURFACE_GAP_M = 0.015
+#: A mark counts as standing on a surface when its top is this much (m) above the surface's top.
+SURFACE_ABOVE_M = 0.004
 #: Wall thickness assumed for containers (perception sees the rim, not the wall), m.
 CONTAINER_WALL_M = 0.007
 #: Spacing of the candidate spots searched on a target, m.
@@ -270,7 +272,9 @@ def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m:
     for m in scene.marks:
         if m.id in (target.id, carried_id) or m.shape in ("hole", "board") or m.id in planned:
             continue
-        if on_target(np.asarray(m.position[:2]), -0.005):
+        # On a surface, what stands on it reaches above its top: a mark seen lower (the rim of a wider
+        # box below a stacked one) is not on it.
+        if on_target(np.asarray(m.position[:2]), -0.005) and (contained or m.position[2] > T.t[2] + SURFACE_ABOVE_M):
             others.append((_footprint(m, 0.0), gap))
     for mid, pl in planned.items():
         if pl.on == target.id and mid != carried_id:

@@ -29,7 +29,7 @@ stages:
   - {type: Connect, name: move to place}
   - type: SerialContainer
     name: place
-    when: {slot: place_frame, shapes: [plate, bowl, tray, box, cylinder]}
+    when: {slot: place_frame, shapes: [plate, bowl, tray]}
     stages:
       # Low objects are held close to their bottom: the fingertips come near the target's surface.
       - {type: ModifyPlanningScene, name: allow object-target, allow: [[$pick_frame, $place_frame], [fingers, $place_frame]]}
@@ -40,6 +40,23 @@ stages:
       - {type: Gripper, name: release, width_m: {release_width: $pick_frame}, emits: release}
       - {type: ModifyPlanningScene, name: detach object, detach: [$pick_frame]}
       - {type: MoveRelative, name: retreat, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.10}
+      - {type: ModifyPlanningScene, name: forbid gripper-object, forbid: [[gripper, $pick_frame], [$pick_frame, $place_frame], [fingers, $place_frame]]}
+  - type: SerialContainer
+    name: stack
+    when: {slot: place_frame, shapes: [box, cylinder]}
+    stages:
+      # Stacking (towers of up to 4 cubes): the same place, slow and low. The carried object comes down
+      # the last 4-6 cm at 3 cm/s onto the perceived top of the box below (the closed loop re-perceives
+      # it after every step), is let go 1 mm above it (`place_on`), and the hand leaves at 4 cm/s, so
+      # neither the landing nor the fingers sliding off tip the tower.
+      - {type: ModifyPlanningScene, name: allow object-target, allow: [[$pick_frame, $place_frame], [fingers, $place_frame]]}
+      - {type: MoveRelative, name: lower, direction: [0, 0, -1], min_distance_m: 0.04, max_distance_m: 0.06, tcp_speed_mps: 0.03}
+      - type: ComputeIK
+        name: place pose IK
+        generator: {type: GeneratePlacePose, name: place poses, object: $pick_frame, pose: {place_on: $place_frame, object: $pick_frame}, angle_delta_rad: 1.5708}
+      - {type: Gripper, name: release, width_m: {release_width: $pick_frame}, emits: release}
+      - {type: ModifyPlanningScene, name: detach object, detach: [$pick_frame]}
+      - {type: MoveRelative, name: retreat, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.10, tcp_speed_mps: 0.04}
       - {type: ModifyPlanningScene, name: forbid gripper-object, forbid: [[gripper, $pick_frame], [$pick_frame, $place_frame], [fingers, $place_frame]]}
   - type: SerialContainer
     name: insert
