@@ -90,7 +90,8 @@ def test_a_full_bowl_gives_no_room_and_nothing_moves(tmp_path: Path) -> None:
     assert r.status == "failed" and r.failure is not None
     bowl = next(k for k, m in r.marks.items() if m["shape"] == "bowl")
     assert f"no room in mark {bowl} (white bowl) for the red box" in r.failure.message, r.failure.message
-    assert r.evaluation["events"] == []
+    assert r.failure.gate == "translation" and r.failure.message.startswith("step 1 (pick_and_place")
+    assert r.evaluation["events"] == [] and r.planning == {}, "refused at binding, before any motion is planned"
 
 
 def test_what_earlier_steps_put_in_a_bowl_counts_for_the_later_ones(tmp_path: Path) -> None:

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from semkin.app.interrupts import RunInterrupted, StopSignals
-from semkin.app.report import RunReport, SegmentFault, StepRecord
+from semkin.app.report import Gate, RunReport, SegmentFault, StepRecord
 from semkin.core.errors import SemkinError
 from semkin.execution.base import Backend, Camera, ExecutionReport
 from semkin.library import EventContext, PipelineEvent, Primitive, StepCheck, as_library
@@ -63,6 +63,9 @@ class RunArtifacts:
     solution: Solution | None = None
     #: Executed arm motions, with the step (1-based) each belongs to and its label.
     executed: list[tuple[int, str, SubSolution]] = field(default_factory=list)
+    #: The closed loop's re-plans (``task``/``solution`` stay the first, whole-task plan): the first
+    #: step (1-based) each covers, its task and its solution.
+    replans: list[tuple[int, Task, Solution]] = field(default_factory=list)
 
 
 class Orchestrator:
@@ -288,8 +291,11 @@ class Orchestrator:
                 why = self._replan(report, steps[k:], current, declared, start, expected, plan,
                                    f"step {step.index} done; steps {steps[k].index}-{steps[-1].index} from the new observation")
                 if why is not None:
-                    report.fail("planning", f"re-planning steps {steps[k].index}-{steps[-1].index} from observation "
-                                            f"{loop['observations'] - 1}: {why}")
+                    # Like the first plan's: a slot the new scene cannot ground (a mark gone, no room left)
+                    # is a translation failure, a motion that cannot be planned a planning one.
+                    gate: Gate = "translation" if why.startswith(("BindingError", "NoRoom")) else "planning"
+                    report.fail(gate, f"re-planning steps {steps[k].index}-{steps[-1].index} from observation "
+                                      f"{loop['observations'] - 1}: {why}")
                     return
                 plan_obs = loop["observations"] - 1
         report.status = "succeeded"
@@ -320,7 +326,7 @@ class Orchestrator:
         expected.clear()
         self._expected_from(steps, scene, expected)
         plan[:] = parts
-        self.artifacts.task, self.artifacts.solution = task, sol
+        self.artifacts.replans.append((steps[0].index, task, sol))
         return None
 
     def _expected_from(self, steps: list[BoundStep], scene: PerceivedScene, out: dict[int, np.ndarray]) -> None:
