@@ -133,6 +133,9 @@ class Binder:
     #: Where earlier steps of the same task put objects (mark id -> Placed), shared by the task's
     #: binders and filled as they bind, so that a later step sees a target as it will be then.
     planned: dict[int, Placed] = field(default_factory=dict)
+    #: Where each mark was when the command began (mark id -> world xyz, m): what ``start of MARK``
+    #: resolves to. Empty: this scene is the command's first perception.
+    start: Mapping[int, Any] = field(default_factory=dict)
 
     def mark(self, slot: str) -> Mark:
         v = self.slots.get(slot)
@@ -229,6 +232,8 @@ TABLE_ON = -1
 CONTAINER_GAP_M = 0.003
 PLANNED_GAP_M = 0.006
 SURFACE_GAP_M = 0.015
+#: A mark counts as standing on a surface when its top is this much (m) above the surface's top.
+SURFACE_ABOVE_M = 0.004
 #: Wall thickness assumed for containers (perception sees the rim, not the wall), m.
 CONTAINER_WALL_M = 0.007
 #: Spacing of the candidate spots searched on a target, m.
@@ -267,7 +272,9 @@ def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m:
     for m in scene.marks:
         if m.id in (target.id, carried_id) or m.shape in ("hole", "board") or m.id in planned:
             continue
-        if on_target(np.asarray(m.position[:2]), -0.005):
+        # On a surface, what stands on it reaches above its top: a mark seen lower (the rim of a wider
+        # box below a stacked one) is not on it.
+        if on_target(np.asarray(m.position[:2]), -0.005) and (contained or m.position[2] > T.t[2] + SURFACE_ABOVE_M):
             others.append((_footprint(m, 0.0), gap))
     for mid, pl in planned.items():
         if pl.on == target.id and mid != carried_id:
@@ -318,16 +325,23 @@ def _place_at(b: Binder, e: Mapping[str, Any]) -> SE3:
         pos = parse_position(text)
     except ConfigError as err:
         raise BindingError(f"{b.where}: {err}") from None
-    why = check_position(pos, frozenset(m.id for m in b.scene.marks))
+    known = frozenset(b.start) if pos.kind == "start" and b.start else frozenset(m.id for m in b.scene.marks)
+    why = check_position(pos, known)
     if why is not None:
-        raise BindingError(f"{b.where}: position {text!r}: {why}")
+        raise BindingError(f"{b.where}: position {text!r}: {why}"
+                           + (" when the command began" if pos.kind == "start" and b.start else ""))
 
     def xy_of(mid: int) -> np.ndarray:
         if mid in b.planned:
             return b.planned[mid].xy
         return np.asarray(b.scene.mark(mid).position[:2], float)
 
-    want = resolve_xy(pos, xy_of)
+    def start_xy_of(mid: int) -> np.ndarray:
+        if b.start:
+            return np.asarray(b.start[mid], float)[:2]
+        return np.asarray(b.scene.mark(mid).position[:2], float)
+
+    want = resolve_xy(pos, xy_of, start_xy_of)
     try:
         xy = table_spot(b.scene, want, carried, planned=b.planned)
     except NoRoom as err:
