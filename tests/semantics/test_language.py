@@ -208,8 +208,10 @@ def test_table_positions_are_place_at(command, position):
 
 
 @pytest.mark.parametrize("command,why", [
-    ("pick up the ball and put it back where it was", "no primitive puts an object at a table position"),
-    ("Stack all the cubes into one tower, biggest at the bottom.", "no primitive builds a tower"),
+    # The grammar compiles it to place_at 'start of N'; until positions.py reads that form (branch
+    # s2-closedloop) the schema rejects the plan and the router says so (tests/semantics/test_compose.py
+    # checks the steps themselves). Towers now compile to pick_and_place (test_compose.py).
+    ("pick up the ball and put it back where it was", "start of"),
 ])
 def test_missing_primitives_are_refused_honestly(command, why):
     refused(TABLE, command, "infeasible", why)

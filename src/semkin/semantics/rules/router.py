@@ -30,6 +30,7 @@ from scipy.optimize import linear_sum_assignment
 from semkin.library import Primitive, SymbolicError, SymbolicWorld, SymObject, as_library
 from semkin.perception.types import PerceivedScene
 from semkin.semantics.instance import Step, TaskInstance
+from semkin.semantics.rules.compose import Command, Evaluator, NoParse, read
 from semkin.semantics.rules.conditions import evaluate, split_conditional
 from semkin.semantics.rules.lexicon import DIRECTION_WORDS, NUMBERS, base_vocabulary, correct_typos
 from semkin.semantics.rules.pegboard import (
@@ -51,7 +52,7 @@ from semkin.semantics.rules.refs import (
     describe_all,
     parse_np,
 )
-from semkin.semantics.schema import InstanceSchema
+from semkin.semantics.schema import InstanceSchema, InstanceValidationError
 
 log = logging.getLogger(__name__)
 
@@ -198,6 +199,15 @@ class RulesRouter:
 
     def route(self, command: str, scene: PerceivedScene) -> TaskInstance:
         schema = InstanceSchema(scene, self.library)
+        try:
+            form, notes = read(command, schema.library)
+        except NoParse as e:
+            log.debug("rules router: grammar: %s; the pattern rules read it", e)
+        else:
+            try:
+                return self._evaluate(form, notes, scene, schema)
+            except NoParse as e:
+                log.debug("rules router: grammar reading set aside (%s); the pattern rules read it", e)
         run = _Run(SymbolicWorld.from_scene(scene), schema)
         try:
             steps = run.command(command)
@@ -213,6 +223,28 @@ class RulesRouter:
             return TaskInstance.infeasible(f"{contradictions[0]}", reasoning=run.reasoning())
         # Held to the same schema as a model's answer.
         return schema.validate(inst)
+
+
+    def _evaluate(self, form: Command, notes: list[str], scene: PerceivedScene, schema: InstanceSchema) -> TaskInstance:
+        """The grammar's reading, bound to the scene by :class:`~semkin.semantics.rules.compose.Evaluator`."""
+        ev = Evaluator(SymbolicWorld.from_scene(scene), schema.library, notes=["grammar", *notes])
+        try:
+            steps = ev.run(form)
+        except Refusal as r:
+            log.info("rules router (grammar): %s: %s", r.status, r.reason)
+            return TaskInstance(status=r.status, reason=r.reason, reasoning="; ".join(ev.notes),  # type: ignore[arg-type]
+                                candidates=list(r.candidates))
+        ev.notes.append("steps: " + ", ".join(str(s) for s in steps))
+        inst = TaskInstance(status="ok", steps=steps, reasoning="; ".join(ev.notes))
+        contradictions = schema.contradictions(inst.steps)
+        if contradictions:
+            return TaskInstance.infeasible(f"{contradictions[0]}", reasoning=inst.reasoning)
+        try:
+            return schema.validate(inst)
+        except InstanceValidationError as e:
+            # e.g. place_at's 'start of N' (put it back) before positions.py reads that form.
+            return TaskInstance.infeasible(f"the library cannot take this plan: {str(e)[:300]}",
+                                           reasoning=inst.reasoning)
 
 
 def normalise(text: str) -> str:
