@@ -524,13 +524,13 @@ def _row(c: Any) -> Action:
         items = _items(_sub(c, "items")[0])
         keep = _sub(c, "keep")
         sp = _sub(c, "spacing")[0]
-        anchor: Entity | None = _entity(_nps(keep[0])[0]) if keep else (_entity(_nps(sp)[0]) if _nps(sp) else None)
+        kept: Entity | None = _entity(_nps(keep[0])[0]) if keep else (_entity(_nps(sp)[0]) if _nps(sp) else None)
         rd = _sub(c, "row_dir") or [x for s in _sub(c, "row_shape") for x in _sub(s, "row_dir")]
         direction = _row_dir(rd[0]) if rd else None
         if direction is None:
             ws = _words(_sub(c, "row_shape")[0]) if _sub(c, "row_shape") else []
             direction = "back" if "vertical" in ws or "column" in ws else "right" if "horizontal" in ws else None
-        return Row(items, direction, _spacing(sp), anchor)
+        return Row(items, direction, _spacing(sp), kept)
     if d == "row_flank":
         mid, left, right = (_entity(n) for n in _nps(c))
         return Row((left, mid, right), "right", _dist(_first(c, "dist"))[0], mid)
