@@ -158,7 +158,15 @@ class Corners:
     big_first: bool | None
 
 
-Action = PlaceAt | Pick | PutBack | Tower | Row | Intro | Corners
+@dataclass(frozen=True)
+class Match:
+    """Each of ``objects`` into the one ``targets`` mark of its own colour (distributive)."""
+
+    objects: Entity
+    targets: Entity
+
+
+Action = PlaceAt | Pick | PutBack | Tower | Row | Intro | Corners | Match
 
 
 @dataclass(frozen=True)
@@ -182,7 +190,7 @@ _SURFACE: list[tuple[str, str]] = [
     (r"\bcent(?:er|re)\b", "centre"), (r"\bneighbors?\b", "neighbours"), (r"\bneighbour\b", "neighbours"),
     (r"\bgray\b", "grey"), (r"\bdis[ck]s?\b", "plate"), (r"\bcolor", "colour"),
     (r"\b(?:counter|anti)[- ]?clockwise\b", "counterclockwise"),
-    (r"\bit's\b", "it is"), (r"\bdon't\b", "do not"), (r"\bthat's\b", "that is"),
+    (r"\bit's (colou?r)\b", r"its \1"), (r"\bit's\b", "it is"), (r"\bdon't\b", "do not"), (r"\bthat's\b", "that is"),
     (r"^\s*(?:please\s+)?(?:could|can|would|will) you(?: please)?\s+", " "),
     (r"^\s*(?:i'd|i would) like (?:you to )?", " "), (r"^\s*i want (?:you to )?", " "),
     (r"\bplease\b", " "), (r",?\s*\b(?:thanks|thank you|for me)\b", " "),
@@ -501,6 +509,9 @@ def _action(c: Any) -> list[Action]:
         return [Tower(_entity(whole[0]) if whole else None, tuple(members), top_down=top_down)]
     if d in ("row_after", "row_keep", "row_going", "row_flank", "row_either", "row_intro"):
         return [_row(c)]
+    if d == "match":
+        kind = " ".join(_words(_sub(c, "kind")[0]))
+        return [Match(_entity(_nps(c)[0]), Entity("every " + kind.removesuffix("es" if kind.endswith("xes") else "s")))]
     if d == "corners":
         if not _nps(_sub(c, "corner_head")[0]):
             return []  # "Corners: red top left, ...": the placements that follow say it all
@@ -663,6 +674,8 @@ class Evaluator:
             return self._tower(a)
         if isinstance(a, Row):
             return self._row(a)
+        if isinstance(a, Match):
+            return self._match(a)
         if isinstance(a, Intro):
             self.last_ref = self._one(a.anchor, "the row's anchor")
             return []
@@ -846,6 +859,24 @@ class Evaluator:
                 raise Refusal("infeasible", f"an offset of {dist:g} m is out of place_at's range [{lo:g}, {hi:g}] m")
         return steps
 
+    def _match(self, a: Match) -> list[Step]:
+        self._need("pick_and_place")
+        objs = self._marks(a.objects, "to put away", self._pickable())
+        place = tuple(self.library["pick_and_place"].slots["place_frame"].shapes)
+        targets = [t for t in self._marks(a.targets, "to put into", place) if t.id not in {o.id for o in objs}]
+        steps = []
+        for o in objs:
+            same = [t for t in targets if t.color == o.color]
+            if not same:
+                raise Refusal("infeasible", f"no {a.targets.text.removeprefix('every ')} is {o.color} like {describe(o)}; "
+                              f"there are {describe_all(targets)}")
+            if len(same) > 1:
+                raise Refusal("clarify", f"{describe(o)}: {describe_all(same)} are all {o.color}; which one?",
+                              [t.id for t in same])
+            self.notes.append(f"{describe(o)} -> {describe(same[0])} (same colour)")
+            steps.append(Step(primitive="pick_and_place", slots={"pick_frame": o.id, "place_frame": same[0].id}))
+        return steps
+
     def _corners(self, a: Corners) -> list[Step]:
         if any(o.shape in ("board", "hole") for o in self.world.objects.values()):
             raise NoParse("corners where a pegboard is in view: the pegboard reading")
@@ -881,7 +912,8 @@ def _describe(a: Action) -> str:
 #: Token types one of which a command in the grammar's scope has (a distance, a corner, a tower ...):
 #: a command with none goes to the pattern rules without an Earley parse (which costs milliseconds).
 TRIGGERS = frozenset({"UNIT", "CORNER", "CORNERS", "BETWEEN", "MIDPOINT", "BACK", "RETURN", "TOWER", "STACK", "PILE",
-                      "ROW", "LINE", "COLUMN", "FLANK", "EITHER", "CENTRE", "MIDDLE", "EDGE", "SIDE", "SAME"})
+                      "ROW", "LINE", "COLUMN", "FLANK", "EITHER", "CENTRE", "MIDDLE", "EDGE", "SIDE", "SAME",
+                      "COLOUR", "MATCHING", "MATCHES", "SORT", "MATCH"})
 _VERT_T = {"TOP", "UPPER", "BOTTOM", "LOWER", "FAR", "NEAR"}
 
 
