@@ -332,7 +332,28 @@ def parser() -> Any:
     text = _grammar_text()
     used = set(re.findall(r"\b[A-Z][A-Z_]*\b", re.sub(r"//[^\n]*", "", text)))
     return Lark(text + "\n%declare " + " ".join(sorted(used)) + "\n", parser="earley", lexer=_Lexer,
-                ambiguity="resolve", start="start")
+                ambiguity="resolve", start=["start", *(f"s_{f}" for f in FAMILIES)])
+
+
+#: Clause families and the words that call for each (besides placements, always in).
+FAMILIES: dict[str, frozenset[str]] = {
+    "place": frozenset(),
+    "tower": frozenset({"TOWER", "STACK", "PILE"}),
+    "row": frozenset({"ROW", "LINE", "COLUMN", "FLANK", "EITHER"}),
+    "corners": frozenset({"CORNERS", "PER", "EACH", "EVERY"}),
+    "match": frozenset({"COLOUR", "MATCHING", "MATCHES", "SORT", "MATCH"}),
+}
+
+
+def start_symbol(toks: Sequence[Tok]) -> str:
+    """The start symbol for these tokens: the one family their words call for, else the whole grammar."""
+    types = {t.type for t in toks}
+    fams = [f for f, words in FAMILIES.items() if words & types]
+    if "corners" in fams and not ({"CORNER", "CORNERS"} & types):
+        fams.remove("corners")
+    if not fams:
+        return "s_place"
+    return f"s_{fams[0]}" if len(fams) == 1 else "start"
 
 
 # --- tree -> logical form --------------------------------------------------------------------------
@@ -470,8 +491,9 @@ def _row_dir(node: Any) -> str | None:
 def to_form(tree: Any) -> Command:
     """The logical form of a parse tree."""
     actions: list[Action] = []
-    for c in _sub(tree, "clauses")[0].children:
-        if getattr(c, "data", None) in (None, "sep"):
+    top = _sub(tree, "clauses")[0] if tree.data == "start" else tree
+    for c in top.children:
+        if getattr(c, "data", None) in (None, "sep", "tail"):
             continue
         actions.extend(_action(c))
     actions = [a for i, a in enumerate(actions)
@@ -566,18 +588,16 @@ def _corners(c: Any) -> Corners:
     clockwise: bool | None = None
     big_first: bool | None = None
     for p in c.children[1:]:
+        if getattr(p, "data", "sep") == "sep":
+            continue
         ws = _words(p)
         if p.data == "c_start_big":
             big_first = _size_sign(_sub(p, "np_size")[0]) > 0
             start = _corner(_sub(p, "corner_name")[0])
         elif p.data == "c_turn":
             clockwise = "clockwise" in ws
-            cn = _sub(p, "corner_name")
-            if cn:
-                start = _corner(cn[0])
-            sizes = _sub(p, "np_size")
-            if sizes:
-                big_first = _size_sign(sizes[0]) > 0
+        elif p.data == "c_from":
+            start = _corner(_sub(p, "corner_name")[0])
         elif p.data == "c_big_first":
             big_first = True
         elif p.data == "c_from_to":
@@ -917,8 +937,14 @@ TRIGGERS = frozenset({"UNIT", "CORNER", "CORNERS", "BETWEEN", "MIDPOINT", "BACK"
 _VERT_T = {"TOP", "UPPER", "BOTTOM", "LOWER", "FAR", "NEAR"}
 
 
+#: Nouns of the pegboard language, which the pattern rules read (rules/pegboard.py).
+PEGBOARD_NOUNS = frozenset(w for w, shapes in NOUNS.items() if set(shapes) <= {"peg", "hole", "board"})
+
+
 def _in_scope(toks: Sequence[Tok]) -> bool:
     types = [t.type for t in toks]
+    if any(t.type in ("NOUN", "NOUNS") and (t.value in PEGBOARD_NOUNS or t.value[:-1] in PEGBOARD_NOUNS) for t in toks):
+        return False
     if TRIGGERS & set(types):
         return True
     return any(a in _VERT_T and b in ("LEFT", "RIGHT") or a in ("LEFT", "RIGHT") and b in _VERT_T
@@ -940,7 +966,7 @@ def read(text: str, library: Mapping[str, Primitive]) -> tuple[Command, list[str
         raise NoParse("no table position or arrangement word: outside the grammar's scope")
     earley = parser()
     try:
-        tree = earley.parse(toks)
+        tree = earley.parse(toks, start=start_symbol(toks))
     except LarkError as e:
         raise NoParse(f"no parse: {str(e).splitlines()[0][:120]}") from None
     notes.append(f"read as {norm!r}")
