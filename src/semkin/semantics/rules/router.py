@@ -1,5 +1,9 @@
 """The built-in router: deterministic rules, no model.
 
+A command is read first by the grammar (:mod:`semkin.semantics.rules.compose`, ``grammar.lark``:
+table positions, put back, towers, rows, corners, colour matching); what it does not cover
+(:class:`~semkin.semantics.rules.compose.NoParse`) is read by the pattern rules below, the fallback.
+
 A command is split into clauses (";", ".", "then", "after that", "first ... finally", commas and
 "and" before a verb); each clause is one of
 
@@ -393,8 +397,9 @@ class _Run:
         if what is None:
             return
         if what == "a tower":
-            raise Refusal("infeasible", f"{c!r}: no primitive builds a tower yet; say each placement ('put the green cube "
-                          "on the red cube, then the yellow cube on the green cube')")
+            raise Refusal("infeasible", f"{c!r}: I cannot read this tower; say 'stack all the cubes, biggest at the "
+                          "bottom', 'build a tower: red at the bottom, then green, then yellow on top' or each placement "
+                          "('put the green cube on the red cube, then the yellow cube on the green cube')")
         have = "place_at" in self.lib
         if have and what != "back where it was" and self._reads_as_place_at(c):
             return  # place_at's forms: the clause is routed to it (see _place_at)
