@@ -229,3 +229,14 @@ def test_property_arrangements_never_a_wrong_ok(scene_sizes, command):
     else:
         assert [(s["object"], s["position"]) for s in steps] == [(1, f"back 0.05 of {len(sizes) + 1}"),
                                                                   (2, f"back 0.1 of {len(sizes) + 1}")]
+
+
+# --- discourse: the last target ("the same bowl", "there", "into it too") ----------------------------
+def test_the_same_place_as_before():
+    for command in ("Put the blue cube in the bowl, and after that put the ball in there too.",
+                    "first drop the blue cube into the bowl, then the ball into the same bowl",
+                    "blue cube into the bowl, then the ball into it too"):
+        inst = ROUTER.route(command, TABLE)
+        assert inst.status == "ok", (command, inst.reason)
+        assert [(s["pick_frame"], s["place_frame"]) for s in inst.steps] == [(BLUE_CUBE, BOWL), (BALL, BOWL)], command
+    refused("put the ball into the same bowl too", "clarify", "nothing was put anywhere before")

@@ -140,8 +140,12 @@ def test_discourse():
           InOrder((Pressed(RED_BTN), PlacedOn(BALL, BOWL), AtHome())))
     check(TABLE, "Put the ball in the bowl. Once that's done, press the green button.",
           InOrder((PlacedOn(BALL, BOWL), Pressed(GREEN_BTN))))
-    # "it" after a placement into a container: the object or the container? asked.
-    refused(TABLE, "Put the ball in the bowl. Then put the blue cube in it as well.", "clarify")
+    # "it" after a placement into a container: the object or the container? asked. With "as well" /
+    # "too" the same destination is meant (the grammar reads it so: test_compose.test_the_same_place_as_before;
+    # this test expected a clarify there before the grammar).
+    refused(TABLE, "Put the ball in the bowl. Then put the blue cube in it.", "clarify")
+    check(TABLE, "Put the ball in the bowl. Then put the blue cube in it as well.",
+          InOrder((PlacedOn(BALL, BOWL), PlacedOn(BLUE_CUBE, BOWL))))
 
 
 # --- conditionals (evaluated on the scene: the red button is left of the green one) ---------------------------

@@ -96,6 +96,17 @@ class PlaceAt:
 
 
 @dataclass(frozen=True)
+class PlaceOn:
+    """Put ``obj`` onto / into ``target`` (``pick_and_place``); ``target`` None: the last target
+    ("the same bowl", "there", "into it too"); ``prep`` as said (into a box means a tray first)."""
+
+    obj: Entity
+    target: Entity | None
+    prep: str
+    again: bool = False  # "too" / "as well" was said
+
+
+@dataclass(frozen=True)
 class Pick:
     """Pick ``obj`` up: the next clause says where it goes."""
 
@@ -166,7 +177,7 @@ class Match:
     targets: Entity
 
 
-Action = PlaceAt | Pick | PutBack | Tower | Row | Intro | Corners | Match
+Action = PlaceAt | PlaceOn | Pick | PutBack | Tower | Row | Intro | Corners | Match
 
 
 @dataclass(frozen=True)
@@ -341,7 +352,7 @@ FAMILIES: dict[str, frozenset[str]] = {
     "tower": frozenset({"TOWER", "STACK", "PILE"}),
     "row": frozenset({"ROW", "LINE", "COLUMN", "FLANK", "EITHER"}),
     "corners": frozenset({"CORNERS", "PER", "EACH", "EVERY"}),
-    "match": frozenset({"COLOUR", "MATCHING", "MATCHES", "SORT", "MATCH"}),
+    "match": frozenset({"COLOUR", "MATCHING", "MATCHES", "SORT", "MATCH", "THERE", "TOO", "WELL"}),
 }
 
 
@@ -493,7 +504,7 @@ def to_form(tree: Any) -> Command:
     actions: list[Action] = []
     top = _sub(tree, "clauses")[0] if tree.data == "start" else tree
     for c in top.children:
-        if getattr(c, "data", None) in (None, "sep", "tail"):
+        if getattr(c, "data", None) in (None, "sep", "tail", "lead_o"):
             continue
         actions.extend(_action(c))
     actions = [a for i, a in enumerate(actions)
@@ -508,6 +519,19 @@ def _action(c: Any) -> list[Action]:
         np_ = _nps(c)[0]
         pos = next(x for x in c.children if getattr(x, "data", None) in _POSITIONS)
         return [PlaceAt(_entity(np_), _position(pos))]
+    if d == "place_on":
+        obj = _entity(_nps(c)[0])
+        prep = _words((_sub(c, "inprep") or _sub(c, "inprep_on"))[0])[0]
+        t = _sub(c, "target")[0]
+        again = bool(_sub(c, "too"))
+        tw = _words(t)
+        if tw[0] in ("there",) or tw[:2] == ["the", "same"] or (tw[0] == "that" and _sub(t, "kind")):
+            return [PlaceOn(obj, None, prep, again=True)]
+        tn = _nps(t)[0]
+        target = _entity(tn)
+        if target.pronoun and again:
+            return [PlaceOn(obj, None, prep, again=True)]
+        return [PlaceOn(obj, target, prep, again)]
     if d == "pick":
         return [Pick(_entity(_nps(c)[0]))]
     if d == "back":
@@ -628,6 +652,7 @@ class Evaluator:
     #: the last object a position was given from ("it" / "its" / "that" in "... 6 cm right of it"),
     #: and the last offset said (direction, distance, reference id) for "another 7 cm below that"
     last_ref: SymObject | None = None
+    last_target: SymObject | None = None
     last_offset: tuple[str, float, int] | None = None
 
     def __post_init__(self) -> None:
@@ -688,6 +713,8 @@ class Evaluator:
             return []
         if isinstance(a, PlaceAt):
             return self._place_at(a)
+        if isinstance(a, PlaceOn):
+            return self._place_on(a)
         if isinstance(a, PutBack):
             return self._put_back(a)
         if isinstance(a, Tower):
@@ -781,6 +808,40 @@ class Evaluator:
             steps.append(Step(primitive="place_at", slots={"object": o.id, "position": pos}))
         self.ref.last = objs
         return steps
+
+    def _place_on(self, a: PlaceOn) -> list[Step]:
+        self._need("pick_and_place")
+        if a.obj.pronoun and not self.pending and a.target is not None and a.target.pronoun:
+            raise Refusal("clarify", "'it' twice: which object goes where? say their names")
+        objs = self.pending if a.obj.pronoun and self.pending else self.ref.resolve(
+            parse_np(a.obj.text), shapes=self._pickable(), role="to move")
+        self.pending = []
+        place = tuple(self.library["pick_and_place"].slots["place_frame"].shapes)
+        if a.target is None:
+            if self.last_target is None:
+                raise Refusal("clarify", "'the same one' / 'there': nothing was put anywhere before; say where")
+            target = self.last_target
+            self.notes.append(f"the same place as before: {describe(target)}")
+        elif a.target.pronoun:
+            cands = [o for o in self.ref.last if o.id not in {x.id for x in objs}]
+            if self.last_target is not None and self.last_target.id not in {o.id for o in cands}:
+                cands.append(self.last_target)
+            if len(cands) != 1:
+                raise Refusal("clarify", f"{a.target.text!r}: into {describe_all(cands) or 'what'}? say which",
+                              [o.id for o in cands])
+            target = cands[0]
+        else:
+            got = self.ref.resolve(parse_np(a.target.text), shapes=place, role="the place", prep=a.prep)
+            if len(got) != 1:
+                raise Refusal("clarify", f"{a.target.text!r} fits {describe_all(got)}; put it on one of them",
+                              [o.id for o in got])
+            target = got[0]
+        if target.id in {o.id for o in objs}:
+            raise Refusal("infeasible", f"{describe(target)} cannot be put on itself")
+        self.last_target = target
+        self.ref.last = list(objs)
+        self.notes.append(f"{describe_all(objs)} -> {a.prep} {describe(target)}")
+        return [Step(primitive="pick_and_place", slots={"pick_frame": o.id, "place_frame": target.id}) for o in objs]
 
     def _put_back(self, a: PutBack) -> list[Step]:
         self._need("place_at")
@@ -933,7 +994,7 @@ def _describe(a: Action) -> str:
 #: a command with none goes to the pattern rules without an Earley parse (which costs milliseconds).
 TRIGGERS = frozenset({"UNIT", "CORNER", "CORNERS", "BETWEEN", "MIDPOINT", "BACK", "RETURN", "TOWER", "STACK", "PILE",
                       "ROW", "LINE", "COLUMN", "FLANK", "EITHER", "CENTRE", "MIDDLE", "EDGE", "SIDE", "SAME",
-                      "COLOUR", "MATCHING", "MATCHES", "SORT", "MATCH"})
+                      "COLOUR", "MATCHING", "MATCHES", "SORT", "MATCH", "THERE", "TOO", "WELL"})
 _VERT_T = {"TOP", "UPPER", "BOTTOM", "LOWER", "FAR", "NEAR"}
 
 
