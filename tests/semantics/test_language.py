@@ -140,8 +140,12 @@ def test_discourse():
           InOrder((Pressed(RED_BTN), PlacedOn(BALL, BOWL), AtHome())))
     check(TABLE, "Put the ball in the bowl. Once that's done, press the green button.",
           InOrder((PlacedOn(BALL, BOWL), Pressed(GREEN_BTN))))
-    # "it" after a placement into a container: the object or the container? asked.
-    refused(TABLE, "Put the ball in the bowl. Then put the blue cube in it as well.", "clarify")
+    # "it" after a placement into a container: the object or the container? asked. With "as well" /
+    # "too" the same destination is meant (the grammar reads it so: test_compose.test_the_same_place_as_before;
+    # this test expected a clarify there before the grammar).
+    refused(TABLE, "Put the ball in the bowl. Then put the blue cube in it.", "clarify")
+    check(TABLE, "Put the ball in the bowl. Then put the blue cube in it as well.",
+          InOrder((PlacedOn(BALL, BOWL), PlacedOn(BLUE_CUBE, BOWL))))
 
 
 # --- conditionals (evaluated on the scene: the red button is left of the green one) ---------------------------
@@ -208,8 +212,10 @@ def test_table_positions_are_place_at(command, position):
 
 
 @pytest.mark.parametrize("command,why", [
-    ("pick up the ball and put it back where it was", "no primitive puts an object at a table position"),
-    ("Stack all the cubes into one tower, biggest at the bottom.", "no primitive builds a tower"),
+    # The grammar compiles it to place_at 'start of N'; until positions.py reads that form (branch
+    # s2-closedloop) the schema rejects the plan and the router says so (tests/semantics/test_compose.py
+    # checks the steps themselves). Towers now compile to pick_and_place (test_compose.py).
+    ("pick up the ball and put it back where it was", "start of"),
 ])
 def test_missing_primitives_are_refused_honestly(command, why):
     refused(TABLE, command, "infeasible", why)
