@@ -211,14 +211,18 @@ def test_table_positions_are_place_at(command, position):
     assert [(s.primitive, s.slots["position"]) for s in inst.steps] == [("place_at", position)]
 
 
-@pytest.mark.parametrize("command,why", [
-    # The grammar compiles it to place_at 'start of N'; until positions.py reads that form (branch
-    # s2-closedloop) the schema rejects the plan and the router says so (tests/semantics/test_compose.py
-    # checks the steps themselves). Towers now compile to pick_and_place (test_compose.py).
-    ("pick up the ball and put it back where it was", "start of"),
+@pytest.mark.parametrize("command,steps", [
+    ("pick up the ball and put it back where it was", [("place_at", {"object": BALL, "position": f"start of {BALL}"})]),
+    ("put the blue cube on the plate, then put it back where it was",
+     [("pick_and_place", {"pick_frame": BLUE_CUBE, "place_frame": PLATE}),
+      ("place_at", {"object": BLUE_CUBE, "position": f"start of {BLUE_CUBE}"})]),
 ])
-def test_missing_primitives_are_refused_honestly(command, why):
-    refused(TABLE, command, "infeasible", why)
+def test_put_it_back_is_place_at_start_of_the_mark(command, steps):
+    """'Back where it was' is place_at at 'start of N' (library/positions.py): where the mark was
+    when the command began, validated by the schema like every other plan."""
+    inst = ROUTER.route(command, TABLE)
+    assert inst.status == "ok", inst.reason
+    assert [(s.primitive, dict(s.slots)) for s in inst.steps] == steps
 
 
 def test_placement_on_an_object_in_the_middle_is_not_a_table_position():
