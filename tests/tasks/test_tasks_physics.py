@@ -141,11 +141,14 @@ def test_pushes_in_image_directions_land_within_a_centimetre(tmp_path: Path, obj
 
 
 class _Fault:
-    """Perception for planning with the button's mark raised 3 cm (a cap perceived too high); the
-    re-observations after the step are left as they are."""
+    """Perception with the button's mark raised ``dz_m`` (a cap perceived too high): for planning only
+    (the re-observations after the step are left as they are), or in every observation (``persistent``:
+    a bias the verification cannot tell from the truth)."""
 
-    def __init__(self) -> None:
+    def __init__(self, dz_m: float = 0.03, persistent: bool = False) -> None:
         self.calls = 0
+        self.dz_m = dz_m
+        self.persistent = persistent
 
     def __call__(self, scene):  # noqa: ANN001, ANN204
         import dataclasses
@@ -153,21 +156,22 @@ class _Fault:
         from semkin.core.se3 import SE3
 
         self.calls += 1
-        if self.calls > 1:
+        if self.calls > 1 and not self.persistent:
             return scene
-        marks = tuple(dataclasses.replace(m, world_T_mark=SE3.from_translation([0, 0, 0.03]) @ m.world_T_mark)
+        marks = tuple(dataclasses.replace(m, world_T_mark=SE3.from_translation([0, 0, self.dz_m]) @ m.world_T_mark)
                       if m.shape == "button" else m for m in scene.marks)
         return dataclasses.replace(scene, marks=marks)
 
 
-def _press(tmp_path: Path, fault: _Fault | None):  # noqa: ANN202
+def _press(tmp_path: Path, fault: _Fault | None, sensor: str = "ideal", seed: int = 0):  # noqa: ANN202
     from semkin.app.orchestrator import Orchestrator
     from semkin.execution.sim import SimBackend, SimCamera
     from semkin.sim.scene_file import load_scene
+    from semkin.sim.sensor import sensor_config
     from semkin.sim.world import SimWorld
 
     scene = _scene(tmp_path, "{id: b, kind: button, color: red, size: [0.05, 0.05, 0.03], pose: [0.45, 0.15, 0.0, 0.0]}")
-    world = SimWorld(load_scene(scene))
+    world = SimWorld(load_scene(scene), sensor=sensor_config(sensor, seed=seed))
     backend, camera = SimBackend(world), SimCamera(world)
     orch = Orchestrator(backend, camera, RulesRouter())
     if fault is not None:
@@ -192,7 +196,43 @@ def test_a_press_that_stops_above_the_cap_fails_verification(tmp_path: Path) -> 
     assert presses == 0, "the fingers never reached the cap"
     assert r.status == "failed" and r.failure is not None and r.failure.gate == "verification", r.failure
     assert r.steps[0].executed and not r.steps[0].verified
-    assert "a press needs 4 mm" in r.failure.message
+    assert "a press needs 10 mm" in r.failure.message
+
+
+def test_a_press_planned_on_a_cap_seen_8_mm_too_high_misses_and_fails_verification(tmp_path: Path) -> None:
+    """The fingers reach the cap but only 4 mm into its travel (no press in physics): the fingertips'
+    depth under the re-observed cap is short of the press point + the sensing budget."""
+    r, presses = _press(tmp_path, _Fault(0.008))
+    assert presses == 0, "4 mm of an 8 mm stroke is short of the button's press point"
+    assert r.status == "failed" and r.failure is not None and r.failure.gate == "verification", r.failure
+    assert "a press needs 10 mm" in r.failure.message
+
+
+def test_a_cap_seen_3_mm_too_high_in_every_observation_is_still_pressed(tmp_path: Path) -> None:
+    """A bias inside the sensing budget, in the plan and the verification alike: the press goes a full
+    stroke + the budget below the perceived top, so the cap is pressed and the verdict is right."""
+    r, presses = _press(tmp_path, _Fault(0.003, persistent=True))
+    assert presses == 1
+    assert r.status == "succeeded", r.failure
+
+
+def test_a_press_with_realistic_sensing_presses_the_button(tmp_path: Path) -> None:
+    r, presses = _press(tmp_path, None, sensor="realistic", seed=11)
+    assert presses == 1, r.steps[0].message if r.steps else r.failure
+    assert r.status == "succeeded", r.failure
+
+
+def test_the_press_template_goes_a_stroke_plus_the_sensing_budget_below_the_cap() -> None:
+    import yaml
+
+    from semkin.library.primitives import button_press as bp
+
+    t = yaml.safe_load((Path(bp.__file__).with_suffix(".yaml")).read_text())
+    stages = {s["name"]: s for s in t["stages"][2]["stages"]}
+    hover = stages["hover IK"]["generator"]["pose"]["fingertips_m"]
+    assert abs(stages["push down"]["max_distance_m"] - hover - bp.PLANNED_DEPTH_M) < 1e-9
+    assert abs(stages["come up"]["max_distance_m"] - stages["push down"]["max_distance_m"]) < 1e-9
+    assert bp.MIN_PRESS_DEPTH_M < bp.PLANNED_DEPTH_M - 0.001  # room for the spring's tracking lag
 
 
 class _PlaceAtRouter:

@@ -571,7 +571,52 @@ def judge_place_at(case: dict[str, Any], after: dict[str, Any]) -> tuple[bool, f
     return bool(err <= PLACE_AT_SUCCESS_M and p["position"][2] < 0.005 and _tilt_ok(p["quaternion"])), err
 
 
+#: Colours of generated buttons (distinct within a scene) and of the distractor boxes beside them.
+PRESS_COLORS = ("red", "blue", "green", "yellow", "orange", "purple")
+
+
+def case_press_realistic(rng: np.random.Generator) -> dict[str, Any]:
+    """A press with the realistic D435 model (``sim/sensor.py``) on a sensor seed drawn here: every
+    third trial the shipped ``open_world`` scene (its red or blue button), else 1-3 buttons of random
+    size (the random scenes' law: 4.5-7 cm square, 2-3.5 cm high) among 0-2 boxes, one of them pressed.
+    Judged from the simulator's press counter: the pressed button once, the others never."""
+    import yaml
+
+    from semkin.examples import scene_path
+
+    sensor_seed = int(rng.integers(1000, 2**31))
+    if rng.random() < 1 / 3:
+        objs = yaml.safe_load(scene_path("open_world").read_text())["objects"]
+        target = str(rng.choice(["red_button", "blue_button"]))
+    else:
+        taken: list[tuple[float, float, float]] = []
+        colors = [str(c) for c in rng.permutation(PRESS_COLORS)]
+        objs = []
+        for k in range(int(rng.integers(1, 4))):
+            w = float(rng.uniform(0.045, 0.07))
+            x, y = _free_xy(rng, taken, w * 0.75)
+            objs.append({"id": f"button{k}", "kind": "button", "color": colors[k],
+                         "size": [w, w * float(rng.uniform(0.9, 1.1)), float(rng.uniform(0.02, 0.035))],
+                         "pose": [x, y, 0.0, float(rng.uniform(-0.7, 0.7))]})
+        for k in range(int(rng.integers(0, 3))):
+            x, y = _free_xy(rng, taken, 0.03)
+            objs.append({"id": f"box{k}", "kind": "box", "color": colors[-1 - k], "size": [0.035, 0.035, 0.035],
+                         "pose": [x, y, 0.0, float(rng.uniform(-0.7, 0.7))]})
+        target = str(objs[int(rng.integers(sum(o["kind"] == "button" for o in objs)))]["id"])
+    color = next(o["color"] for o in objs if o["id"] == target)
+    return {"objects": objs, "target": target, "sensor": "realistic", "sensor_seed": sensor_seed,
+            "steps": [{"primitive": "button_press", "press": ("button", color)}]}
+
+
+def judge_press(case: dict[str, Any], after: dict[str, Any]) -> tuple[bool, float]:
+    """Pressed once and no other button pressed; the metric is the target's presses."""
+    presses = {k: int(v["presses"]) for k, v in after["buttons"].items()}
+    return presses[case["target"]] == 1 and sum(presses.values()) == 1, float(presses[case["target"]])
+
+
 def _what(case: dict[str, Any]) -> str:
+    if "sensor_seed" in case:
+        return f" ({case['target']}, sensor seed {case['sensor_seed']})"
     return f" ({case['position']})" if "position" in case else (f" ({case['direction']} {case['distance_m']:.3f} m)"
                                                                  if "direction" in case else "")
 
@@ -605,6 +650,7 @@ def run_tasks(seed: int, trials: int, only: tuple[str, ...] = ()) -> dict[str, A
         "push_cylinder": (lambda r: case_push(r, "cylinder"), judge_push, "push_error_mm"),
         "push_bowl": (lambda r: case_push(r, "bowl"), judge_push, "push_error_mm"),
         "place_at": (case_place_at, lambda c, b, a: judge_place_at(c, a), "place_at_error_mm"),
+        "press_realistic": (case_press_realistic, lambda c, b, a: judge_press(c, a), "presses"),
     }
     out: dict[str, Any] = {"seed": seed, "trials_per_family": trials}
     t0 = time.perf_counter()
@@ -613,7 +659,7 @@ def run_tasks(seed: int, trials: int, only: tuple[str, ...] = ()) -> dict[str, A
             if only and name not in only:
                 continue
             rng = np.random.default_rng([seed, fi])
-            ok = pipeline_ok = 0
+            ok = pipeline_ok = false_success = 0
             errs: list[float] = []
             fails: list[str] = []
             for trial in range(trials):
@@ -621,20 +667,23 @@ def run_tasks(seed: int, trials: int, only: tuple[str, ...] = ()) -> dict[str, A
                 path = Path(tmp) / f"{name}_{trial}.yaml"
                 path.write_text(yaml.safe_dump({"name": f"{name}_{trial}", "objects": case["objects"]}))
                 router = (_PlaceAtRouter if name == "place_at" else _AttrRouter)(case["steps"])
-                report = run_in_sim(path, name, router)
+                report = run_in_sim(path, name, router, sensor=case.get("sensor"), sensor_seed=case.get("sensor_seed"))
                 good, err = judge(case, report.evaluation["before"], report.evaluation["after"])
                 ok += good
                 pipeline_ok += report.status == "succeeded"
+                false_success += report.status == "succeeded" and not good
                 errs.append(err)
                 if not good or report.status != "succeeded":
                     why = report.failure.message[:200] if report.failure else "pipeline succeeded"
                     fails.append(f"trial {trial}: judged {'ok' if good else 'failed'}{_what(case)}, {metric} "
-                                 f"{err * 1000:.1f}; {report.status}: {why}")
+                                 f"{err * (1 if metric == 'presses' else 1000):.1f}; {report.status}: {why}")
+            scale = 1.0 if metric == "presses" else 1000.0
             out[name] = {"success_rate": round(ok / max(trials, 1), 4),
                          "pipeline_succeeded_rate": round(pipeline_ok / max(trials, 1), 4),
-                         metric: _stats([e * 1000 for e in errs], 2), "failures": fails[:5]}
+                         "false_successes": false_success,
+                         metric: _stats([e * scale for e in errs], 2), "failures": fails[:5]}
     out["time_s"] = round(time.perf_counter() - t0, 2)
-    out["budget"] = {"success_min": 0.95, "push_success_within_m": PUSH_SUCCESS_M,
+    out["budget"] = {"success_min": 0.95, "false_successes_max": 0, "push_success_within_m": PUSH_SUCCESS_M,
                      "place_at_success_within_m": PLACE_AT_SUCCESS_M}
-    out["passed"] = all(out[n]["success_rate"] >= 0.95 for n in families if n in out)
+    out["passed"] = all(out[n]["success_rate"] >= 0.95 and out[n]["false_successes"] == 0 for n in families if n in out)
     return out
