@@ -62,6 +62,7 @@ class Region:
     indefinite: bool = False  # "a hole", "a corner": any one will do
     literal: bool = False  # "the first N holes": ``count`` names the first N holes, filled ones included
     every_start: str | None = None  # "every other hole ... from the left": the end a grid line's alternation starts at
+    start_filled: bool = False  # "clockwise from / after the filled one": the order starts at the filled hole
 
 
 def is_region(text: str) -> bool:
@@ -105,6 +106,13 @@ def parse_region(text: str) -> Region:
         if m:
             count = _num(m.group(1))
             t = t[:m.start()] + " holes " + t[m.end():]
+    # "from / after / starting at the filled one", "the holes that follow the filled one": where the order starts.
+    start_filled = False
+    m = re.search(r"\b(?:(?:start(?:ing)?|beginning|going|moving|counting)\s+)?(?:at|from|after|with)\s+(?:the\s+)?"
+                  r"filled (?:one|hole)\b|\b(?:(?:that|which)\s+)?follows?\s+(?:the\s+)?filled (?:one|hole)\b", t)
+    if m and not _OPPOSITE.search(t):
+        start_filled = True
+        t = t[:m.start()] + " " + t[m.end():]
     order = "reading"
     if re.search(r"\bcounterclockwise\b", t):
         order = "counterclockwise"
@@ -135,6 +143,11 @@ def parse_region(text: str) -> Region:
     if m and re.search(r"\bevery\s+(?:other|second)\b|\balternat|\bodd[- ]numbered\b|\bcheckerboard\b", t):
         every_start = m.group(1)
         t = t[:m.start()] + " " + t[m.end():]
+    # "the half (of the board) that's on the right (in the picture)", "the holes on the right side": a half.
+    t = re.sub(r"\bhalf(?: of the (?:round |circular |square )?(?:pegboard|board|ring|circle))?\s+(?:that's |that is |which is )?"
+               r"(?:on the\s+)?(left|right|top|bottom)\b(?:\s+(?:in|of) the (?:picture|image))?", r"\1 half", t)
+    t = re.sub(r"\b(?:on the\s+)?(left|right|top|bottom|upper|lower)\s+(?:side|semicircle|semi-circle)\b", r"\1 half", t)
+    t = re.sub(r"\b(holes?)\s+(?:on the\s+)?(left|right)\s*$", r"\1 \2 half", t)
     t = re.sub(r"\bodd[- ]numbered holes\b", "every other hole", t)
     t = re.sub(r"\bin a checkerboard pattern\b", "every other hole", t)
     indefinite = bool(re.match(r"\s*(?:a|an|any|one)\s", t))
@@ -143,18 +156,20 @@ def parse_region(text: str) -> Region:
         if p.strip():
             parts.append(_atoms(p, text))
     return Region(text=text.strip(), parts=tuple(parts), count=count, order=order, start_clock=start,
-                  indefinite=indefinite, literal=literal, every_start=every_start)
+                  indefinite=indefinite, literal=literal, every_start=every_start, start_filled=start_filled)
 
 
 _EMPTY = r"empty|free|open|unfilled|vacant|remaining"
 #: "the first 3 empty holes", "the next two holes", "the first hole"
 _FIRST_N = re.compile(rf"\b(first|next)\s+(?:({_NUM})\s+)?(?:({_EMPTY})\s+)?(holes?|spots?)\b")
-#: "3, 6 and 9 o'clock", "3 and 9 o'clock"
-_CLOCK_LIST = re.compile(r"\b(\d{1,2}(?:\s*,\s*\d{1,2})*\s*,?\s+(?:and|&)\s+\d{1,2})\s+o'clock\b")
+_HOUR = r"\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve"
+#: "3, 6 and 9 o'clock", "3 and 9 o'clock", "two, four and eight o'clock", "2, 4, 8 o'clock"
+_HOUR_FIRST = r"(?<!the )(?<!filled )one|\d{1,2}|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve"
+_CLOCK_LIST = re.compile(rf"\b((?:{_HOUR_FIRST})(?:(?:\s*,\s*(?:and\s+|&\s+)?|\s+(?:and|&)\s+)(?:{_HOUR}))+)\s+o'clock\b")
 
 
 def _expand_clock_list(m: re.Match[str]) -> str:
-    nums = re.findall(r"\d+", m.group(1))
+    nums = [str(_num(w)) for w in re.findall(rf"\b(?:{_HOUR})\b", m.group(1))]
     return ", ".join(f"{n} o'clock" for n in nums[:-1]) + f" and {nums[-1]} o'clock"
 
 
@@ -307,9 +322,10 @@ def _every_other(m: re.Match[str]) -> Atom:
     return ("every_other",)
 
 
-@_rx(r"\b(top|bottom|leftmost|rightmost|left|right|topmost|bottommost)\s+hole\b")
+@_rx(r"\b(top|bottom|leftmost|rightmost|left|right|topmost|bottommost|lowest|highest)\s+hole\b")
 def _extreme(m: re.Match[str]) -> Atom:
-    return ("extreme", {"leftmost": "left", "rightmost": "right", "topmost": "top", "bottommost": "bottom"}.get(
+    return ("extreme", {"leftmost": "left", "rightmost": "right", "topmost": "top", "bottommost": "bottom",
+                        "lowest": "bottom", "highest": "top"}.get(
         m.group(1), m.group(1)))
 
 
@@ -324,8 +340,17 @@ def _hole_index(m: re.Match[str]) -> Atom:
     return ("index", int(m.group(1)))
 
 
+_OPPOSITE = re.compile(r"\b(?:(?:directly|diametrically|right)\s+)?(?:opposite(?:\s+(?:to|of))?|across from|facing|"
+                       r"on the other side of the (?:round |circular )?(?:pegboard|board|ring|circle) from)\s+(.*?)"
+                       r"(?:\s+across the (?:round |circular )?(?:pegboard|board|ring|circle))?\s*$")
+
+
 def _atoms(part: str, full: str) -> tuple[Atom, ...]:
     p = " " + part + " "
+    m = _OPPOSITE.search(p)
+    if m:
+        inner_text = m.group(1)
+        return (*_atoms_plain(p[:m.start()], full), ("opposite", _atoms_plain(inner_text, full, allow_filled=True)))
     m = re.search(r"\b(?:adjacent to|next to|around|neighbou?ring|surrounding|beside|bordering|touching|near)\s+(.*)$|"
                   r"\bneighbou?rs of\s+(.*)$", p)
     if m:
@@ -437,6 +462,9 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
                               f"{describe_all(filled)}", [h.id for h in filled])
             base |= {h.id for h in filled}
         return _neighbours(base, holes, kind) - base
+    if k == "opposite":
+        base = _base_holes(atom[1], world, board, holes, kind, region, "opposite")
+        return _opposite(base, holes, kind, where)
     if k == "filled":
         return {h.id for h in holes if h.filled}
     if k == "ids":
@@ -538,6 +566,39 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
     raise Refusal("infeasible", f"region {atom!r} is not known")  # pragma: no cover
 
 
+def _base_holes(inner: tuple[Atom, ...], world: SymbolicWorld, board: SymObject, holes: list[SymObject], kind: str,
+                region: Region, what: str) -> set[int]:
+    """The holes a relation ("opposite X") is taken from: the region X, or the one filled hole."""
+    base: set[int] = set()
+    for a in inner:
+        if a[0] != "filled":
+            base |= _eval(a, world, board, holes, kind, region)
+    if any(a[0] == "filled" for a in inner) or not inner:
+        filled = [h for h in holes if h.filled]
+        if not filled:
+            raise Refusal("infeasible", f"board {board.id} has no filled hole to be {what}")
+        if len(filled) > 1:
+            raise Refusal("clarify", f"board {board.id} has {len(filled)} filled holes: {what} which? "
+                          f"{describe_all(filled)}", [h.id for h in filled])
+        base |= {filled[0].id}
+    return base
+
+
+def _opposite(base: set[int], holes: list[SymObject], kind: str, where: str) -> set[int]:
+    """The holes across the board's centre: on a circle of an even number of holes, index + n/2; on a
+    grid, the cell mirrored through the centre."""
+    by_id = {h.id: h for h in holes}
+    if kind == "circle":
+        n = len(holes)
+        if n % 2:
+            raise Refusal("infeasible", f"{where} has {n} holes (an odd number): no hole is exactly opposite another")
+        by_k = {h.index[0]: h.id for h in holes}  # type: ignore[index]
+        return {by_k[(by_id[i].index[0] + n // 2) % n] for i in base}  # type: ignore[index]
+    R, C = _dims(holes)
+    cells = {(R - 1 - by_id[i].index[0], C - 1 - by_id[i].index[1]) for i in base}  # type: ignore[index]
+    return {h.id for h in holes if tuple(h.index or ()) in cells}
+
+
 def _eval_circle(atom: Atom, board: SymObject, holes: list[SymObject], where: str) -> set[int]:
     n = len(holes)
     by_k = {h.index[0]: h.id for h in holes}  # type: ignore[index]
@@ -603,13 +664,18 @@ def clockwise_angle(h: SymObject, board: SymObject, start_clock: int = 0) -> flo
 def _ordered(picked: list[SymObject], board: SymObject, holes: list[SymObject], kind: str,
              region: Region) -> list[SymObject]:
     start = region.start_clock or 0
+    if region.start_filled and kind == "grid":
+        raise Refusal("infeasible", f"board {board.id} is a grid: going round from the filled hole needs a circular board")
     if region.order == "reading" and kind == "grid":
         return sorted(picked, key=lambda h: tuple(h.index or ()))
     if kind == "circle":
         # Round the board by index from the hole at the start (hole 0 is 12 o'clock, indices clockwise).
         n = len(holes)
         by_k = {h.index[0]: h.id for h in holes}  # type: ignore[index]
-        s = clock_index(start, n, f"board {board.id}", by_k)
+        if region.start_filled:
+            s = _filled_index(holes, board)
+        else:
+            s = clock_index(start, n, f"board {board.id}", by_k)
         sign = -1 if region.order == "counterclockwise" else 1
         return sorted(picked, key=lambda h: sign * (h.index[0] - s) % n)  # type: ignore[index]
 
@@ -620,3 +686,13 @@ def _ordered(picked: list[SymObject], board: SymObject, holes: list[SymObject], 
         return (a, float((h.position[0] - board.position[0]) ** 2 + (h.position[1] - board.position[1]) ** 2))
 
     return sorted(picked, key=ang)
+
+
+def _filled_index(holes: list[SymObject], board: SymObject) -> int:
+    filled = [h for h in holes if h.filled]
+    if not filled:
+        raise Refusal("infeasible", f"board {board.id} has no filled hole to start from")
+    if len(filled) > 1:
+        raise Refusal("clarify", f"board {board.id} has {len(filled)} filled holes: start from which? "
+                      f"{describe_all(filled)}", [h.id for h in filled])
+    return int(filled[0].index[0])  # type: ignore[index]

@@ -103,6 +103,12 @@ _SURFACE: list[tuple[str, str]] = [
     (r"\bnext[- ]to[- ](lowest|bottommost)\b", "second from the bottom"),
     (r"\bsecond[- ](highest|topmost)\b", "second from the top"),
     # pegboards
+    # A fronted start ("Starting at 9 o'clock, fill four holes ...", "Clockwise from the filled hole: fill three",
+    # "Begin at the top hole and fill ...") goes after the clause it qualifies.
+    (r"^\s*((?:(?:starting|beginning|going|moving|counting)\s+(?:(?:counter)?clockwise\s+)?(?:at|from|with)|"
+     r"(?:counter)?clockwise\s+from)\s+[^,:;.]+?)\s*[,:]\s*(fill|put|insert|place|peg)\b([^;.]*)", r"\2\3 \1"),
+    (r"^\s*(?:begin|start)\s+(at|from|with)\s+([^,:;.]+?)\s*,?\s+and\s+(fill|put|insert|place)\b([^;.]*)",
+     r"\3\4 starting \1 \2"),
     (r"^\s*(?:on|for|with|using|in) (the [\w\s-]*?(?:pegboard|board|grid|ring|circle)),\s*([^;]+?)\s*[.!]?\s*$", r" \2 of \1 "),
     (r"\b(?:the )?(column|row) (?:on|at) the (left|right|top|bottom)(?: side| edge)?\b", r"the \2 \1"),
     (r"\blowest row\b", "bottom row"), (r"\bhighest row\b", "top row"), (r"\blower edge\b", "bottom edge"),
