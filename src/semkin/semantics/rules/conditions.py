@@ -77,9 +77,9 @@ def split_conditional(text: str, is_clause: Callable[[str], bool]) -> Conditiona
     if m:
         return Conditional(parse_condition(m.group(2)), m.group(3), m.group(1), anchor=m.group(1))
     # question: is C? then A. if not, B
-    m = re.fullmatch(rf"(?:is|are|does|do)\s+(.+?)\?\s*{_THEN}?[,.]?\s*(.+?)(?:[.;!,]\s*|\s+){_ELSE}[,.]?\s*(.+)", t)
+    m = re.fullmatch(rf"(is|are|does|do)\s+(.+?)\?\s*{_THEN}?[,.]?\s*(.+?)(?:[.;!,]\s*|\s+){_ELSE}[,.]?\s*(.+)", t)
     if m:
-        return Conditional(parse_condition(m.group(1)), m.group(2), m.group(3))
+        return Conditional(parse_condition(declarative(m.group(1), m.group(2))), m.group(3), m.group(4))
     # if C, A; otherwise B
     m = re.fullmatch(rf"{_IF}\s+(.+?)(?:[;.!,]\s*|\s+){_ELSE}[,.]?\s*(.+)", t)
     body: tuple[str, str | None] | None = None
@@ -114,11 +114,40 @@ def _cut(text: str, is_clause: Callable[[str], bool]) -> tuple[str, str]:
                   "say 'if ..., press ...'")
 
 
+_PREDICATE = re.compile(r"\b(?:(?:further|farther|more)\s+)?(?:left|right)\s+(?:of|than)\b|"
+                        r"\b(?:bigger|larger|smaller|taller|shorter)\b|"
+                        r"\b(?:(?:already|still)\s+)?(?:empty|free|open|unfilled|vacant|filled|full|occupied|taken|pegged)\s*$|"
+                        rf"\b(?:the\s+)?(?:{'|'.join(sorted(COLORS, key=len, reverse=True))})(?:\s+one)?\s*$")
+
+
+def declarative(aux: str, rest: str) -> str:
+    """A yes/no question's statement: "is there a X" -> "there is a X", "is the left bowl yellow" -> "the
+    left bowl is yellow" ("is" goes before the predicate: a side, a size, a hole state or a colour).
+    ``do`` / ``does`` questions ("does X have a peg") keep their verb's statement form."""
+    rest = rest.strip()
+    if aux in ("is", "are") and rest.startswith("there "):
+        return f"there {aux} {rest[6:]}"
+    if aux in ("does", "do"):
+        return re.sub(r"\bhave\b", "has" if aux == "does" else "have", rest, count=1)
+    m = _PREDICATE.search(rest)
+    if m and m.start() > 0:
+        return f"{rest[:m.start()].strip()} {aux} {rest[m.start():]}"
+    return rest
+
+
 def parse_condition(text: str) -> Condition:
     t = " ".join(text.strip(" ?,.").split())
     t = re.sub(r"\bon the (left|right) of\b", r"\1 of", t)
     t = re.sub(r"\bto the (left|right) of\b", r"\1 of", t)
     t = re.sub(r"\bit's\b", "it is", t)
+    # "three or more cubes" = at least three; "there be" (after "should"); "the table has N X" = there are N X.
+    t = re.sub(rf"\b({_NUM})\s+or\s+more\b", r"at least \1", t)
+    t = re.sub(r"\bthere be\b", "there are", t)
+    t = re.sub(r"^(?:the )?(?:table|desk|counter|scene|workspace)\s+(?:has|holds|shows)\s+", "there are ", t)
+    # "there is a peg in X" / "there's no peg in X": the hole X is filled / empty.
+    m = re.fullmatch(r"(?:there (?:is|are)|there's|theres)\s+(a|no|any)\s+peg\s+(?:in|at)\s+(.+)", t)
+    if m:
+        return Condition("hole", m.group(2), word="empty" if m.group(1) == "no" else "filled", text=t)
     m = re.fullmatch(rf"(?:there (?:is|are)|there's|theres|you (?:can )?see|you find|you spot)\s+"
                      rf"(more than|over|at least|fewer than|less than)\s+({_NUM})\s+(.+?)"
                      r"(?:\s+(?:on|in) the (?:table|desk|counter|scene|workspace)|\s+around|\s+here)?", t) or \
