@@ -77,3 +77,13 @@ def test_lowest_and_highest_hole(word, same):
     scene = circle()
     want = indices(scene, ROUTER.route(f"put a peg in the {same} hole", scene))
     route_ok(scene, f"put a peg in the {word} hole", want)
+
+
+@pytest.mark.parametrize("command", [
+    "fill the holes directly above, below, left and right of the centre hole",
+    "fill the holes below, above, to the right and to the left of the centre hole",
+    "put pegs in the four holes touching the centre hole (not the diagonals)",
+    "fill the four neighbours of the centre hole",
+])
+def test_the_four_sides_are_the_4_neighbourhood(command):
+    route_ok(grid(filled=()), command, ((1, 2), (2, 1), (2, 3), (3, 2)))

@@ -92,6 +92,12 @@ def parse_region(text: str) -> Region:
     t = re.sub(r"\b(row \d+@\d)\s*(?:,\s*)?(col(?:umn)?\s+\d+@\d)", r"\1 \2", t)
     t = re.sub(r"\b(col(?:umn)? \d+@\d)\s*(?:,\s*)?(row\s+\d+@\d)", r"\1 \2", t)
     t = _CLOCK_LIST.sub(_expand_clock_list, t)
+    # "the holes above, below, left and right of X" (the four sides, any order) = the holes adjacent to X;
+    # "the four neighbours", "(not the diagonals)", "instead" add nothing to the 4-neighbourhood.
+    t = FOUR_SIDES.sub(" adjacent to ", t)
+    t = re.sub(r"\(?\s*\bnot (?:the )?diagonal(?:ly|s)?\b\s*\)?|\binstead\b", " ", t)
+    t = re.sub(r"\b(?:four|4)\s+(?=(?:neighbou?rs|neighbou?ring holes|adjacent holes|holes (?:adjacent|next|touching|around|"
+               r"bordering|surrounding|beside)))", "", t)
     # "the other diagonal, from the top right to the bottom left": the comma adds, it does not list.
     t = re.sub(r"\bdiagonal\s*,\s*(?=(?:going\s+|running\s+)?from\b)", "diagonal ", t)
     count = None
@@ -159,6 +165,9 @@ def parse_region(text: str) -> Region:
                   indefinite=indefinite, literal=literal, every_start=every_start, start_filled=start_filled)
 
 
+_SIDE = r"(?:(?:directly|immediately|just)\s+)?(?:(?:to|on)\s+the\s+)?(?:above|below|left|right|over|under|beneath)"
+#: "above, below, to the left and to the right of" (the four sides in any order) before "of X" / "it".
+FOUR_SIDES = re.compile(rf"\b{_SIDE}(?:\s*,\s*(?:and\s+)?{_SIDE}|\s+and\s+{_SIDE}){{3}}\s*(?:of\b|(?=\s*mark@))")
 _EMPTY = r"empty|free|open|unfilled|vacant|remaining"
 #: "the first 3 empty holes", "the next two holes", "the first hole"
 _FIRST_N = re.compile(rf"\b(first|next)\s+(?:({_NUM})\s+)?(?:({_EMPTY})\s+)?(holes?|spots?)\b")

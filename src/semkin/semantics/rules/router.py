@@ -38,6 +38,7 @@ from semkin.semantics.rules.compose import Command, Evaluator, NoParse, read
 from semkin.semantics.rules.conditions import evaluate, split_conditional
 from semkin.semantics.rules.lexicon import DIRECTION_WORDS, NUMBERS, base_vocabulary, correct_typos
 from semkin.semantics.rules.pegboard import (
+    FOUR_SIDES,
     Region,
     board_kind,
     holes_of,
@@ -82,6 +83,13 @@ _SURFACE: list[tuple[str, str]] = [
     (r"(?<=[.;!?])\s*(?:second|third|fourth|last|next|lastly|finally|before anything else|to finish|in the end),?\s+",
      " "),
     (r"\b(?:as well|too)(?=\s*(?:[,.;!?]|$))", ""), (r"\banother one\b", "one"),
+    # A fronted topic: "The large red cube: put it in the tray", "Blue cylinder: push right 5 cm" -> the verb first.
+    (r"(^|[.;!?]\s*)([^:.;!?]+?):\s*(push|press|put|place|move|drop|set|slide|shove|nudge|hit|take|stack|insert)\s+"
+     r"(?:(?:it|them)\b\s*)?(?!its\b|the\b|a\b|an\b|all\b|every\b|each\b|one\b)", r"\1\3 \2 "),
+    # "a peg in X, then one in Y": "one" after an indefinite is another of the same kind (not "that one").
+    (r"(\b(?:a|an) (peg|cube|block|ball|pin)\b[^.;]*?(?:[.;]|\bthen\b|\bnext\b)\s*(?:then\s+)?"
+     r"(?:(?:put|insert|place|drop|add|stick)\s+)?)one\b(?!\s+(?:of\b|o'clock\b))", r"\1a \2"),
+    (r"\b(them|they) both\b", r"\1"), (r"\bboth of them\b", "them"),
     (r",?\s*\b(?:thanks|thank you|cheers|for me)\b\s*!?", " "),
     (r"\bright[- ]hand\b", "right"), (r"\bleft[- ]hand\b", "left"),
     # repetition
@@ -800,7 +808,8 @@ class _Run:
         if not empty:
             raise Refusal("infeasible", f"{where}: {'the hole is' if len(targets) == 1 else f'all {len(targets)} holes are'} "
                           f"already filled ({describe_all(targets)})")
-        head = re.split(r"\b(?:adjacent|next to|around|neighbou|surrounding|beside|bordering|touching|near)", region_text)[0]
+        head = re.split(r"\b(?:adjacent|next to|around|neighbou|surrounding|beside|bordering|touching|near)",
+                        FOUR_SIDES.sub(" adjacent to ", region_text))[0]
         singular_definite = bool(re.search(r"\bthe\b(?:\s+\w+)*\s+hole\b(?!s)", " " + head + " ")) and not region.count
         loose = [self.world.objects[i] for i in self.world.loose_pegs()]
         explicit: list[SymObject] | None = None
