@@ -126,12 +126,12 @@ CONTENT_WORDS = {
     "second", "pegboard", "board", "home", "position", "button", "buttons", "times", "twice", "again", "centimetres",
     "centimeters", "millimetres", "millimeters", "please", "inner", "outer", "perimeter", "bottom", "right", "left",
     "top", "opposite", "o'clock", "clock", "between", "circle", "ring", "square", "round", "another",
-    "already", "there", "pegged", "taken", "occupied", "circular",
+    "already", "there", "pegged", "taken", "occupied", "circular", "colour", "coloured",
 }
 #: Ordinary English one edit from a lexicon word: never "corrected" ("when" is not "then", "forth"
 #: not "fourth", "lies" not "lids").
 PLAIN_WORDS = {
-    "when", "than", "that", "this", "them", "they", "there", "here", "where", "what", "which", "with", "will", "have",
+    "color", "colored", "when", "than", "that", "this", "them", "they", "there", "here", "where", "what", "which", "with", "will", "have",
     "has", "must", "need", "needs", "also", "just", "only", "some", "same", "sure", "make", "goes", "sits", "lies",
     "rest", "very", "well", "much", "more", "most", "less", "over", "under", "back", "then", "once", "onto", "into",
     "forth", "spot", "spots", "bin", "pin", "pen", "pens", "pins", "bins", "tin", "tins", "can", "cans", "cap", "cup",

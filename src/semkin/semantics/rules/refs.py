@@ -62,6 +62,7 @@ class NounPhrase:
     near: tuple[NounPhrase, int] | None = None  # landmark, -1 closest / +1 farthest
     side_of: tuple[NounPhrase, str, int] | None = None  # landmark, axis, sign
     support: NounPhrase | None = None
+    same_color: tuple[NounPhrase, int] | None = None  # landmark, +1 the same colour as it / -1 a different one
     parts: tuple[NounPhrase, ...] = ()
     definite: bool = False  # "the", "those", "these": "the two cubes" are two particular ones
     demonstrative: bool = False  # "that bowl": the one just mentioned, where one fits
@@ -87,6 +88,16 @@ _SIDE_OF = re.compile(r"\s*\b(?:that is |which is |that's )?(?:to the |on the )?
 _ABOVE = re.compile(r"\s*\b(?:that is |which is |that's )?(above|below|beyond)\s+" + _LANDMARK + "$")
 _SUPPORT = re.compile(r"\s*\b(?:(?:that is|which is|that's|sitting|lying|resting|standing)\s+)?(?:on top of|on|in|inside)\s+"
                       r"((?:the\s+(?!(?:far |very )?(?:left|right|top|bottom|middle|centre)\b)|mark\s*|#\s*).+)$")
+_SAME_COLOR = re.compile(r"\s*\b(?:(?:that|which) (?:is|has|'s) |that's |with |of |in |having )?(?:the |a )?"
+                         r"(same|different|other) colou?r (?:as|from|than|to)\s+" + _LANDMARK + "$")
+#: Other ways to say "the same colour as X": "whose colour is the same as X's", "that matches X's colour",
+#: "matching X in colour", "coloured like X", "that is X's colour".
+_SAME_COLOR_FORMS = [
+    (re.compile(r"\b(?:whose|with a) colou?r (?:is )?(?:the same as|matching|that matches) (.+?)(?:'s)?$"), r"same colour as \1"),
+    (re.compile(r"\b(?:that |which )?match(?:es|ing)? (.+?)(?:'s colou?r| in colou?r)$"), r"same colour as \1"),
+    (re.compile(r"\bcolou?red like (.+)$"), r"same colour as \1"),
+    (re.compile(r"\b(?:that is|that's|which is) (the .+?)'s colou?r$"), r"same colour as \1"),
+]
 _POS_TAIL = re.compile(r"\s*\b(?:that is |which is |the one )?(?:on|at|to|in) the (?:far |very )?(left|right|top|bottom)(?: side)?$")
 _MID_TAIL = re.compile(r"\s*\b(?:that is |which is |the one )?(?:in|at) the (?:middle|centre)$")
 _FROM_TAIL = re.compile(r"\s*\b(?:counting )?from the (left|right|top|bottom)$")
@@ -133,11 +144,15 @@ def parse_np(text: str) -> NounPhrase:
     if m:
         ids.append(int(m.group(1)))
         t = (t[:m.start()] + t[m.end():]).strip()
-    for rx, kind in ((_NEAR, "near"), (_SIDE_OF, "side"), (_ABOVE, "above"), (_SUPPORT, "support")):
+    for rx_form, repl in _SAME_COLOR_FORMS:
+        t = rx_form.sub(repl, t)
+    for rx, kind in ((_SAME_COLOR, "colour"), (_NEAR, "near"), (_SIDE_OF, "side"), (_ABOVE, "above"), (_SUPPORT, "support")):
         m = rx.search(t)
         if not m:
             continue
-        if kind == "near":
+        if kind == "colour":
+            kw["same_color"] = (_landmark(m.group(2)), 1 if m.group(1) == "same" else -1)
+        elif kind == "near":
             word, land = m.group(1), m.group(2)
             kw["near"] = (_landmark(land), 1 if word.startswith(("far", "furth")) else -1)
         elif kind == "side":
@@ -308,7 +323,7 @@ class Resolver:
             if missing:
                 raise Refusal("infeasible", f"there is no mark {missing[0]}; marks: {choices(sorted(objs))}")
             return self._fit(np_, [objs[i] for i in np_.ids], shapes, role)
-        if np_.demonstrative and self.last and not (np_.size or np_.position or np_.near or np_.side_of):
+        if np_.demonstrative and self.last and not (np_.size or np_.position or np_.near or np_.side_of or np_.same_color):
             # "that bowl" after the bowl was named: the one mentioned, when it fits the phrase.
             shapes_ = {s for g in self._shape_groups(np_, prep) for s in g}
             back = [o for o in self.last if o.shape in shapes_ and (not np_.colors or o.color in np_.colors)]
@@ -358,6 +373,12 @@ class Resolver:
             (s,) = self._landmarks(land)
             k = 0 if axis == "x" else 1
             cands = [o for o in cands if o.id != s.id and sign * (o.position[k] - s.position[k]) > POSITION_MARGIN_M]
+        if np_.same_color is not None:
+            land_c, sign_c = np_.same_color
+            (s,) = self._landmarks(land_c)
+            self.notes.append(f"{np_.text!r}: {'the same colour as' if sign_c > 0 else 'a different colour from'} "
+                              f"{describe(s)} ({s.color})")
+            cands = [o for o in cands if o.id != s.id and (o.color == s.color) == (sign_c > 0)]
         if np_.near is not None:
             (s,) = self._landmarks(np_.near[0])
             cands = [o for o in cands if o.id != s.id and not (o.shape == "hole" and o.board == s.id)]
@@ -406,6 +427,12 @@ class Resolver:
             cands = _ranked(np_.text, cands, _axis(axis), sign, rank, relative=False)
         if np_.middle:
             cands = _middle(np_.text, cands)
+        if np_.same_color is not None:
+            land_c, sign_c = np_.same_color
+            (s,) = self._landmarks(land_c)
+            self.notes.append(f"{np_.text!r}: {'the same colour as' if sign_c > 0 else 'a different colour from'} "
+                              f"{describe(s)} ({s.color})")
+            cands = [o for o in cands if o.id != s.id and (o.color == s.color) == (sign_c > 0)]
         if np_.near is not None:
             (s,) = self._landmarks(np_.near[0])
             cands = _ranked(np_.text, cands, lambda o: float(np.linalg.norm(o.position[:2] - s.position[:2])),

@@ -817,7 +817,7 @@ class _Run:
         if isinstance(pegs, list):
             explicit = pegs
         elif pegs is not None:
-            generic = not (pegs.ids or pegs.pronoun or pegs.parts or pegs.size or pegs.position or pegs.near
+            generic = not (pegs.ids or pegs.pronoun or pegs.parts or pegs.size or pegs.position or pegs.near or pegs.same_color
                            or pegs.side_of or pegs.middle) and (pegs.plural or pegs.quant or pegs.count)
             if generic and pegs.noun in (None, "peg", "pin", "dowel", "one", "thing", "object"):
                 avail = [p for p in loose if not pegs.colors or p.color in pegs.colors]
