@@ -44,3 +44,13 @@ def test_one_after_an_indefinite_is_another_of_its_kind():
     assert "that one" in normalise("Pick the red cube and put that one in the bowl.")
     check(DEMO, "Put a peg in the top left corner hole, then one in the bottom right corner hole.",
           FilledHoles(holes(DEMO, lambda r, c: (r, c) in ((0, 0), (4, 4)))))
+
+
+@pytest.mark.parametrize("command, goal", [
+    ("Push the green button three times.", Pressed(GREEN_BTN, 3)),
+    ("Give the red button two presses.", Pressed(RED_BTN, 2)),
+    ("Give the green button a single press.", Pressed(GREEN_BTN)),
+    ("Give the blue cube a push to the left, 5 cm.", Pushed(BLUE_CUBE, "left", 0.05)),
+])
+def test_pushing_a_button_counts_presses_and_give_a_press(command, goal):
+    check(TABLE, command, goal)

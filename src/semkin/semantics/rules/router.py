@@ -96,6 +96,10 @@ _SURFACE: list[tuple[str, str]] = [
     (r"\b(one|two|three|four|five|six|seven|eight|nine|ten) (?:times|presses|pushes)\b",
      lambda m: f"{_NUMBER_WORDS[m.group(1)]} times"),  # type: ignore[list-item]
     (r"\b(\d+) ?(?:x|presses|pushes)(?=\s|[,.;!?]|$)", r"\1 times"), (r"\bone time\b", "once"),
+    # "give X a press / a single press / two presses / a push (to the left)": the verb the noun names.
+    (r"\bgive ((?:the|each of the|all the|every|each|both)\b[^,.;!?]*?) (?:a (?:single |quick |short )?|one )(press|push)\b",
+     lambda m: f"{m.group(2)} {m.group(1)}{' once' if m.group(2) == 'press' else ''}"),  # type: ignore[list-item]
+    (r"\bgive ((?:the|each of the|all the|every|each|both)\b[^,.;!?]*?) (\d+ times)", r"press \1 \2"),
     (r"\bdouble[- ]press (.+?)(?=\s*(?:[,.;!?]|$))", r"press \1 twice"),
     (r"\b(it|them|that one) (?:again|once more|one more time|a second time)\b", r"\1"),
     (r"\b(?:and )?repeat (?:that|it|this)(?: once)?(?: more)?\b", "and again"),
@@ -639,12 +643,11 @@ class _Run:
                 for o in objs for _ in range(times)]
 
     def _push_without_direction(self, rest: str, text: str) -> list[Step]:
-        np_ = parse_np(rest)
+        np_ = parse_np(_TIMES.sub("", rest).strip())
         objs = self.ref.resolve(np_, shapes=None, role="to push")
         if all(o.shape == "button" for o in objs):
             self.ref.notes.append(f"{text!r}: push a button = press it")
-            self.ref.last = objs
-            return [Step(primitive="button_press", slots={"press": o.id}) for o in objs]
+            return self._press(rest, text)  # "push the red button twice": the presses counted as for "press"
         raise Refusal("clarify", f"{text!r}: push {describe_all(objs)} which way and how far? (e.g. 'left 5 cm')",
                       [o.id for o in objs])
 
