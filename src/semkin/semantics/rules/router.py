@@ -38,6 +38,7 @@ from semkin.semantics.rules.compose import Command, Evaluator, NoParse, read
 from semkin.semantics.rules.conditions import evaluate, split_conditional
 from semkin.semantics.rules.lexicon import DIRECTION_WORDS, NUMBERS, base_vocabulary, correct_typos
 from semkin.semantics.rules.pegboard import (
+    FOUR_SIDES,
     Region,
     board_kind,
     holes_of,
@@ -82,12 +83,23 @@ _SURFACE: list[tuple[str, str]] = [
     (r"(?<=[.;!?])\s*(?:second|third|fourth|last|next|lastly|finally|before anything else|to finish|in the end),?\s+",
      " "),
     (r"\b(?:as well|too)(?=\s*(?:[,.;!?]|$))", ""), (r"\banother one\b", "one"),
+    # A fronted topic: "The large red cube: put it in the tray", "Blue cylinder: push right 5 cm" -> the verb first.
+    (r"(^|[.;!?]\s*)([^:.;!?]+?):\s*(push|press|put|place|move|drop|set|slide|shove|nudge|hit|take|stack|insert)\s+"
+     r"(?:(?:it|them)\b\s*)?(?!its\b|the\b|a\b|an\b|all\b|every\b|each\b|one\b)", r"\1\3 \2 "),
+    # "a peg in X, then one in Y": "one" after an indefinite is another of the same kind (not "that one").
+    (r"(\b(?:a|an) (peg|cube|block|ball|pin)\b[^.;]*?(?:[.;]|\bthen\b|\bnext\b)\s*(?:then\s+)?"
+     r"(?:(?:put|insert|place|drop|add|stick)\s+)?)one\b(?!\s+(?:of\b|o'clock\b))", r"\1a \2"),
+    (r"\b(them|they) both\b", r"\1"), (r"\bboth of them\b", "them"),
     (r",?\s*\b(?:thanks|thank you|cheers|for me)\b\s*!?", " "),
     (r"\bright[- ]hand\b", "right"), (r"\bleft[- ]hand\b", "left"),
     # repetition
     (r"\b(one|two|three|four|five|six|seven|eight|nine|ten) (?:times|presses|pushes)\b",
      lambda m: f"{_NUMBER_WORDS[m.group(1)]} times"),  # type: ignore[list-item]
     (r"\b(\d+) ?(?:x|presses|pushes)(?=\s|[,.;!?]|$)", r"\1 times"), (r"\bone time\b", "once"),
+    # "give X a press / a single press / two presses / a push (to the left)": the verb the noun names.
+    (r"\bgive ((?:the|each of the|all the|every|each|both)\b[^,.;!?]*?) (?:a (?:single |quick |short )?|one )(press|push)\b",
+     lambda m: f"{m.group(2)} {m.group(1)}{' once' if m.group(2) == 'press' else ''}"),  # type: ignore[list-item]
+    (r"\bgive ((?:the|each of the|all the|every|each|both)\b[^,.;!?]*?) (\d+ times)", r"press \1 \2"),
     (r"\bdouble[- ]press (.+?)(?=\s*(?:[,.;!?]|$))", r"press \1 twice"),
     (r"\b(it|them|that one) (?:again|once more|one more time|a second time)\b", r"\1"),
     (r"\b(?:and )?repeat (?:that|it|this)(?: once)?(?: more)?\b", "and again"),
@@ -103,6 +115,12 @@ _SURFACE: list[tuple[str, str]] = [
     (r"\bnext[- ]to[- ](lowest|bottommost)\b", "second from the bottom"),
     (r"\bsecond[- ](highest|topmost)\b", "second from the top"),
     # pegboards
+    # A fronted start ("Starting at 9 o'clock, fill four holes ...", "Clockwise from the filled hole: fill three",
+    # "Begin at the top hole and fill ...") goes after the clause it qualifies.
+    (r"^\s*((?:(?:starting|beginning|going|moving|counting)\s+(?:(?:counter)?clockwise\s+)?(?:at|from|with)|"
+     r"(?:counter)?clockwise\s+from)\s+[^,:;.]+?)\s*[,:]\s*(fill|put|insert|place|peg)\b([^;.]*)", r"\2\3 \1"),
+    (r"^\s*(?:begin|start)\s+(at|from|with)\s+([^,:;.]+?)\s*,?\s+and\s+(fill|put|insert|place)\b([^;.]*)",
+     r"\3\4 starting \1 \2"),
     (r"^\s*(?:on|for|with|using|in) (the [\w\s-]*?(?:pegboard|board|grid|ring|circle)),\s*([^;]+?)\s*[.!]?\s*$", r" \2 of \1 "),
     (r"\b(?:the )?(column|row) (?:on|at) the (left|right|top|bottom)(?: side| edge)?\b", r"the \2 \1"),
     (r"\blowest row\b", "bottom row"), (r"\bhighest row\b", "top row"), (r"\blower edge\b", "bottom edge"),
@@ -625,12 +643,11 @@ class _Run:
                 for o in objs for _ in range(times)]
 
     def _push_without_direction(self, rest: str, text: str) -> list[Step]:
-        np_ = parse_np(rest)
+        np_ = parse_np(_TIMES.sub("", rest).strip())
         objs = self.ref.resolve(np_, shapes=None, role="to push")
         if all(o.shape == "button" for o in objs):
             self.ref.notes.append(f"{text!r}: push a button = press it")
-            self.ref.last = objs
-            return [Step(primitive="button_press", slots={"press": o.id}) for o in objs]
+            return self._press(rest, text)  # "push the red button twice": the presses counted as for "press"
         raise Refusal("clarify", f"{text!r}: push {describe_all(objs)} which way and how far? (e.g. 'left 5 cm')",
                       [o.id for o in objs])
 
@@ -794,7 +811,8 @@ class _Run:
         if not empty:
             raise Refusal("infeasible", f"{where}: {'the hole is' if len(targets) == 1 else f'all {len(targets)} holes are'} "
                           f"already filled ({describe_all(targets)})")
-        head = re.split(r"\b(?:adjacent|next to|around|neighbou|surrounding|beside|bordering|touching|near)", region_text)[0]
+        head = re.split(r"\b(?:adjacent|next to|around|neighbou|surrounding|beside|bordering|touching|near)",
+                        FOUR_SIDES.sub(" adjacent to ", region_text))[0]
         singular_definite = bool(re.search(r"\bthe\b(?:\s+\w+)*\s+hole\b(?!s)", " " + head + " ")) and not region.count
         loose = [self.world.objects[i] for i in self.world.loose_pegs()]
         explicit: list[SymObject] | None = None
@@ -802,7 +820,7 @@ class _Run:
         if isinstance(pegs, list):
             explicit = pegs
         elif pegs is not None:
-            generic = not (pegs.ids or pegs.pronoun or pegs.parts or pegs.size or pegs.position or pegs.near
+            generic = not (pegs.ids or pegs.pronoun or pegs.parts or pegs.size or pegs.position or pegs.near or pegs.same_color
                            or pegs.side_of or pegs.middle) and (pegs.plural or pegs.quant or pegs.count)
             if generic and pegs.noun in (None, "peg", "pin", "dowel", "one", "thing", "object"):
                 avail = [p for p in loose if not pegs.colors or p.color in pegs.colors]
