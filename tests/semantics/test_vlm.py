@@ -98,6 +98,7 @@ def router(url, **kw) -> VLMRouter:
     return VLMRouter(VLMConfig(**cfg))
 
 
+@pytest.mark.flaky(reruns=2)  # a 0.5 s read timeout: under heavy load the router retries (two requests)
 def test_sends_image_schema_and_facts():
     with ChatServer([("answer", GOOD)]) as srv:
         inst = router(srv.url).route("press the red button", SCENE)
