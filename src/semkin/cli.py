@@ -45,6 +45,9 @@ JsonOpt = Annotated[bool, typer.Option("--json", help="Print machine-readable JS
 SensorOpt = Annotated[str | None, typer.Option(
     "--sensor", help="Wrist camera model: ideal | realistic (a seeded D435 model); default: the scene file's, else ideal.")]
 SensorSeedOpt = Annotated[int | None, typer.Option("--sensor-seed", help="Seed of the sensor model (default: its config's, 0).")]
+ViewsOpt = Annotated[str, typer.Option("--views", help="Wrist views of the workspace scan: auto (the fewest that "
+                                       "cover the workspace, 4), 1 (the observe view alone, no fusion), 2, 3, 4, 6, 8 "
+                                       "or 9 (semkin.app.scan).")]
 
 
 _VERBOSE = False
@@ -247,6 +250,7 @@ def run_cmd(
                                                "(0 < s <= 1).")] = 0.25,
     sensor: SensorOpt = None,
     sensor_seed: SensorSeedOpt = None,
+    views: ViewsOpt = "auto",
     json_out: JsonOpt = False,
 ) -> None:
     """Observe, perceive, route, plan the whole task, execute and verify it in the simulator
@@ -257,8 +261,11 @@ def run_cmd(
     to OUT, and FILE.mcap (--record). report.json exists from the start and is rewritten at every
     phase and step. Exit code: 0 succeeded, 1 failed, 3 refused (2 is a usage error), 130 SIGINT,
     143 SIGTERM (the arm is stopped first)."""
+    from semkin.app.orchestrator import RunOptions
+    from semkin.app.scan import ScanConfig, parse_views
     from semkin.app.session import run_in_sim
 
+    scan = ScanConfig(views=parse_views(views))
     BACKENDS.entry(backend)  # a typo lists the backends
     if backend not in ("sim", "ur"):  # every registered backend needs its run session
         raise SemkinError(f"--backend {backend!r}: semkin run has sessions for 'sim' and 'ur' only")
@@ -273,7 +280,7 @@ def run_cmd(
                               dry_run=dry_run)
         with console.status("starting") as status:
             report = _run_on_ur(scene_file, command, r, out, cfg, loopback=host == "loopback", confirm=confirm,
-                                on_phase=lambda p: status.update(f"{p} ..."), pause=status)
+                                on_phase=lambda p: status.update(f"{p} ..."), pause=status, scan=scan)
         if json_out:
             sys.stdout.write(redact(report.model_dump_json()) + "\n")
         else:
@@ -292,7 +299,7 @@ def run_cmd(
     try:
         with console.status("starting") as status:
             report = run_in_sim(scene_file, command, r, out, video=video, on_phase=lambda p: status.update(f"{p} ..."),
-                                record=record, sensor=sensor, sensor_seed=sensor_seed)
+                                record=record, sensor=sensor, sensor_seed=sensor_seed, options=RunOptions(scan=scan))
     except RunInterrupted as e:  # the arm was stopped and report.json finalised; say so and exit 130 / 143
         if e.report is None:
             raise
@@ -311,7 +318,7 @@ def run_cmd(
 
 
 def _run_on_ur(scene_file: Path, command: str, router: Any, out: Path, cfg: Any, loopback: bool, confirm: bool,
-               on_phase: Any, pause: Any) -> Any:
+               on_phase: Any, pause: Any, scan: Any = None) -> Any:
     """One run with the ``ur`` backend. The camera: semkin has no real-camera seam yet, so the scene
     file's simulated wrist camera stands in, posed at the arm's reported joints (in a dry run: where
     the arm would be). ``loopback``: the scene's SimWorld runs behind a local RTDE + script + Hand-E
@@ -364,7 +371,8 @@ def _run_on_ur(scene_file: Path, command: str, router: Any, out: Path, cfg: Any,
             return world.observation()
 
     camera: Camera = SimCamera(world) if loopback and not cfg.dry_run else _StandIn()
-    orch = Orchestrator(robot, camera, router, options=RunOptions(verify=not cfg.dry_run), on_phase=on_phase)
+    orch = Orchestrator(robot, camera, router, options=RunOptions(verify=not cfg.dry_run, **({"scan": scan} if scan else {})),
+                        on_phase=on_phase)
     try:
         with robot, camera:
             report = orch.run(command)
@@ -649,17 +657,23 @@ def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
                      scenes: Annotated[int, typer.Option(help="Random scenes besides the examples.")] = 50,
                      boards: Annotated[int, typer.Option(help="Random board scenes (any colour, yaw, layout) besides those.")] = 30,
                      meshes: Annotated[int, typer.Option(help="Random scenes with irregular (mesh) objects besides those.")] = 10,
-                     sensor: BenchSensorOpt = "ideal") -> None:
+                     workspace: Annotated[int, typer.Option(help="Random scenes over the whole workspace (edges, "
+                                                            "partial objects) besides those.")] = 20,
+                     sensor: BenchSensorOpt = "ideal", views: Annotated[str, typer.Option(
+                         "--views", help="1: the observe view alone; auto, 2, 3, 4, 6, 8, 9: a fused workspace scan.")] = "1") -> None:
     """Perception against the simulator's ground truth: detection and IoU, position and size error,
-    colour and shape accuracy, hole indices, time per frame on one core; per-kind breakdowns."""
+    colour and shape accuracy, hole indices, time per frame on one core; per-kind and per-family
+    breakdowns; with --views N also duplicates and partial objects of the fused scan."""
     for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(var, "1")
     import cv2
 
     cv2.setNumThreads(1)
+    from semkin.app.scan import parse_views
     from semkin.bench.perception_bench import run_perception_bench
 
-    res = run_perception_bench(seed=seed, n_random=scenes, sensor=_sensor_name(sensor), n_boards=boards, n_meshes=meshes)
+    res = run_perception_bench(seed=seed, n_random=scenes, sensor=_sensor_name(sensor), n_boards=boards, n_meshes=meshes,
+                               views=parse_views(views), n_workspace=workspace)
     if json_out:
         emit_json(res)
         return

@@ -43,9 +43,14 @@ def test_record_topics_types_counts_and_time_order(recorded_run: dict[str, Any])
     assert set(by_topic) == set(TOPIC_TYPES)
     for topic, (name, _) in schemas.items():
         assert name == TOPIC_TYPES[topic], topic
-    # two observations (the first, and the verification after the place), one of each per observation
+    # two observations (the first, and the verification after the place), each a scan of several
+    # wrist views: one of each per view, one fused top-down SoM image and one marker array per scan
+    views = recorded_run["report"].scan["plan"]["views"]
+    assert views > 1
     for topic in ("/camera/color/image_raw", "/camera/color/som", "/camera/depth/image_raw",
-                  "/camera/color/camera_info", "/camera/depth/camera_info", "/marks"):
+                  "/camera/color/camera_info", "/camera/depth/camera_info"):
+        assert len(by_topic[topic]) == 2 * views, topic
+    for topic in ("/marks", "/workspace/som"):
         assert len(by_topic[topic]) == 2, topic
     for topic in ("/tf_static", "/plan", "/task_instance", "/report"):
         assert len(by_topic[topic]) == 1, topic
@@ -181,7 +186,7 @@ def test_record_opens_as_a_ros2_bag_with_rosbags(recorded_run: dict[str, Any]) -
         assert {t: c.msgcount for t, c in conns.items()} == {t: len(m) for t, m in by_topic.items()}
         depth = [reader.deserialize(raw, c.msgtype)
                  for c, _, raw in reader.messages(connections=[conns["/camera/depth/image_raw"]])]
-        assert [d.encoding for d in depth] == ["16UC1", "16UC1"]
+        assert [d.encoding for d in depth] == ["16UC1"] * (2 * recorded_run["report"].scan["plan"]["views"])
         js = next(reader.deserialize(raw, c.msgtype)
                   for c, _, raw in reader.messages(connections=[conns["/joint_states"]]))
         assert js.name[2] == "elbow_joint"

@@ -64,9 +64,9 @@ def test_a_router_with_an_invalid_plan_never_moves_the_robot() -> None:
     assert "mark 99 is not in the scene" in r.failure.message
     assert r.events == [] and r.evaluation["events"] == [] and _objects_unmoved(r)
     q_obs = np.array(r.evaluation["after"]["robot"]["q"])
-    from semkin.robot import DEFAULT_ROBOT
-
-    assert np.abs(q_obs - DEFAULT_ROBOT.named_pose("observe")).max() < 0.02, "only the move to observe"
+    views = [np.array(v["joint_positions_rad"]) for v in r.scan["observations"][0]["views"]]
+    # only the scan's moves: the arm stands at the view it took last
+    assert min(float(np.abs(q_obs - q).max()) for q in views) < 0.02, "only the scan's moves"
 
 
 def test_a_plan_that_cannot_be_planned_fails_at_planning_and_nothing_moves(tmp_path: Path) -> None:

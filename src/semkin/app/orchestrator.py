@@ -24,12 +24,13 @@ import numpy as np
 
 from semkin.app.interrupts import RunInterrupted, StopSignals
 from semkin.app.report import RunReport, SegmentFault, StepRecord
+from semkin.app.scan import ScanConfig, ScanError, Scanner
 from semkin.core.errors import SemkinError
 from semkin.execution.base import Backend, Camera, ExecutionReport
 from semkin.library import EventContext, PipelineEvent, Primitive, StepCheck, as_library
-from semkin.motion import CollisionObject, MoveTo, PlanningFailure, PlanningScene, Solution, State, Task
+from semkin.motion import PlanningFailure, Solution, State, Task
 from semkin.motion.solution import SubSolution
-from semkin.perception import PerceptionConfig, perceive, scene_facts
+from semkin.perception import PerceptionConfig, scene_facts
 from semkin.perception.types import PerceivedScene
 from semkin.robot.description import DEFAULT_ROBOT, RobotDescription
 from semkin.semantics import InstanceSchema, InstanceValidationError, Router, RouterError, TaskInstance
@@ -41,11 +42,13 @@ log = logging.getLogger(__name__)
 
 @dataclass
 class RunOptions:
-    """``plan_timeout_s``: for the whole task; ``verify``: re-perceive after each step."""
+    """``plan_timeout_s``: for the whole task; ``verify``: re-perceive after each step; ``scan``: the
+    workspace scan (``semkin.app.scan``: how many wrist views, over which rectangle)."""
 
     plan_timeout_s: float = 30.0
     verify: bool = True
     perception: PerceptionConfig = field(default_factory=PerceptionConfig)
+    scan: ScanConfig = field(default_factory=ScanConfig)
 
 
 @dataclass
@@ -77,6 +80,8 @@ class Orchestrator:
         self.signals = signals or StopSignals()
         self.signals.add_stop(backend.stop)
         self.artifacts = RunArtifacts()
+        #: Observation: the wrist views of the workspace scan, perceived and fused (one view: observe).
+        self.scanner = Scanner(backend, camera, robot, self.options.scan, self.options.perception)
 
     # --- helpers ------------------------------------------------------------------------------
     def _update(self, report: RunReport, check: bool = True) -> None:
@@ -102,21 +107,15 @@ class Orchestrator:
             report.timings_ms[phase] = round(report.timings_ms.get(phase, 0.0) + 1000 * (time.perf_counter() - t), 2)
 
     def _perceive(self) -> PerceivedScene:
-        return perceive(self.camera.observe(), self.options.perception)
+        """The scene: the views :meth:`_move_to_observe` captured, perceived and fused; a later call
+        (verification) scans the whole workspace again (one view: perceive the observe view)."""
+        return self.scanner.perceive()
 
     def _move_to_observe(self) -> ExecutionReport | None:
-        """Go to the observe pose first, planned against the table only: before the first
-        observation nothing else is known, and the observe pose is high above the workspace."""
-        s = self.backend.state()
-        if float(np.abs(s.q - self.robot.named_pose("observe")).max()) < 0.01:
-            return None
-        scene = PlanningScene.from_objects([CollisionObject.table()], robot=self.robot)
-        task = Task("go to observe", [])
-        from semkin.motion import CurrentState
-
-        task.add(CurrentState("current"), MoveTo("observe", goal="observe"))
-        sol = task.plan(State(s.q, s.gripper_m, scene), timeout_s=5.0)[0]
-        return self.backend.execute(sol)
+        """Move through the scan's views, observing at each (one view: go to the observe pose unless
+        there). The route is planned whole first, against the table and the objects of the last
+        scan; when it does not plan, :class:`ScanError` is raised and nothing moved."""
+        return self.scanner.capture()
 
     # --- the run ------------------------------------------------------------------------------
     def run(self, command: str, report: RunReport | None = None) -> RunReport:
@@ -151,12 +150,18 @@ class Orchestrator:
 
     def _run(self, command: str, report: RunReport) -> None:
         # observe + perceive
-        with self.signals.deferred():  # a signal stops the arm at once; the move's report comes back first
-            ex0: ExecutionReport | None = self._timed(report, "observe", self._move_to_observe)
+        report.scan = {"plan": self.scanner.plan.describe()}
+        try:
+            with self.signals.deferred():  # a signal stops the arm at once; the move's report comes back first
+                ex0: ExecutionReport | None = self._timed(report, "observe", self._move_to_observe)
+        except ScanError as e:
+            report.fail("planning", str(e))
+            return
         if ex0 is not None and not ex0.success:
             report.fail("execution", f"going to the observe pose: {ex0.message}; the arm is held")
             return
         scene = self._timed(report, "perceive", self._perceive)
+        report.scan["observations"] = self.scanner.log  # the same list: re-observations add to it
         self.artifacts.first = scene
         report.marks = {str(f["id"]): f for f in scene_facts(scene)}
         if not scene.marks:

@@ -8,7 +8,8 @@ Topics of ``semkin run --record FILE.mcap`` (stamps: the recording's start + the
 | ``/tf_static`` | tf2_msgs/msg/TFMessage | ``world`` -> ``base_link``, ``tool0`` -> ``tcp``, ``tool0`` -> ``camera_color_optical_frame`` |
 | ``/tf`` | tf2_msgs/msg/TFMessage | at every joint state: the arm's links, ``tool0`` and the fingers from forward kinematics, and ``world`` -> ``mark_<id>`` of the latest observation |
 | ``/joint_states`` | sensor_msgs/msg/JointState | six arm joints and two finger joints, as the robot reported them (``JointLog``) |
-| ``/camera/color/image_raw``, ``/camera/color/som`` | sensor_msgs/msg/Image | ``rgb8``: each observation, and its Set-of-Mark picture |
+| ``/camera/color/image_raw``, ``/camera/color/som`` | sensor_msgs/msg/Image | ``rgb8``: each observation (every view of a workspace scan), and its Set-of-Mark picture |
+| ``/workspace/som`` | sensor_msgs/msg/Image | ``rgb8``, frame ``world``: a scan's fused top-down Set-of-Mark image (``semkin.perception.fusion``) |
 | ``/camera/depth/image_raw`` | sensor_msgs/msg/Image | ``16UC1``, millimetres, 0 = no return (REP 118), aligned to colour |
 | ``/camera/color/camera_info``, ``/camera/depth/camera_info`` | sensor_msgs/msg/CameraInfo | pinhole intrinsics, ``plumb_bob`` with zero distortion |
 | ``/marks`` | visualization_msgs/msg/MarkerArray | per mark a box or cylinder of its extents and a text label ``"<id>: <color> <shape>"`` |
@@ -55,6 +56,7 @@ TOPIC_TYPES: dict[str, str] = {
     "/joint_states": "sensor_msgs/msg/JointState",
     "/camera/color/image_raw": "sensor_msgs/msg/Image",
     "/camera/color/som": "sensor_msgs/msg/Image",
+    "/workspace/som": "sensor_msgs/msg/Image",
     "/camera/color/camera_info": "sensor_msgs/msg/CameraInfo",
     "/camera/depth/image_raw": "sensor_msgs/msg/Image",
     "/camera/depth/camera_info": "sensor_msgs/msg/CameraInfo",
@@ -316,14 +318,18 @@ def write_record(path: str | Path, report: RunReport, artifacts: RunArtifacts, r
         msgs.append((stamp, "/tf", {"transforms": tfs}))
     # observations: images, intrinsics, marks
     for scene in scenes:
-        obs = scene.observation
-        stamp = ns(obs.time_s)
         frame = "camera_color_optical_frame"
-        msgs.append((stamp, "/camera/color/image_raw", _image(stamp, frame, obs.rgb, "rgb8")))
-        msgs.append((stamp, "/camera/color/som", _image(stamp, frame, scene.som_image, "rgb8")))
-        msgs.append((stamp, "/camera/color/camera_info", _camera_info(stamp, frame, scene)))
-        msgs.append((stamp, "/camera/depth/image_raw", _image(stamp, frame, depth_mm(obs.depth), "16UC1")))
-        msgs.append((stamp, "/camera/depth/camera_info", _camera_info(stamp, frame, scene)))
+        for view in scene.views or (scene,):  # a fused workspace scan: every wrist view it took
+            obs = view.observation
+            stamp = ns(obs.time_s)
+            msgs.append((stamp, "/camera/color/image_raw", _image(stamp, frame, obs.rgb, "rgb8")))
+            msgs.append((stamp, "/camera/color/som", _image(stamp, frame, view.som_image, "rgb8")))
+            msgs.append((stamp, "/camera/color/camera_info", _camera_info(stamp, frame, view)))
+            msgs.append((stamp, "/camera/depth/image_raw", _image(stamp, frame, depth_mm(obs.depth), "16UC1")))
+            msgs.append((stamp, "/camera/depth/camera_info", _camera_info(stamp, frame, view)))
+        stamp = ns(scene.observation.time_s)
+        if scene.views:  # and the fused top-down Set-of-Mark image the router read
+            msgs.append((stamp, "/workspace/som", _image(stamp, "world", scene.som_image, "rgb8")))
         msgs.append((stamp, "/marks", marker_array(stamp, scene)))
     # the decision: task instance, plan, report
     if report.plan is not None:

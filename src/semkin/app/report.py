@@ -92,6 +92,9 @@ class RunReport(BaseModel):
     failure: Failure | None = None
     plan: dict[str, Any] | None = None
     marks: dict[str, Any] = Field(default_factory=dict)
+    #: The workspace scan: its plan (views, grid, overlaps, camera targets) and per observation the
+    #: views taken and the marks per view (``semkin.app.scan``).
+    scan: dict[str, Any] = Field(default_factory=dict)
     timings_ms: dict[str, float] = Field(default_factory=dict)
     events: list[PipelineEvent] = Field(default_factory=list)
     steps: list[StepRecord] = Field(default_factory=list)

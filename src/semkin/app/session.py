@@ -168,6 +168,9 @@ def write_run_files(out: Path, report: RunReport, orch: Orchestrator, frames: li
     if art.last is not None:
         write_png(out / "after_som.png", art.last.som_image)
         files += ["after_som.png"]
+        for k, v in enumerate(art.last.views):  # a fused scan: each view's marks too
+            write_png(out / f"after_view_{k}_som.png", v.som_image)
+            files.append(f"after_view_{k}_som.png")
     if report.plan is not None:
         from semkin.semantics import TaskInstance
 

@@ -114,11 +114,15 @@ def load_run(run_dir: str | Path) -> RunData:
     marks_file = read_json("marks.json", required=False) or {}
     traj = read_json("trajectory.json", required=False) or {}
     cam = marks_file.get("camera", {})
+    camera_image = "observation.png"
+    if marks_file.get("views"):  # a fused scan: the image is top-down; show the first wrist view's camera
+        cam = marks_file["views"][0].get("camera", {})
+        camera_image = str(marks_file["views"][0].get("image", "view_0.png"))
     world_T_camera = None
     if "world_T_camera" in cam:
         world_T_camera = SE3.from_quat(cam["world_T_camera"]["position"], cam["world_T_camera"]["quaternion"])
     images: dict[str, NDArray[np.uint8]] = {}
-    for name in ("som.png", "after_som.png", "observation.png"):
+    for name in dict.fromkeys(("som.png", "after_som.png", "observation.png", camera_image)):
         if (d / name).is_file():
             import imageio.v3 as iio
 
@@ -132,6 +136,8 @@ def load_run(run_dir: str | Path) -> RunData:
     if m and m.get("times_s"):
         t = np.asarray(m["times_s"], float)
         timelines["measured"] = Timeline(t - t[0], np.asarray(m["q"], float), np.asarray(m["gripper_m"], float))
+    if camera_image in images:
+        images["camera"] = images[camera_image]
     return RunData(d, report, list(marks_file.get("marks", [])), world_T_camera,
                    np.asarray(cam["K"], float) if "K" in cam else None, images, timelines,
                    list(traj.get("planning_scene") or []))
@@ -340,8 +346,8 @@ def build_view(server: Any, run: RunData, robot: RobotDescription = DEFAULT_ROBO
                                                                     thickness=0.003 if name == "planned" else 0.006,
                                                                     visible=name != "measured"))
     # the camera of the first observation
-    if run.world_T_camera is not None and run.K is not None and "observation.png" in run.images:
-        img = run.images["observation.png"]
+    if run.world_T_camera is not None and run.K is not None and "camera" in run.images:
+        img = run.images["camera"]
         h, w = img.shape[:2]
         fy = float(run.K[1, 1])
         T = run.world_T_camera

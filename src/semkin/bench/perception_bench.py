@@ -41,7 +41,13 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 import numpy as np  # noqa: E402
 
-from semkin.bench.random_scenes import STACK_SETTLE_S, random_board_scenes, random_mesh_scenes, random_scenes  # noqa: E402
+from semkin.bench.random_scenes import (  # noqa: E402
+    STACK_SETTLE_S,
+    random_board_scenes,
+    random_mesh_scenes,
+    random_scenes,
+    random_workspace_scenes,
+)
 from semkin.examples import scene_files  # noqa: E402
 from semkin.perception import PerceptionConfig, perceive  # noqa: E402
 from semkin.perception.types import PerceivedScene  # noqa: E402
@@ -223,7 +229,105 @@ def evaluate_scene(spec: SceneSpec, config: PerceptionConfig | None = None, pin_
     holes = _score_holes(spec, scene, matched_marks, board_state)
     extra = [m.id for m in objects if m.id not in matched_marks]
     return {"scene": spec.name, "objects": rows, "holes": holes, "extra_marks": len(extra), "time_s": dt, "cpu_s": cpu,
-            "timings_s": dict(scene.timings_s), "n_marks": len(scene.marks)}, scene
+            "timings_s": dict(scene.timings_s), "n_marks": len(scene.marks), "n_truth": len(truth)}, scene
+
+
+def evaluate_scan(spec: SceneSpec, plan: Any, config: PerceptionConfig | None = None, pin_core: bool = True,
+                  sensor: SensorConfig | None = None) -> tuple[dict[str, Any], PerceivedScene]:
+    """A workspace scan of ``spec``: the scene settles with the arm at ``observe``, then the arm is put
+    at each view of ``plan`` (``semkin.app.scan.ScanPlan``; ``SimWorld.place_arm``: motion is not
+    under test here) and each view is observed through ``sensor``; the views are perceived and
+    fused (``semkin.perception.fusion``) and the fused marks scored against the ground truth.
+
+    A fused mark is matched to objects through its sightings: its mask in each view it was seen in
+    against that view's true segmentation; its IoU with an object is the best over its sightings.
+    An object is *cut* (truth) when its true mask touches the image border in every view that sees
+    it (>= ``MIN_VISIBLE_PX`` pixels). Marks flagged ``partial`` count as found but not in the
+    measurement figures; ``partial_wrong_shape`` counts found objects whose mark claims a shape
+    class other than the truth's while the object is cut everywhere (the gate: 0)."""
+    world = SimWorld(spec, sensor=sensor or SensorConfig())
+    try:
+        world.reset(q=world.robot.named_pose("observe"))
+        world.run_for(settle_s(spec))
+        truth = _scene_truth(spec, world)
+        board_state = world.world_state().get("pegboards", {})
+        frames, segs = [], []
+        for v in plan.views:
+            world.place_arm(v.q)
+            frames.append(world.observation())
+            segs.append(world.segmentation())
+    finally:
+        world.close()
+    from semkin.perception.fusion import fuse
+
+    affinity = os.sched_getaffinity(0) if pin_core and hasattr(os, "sched_setaffinity") else None
+    if affinity:
+        os.sched_setaffinity(0, {min(affinity)})
+    try:
+        t0, c0 = time.perf_counter(), time.thread_time()
+        pairs = [(o, perceive(o, config)) for o in frames]
+        c1 = time.thread_time()
+        scene = fuse(pairs, plan.config.fusion(), config) if len(pairs) > 1 else pairs[0][1]
+        dt, cpu, fuse_cpu = time.perf_counter() - t0, time.thread_time() - c0, time.thread_time() - c1
+    finally:
+        if affinity:
+            os.sched_setaffinity(0, affinity)
+    views = scene.views or (scene,)
+    names = sorted({oid for _, ids in segs for oid in ids})
+    index = {oid: k + 1 for k, oid in enumerate(names)}
+    lab = []
+    for seg, ids in segs:  # one label image per view in the common numbering
+        lut = np.array([0] + [index[oid] for oid in ids], np.int64)
+        lab.append(lut[seg])
+    n_ids = len(names) + 1
+    areas = np.stack([np.bincount(lb.ravel(), minlength=n_ids) for lb in lab])  # (views, ids)
+    border = np.zeros_like(areas, dtype=bool)
+    for v, lb in enumerate(lab):
+        b = 3
+        edge = np.concatenate([lb[:b].ravel(), lb[-b:].ravel(), lb[:, :b].ravel(), lb[:, -b:].ravel()])
+        border[v, np.unique(edge)] = True
+    seen = areas >= MIN_VISIBLE_PX
+    cut_all = seen.any(axis=0) & ~(seen & ~border).any(axis=0)
+    objects = [m for m in scene.marks if m.shape != "hole"]
+    iou = np.zeros((len(objects), n_ids))
+    for k, m in enumerate(objects):
+        for vi, vid in (scene.sources.get(m.id) or ((0, m.id),)):
+            vm = views[vi].mark(vid)
+            inter = np.bincount(lab[vi][vm.mask], minlength=n_ids)
+            area = int(vm.mask.sum())
+            iou[k] = np.maximum(iou[k], inter / np.maximum(area + areas[vi] - inter, 1))
+    rows = []
+    matched_marks: dict[int, str] = {}
+    for oid, j in index.items():
+        if oid not in truth or not seen[:, j].any():
+            continue
+        t = truth[oid]
+        row: dict[str, Any] = {"scene": spec.name, "object": oid, "kind": t["kind"], "iou": 0.0, "found": False,
+                               "cut": bool(cut_all[j])}
+        if t["placement"]:
+            row["placement"] = t["placement"]
+        if len(objects):
+            k = int(np.argmax(iou[:, j]))
+            row["iou"] = float(iou[k, j])
+            row["marks_over_half"] = int((iou[:, j] >= 0.5).sum())
+            if iou[k, j] >= 0.5:
+                m = objects[k]
+                matched_marks[m.id] = oid
+                shape_ok = m.shape == _shape_of(t["kind"])
+                row.update(found=True, mark=m.id, shape=m.shape, partial_mark=m.partial,
+                           partial_wrong_shape=bool(cut_all[j]) and not m.partial and not shape_ok)
+                if not m.partial:
+                    ext_err = np.abs(np.array(m.extents_m) - np.array(t["extents"]))
+                    row.update(position_error_m=float(np.linalg.norm(m.world_T_mark.t - t["top"])),
+                               size_error_m=float(ext_err.max()), shape_ok=shape_ok, color=m.color,
+                               color_ok=None if t["color"] is None else m.color == t["color"])
+        rows.append(row)
+    holes = _score_holes(spec, scene, matched_marks, board_state)
+    extra = [m.id for m in objects if m.id not in matched_marks]
+    return {"scene": spec.name, "objects": rows, "holes": holes, "extra_marks": len(extra), "time_s": dt / len(frames),
+            "scan_wall_s": dt, "cpu_s": cpu / len(frames), "scan_cpu_s": cpu, "fusion_cpu_s": fuse_cpu if len(pairs) > 1 else 0.0,
+            "timings_s": dict(views[0].timings_s), "n_marks": len(scene.marks), "n_truth": len(truth),
+            "n_views": len(frames)}, scene
 
 
 #: A board this close (deg) to a tie of the image-frame indexing (a grid at 45 deg, a circle with two
@@ -341,14 +445,15 @@ def _median(v: list[float]) -> float | None:
 
 
 def _summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
-    found = [r for r in rows if r["found"]]
+    detected = [r for r in rows if r["found"]]
+    found = [r for r in detected if not r.get("partial_mark")]  # partial marks: found, not measured
     colored = [r for r in found if r["color_ok"] is not None]
     yaw = [r["yaw_error_rad"] for r in found if "yaw_error_rad" in r]
     pe = [r["position_error_m"] * 1000 for r in found]
     se = [r["size_error_m"] * 1000 for r in found]
     return {
         "objects": len(rows),
-        "detected_frac": round(len(found) / len(rows), 4) if rows else None,
+        "detected_frac": round(len(detected) / len(rows), 4) if rows else None,
         "mean_iou": round(float(np.mean([r["iou"] for r in rows])), 4) if rows else None,
         "position_error_median_mm": _round(_median(pe)),
         "position_error_p90_mm": _round(float(np.percentile(pe, 90))) if pe else None,
@@ -370,25 +475,47 @@ def _round(v: float | None, nd: int = 2) -> float | None:
     return None if v is None else round(v, nd)
 
 
+def _family(name: str, seed: int) -> str:
+    """A scene's family: its name less ``_<seed>_<k>`` (``examples`` for the shipped scenes)."""
+    tail = f"_{seed}_"
+    return name[:name.rindex(tail)] if tail in name else "examples"
+
+
 def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionConfig | None = None,
                          include_examples: bool = True, sensor: str = "ideal", n_boards: int = 30,
-                         n_meshes: int = 10) -> dict[str, Any]:
+                         n_meshes: int = 10, views: int | str = 1, n_workspace: int = 20) -> dict[str, Any]:
     """``sensor``: the wrist camera's model (``semkin.sim.sensor``); scene ``i`` gets its own sensor
     seed (``seed * 1000 + i``): its own lights, calibration errors and noise. ``n_boards`` more
     scenes of the ``pegboard_any`` family (any board colour, yaw 0-360 deg, grids 2x2..8x8, circles
     6..16) come after the ``n_random`` ones, then ``n_meshes`` scenes of the ``mesh`` family
-    (irregular objects among primitives); ``per_kind`` lists them as "mesh <shape>"."""
+    (irregular objects among primitives); ``per_kind`` lists them as "mesh <shape>"; then
+    ``n_workspace`` scenes of the ``workspace`` family (objects over the whole workspace rectangle,
+    at both y edges and the far and near x edges, and partial objects beyond the scan).
+
+    ``views``: 1 perceives the observe view alone (as before); any other ``--views`` value scans
+    the workspace with that many wrist views and fuses them (:func:`evaluate_scan`); then
+    ``time_per_frame`` is the CPU time per view (its share of the fusion included)."""
     t_start = time.perf_counter()
     specs: list[SceneSpec] = [load_scene(f) for f in scene_files()] if include_examples else []
     specs += random_scenes(seed, n_random)
     specs += random_board_scenes(seed, n_boards)
     specs += random_mesh_scenes(seed, n_meshes)
+    specs += random_workspace_scenes(seed, n_workspace)
+    plan = None
+    if views != 1:
+        from semkin.app.scan import ScanConfig, ScanPlan
+
+        plan = ScanPlan.build(ScanConfig(views=views))  # type: ignore[arg-type]
     results = []
     first: dict[str, float] = {}
     for i, spec in enumerate(specs):
-        res, scene = evaluate_scene(spec, config, sensor=sensor_config(sensor, seed=seed * 1000 + i))
+        cfg_i = sensor_config(sensor, seed=seed * 1000 + i)
+        if plan is None:
+            res, scene = evaluate_scene(spec, config, sensor=cfg_i)
+        else:
+            res, scene = evaluate_scan(spec, plan, config, sensor=cfg_i)
         if i == 0:
-            first = first_call(scene.observation)
+            first = first_call((scene.views or (scene,))[0].observation)
         results.append(res)
         log.info("%s: %d objects, %d marks, %.1f ms", spec.name, len(res["objects"]), res["n_marks"], 1000 * res["time_s"])
     rows = [r for res in results for r in res["objects"]]
@@ -410,13 +537,32 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
     overall = _summary(rows)
     stage = {k: round(1000 * statistics.median(res["timings_s"][k] for res in results), 2)
              for k in results[0]["timings_s"]} if results else {}
+    by_family: dict[str, list[dict[str, Any]]] = defaultdict(list)
+    truth_by_family: dict[str, int] = defaultdict(int)
+    for res in results:
+        fam = _family(res["scene"], seed)
+        by_family[fam] += res["objects"]
+        truth_by_family[fam] += res["n_truth"]
+    n_truth = sum(res["n_truth"] for res in results)
+    cut = [r for r in rows if r.get("cut")]
     out: dict[str, Any] = {
         "bench": "perception",
         "seed": seed,
         "sensor": sensor,
+        "views": plan.describe() if plan is not None else {"views": 1, "grid": [1, 1]},
         "scenes": len(specs),
         "random_scenes": n_random,
         **overall,
+        # of every object in the scenes, seen or not (the single view misses the workspace's edges)
+        "detected_of_all_frac": round(sum(r["found"] for r in rows) / n_truth, 4) if n_truth else None,
+        "duplicate_marks": sum(max(r.get("marks_over_half", 0) - 1, 0) for r in rows),
+        "partial": {"objects_cut_in_every_view": len(cut),
+                    "found": sum(r["found"] for r in cut),
+                    "marked_partial": sum(bool(r.get("partial_mark")) for r in cut),
+                    "partial_marks_of_objects_seen_whole": sum(bool(r.get("partial_mark")) for r in rows if not r.get("cut"))},
+        "partial_wrong_shape": sum(bool(r.get("partial_wrong_shape")) for r in rows),
+        "per_family": {k: {**_summary(v), "detected_of_all_frac": round(sum(r["found"] for r in v) / truth_by_family[k], 4)
+                           if truth_by_family[k] else None} for k, v in sorted(by_family.items())},
         "hole_index_accuracy": round(sum(h["ok"] for h in holes) / len(holes), 4) if holes else None,
         "hole_filled_accuracy": round(sum(h["filled_ok"] for h in holes) / len(holes), 4) if holes else None,
         "holes": len(holes),
@@ -424,6 +570,9 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
         "time_per_frame_median_ms": round(statistics.median(times), 2) if times else None,
         "time_per_frame_p90_ms": round(float(np.percentile(times, 90)), 2) if times else None,
         "wall_time_per_frame_median_ms": round(statistics.median(walls), 2) if walls else None,
+        **({"scan_cpu_median_ms": round(1000 * statistics.median(r["scan_cpu_s"] for r in results), 2),
+            "fusion_cpu_median_ms": round(1000 * statistics.median(r["fusion_cpu_s"] for r in results), 2)}
+           if plan is not None else {}),
         **first,
         "time_per_frame_kind_median_ms": _time_by_family(results),
         "timings_ms_median": stage,
@@ -444,6 +593,8 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
         },
     }
     gates = {}
+    if plan is not None:
+        gates["partial_wrong_shape"] = out["partial_wrong_shape"] == 0  # no partial mark given a wrong shape
     for k, (op, lim) in (GATES_REALISTIC if sensor == "realistic" else GATES).items():
         v = out.get(k)
         gates[k] = v is not None and (v >= lim if op == ">=" else v <= lim)

@@ -33,7 +33,11 @@ does (reach, table, no interpenetration); a draw that breaks one is re-drawn. Fa
   ``mesh``: mug, bottle, banana, l_block, ring, screwdriver at 0.8-1.2x their default size per
   axis, any colour and yaw) and 0-3 primitives.
 
-Everything lies inside the wrist camera's view from the ``observe`` pose (x 0.29-0.67 m,
+- ``workspace`` (``random_workspace_scenes``, its own stream of the seed): objects over the whole
+  workspace rectangle, near both y edges and the far and near x edges, and partial objects reaching
+  beyond the scan (``_workspace_scene``).
+
+Everything else lies inside the wrist camera's view from the ``observe`` pose (x 0.29-0.67 m,
 |y| <= 0.26 m), on the table (z = 0), at least ``CLEARANCE_M`` apart unless touching or stacked on purpose; only stacked objects start
 above the table (pose z > 0).
 """
@@ -57,6 +61,13 @@ FAMILIES = ("open_world", "pegboard_3x3", "pegboard_5x5", "pegboard_circle12")
 VIEW_X = (0.29, 0.67)
 VIEW_Y = (-0.26, 0.26)
 CLEARANCE_M = 0.012
+#: The scene files' reach rule: an object's centre 0.25-0.78 m from the base axis.
+REACH_M = (0.25, 0.78)
+#: ``workspace`` scenes: footprints inside the workspace rectangle (``semkin.library.positions``)
+#: plus the scan's edge margin, and partial objects out to ``WORKSPACE_PARTIAL_Y`` (beyond the scan).
+WORKSPACE_X = (0.22, 0.78)
+WORKSPACE_Y = (-0.43, 0.43)
+WORKSPACE_PARTIAL_Y = (0.45, 0.50)
 COLORS = tuple(PALETTE)
 NEUTRAL = ("white", "gray", "black")
 CHROMATIC = tuple(c for c in COLORS if c not in NEUTRAL)
@@ -85,7 +96,7 @@ def random_scenes(seed: int, n: int, families: tuple[str, ...] = FAMILIES,
 
 def random_scene(rng: np.random.Generator, family: str, name: str = "random", max_tries: int = 50) -> SceneSpec:
     """One valid scene of ``family`` (see the module doc)."""
-    if family not in (*FAMILIES, "pegboard_any", "mesh"):
+    if family not in (*FAMILIES, "pegboard_any", "mesh", "workspace"):
         raise SceneError(f"unknown random scene family {family!r}; families: {', '.join(FAMILIES)}")
     last: Exception | None = None
     for _ in range(max_tries):
@@ -95,6 +106,8 @@ def random_scene(rng: np.random.Generator, family: str, name: str = "random", ma
             objs = _any_board(rng)
         elif family == "mesh":
             objs = _mesh_scene(rng)
+        elif family == "workspace":
+            objs = _workspace_scene(rng)
         else:
             objs = _pegboard(rng, family)
         try:
@@ -151,18 +164,30 @@ def _in_view(poly: np.ndarray) -> bool:
 
 
 class _Placer:
-    """Rejection sampling of footprints inside the view, CLEARANCE_M apart."""
+    """Rejection sampling of footprints inside the view (or ``region``: x range, y range), CLEARANCE_M apart."""
 
-    def __init__(self, rng: np.random.Generator) -> None:
+    def __init__(self, rng: np.random.Generator, region: tuple[tuple[float, float], tuple[float, float]] | None = None) -> None:
         self.rng = rng
         self.polys: list[np.ndarray] = []
+        self.region = region
 
     def free(self, poly: np.ndarray, ignore: int | None = None) -> bool:
-        return _in_view(poly) and all(_separated(poly, p) for k, p in enumerate(self.polys) if k != ignore)
+        if self.region is None:
+            inside = _in_view(poly)
+        else:
+            (x0, x1), (y0, y1) = self.region
+            inside = bool(x0 <= poly[:, 0].min() and poly[:, 0].max() <= x1 and y0 <= poly[:, 1].min() and poly[:, 1].max() <= y1)
+        return inside and all(_separated(poly, p) for k, p in enumerate(self.polys) if k != ignore)
 
-    def place(self, ex: float, ey: float, yaw: float | None = None, tries: int = 200) -> tuple[float, float, float] | None:
+    def place(self, ex: float, ey: float, yaw: float | None = None, tries: int = 200,
+              x_range: tuple[float, float] | None = None, y_range: tuple[float, float] | None = None
+              ) -> tuple[float, float, float] | None:
+        region = self.region or (VIEW_X, VIEW_Y)
+        xr, yr = x_range or region[0], y_range or region[1]
         for _ in range(tries):
-            x, y = self.rng.uniform(*VIEW_X), self.rng.uniform(*VIEW_Y)
+            x, y = self.rng.uniform(*xr), self.rng.uniform(*yr)
+            if not REACH_M[0] + 0.01 <= math.hypot(x, y) <= REACH_M[1] - 0.01:
+                continue
             a = self.rng.uniform(-math.pi / 2, math.pi / 2) if yaw is None else yaw
             if self.free(_corners(x, y, a, ex, ey, CLEARANCE_M / 2)):
                 self.polys.append(_corners(x, y, a, ex, ey, CLEARANCE_M / 2))
@@ -377,6 +402,45 @@ def random_mesh_scenes(seed: int, n: int) -> list[SceneSpec]:
     """``n`` scenes of the ``mesh`` family from their own stream of ``seed``; ``mesh_<seed>_<k>``."""
     rng = np.random.default_rng([seed, 13])
     return [random_scene(rng, "mesh", name=f"mesh_{seed}_{k}") for k in range(n)]
+
+
+def random_workspace_scenes(seed: int, n: int) -> list[SceneSpec]:
+    """``n`` scenes of the ``workspace`` family from their own stream of ``seed``; ``workspace_<seed>_<k>``."""
+    rng = np.random.default_rng([seed, 17])
+    return [random_scene(rng, "workspace", name=f"workspace_{seed}_{k}") for k in range(n)]
+
+
+def _workspace_scene(rng: np.random.Generator) -> list[dict[str, Any]]:
+    """``workspace``: objects over the whole workspace rectangle, not only the observe view: 1-2 near
+    each y edge (|y| >= 0.32 m), 1-2 at the far and at the near x edge, 2-4 anywhere, and in about
+    60 % of the scenes one or two *partial* objects whose footprint reaches beyond the scan (centre
+    at |y| 0.45-0.50 m: on the table and within reach, cut by the border of every view that sees it)."""
+    (x0, x1), (y0, y1) = WORKSPACE_X, WORKSPACE_Y
+    placer = _Placer(rng, region=(WORKSPACE_X, WORKSPACE_Y))
+    objs: list[dict[str, Any]] = []
+    names = _ids("obj")
+    bands = [((x0, x1), (0.32, y1)), ((x0, x1), (y0, -0.32)), ((0.68, x1), (y0, y1)), ((x0, 0.30), (y0, y1))]
+    wanted = [b for b in bands for _ in range(int(rng.integers(1, 3)))] + [((x0, x1), (y0, y1))] * int(rng.integers(2, 5))
+    for xr, yr in wanted:
+        kind = str(rng.choice(OBJECT_KINDS))
+        size = _size(rng, kind)
+        pose = placer.place(size[0], size[1], x_range=xr, y_range=yr)
+        if pose is not None:
+            objs.append({"id": next(names), "kind": kind, "color": str(rng.choice(COLORS)), "size": _r(size),
+                         "pose": _r([pose[0], pose[1], 0.0, pose[2]])})
+    if rng.random() < 0.6:
+        wide = _Placer(rng, region=(WORKSPACE_X, (-0.55, 0.55)))
+        wide.polys = placer.polys
+        for _ in range(int(rng.integers(1, 3))):
+            kind = str(rng.choice(("box", "cylinder", "tray", "bowl", "plate")))
+            size = _size(rng, kind)
+            side = 1.0 if rng.random() < 0.5 else -1.0
+            yr = (side * WORKSPACE_PARTIAL_Y[0], side * WORKSPACE_PARTIAL_Y[1])
+            pose = wide.place(size[0], size[1], x_range=(0.30, 0.60), y_range=(min(yr), max(yr)))
+            if pose is not None:
+                objs.append({"id": next(names), "kind": kind, "color": str(rng.choice(COLORS)), "size": _r(size),
+                             "pose": _r([pose[0], pose[1], 0.0, pose[2]])})
+    return objs
 
 
 def _mesh_scene(rng: np.random.Generator) -> list[dict[str, Any]]:

@@ -110,25 +110,40 @@ def marks_json(scene: PerceivedScene, with_masks: bool = True) -> dict[str, Any]
         if with_masks:
             row["mask_rle"] = mask_to_rle(m.mask)
         marks.append(row)
-    return {
+    out: dict[str, Any] = {
         "image": {"width": obs.camera.width, "height": obs.camera.height},
         "camera": {"K": obs.camera.K.tolist(), "world_T_camera": obs.world_T_camera.as_dict()},
         "label_style": scene.label_style,
         "timings_ms": {k: round(1000 * v, 2) for k, v in scene.timings_s.items()},
         "marks": marks,
     }
+    if scene.ortho is not None:  # a fused workspace scan: the image is the top-down one
+        g = scene.ortho
+        out["orthographic"] = {"x_m": list(g.x_m), "y_m": list(g.y_m), "pixel_m": g.pixel_m}
+        out["sources"] = {str(k): [list(s) for s in v] for k, v in scene.sources.items()}
+        out["views"] = [{"index": k, "image": f"view_{k}.png", "som": f"view_{k}_som.png",
+                         "camera": {"K": v.observation.camera.K.tolist(),
+                                    "world_T_camera": v.observation.world_T_camera.as_dict()},
+                         "joint_positions_rad": [round(float(a), 5) for a in v.observation.joint_positions],
+                         "marks": len(v.marks)} for k, v in enumerate(scene.views)]
+    return out
 
 
-def write_scene(scene: PerceivedScene, out: str | Path) -> list[Path]:
-    """observation.png, som.png, marks.json and scene_facts.md in ``out``; returns the paths."""
+def write_scene(scene: PerceivedScene, out: str | Path, prefix: str = "") -> list[Path]:
+    """observation.png, som.png, marks.json and scene_facts.md in ``out``; for a fused workspace
+    scan also each view's ``view_<k>.png`` (RGB) and ``view_<k>_som.png``; every name after
+    ``prefix``. Returns the paths."""
     import cv2
 
     d = Path(out)
     d.mkdir(parents=True, exist_ok=True)
-    paths = [d / "observation.png", d / "som.png", d / "marks.json", d / "scene_facts.md"]
-    for p, img in ((paths[0], scene.observation.rgb), (paths[1], scene.som_image)):
+    paths = [d / f"{prefix}{n}" for n in ("observation.png", "som.png", "marks.json", "scene_facts.md")]
+    images = [(paths[0], scene.observation.rgb), (paths[1], scene.som_image)]
+    for k, v in enumerate(scene.views):
+        images += [(d / f"{prefix}view_{k}.png", v.observation.rgb), (d / f"{prefix}view_{k}_som.png", v.som_image)]
+    for p, img in images:
         if not cv2.imwrite(str(p), np.ascontiguousarray(img[..., ::-1])):
             raise OSError(f"could not write {p}")
     paths[2].write_text(json.dumps(marks_json(scene), separators=(",", ":")) + "\n")
     paths[3].write_text(facts_markdown(scene))
-    return paths
+    return paths[:2] + [p for p, _ in images[2:]] + paths[2:]

@@ -24,6 +24,8 @@ def mark_facts(m: Mark) -> dict[str, Any]:
         row["filled"] = m.filled
     if m.layout is not None:
         row["layout"] = dict(m.layout)
+    if m.partial:
+        row["partial"] = True  # seen only cut by the image border: frame and size of the part seen
     return row
 
 

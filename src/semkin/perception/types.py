@@ -10,14 +10,18 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from semkin.core.observation import Observation
 from semkin.core.se3 import SE3
 
-Shape = Literal["box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "hole", "object"]
+Shape = Literal["box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "hole", "object",
+                "partial"]
 #: "object": an irregular object no primitive class fits (a mug, a bottle, an L-block, a ring, ...).
-SHAPES: tuple[str, ...] = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "hole", "object")
+#: "partial": a workspace scan saw the object only cut by the image border, in every view that saw
+#: it (``semkin.perception.fusion``): no shape is claimed for it.
+SHAPES: tuple[str, ...] = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "hole", "object",
+                           "partial")
 #: Shapes that hold what is put in them (an object inside may be seen only in part).
 CONTAINERS: tuple[str, ...] = ("bowl", "tray")
 
@@ -49,6 +53,9 @@ class Mark:
     layout: dict[str, Any] | None = None
     #: How sure the colour name is, 0..1 (``semkin.perception.colors``: 1 - nearest / second distance).
     color_confidence: float = 1.0
+    #: True when a workspace scan saw the object only cut by the image border (shape "partial"; its
+    #: frame and extents are those of the part seen).
+    partial: bool = False
 
     @property
     def frame(self) -> str:
@@ -57,6 +64,33 @@ class Mark:
     @property
     def position(self) -> NDArray[np.float64]:
         return self.world_T_mark.t
+
+
+@dataclass(frozen=True)
+class OrthoGrid:
+    """An orthographic top-down image of the table: pixel (row, col) covers world
+    x in [x_max - (row + 1) px, x_max - row px), y in [y_max - (col + 1) px, y_max - col px)
+    (image-up = +x, image-right = -y, as the observe view)."""
+
+    x_m: tuple[float, float]
+    y_m: tuple[float, float]
+    pixel_m: float
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """(height, width) in pixels."""
+        return (int(round((self.x_m[1] - self.x_m[0]) / self.pixel_m)), int(round((self.y_m[1] - self.y_m[0]) / self.pixel_m)))
+
+    def pixels(self, x: ArrayLike, y: ArrayLike) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+        """(row, col) of world points (may lie outside the image)."""
+        r = np.floor((self.x_m[1] - np.asarray(x, float)) / self.pixel_m).astype(np.intp)
+        c = np.floor((self.y_m[1] - np.asarray(y, float)) / self.pixel_m).astype(np.intp)
+        return r, c
+
+    def world_xy(self, row: ArrayLike, col: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """World (x, y) of pixel centres (row, col)."""
+        return (self.x_m[1] - (np.asarray(row, float) + 0.5) * self.pixel_m,
+                self.y_m[1] - (np.asarray(col, float) + 0.5) * self.pixel_m)
 
 
 @dataclass(frozen=True, eq=False)
@@ -73,6 +107,13 @@ class PerceivedScene:
     #: Seconds: wall time per stage (geometry, segment, marks, labels, draw), ``total``, and
     #: ``cpu_total`` (CPU time of the calling thread).
     timings_s: dict[str, float] = field(default_factory=dict)
+    #: A fused workspace scan (``semkin.perception.fusion``): the per-view scenes it was fused from
+    #: (empty for one view), ...
+    views: tuple[PerceivedScene, ...] = ()
+    #: ... per fused mark id the (view index, view mark id) sightings, the one measured from first ...
+    sources: dict[int, tuple[tuple[int, int], ...]] = field(default_factory=dict)
+    #: ... and the top-down grid of ``observation`` (an orthographic image; see ``OrthoGrid``).
+    ortho: OrthoGrid | None = None
 
     def label(self, mark_id: int) -> str:
         """The text drawn for a mark: its id, or letters (1 -> A, 27 -> AA)."""

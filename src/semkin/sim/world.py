@@ -175,6 +175,15 @@ class SimWorld:
         self._t0 = float(self.data.time)
         self.step_hooks: list[tuple[int, Callable[[SimWorld], None]]] = []
 
+    def place_arm(self, q: NDArray[np.float64]) -> None:
+        """Put the arm at ``q`` (and hold it there) without stepping physics or touching anything else:
+        for benches and tests that take views of a settled scene (a real scan moves the arm)."""
+        q = np.asarray(q, float)
+        self.data.qpos[self._arm_qpos] = q
+        self.data.qvel[self._arm_qvel] = 0.0
+        self.data.ctrl[self._arm_act] = q
+        mujoco.mj_forward(self.model, self.data)
+
     def add_step_hook(self, fn: Callable[[SimWorld], None], every_s: float) -> None:
         """Call ``fn(world)`` every ``every_s`` simulated seconds (e.g. to record video frames)."""
         self.step_hooks.append((max(1, round(every_s / self.model.opt.timestep)), fn))

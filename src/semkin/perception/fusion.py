@@ -1,0 +1,440 @@
+"""Workspace scan fusion: several wrist views -> one set of marks and one top-down SoM image.
+
+``fuse(views, config)`` is pure: it takes the (observation, perceived scene) of each view and
+returns one :class:`~semkin.perception.types.PerceivedScene`:
+
+1. **Top-down image.** Every view's valid depth pixels, back-projected into the world (the same
+   levelled geometry ``perceive`` measured from), are binned into an orthographic grid over the
+   workspace rectangle plus a margin (``FusionConfig``: image-up = world +x, image-right = world -y,
+   ``pixel_m`` per pixel); a cell keeps the highest point a view saw there (a top-down z-buffer),
+   and of the views that saw a cell, the one whose camera is nearest to it horizontally (the least
+   oblique look). Gaps of up to ``fill_px`` pixels (a side hidden from every camera) are inpainted;
+   a cell no view saw stays dark gray. The image is stored as the ``observation`` of a virtual
+   camera ``ORTHO_CAMERA_HEIGHT_M`` above the table looking straight down: a pinhole that far is
+   orthographic to 0.2 mm over the workspace, so code that reads an observation (pixel pointing on
+   the SoM image, ``place_at``'s view check) reads the fused image unchanged. Its depth is that
+   distance minus the height; it is *not* for ``perceive`` (whose depth filter stops at 6.5 m):
+   per-pixel work uses ``views``.
+2. **Sightings.** Each view's object and board marks (holes go with their board) are projected
+   into the grid (their mask pixels' world points; pixels without depth meet the plane of the
+   mark's top), giving a footprint. A sighting is **cut** when its mask comes within ``border_px``
+   of the image border: the rest of the object may lie outside that view.
+3. **Dedup.** Two sightings from different views are one object when their footprints overlap
+   (intersection over the smaller footprint >= ``overlap_min``), their tops are at the same height
+   (within ``height_tol_m`` or ``height_tol_frac`` of the taller) and, when both are whole, they
+   have the same colour name (a cut sighting's colour and shape class are not trusted). Pairs join
+   greedily, best overlap first; two sightings of one view never join (perception there told them
+   apart). A cut sighting may be lower than a whole one (its top may be cut off), never higher.
+   The shape class is not a condition: the sightings of one object from two sides may be classed
+   differently, and the measured one decides. Last, a group seen only cut whose footprint lies
+   mostly (``overlap_min``) on an object seen whole joins that object: it is a piece of it.
+4. **Measurement.** An object with a whole sighting is measured from it (frame, extents, colour,
+   shape, a board's holes and their indices: the view's own, geometric in the table frame, so any
+   view that sees the board whole numbers its holes alike); of several whole sightings, the one
+   nearest its image's centre (least oblique, finest pixels). An object cut in every view it
+   appears in is a **partial mark**: ``partial`` is set, its shape class is ``partial`` (never a
+   class it was not seen to have), its frame, extents and colour are those of its largest piece,
+   and a partial board gets no holes.
+5. **Ids**: as one view numbers them, over the fused image: objects in reading order (rows of
+   ``ROW_BAND_PX`` pixels from the top, left to right, by the footprint's centroid), each board
+   followed at once by its holes in index order.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+from pydantic import BaseModel, ConfigDict, Field
+
+from semkin.core.errors import SemkinError
+from semkin.core.observation import CameraInfo, Observation
+from semkin.core.se3 import SE3
+from semkin.perception.config import PerceptionConfig
+from semkin.perception.geometry import SceneGeometry, compute_geometry
+from semkin.perception.pipeline import ROW_BAND_PX
+from semkin.perception.som import Placement, draw_som, label_size, label_text, mark_color, place_labels
+from semkin.perception.types import Mark, OrthoGrid, PerceivedScene
+
+#: Height (m) of the virtual camera of the fused image (see the module docstring).
+ORTHO_CAMERA_HEIGHT_M = 1000.0
+#: The colour of top-down cells no view saw.
+UNSEEN_RGB = (40, 40, 40)
+
+
+class FusionConfig(BaseModel):
+    """Options of :func:`fuse`. Units in the names; unknown keys fail."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    x_m: tuple[float, float] = Field(default=(0.25, 0.75), description="workspace rectangle, world x range, m "
+                                     "(the default is semkin.library.positions.WORKSPACE_X_M)")
+    y_m: tuple[float, float] = Field(default=(-0.40, 0.40), description="workspace rectangle, world y range, m")
+    margin_m: float = Field(default=0.06, ge=0, description="the top-down image covers the rectangle plus this, m "
+                            "(marks wholly outside it are dropped: off the workspace)")
+    pixel_m: float = Field(default=0.00125, gt=0, description="top-down image: metres per pixel")
+    border_px: int = Field(default=3, ge=0, description="a mask this close to the image border is cut, px")
+    overlap_min: float = Field(default=0.5, gt=0, le=1, description="footprint intersection over the smaller "
+                               "footprint above which two sightings may be one object")
+    height_tol_m: float = Field(default=0.008, ge=0, description="tops of one object's sightings differ by at most "
+                                "this, m (or height_tol_frac of the taller)")
+    height_tol_frac: float = Field(default=0.15, ge=0)
+    fill_px: int = Field(default=3, ge=0, description="top-down gaps up to this wide are inpainted, px")
+
+    def grid(self) -> OrthoGrid:
+        m = self.margin_m
+        return OrthoGrid((self.x_m[0] - m, self.x_m[1] + m), (self.y_m[0] - m, self.y_m[1] + m), self.pixel_m)
+
+
+@dataclass(eq=False)
+class _Sighting:
+    view: int
+    mark: Mark
+    rows: NDArray[np.intp]  # top-down footprint pixels
+    cols: NDArray[np.intp]
+    cut: bool
+    top_m: float
+    holes: list[Mark] = field(default_factory=list)
+    centre_dist: float = 0.0  # of the mark's label point from its image's centre, relative (0 centre, 1 corner)
+
+    @property
+    def area(self) -> int:
+        return len(self.rows)
+
+    @property
+    def board_like(self) -> bool:
+        return self.mark.shape == "board"
+
+
+def ortho_observation(grid: OrthoGrid, rgb: NDArray[np.uint8], height_m: NDArray[np.float32], joints: NDArray[np.float64],
+                      gripper_m: float, time_s: float) -> Observation:
+    """The top-down image as the observation of a virtual camera ``ORTHO_CAMERA_HEIGHT_M`` above
+    the grid's centre, looking down with image-up = +x (K with pixel centres at +0.5)."""
+    H, W = grid.shape
+    f = ORTHO_CAMERA_HEIGHT_M / grid.pixel_m
+    K = np.array([[f, 0.0, W / 2], [0.0, f, H / 2], [0.0, 0.0, 1.0]])
+    R = np.array([[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
+    centre = np.array([(grid.x_m[0] + grid.x_m[1]) / 2, (grid.y_m[0] + grid.y_m[1]) / 2, ORTHO_CAMERA_HEIGHT_M])
+    depth = (np.float32(ORTHO_CAMERA_HEIGHT_M) - height_m).astype(np.float32)
+    return Observation(rgb, depth, CameraInfo(W, H, K), SE3(R, centre), np.asarray(joints, float), float(gripper_m), time_s)
+
+
+def _render_view(grid: OrthoGrid, geom: SceneGeometry, rgb: NDArray[np.uint8]
+                 ) -> tuple[NDArray[np.intp], NDArray[np.float32], NDArray[np.uint32]]:
+    """Top-down z-buffer of one view: flat cell indices, their top height and colour (0xRRGGBB)."""
+    H, W = grid.shape
+    X, Y, Z = geom.xyz
+    ok = geom.valid & np.isfinite(Z)
+    inv = np.float32(1.0 / grid.pixel_m)
+    r = np.floor((np.float32(grid.x_m[1]) - X[ok]) * inv).astype(np.int64)
+    c = np.floor((np.float32(grid.y_m[1]) - Y[ok]) * inv).astype(np.int64)
+    inside = (r >= 0) & (r < H) & (c >= 0) & (c < W)
+    cell = (r * W + c)[inside]
+    z = Z[ok][inside]
+    top = np.full(H * W, -np.inf, np.float32)
+    np.maximum.at(top, cell, z)
+    win = z >= top[cell]  # the highest point of each cell (ties: the same height, any colour of them)
+    seen = np.nonzero(np.isfinite(top))[0]
+    # Colours packed in one uint32 per pixel: 1-D gathers and scatters, several times faster.
+    packed = (rgb[..., 0].astype(np.uint32) << 16) | (rgb[..., 1].astype(np.uint32) << 8) | rgb[..., 2]
+    src = np.flatnonzero(ok)[inside][win]
+    colour = np.zeros(H * W, np.uint32)
+    colour[cell[win]] = packed.ravel()[src]
+    return seen, top[seen], colour[seen]
+
+
+def _footprint(grid: OrthoGrid, geom: SceneGeometry, m: Mark) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """Top-down pixels of a view mark: its mask's world points (rays without depth meet the plane of
+    the mark's top), closed by one pixel."""
+    H, W = grid.shape
+    x0, y0, x1, y1 = m.box_xyxy
+    rr, cc = np.nonzero(m.mask[y0:y1, x0:x1])
+    rr, cc = rr + y0, cc + x0
+    X, Y, _ = geom.xyz
+    px, py = X[rr, cc].astype(float), Y[rr, cc].astype(float)
+    bad = ~(np.isfinite(px) & np.isfinite(py))
+    if bad.any():
+        p = geom.camera.intersect_plane(cc[bad], rr[bad], [0.0, 0.0, 1.0], float(m.world_T_mark.t[2]))
+        px[bad], py[bad] = p[..., 0], p[..., 1]
+    r, c = grid.pixels(px, py)
+    keep = (r >= 0) & (r < H) & (c >= 0) & (c < W)
+    if not keep.any():
+        return np.zeros(0, np.intp), np.zeros(0, np.intp)
+    r, c = r[keep], c[keep]
+    r0, c0 = int(r.min()), int(c.min())
+    crop = np.zeros((int(r.max()) - r0 + 3, int(c.max()) - c0 + 3), np.uint8)
+    crop[r - r0 + 1, c - c0 + 1] = 1
+    closed = cv2.morphologyEx(crop, cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8))
+    fr, fc = np.nonzero(closed)
+    fr, fc = fr + r0 - 1, fc + c0 - 1
+    keep = (fr >= 0) & (fr < H) & (fc >= 0) & (fc < W)
+    return fr[keep], fc[keep]
+
+
+def _is_cut(m: Mark, border_px: int) -> bool:
+    H, W = m.mask.shape
+    x0, y0, x1, y1 = m.box_xyxy
+    return x0 <= border_px or y0 <= border_px or x1 >= W - border_px or y1 >= H - border_px
+
+
+def _same_object(a: _Sighting, b: _Sighting, overlap: float, cfg: FusionConfig) -> bool:
+    if overlap < cfg.overlap_min:
+        return False
+    tol = max(cfg.height_tol_m, cfg.height_tol_frac * max(a.top_m, b.top_m))
+    if a.cut != b.cut:
+        # A cut sighting may have lost the object's top (a tall object seen from the side at the
+        # image border), never gained height.
+        cut, whole = (a, b) if a.cut else (b, a)
+        return cut.top_m <= whole.top_m + tol
+    if abs(a.top_m - b.top_m) > tol:
+        return False
+    if not a.cut and not b.cut:
+        return a.mark.color == b.mark.color and a.board_like == b.board_like
+    return True
+
+
+def fuse(views: Sequence[tuple[Observation, PerceivedScene]], config: FusionConfig | None = None,
+         perception: PerceptionConfig | None = None) -> PerceivedScene:
+    """One scene of the workspace from the perceived views (see the module docstring).
+    ``perception``: the options the views were perceived with (their geometry is recomputed)."""
+    if not views:
+        raise SemkinError("fuse: no views given (a workspace scan needs at least one)")
+    cfg = config or FusionConfig()
+    pcfg = perception or PerceptionConfig()
+    t0, c0 = time.perf_counter(), time.thread_time()
+    grid = cfg.grid()
+    H, W = grid.shape
+    best_d = np.full(H * W, np.inf, np.float32)
+    height = np.full(H * W, np.nan, np.float32)
+    packed = np.full(H * W, (UNSEEN_RGB[0] << 16) | (UNSEEN_RGB[1] << 8) | UNSEEN_RGB[2], np.uint32)
+    row_x, _ = grid.world_xy(np.arange(H), np.zeros(H))
+    _, col_y = grid.world_xy(np.zeros(W), np.arange(W))
+    row_x, col_y = row_x.astype(np.float32), col_y.astype(np.float32)
+    sightings: list[_Sighting] = []
+    for v, (obs, scene) in enumerate(views):
+        geom = compute_geometry(obs, pcfg)
+        cell, z, col = _render_view(grid, geom, obs.rgb)
+        cam = geom.camera.world_T_camera.t.astype(np.float32)
+        d = np.hypot(row_x[cell // W] - cam[0], col_y[cell % W] - cam[1])
+        better = d < best_d[cell]
+        cb = cell[better]
+        best_d[cb] = d[better]
+        height[cb] = z[better]
+        packed[cb] = col[better]
+        ih, iw = obs.rgb.shape[:2]
+        for m in scene.marks:
+            if m.shape == "hole":
+                continue
+            r, c = _footprint(grid, geom, m)
+            if len(r) == 0:
+                continue
+            lx, ly = m.label_xy
+            cd = float(np.hypot((lx - iw / 2) / (iw / 2), (ly - ih / 2) / (ih / 2)) / np.sqrt(2))
+            s = _Sighting(v, m, r, c, _is_cut(m, cfg.border_px), float(m.world_T_mark.t[2]), centre_dist=cd)
+            if m.shape == "board":
+                s.holes = [h for h in scene.marks if h.shape == "hole" and h.board == m.id]
+            sightings.append(s)
+    image = np.stack([(packed >> 16) & 255, (packed >> 8) & 255, packed & 255], axis=-1).astype(np.uint8).reshape(H, W, 3)
+    height_img = height.reshape(H, W)
+    if cfg.fill_px > 0:
+        unseen = ~np.isfinite(height_img)
+        near = cv2.dilate((~unseen).astype(np.uint8), np.ones((2 * cfg.fill_px + 1,) * 2, np.uint8)).astype(bool)
+        # A gap is filled only where seen cells lie on both sides within fill_px (closing).
+        closed = cv2.erode(near.astype(np.uint8), np.ones((2 * cfg.fill_px + 1,) * 2, np.uint8)).astype(bool)
+        gaps = unseen & closed
+        if gaps.any():
+            image = np.asarray(cv2.inpaint(np.ascontiguousarray(image), gaps.astype(np.uint8), 2, cv2.INPAINT_TELEA), np.uint8)
+    clusters = _cluster(sightings, grid, cfg)
+    last_obs = views[-1][0]
+    obs = ortho_observation(grid, np.ascontiguousarray(image), height_img, last_obs.joint_positions,
+                            last_obs.gripper_opening_m, last_obs.time_s)
+    marks, boxes, sources = _fused_marks(clusters, grid, cfg, pcfg)
+    som = _draw(obs.rgb, marks, boxes, pcfg)
+    timings = {"total": time.perf_counter() - t0, "cpu_total": time.thread_time() - c0,
+               "views_total": sum(s.timings_s.get("total", 0.0) for _, s in views),
+               "views_cpu_total": sum(s.timings_s.get("cpu_total", 0.0) for _, s in views)}
+    return PerceivedScene(obs, tuple(marks), som, boxes, pcfg.labels, timings, views=tuple(s for _, s in views),
+                          sources=sources, ortho=grid)
+
+
+def _cluster(sightings: list[_Sighting], grid: OrthoGrid, cfg: FusionConfig) -> list[list[_Sighting]]:
+    """Sightings grouped into objects: greedy, best overlap first, never two of one view."""
+    H, W = grid.shape
+    flat = [np.unique(s.rows * W + s.cols) for s in sightings]
+    boxes = [(s.rows.min(), s.cols.min(), s.rows.max(), s.cols.max()) for s in sightings]
+    pairs: list[tuple[float, int, int]] = []
+    for i in range(len(sightings)):
+        for j in range(i + 1, len(sightings)):
+            a, b = sightings[i], sightings[j]
+            if a.view == b.view:
+                continue
+            ba, bb = boxes[i], boxes[j]
+            if ba[0] > bb[2] or bb[0] > ba[2] or ba[1] > bb[3] or bb[1] > ba[3]:
+                continue
+            inter = len(np.intersect1d(flat[i], flat[j], assume_unique=True))
+            ov = inter / max(min(len(flat[i]), len(flat[j])), 1)
+            if _same_object(a, b, ov, cfg):
+                pairs.append((ov, i, j))
+    pairs.sort(key=lambda p: (-p[0], p[1], p[2]))
+    owner = list(range(len(sightings)))
+    members: dict[int, list[int]] = {i: [i] for i in range(len(sightings))}
+    for _ov, i, j in pairs:
+        oa, ob = owner[i], owner[j]
+        if oa == ob:
+            continue
+        if {sightings[k].view for k in members[oa]} & {sightings[k].view for k in members[ob]}:
+            continue
+        for k in members[ob]:
+            owner[k] = oa
+        members[oa] += members.pop(ob)
+    # A group seen only cut that lies mostly (>= overlap_min of it) on the footprint of an object
+    # seen whole is a piece of that object (its colour or height misread at the border), not
+    # another, partial object.
+    foot = {g: np.unique(np.concatenate([flat[k] for k in ks])) for g, ks in members.items()}
+    whole = [g for g, ks in members.items() if any(not sightings[k].cut for k in ks)]
+    for g in [g for g, ks in members.items() if all(sightings[k].cut for k in ks)]:
+        best, share = None, 0.0
+        for w in whole:
+            inter = len(np.intersect1d(foot[g], foot[w], assume_unique=True))
+            if inter / max(len(foot[g]), 1) > share:
+                best, share = w, inter / max(len(foot[g]), 1)
+        if best is not None and share >= cfg.overlap_min:
+            members[best] += members.pop(g)
+    return [[sightings[k] for k in sorted(ks)] for _, ks in sorted(members.items())]
+
+
+@dataclass
+class _Fused:
+    rows: NDArray[np.intp]
+    cols: NDArray[np.intp]
+    mark: Mark  # the measured (or largest, if partial) view mark
+    partial: bool
+    sightings: list[_Sighting]
+    holes: list[Mark]
+    is_hole: bool = False
+    board: int | None = None  # index into the fused list (holes)
+    label_rows: NDArray[np.intp] | None = None
+    label_cols: NDArray[np.intp] | None = None
+    hole_list: list[int] = field(default_factory=list)
+
+
+def _hole_pixels(grid: OrthoGrid, h: Mark) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    H, W = grid.shape
+    s = h.extents_m[0] / 2
+    corners = h.world_T_mark.apply(np.array([[s, s, 0.0], [s, -s, 0.0], [-s, -s, 0.0], [-s, s, 0.0]]))
+    r, c = grid.pixels(corners[:, 0], corners[:, 1])
+    poly = np.column_stack([c, r]).astype(np.int32)
+    r0, c0 = max(int(r.min()) - 1, 0), max(int(c.min()) - 1, 0)
+    r1, c1 = min(int(r.max()) + 2, H), min(int(c.max()) + 2, W)
+    if r1 <= r0 or c1 <= c0:
+        return np.zeros(0, np.intp), np.zeros(0, np.intp)
+    crop = np.zeros((r1 - r0, c1 - c0), np.uint8)
+    cv2.fillConvexPoly(crop, poly - np.array([c0, r0]), 1)
+    rr, cc = np.nonzero(crop)
+    return rr + r0, cc + c0
+
+
+def _fused_marks(clusters: list[list[_Sighting]], grid: OrthoGrid, cfg: FusionConfig, pcfg: PerceptionConfig
+                 ) -> tuple[list[Mark], dict[int, tuple[int, int, int, int]], dict[int, tuple[tuple[int, int], ...]]]:
+    H, W = grid.shape
+    tops: list[_Fused] = []
+    for cl in clusters:
+        whole = [s for s in cl if not s.cut]
+        if whole:
+            best = min(whole, key=lambda s: (s.centre_dist, s.view))
+            ordered = [best, *[s for s in cl if s is not best]]
+            tops.append(_Fused(best.rows, best.cols, best.mark, False, ordered, best.holes))
+        else:
+            big = max(cl, key=lambda s: (s.area, -s.view))
+            flat = np.unique(np.concatenate([s.rows * W + s.cols for s in cl]))
+            r, c = np.divmod(flat, W)
+            ordered = [big, *[s for s in cl if s is not big]]
+            tops.append(_Fused(r, c, big.mark, True, ordered, []))
+
+    def centroid(f: _Fused) -> tuple[float, float]:
+        return float(f.rows.mean()), float(f.cols.mean())
+
+    cents = [centroid(f) for f in tops]
+    order_tops = sorted(range(len(tops)), key=lambda i: (int(cents[i][0] // ROW_BAND_PX), cents[i][1]))
+    items: list[_Fused] = []
+    for i in order_tops:
+        f = tops[i]
+        items.append(f)
+        board_item = len(items) - 1
+        if f.mark.shape == "board" and not f.partial:
+            pits = np.zeros((H, W), bool)
+            for h in f.holes:
+                r, c = _hole_pixels(grid, h)
+                if len(r) == 0:
+                    continue
+                pits[r, c] = True
+                items.append(_Fused(r, c, h, False, [], [], is_hole=True, board=board_item))
+                f.hole_list.append(len(items) - 1)
+            if f.hole_list:
+                lab = np.zeros((H, W), np.uint8)
+                lab[f.rows, f.cols] = 1
+                lab[cv2.dilate(pits.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)] = 0
+                lr, lc = np.nonzero(lab)
+                if len(lr) > 50:
+                    f.label_rows, f.label_cols = lr, lc
+    ids = {k: k + 1 for k in range(len(items))}
+    texts = [label_text(ids[k], pcfg.labels) for k in range(len(items))]
+    sizes = [label_size(t, pcfg.label_font_scale, pcfg.label_pad_px) for t in texts]
+    crops: list[tuple[NDArray[np.bool_], tuple[int, int]]] = []
+    deepest: list[tuple[int, int] | None] = []
+    for f in items:
+        r, c = f.rows, f.cols
+        if f.label_rows is not None and f.label_cols is not None:
+            r, c = f.label_rows, f.label_cols
+        r0, c0 = int(r.min()), int(c.min())
+        crop = np.zeros((int(r.max()) - r0 + 1, int(c.max()) - c0 + 1), bool)
+        crop[r - r0, c - c0] = True
+        crops.append((crop, (r0, c0)))
+        deepest.append((crop.shape[0] // 2, crop.shape[1] // 2) if f.is_hole else None)
+    placements = place_labels(crops, sizes, (W, H), deepest=deepest)
+    marks: list[Mark] = []
+    boxes: dict[int, tuple[int, int, int, int]] = {}
+    sources: dict[int, tuple[tuple[int, int], ...]] = {}
+    for k, (f, pl) in enumerate(zip(items, placements, strict=True)):
+        mid = ids[k]
+        full = np.zeros((H, W), bool)
+        full[f.rows, f.cols] = True
+        box = (int(f.cols.min()), int(f.rows.min()), int(f.cols.max()) + 1, int(f.rows.max()) + 1)
+        m = f.mark
+        marks.append(Mark(
+            id=mid, mask=full, box_xyxy=box, label_xy=pl.point, world_T_mark=m.world_T_mark, extents_m=m.extents_m,
+            color=m.color, color_confidence=m.color_confidence, shape="partial" if f.partial else m.shape,
+            board=ids[f.board] if f.board is not None else None, index=m.index, filled=m.filled,
+            layout=None if f.partial else m.layout, partial=f.partial))
+        boxes[mid] = pl.box
+        if not f.is_hole:
+            sources[mid] = tuple((s.view, s.mark.id) for s in f.sightings)
+    return marks, boxes, sources
+
+
+def _draw(rgb: NDArray[np.uint8], marks: list[Mark], boxes: dict[int, tuple[int, int, int, int]],
+          cfg: PerceptionConfig) -> NDArray[np.uint8]:
+    outlines, labels = [], []
+    for k, m in enumerate(marks):
+        x0, y0, x1, y1 = m.box_xyxy
+        outlines.append((m.mask[y0:y1, x0:x1], (y0, x0), 1 if m.shape == "hole" else cfg.outline_px))
+        labels.append((label_text(m.id, cfg.labels), Placement(m.label_xy, boxes[m.id]), mark_color(k)))
+    return draw_som(rgb, outlines, labels, cfg.label_font_scale, cfg.label_pad_px)
+
+
+def view_of(scene: PerceivedScene, mark_id: int) -> int | None:
+    """The index of the view a fused mark was measured from (None for one view, or a hole)."""
+    src = scene.sources.get(mark_id)
+    return src[0][0] if src else None
+
+
+def observations(scene: PerceivedScene) -> list[Observation]:
+    """The camera observations behind a scene: its views' for a fused scan, else its own."""
+    return [v.observation for v in scene.views] if scene.views else [scene.observation]
+
+
+__all__ = ["FusionConfig", "ORTHO_CAMERA_HEIGHT_M", "fuse", "observations", "ortho_observation", "view_of"]
