@@ -640,12 +640,16 @@ def bench_motion(json_out: JsonOpt = False, seed: SeedOpt = 0,
                  execute: Annotated[bool, typer.Option("--execute/--no-execute",
                                                        help="Execute pick-and-place plans in physics.")] = True,
                  task_trials: Annotated[int, typer.Option(help="Whole runs per task family (0 skips the tasks "
-                                                               "section).")] = 10) -> None:
+                                                               "section).")] = 10,
+                 views: ViewsOpt = "auto") -> None:
     """Joint-space planning in clutter; pick-and-place planned as one task and executed in physics;
-    whole task runs in physics (45 mm cubes, three objects into a bowl, pushes)."""
+    whole task runs in physics (45 mm cubes, three objects into a bowl, pushes, place_at), observed
+    by the workspace scan (--views)."""
+    from semkin.app.scan import parse_views
     from semkin.bench.motion_bench import run_motion_bench
 
-    res = run_motion_bench(seed=seed, queries=queries, trials=trials, execute=execute, task_trials=task_trials)
+    res = run_motion_bench(seed=seed, queries=queries, trials=trials, execute=execute, task_trials=task_trials,
+                           views=parse_views(views))
     if json_out:
         emit_json(res)
     else:

@@ -29,9 +29,9 @@ def test_dry_run_writes_the_commands_and_moves_nothing(tmp_path: Path) -> None:
 
 
 def test_confirm_declined_moves_nothing(tmp_path: Path) -> None:
-    # yes to the move to the observe pose, no to step 1
+    # yes to the move to the observe pose (one view: each scan leg would ask), no to step 1
     r = CliRunner().invoke(app, ["run", COMMAND, "--backend", "ur", "--host", "loopback", "--confirm",
-                                 "--speed-scale", "1.0", "--out", str(tmp_path)], input="y\nn\n")
+                                 "--speed-scale", "1.0", "--views", "1", "--out", str(tmp_path)], input="y\nn\n")
     assert r.exit_code == 1, r.output
     assert r.output.count("Move? [y/N]") == 2
     report = json.loads((tmp_path / "report.json").read_text())

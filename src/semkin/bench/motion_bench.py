@@ -357,7 +357,7 @@ def run_pick_place(rng: np.random.Generator, trials: int, execute: bool = True) 
 
 
 def run_motion_bench(seed: int = 0, queries: int = 200, trials: int = 50, execute: bool = True,
-                     paths: int = 40, task_trials: int = 10) -> dict[str, Any]:
+                     paths: int = 40, task_trials: int = 10, views: int | str = "auto") -> dict[str, Any]:
     seed_ompl(seed)
     t0 = time.perf_counter()
     rng = np.random.default_rng(seed)
@@ -373,7 +373,7 @@ def run_motion_bench(seed: int = 0, queries: int = 200, trials: int = 50, execut
               and (not execute or (b["execution_success_rate"] or 0) >= 0.95)
               and c["duration_vs_rest_to_rest"]["median"] <= 0.8 and c["duration_vs_toppra_optimum"]["median"] <= 1.1
               and c["dense_check_failures"] == 0 and c["limit_violations"] == 0)
-    d = run_tasks(seed, task_trials) if task_trials > 0 else None
+    d = run_tasks(seed, task_trials, views=views) if task_trials > 0 else None
     passed = passed and (d is None or d["passed"])
     return {"bench": "motion", "seed": seed, "passed": passed, "joint_queries": a, "pick_place": b,
             "time_parameterization": c, "tasks": d,
@@ -586,18 +586,22 @@ class _PlaceAtRouter(_AttrRouter):
         return super().route(command, scene)
 
 
-def run_tasks(seed: int, trials: int, only: tuple[str, ...] = ()) -> dict[str, Any]:
+def run_tasks(seed: int, trials: int, only: tuple[str, ...] = (), views: int | str = "auto") -> dict[str, Any]:
     """``trials`` runs per family, each the whole pipeline (``run_in_sim``: perception, the steps bound to
     the perceived marks, whole-task planning, physics, verification), judged from the simulator's
     final state (not from the pipeline's own verdict, which is reported beside it). ``only`` keeps
-    those families (each keeps its own seeded generator)."""
+    those families (each keeps its own seeded generator). ``views``: the workspace scan's views
+    (``semkin.app.scan``; 1: the observe view alone)."""
     import tempfile
     from pathlib import Path
 
     import yaml
 
+    from semkin.app.orchestrator import RunOptions
+    from semkin.app.scan import ScanConfig
     from semkin.app.session import run_in_sim
 
+    options = RunOptions(scan=ScanConfig(views=views))  # type: ignore[arg-type]
     families: dict[str, Any] = {
         "cube45_pick_place": (case_cube45, lambda c, b, a: judge_cube45(c, a), "placement_error_mm"),
         "bowl_three_objects": (case_bowl3, lambda c, b, a: judge_bowl3(c, a), "farthest_from_bowl_centre_mm"),
@@ -606,7 +610,7 @@ def run_tasks(seed: int, trials: int, only: tuple[str, ...] = ()) -> dict[str, A
         "push_bowl": (lambda r: case_push(r, "bowl"), judge_push, "push_error_mm"),
         "place_at": (case_place_at, lambda c, b, a: judge_place_at(c, a), "place_at_error_mm"),
     }
-    out: dict[str, Any] = {"seed": seed, "trials_per_family": trials}
+    out: dict[str, Any] = {"seed": seed, "trials_per_family": trials, "views": views}
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="semkin_tasks_") as tmp:
         for fi, (name, (make, judge, metric)) in enumerate(families.items()):
@@ -621,7 +625,7 @@ def run_tasks(seed: int, trials: int, only: tuple[str, ...] = ()) -> dict[str, A
                 path = Path(tmp) / f"{name}_{trial}.yaml"
                 path.write_text(yaml.safe_dump({"name": f"{name}_{trial}", "objects": case["objects"]}))
                 router = (_PlaceAtRouter if name == "place_at" else _AttrRouter)(case["steps"])
-                report = run_in_sim(path, name, router)
+                report = run_in_sim(path, name, router, options=options)
                 good, err = judge(case, report.evaluation["before"], report.evaluation["after"])
                 ok += good
                 pipeline_ok += report.status == "succeeded"

@@ -587,9 +587,15 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
         "failures": {
             "missed": [f"{r['scene']}:{r['object']} ({r['kind']}{' ' + r['placement'] if r.get('placement') else ''}, "
                        f"iou {r['iou']:.2f})" for r in rows if not r["found"]],
-            "shape": [f"{r['scene']}:{r['object']} {r['kind']} -> {r['shape']}" for r in rows if r["found"] and not r["shape_ok"]],
-            "color": [f"{r['scene']}:{r['object']} -> {r['color']}" for r in rows if r["found"] and r["color_ok"] is False],
+            "shape": [f"{r['scene']}:{r['object']} {r['kind']} -> {r['shape']}" for r in rows if r["found"] and r.get("shape_ok") is False],
+            "color": [f"{r['scene']}:{r['object']} -> {r['color']}" for r in rows if r["found"] and r.get("color_ok") is False],
             "holes": [f"{h['scene']}:{h['board']} {h['index']} -> {h.get('got_index')}" for h in holes if not h["ok"]],
+            "duplicate": [f"{r['scene']}:{r['object']} ({r['kind']}): {r['marks_over_half']} marks" for r in rows
+                          if r.get("marks_over_half", 0) > 1],
+            "partial_wrong_shape": [f"{r['scene']}:{r['object']} {r['kind']} -> {r['shape']}" for r in rows
+                                    if r.get("partial_wrong_shape")],
+            "partial_of_whole": [f"{r['scene']}:{r['object']} ({r['kind']})" for r in rows
+                                 if r.get("partial_mark") and not r.get("cut")],
         },
     }
     gates = {}
