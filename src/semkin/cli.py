@@ -46,8 +46,8 @@ SensorOpt = Annotated[str | None, typer.Option(
     "--sensor", help="Wrist camera model: ideal | realistic (a seeded D435 model); default: the scene file's, else ideal.")]
 SensorSeedOpt = Annotated[int | None, typer.Option("--sensor-seed", help="Seed of the sensor model (default: its config's, 0).")]
 ViewsOpt = Annotated[str, typer.Option("--views", help="Wrist views of the workspace scan: auto (the fewest that "
-                                       "cover the workspace, 4), 1 (the observe view alone, no fusion), 2, 3, 4, 6, 8 "
-                                       "or 9 (semkin.app.scan).")]
+                                       "cover the workspace, + the centre: 5), 1 (the observe view alone, no fusion), 2, "
+                                       "3, 4, 5, 6, 8 or 9 (semkin.app.scan).")]
 
 
 _VERBOSE = False
@@ -664,7 +664,7 @@ def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
                      workspace: Annotated[int, typer.Option(help="Random scenes over the whole workspace (edges, "
                                                             "partial objects) besides those.")] = 20,
                      sensor: BenchSensorOpt = "ideal", views: Annotated[str, typer.Option(
-                         "--views", help="1: the observe view alone; auto, 2, 3, 4, 6, 8, 9: a fused workspace scan.")] = "1") -> None:
+                         "--views", help="1: the observe view alone; auto, 2, 3, 4, 5, 6, 8, 9: a fused workspace scan.")] = "1") -> None:
     """Perception against the simulator's ground truth: detection and IoU, position and size error,
     colour and shape accuracy, hole indices, time per frame on one core; per-kind and per-family
     breakdowns; with --views N also duplicates and partial objects of the fused scan."""

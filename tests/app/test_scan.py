@@ -76,7 +76,8 @@ def _nearest(scene: PerceivedScene, xy: tuple[float, float]) -> list[int]:
 
 def test_plan_covers_the_workspace_with_overlap() -> None:
     plan = ScanPlan.build()
-    assert plan.grid == (2, 2) and len(plan.views) == 4
+    assert plan.grid == (2, 2) and len(plan.views) == 5  # 2x2 and the centre
+    assert plan.views[-1].target_xy_m == (0.5, 0.0)
     assert min(plan.overlap_m) >= ScanConfig().whole_size_m
     K = DEFAULT_ROBOT.camera.K()
     w, h = DEFAULT_ROBOT.camera.width, DEFAULT_ROBOT.camera.height
@@ -100,8 +101,8 @@ def test_plan_covers_the_workspace_with_overlap() -> None:
 
 def test_views_option_errors_name_the_choices() -> None:
     assert parse_views("auto") == "auto" and parse_views("6") == 6
-    with pytest.raises(ScanError, match="one of 'auto', 1, 2, 3, 4, 6, 8, 9"):
-        parse_views("5")
+    with pytest.raises(ScanError, match="one of 'auto', 1, 2, 3, 4, 5, 6, 8, 9"):
+        parse_views("7")
 
 
 def test_objects_at_the_edges_and_on_the_seams_give_one_mark_each() -> None:
@@ -117,7 +118,7 @@ def test_objects_at_the_edges_and_on_the_seams_give_one_mark_each() -> None:
         assert not m.partial, oid
     centre = scene.mark(_nearest(scene, (0.50, 0.0))[0])
     assert centre.shape == "cylinder" and centre.color == "yellow"
-    assert len(scene.sources[centre.id]) == 4  # seen in all four views, one mark
+    assert len(scene.sources[centre.id]) == 5  # seen in all five views, one mark
     assert scene.mark(_nearest(scene, (0.50, 0.38))[0]).shape == "box"
     assert scene.mark(_nearest(scene, (0.50, -0.38))[0]).shape == "cylinder"
     # the single observe view does not see the y edges

@@ -8,10 +8,12 @@ world +x, like the observe view. The views form an ``nx`` x ``ny`` grid over the
 an object up to ``edge_height_m`` tall at the rectangle's edge is still inside the image (an image
 edge is nearer at an object's top than on the table), the others evenly between. ``views``: 1 is
 today's single ``observe`` view, unchanged (no fusion); 2, 3, 4, 6, 8, 9 are the grids 1x2, 1x3,
-2x2, 2x3, 2x4, 3x3 (x rows by y columns); ``auto`` (the default) is the smallest of those whose
-neighbouring views overlap by at least ``whole_size_m`` on the table along both axes, so every
-object up to that size is seen whole in some view (for the default rectangle: 2x2, overlaps of
-0.31 m). Each view's joints come from analytic IK (the solution nearest the observe pose,
+2x2, 2x3, 2x4, 3x3 (x rows by y columns) and 5 is 2x2 plus a view at the rectangle's centre;
+``auto`` (the default) is the smallest grid whose neighbouring views overlap by at least
+``whole_size_m`` on the table along both axes, so every object up to that size is seen whole in
+some view, plus the centre view where the grid is 2x2 or more (``centre_view``: a large board in
+the middle, up to about 0.45 m, is whole there). For the default rectangle: 2x2 + centre = 5
+views, overlaps of 0.31 m. Each view's joints come from analytic IK (the solution nearest the observe pose,
 collision-free against the table), and a clear error names any view out of reach.
 
 **A scan** (:class:`Scanner`): the whole route (current joints -> each view in order, nearest
@@ -59,7 +61,10 @@ from semkin.tasks.binding import planning_scene
 log = logging.getLogger(__name__)
 
 #: views -> (rows along x, columns along y).
-GRIDS: dict[int, tuple[int, int]] = {2: (1, 2), 3: (1, 3), 4: (2, 2), 6: (2, 3), 8: (2, 4), 9: (3, 3)}
+GRIDS: dict[int, tuple[int, int]] = {2: (1, 2), 3: (1, 3), 4: (2, 2), 5: (2, 2), 6: (2, 3), 8: (2, 4), 9: (3, 3)}
+#: Grids with one more view at the rectangle's centre (2x2 + centre): large objects in the middle
+#: (a 0.3 m pegboard at any yaw) are whole there, not only in the corners' overlaps.
+WITH_CENTRE = (5,)
 #: The observe view's camera orientation: looking down, image-up = +x, image-right = -y.
 DOWN_R = np.array([[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
 
@@ -73,8 +78,8 @@ class ScanConfig(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    views: int | Literal["auto"] = Field(default="auto", description="1 (the observe view), 2, 3, 4, 6, 8, 9 "
-                                         "or auto (the smallest grid meeting whole_size_m)")
+    views: int | Literal["auto"] = Field(default="auto", description="1 (the observe view), 2, 3, 4, 5 (2x2 + "
+                                         "centre), 6, 8, 9 or auto (the smallest grid meeting whole_size_m, + centre)")
     x_m: tuple[float, float] = Field(default=WORKSPACE_X_M, description="workspace rectangle, world x, m")
     y_m: tuple[float, float] = Field(default=WORKSPACE_Y_M, description="workspace rectangle, world y, m")
     edge_margin_m: float = Field(default=0.03, ge=0, description="objects may stick out of the rectangle by this, m")
@@ -82,6 +87,8 @@ class ScanConfig(BaseModel):
                                  "are inside an image, m")
     whole_size_m: float = Field(default=0.25, gt=0, description="auto: neighbouring views overlap by this on the "
                                 "table, so objects up to this size are seen whole in a view, m")
+    centre_view: bool = Field(default=True, description="auto: a grid of 2 x 2 or more gets one more view at the "
+                              "rectangle's centre (large objects in the middle are whole there)")
     camera_height_m: float = Field(default=0.62, gt=0.2, description="camera above the table, m (observe: 0.62)")
     border_px: int = Field(default=4, ge=0, description="image border kept free at the rectangle's edge, px")
     plan_timeout_s: float = Field(default=10.0, gt=0, description="planning time for the whole route, s")
@@ -164,11 +171,14 @@ class ScanPlan:
             ys, oy, oky = _axis(y0 - m, y1 + m, ny, h * tx - border, (h - config.edge_height_m) * tx - border)
             return xs, ys, (ox, oy), okx and oky
 
-        if config.views == "auto":
-            for n in sorted(GRIDS):
+        n = config.views
+        if n == "auto":
+            for n in sorted(g for g in GRIDS if g not in WITH_CENTRE):
                 nx, ny = GRIDS[n]
                 xs, ys, ov, ok = grid_for(nx, ny)
                 if ok and (nx == 1 or ov[0] >= config.whole_size_m) and (ny == 1 or ov[1] >= config.whole_size_m):
+                    if config.centre_view and nx > 1 and ny > 1 and n + 1 in WITH_CENTRE:
+                        n += 1
                     break
             else:
                 raise ScanError(f"no scan grid up to 3x3 covers x {config.x_m} m, y {config.y_m} m with overlaps of "
@@ -182,6 +192,8 @@ class ScanPlan:
         for r, x in enumerate(sorted(xs, reverse=True)):
             row = sorted(ys, reverse=(r % 2 == 0))
             targets += [(float(x), float(y)) for y in row]
+        if n in WITH_CENTRE:
+            targets.append(((x0 + x1) / 2, (y0 + y1) / 2))
         return targets, (nx, ny), ov
 
     @staticmethod
@@ -211,6 +223,7 @@ class ScanPlan:
 
     def describe(self) -> dict[str, object]:
         return {"views": len(self.views), "grid": list(self.grid), "overlap_m": list(self.overlap_m),
+                "centre_view": len(self.views) in WITH_CENTRE,
                 "camera_height_m": self.config.camera_height_m if not self.single else None,
                 "targets_xy_m": [[round(v.target_xy_m[0], 4), round(v.target_xy_m[1], 4)] for v in self.views],
                 "x_m": list(self.config.x_m), "y_m": list(self.config.y_m)}

@@ -72,7 +72,8 @@ def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str = "ideal",
     JSON record (gates, failure category, timings). With ``record_dir``, a trial that does not pass
     end to end also leaves its ROS 2 record there (``<family>_<index>.mcap``)."""
     os.environ.setdefault("MUJOCO_GL", "egl")
-    from semkin.app.orchestrator import Orchestrator
+    from semkin.app.orchestrator import Orchestrator, RunOptions
+    from semkin.app.scan import ScanConfig
     from semkin.execution.sim import SimBackend, SimCamera
     from semkin.motion import seed_ompl
     from semkin.sim.world import SimWorld
@@ -99,7 +100,8 @@ def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str = "ideal",
             log_ = joints = JointLog()
             world.add_step_hook(lambda w: log_.add(w.time, w.arm_q(), w.arm_qd(), w.gripper_opening()), JOINT_LOG_DT_S)
         backend, camera = SimBackend(world), SimCamera(world)
-        orch = Orchestrator(backend, camera, _router(router_spec))
+        # The study's scenes lie in the observe view and its perception gate scores that frame: one view.
+        orch = Orchestrator(backend, camera, _router(router_spec), options=RunOptions(scan=ScanConfig(views=1)))
         with backend, camera:
             report = orch.run(trial.command)
         world.flush_events()

@@ -67,7 +67,7 @@ REACH_M = (0.25, 0.78)
 #: plus the scan's edge margin, and partial objects out to ``WORKSPACE_PARTIAL_Y`` (beyond the scan).
 WORKSPACE_X = (0.22, 0.78)
 WORKSPACE_Y = (-0.43, 0.43)
-WORKSPACE_PARTIAL_Y = (0.45, 0.50)
+WORKSPACE_PARTIAL_Y = (0.43, 0.46)
 COLORS = tuple(PALETTE)
 NEUTRAL = ("white", "gray", "black")
 CHROMATIC = tuple(c for c in COLORS if c not in NEUTRAL)
@@ -414,7 +414,8 @@ def _workspace_scene(rng: np.random.Generator) -> list[dict[str, Any]]:
     """``workspace``: objects over the whole workspace rectangle, not only the observe view: 1-2 near
     each y edge (|y| >= 0.32 m), 1-2 at the far and at the near x edge, 2-4 anywhere, and in about
     60 % of the scenes one or two *partial* objects whose footprint reaches beyond the scan (centre
-    at |y| 0.45-0.50 m: on the table and within reach, cut by the border of every view that sees it)."""
+    at |y| 0.43-0.46 m: its footprint reaches past the scan's images, so most are cut by the border of
+    every view that sees them)."""
     (x0, x1), (y0, y1) = WORKSPACE_X, WORKSPACE_Y
     placer = _Placer(rng, region=(WORKSPACE_X, WORKSPACE_Y))
     objs: list[dict[str, Any]] = []

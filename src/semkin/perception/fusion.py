@@ -30,8 +30,8 @@ returns one :class:`~semkin.perception.types.PerceivedScene`:
    mostly (``overlap_min``) on an object seen whole joins that object: it is a piece of it.
 4. **Measurement.** An object with a whole sighting is measured from it (frame, extents, colour,
    shape, a board's holes and their indices: the view's own, geometric in the table frame, so any
-   view that sees the board whole numbers its holes alike); of several whole sightings, the one
-   nearest its image's centre (least oblique, finest pixels). An object cut in every view it
+   view that sees the board whole numbers its holes alike); of several whole sightings, one that
+   recognised a board with holes first, then the one nearest its image's centre (least oblique). An object cut in every view it
    appears in is a **partial mark**: ``partial`` is set, its shape class is ``partial`` (never a
    class it was not seen to have), its frame, extents and colour are those of its largest piece,
    and a partial board gets no holes.
@@ -345,7 +345,9 @@ def _fused_marks(clusters: list[list[_Sighting]], grid: OrthoGrid, cfg: FusionCo
     for cl in clusters:
         whole = [s for s in cl if not s.cut]
         if whole:
-            best = min(whole, key=lambda s: (s.centre_dist, s.view))
+            # A whole view that recognised a board (and numbered its holes) says more than one that
+            # did not; otherwise the least oblique view.
+            best = min(whole, key=lambda s: (not (s.board_like and s.holes), s.centre_dist, s.view))
             ordered = [best, *[s for s in cl if s is not best]]
             tops.append(_Fused(best.rows, best.cols, best.mark, False, ordered, best.holes))
         else:
