@@ -21,8 +21,10 @@ returns one :class:`~semkin.perception.types.PerceivedScene`:
    of the image border: the rest of the object may lie outside that view.
 3. **Dedup.** Two sightings from different views are one object when their footprints overlap
    (intersection over the smaller footprint >= ``overlap_min``), their tops are at the same height
-   (within ``height_tol_m`` or ``height_tol_frac`` of the taller) and, when both are whole, they
-   have the same colour name (a cut sighting's colour and shape class are not trusted). Pairs join
+   (within ``height_tol_m`` or ``height_tol_frac`` of the taller) and, when both are whole and
+   overlap less than ``same_place_overlap``, they have the same colour name and board-ness (a cut
+   sighting's colour and shape class are not trusted; two whole sightings of one footprint at one
+   height are one object even when the light of two views names its colour differently). Pairs join
    greedily, best overlap first; two sightings of one view never join (perception there told them
    apart). A cut sighting may be lower than a whole one (its top may be cut off), never higher.
    The shape class is not a condition: the sightings of one object from two sides may be classed
@@ -83,6 +85,8 @@ class FusionConfig(BaseModel):
     height_tol_m: float = Field(default=0.008, ge=0, description="tops of one object's sightings differ by at most "
                                 "this, m (or height_tol_frac of the taller)")
     height_tol_frac: float = Field(default=0.15, ge=0)
+    same_place_overlap: float = Field(default=0.7, gt=0, le=1, description="two whole sightings overlapping this "
+                                      "much at the same height are one object even if their colour names differ")
     fill_px: int = Field(default=3, ge=0, description="top-down gaps up to this wide are inpainted, px")
 
     def grid(self) -> OrthoGrid:
@@ -192,7 +196,10 @@ def _same_object(a: _Sighting, b: _Sighting, overlap: float, cfg: FusionConfig) 
         return cut.top_m <= whole.top_m + tol
     if abs(a.top_m - b.top_m) > tol:
         return False
-    if not a.cut and not b.cut:
+    if not a.cut and not b.cut and overlap < cfg.same_place_overlap:
+        # Two whole sightings that only partly overlap must agree on colour and board-ness; two
+        # that cover the same footprint at the same height are one object whatever their names
+        # (nothing else can be there: the name differs between views under other light).
         return a.mark.color == b.mark.color and a.board_like == b.board_like
     return True
 
