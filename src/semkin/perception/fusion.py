@@ -28,8 +28,10 @@ returns one :class:`~semkin.perception.types.PerceivedScene`:
    greedily, best overlap first; two sightings of one view never join (perception there told them
    apart). A cut sighting may be lower than a whole one (its top may be cut off), never higher.
    The shape class is not a condition: the sightings of one object from two sides may be classed
-   differently, and the measured one decides. Last, a group seen only cut whose footprint lies
-   mostly (``overlap_min``) on an object seen whole joins that object: it is a piece of it.
+   differently, and the measured one decides. Then a group seen only cut whose footprint lies
+   mostly (``overlap_min``) on an object seen whole joins that object: it is a piece of it; and two
+   groups on one footprint (``same_place_overlap``) at one height are one object (a view may split
+   one object into two marks).
 4. **Measurement.** An object with a whole sighting is measured from it (frame, extents, colour,
    shape, a board's holes and their indices: the view's own, geometric in the table frame, so any
    view that sees the board whole numbers its holes alike); of several whole sightings, one that
@@ -311,6 +313,27 @@ def _cluster(sightings: list[_Sighting], grid: OrthoGrid, cfg: FusionConfig) -> 
                 best, share = w, inter / max(len(foot[g]), 1)
         if best is not None and share >= cfg.overlap_min:
             members[best] += members.pop(g)
+            foot[best] = np.union1d(foot[best], foot.pop(g))
+    # One view may give one object two marks (an oblique look at a tray splits it): two groups on
+    # the same footprint (``same_place_overlap``) at the same height are one object.
+    merged = True
+    while merged:
+        merged = False
+        groups = sorted(members)
+        for a_i, ga in enumerate(groups):
+            for gb in groups[a_i + 1:]:
+                top_a = max(sightings[k].top_m for k in members[ga])
+                top_b = max(sightings[k].top_m for k in members[gb])
+                if abs(top_a - top_b) > max(cfg.height_tol_m, cfg.height_tol_frac * max(top_a, top_b)):
+                    continue
+                inter = len(np.intersect1d(foot[ga], foot[gb], assume_unique=True))
+                if inter / max(min(len(foot[ga]), len(foot[gb])), 1) >= cfg.same_place_overlap:
+                    members[ga] += members.pop(gb)
+                    foot[ga] = np.union1d(foot[ga], foot.pop(gb))
+                    merged = True
+                    break
+            if merged:
+                break
     return [[sightings[k] for k in sorted(ks)] for _, ks in sorted(members.items())]
 
 
