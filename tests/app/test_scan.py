@@ -190,3 +190,18 @@ def test_the_orchestrator_does_not_move_when_the_scan_does_not_plan(tmp_path: Pa
 
 def test_fusion_config_rectangle_is_the_workspace() -> None:
     assert FusionConfig().x_m == WORKSPACE_X_M and FusionConfig().y_m == WORKSPACE_Y_M
+
+
+def test_container_interior_points_read_a_wrist_view_of_a_fused_scan() -> None:
+    from semkin.library.verification import interior_points
+
+    text = EDGES.replace("objects:\n", "objects:\n  - {id: bowl, kind: bowl, color: pink, size: [0.12, 0.12, 0.05], "
+                         "pose: [0.62, 0.25, 0.0, 0.0]}\n", 1)
+    scene, world = _scan_by_teleport(text)
+    world.close()
+    bowl = scene.mark(_nearest(scene, (0.62, 0.25))[0])
+    box = scene.mark(_nearest(scene, (0.50, 0.38))[0])
+    assert bowl.shape == "bowl"
+    # the fused image's virtual camera has no usable depth for it: the view above the bowl is read
+    nearest = min(scene.views, key=lambda v: math.dist(v.observation.world_T_camera.t[:2], (0.62, 0.25)))
+    assert interior_points(scene, bowl, box) == interior_points(nearest, bowl, box) > 0

@@ -95,7 +95,13 @@ def interior_points(scene: PerceivedScene, container: Mark, obj: Mark) -> int:
     from semkin.perception.config import PerceptionConfig
     from semkin.perception.geometry import compute_geometry
 
-    g = compute_geometry(scene.observation, PerceptionConfig())
+    obs = scene.observation
+    if scene.views:  # a fused scan: the wrist view whose camera is nearest above the container
+        # (the same view in the scans before and after a step: the plan's views do not move)
+        c = container.world_T_mark.t[:2]
+        obs = min((v.observation for v in scene.views),
+                  key=lambda o: float(np.hypot(*(o.world_T_camera.t[:2] - c))))
+    g = compute_geometry(obs, PerceptionConfig())
     X, Y, Z = g.xyz
     T = container.world_T_mark
     R2 = T.R[:2, :2]
