@@ -47,6 +47,9 @@ JsonOpt = Annotated[bool, typer.Option("--json", help="Print machine-readable JS
 SensorOpt = Annotated[str | None, typer.Option(
     "--sensor", help="Wrist camera model: ideal | realistic (a seeded D435 model); default: the scene file's, else ideal.")]
 SensorSeedOpt = Annotated[int | None, typer.Option("--sensor-seed", help="Seed of the sensor model (default: its config's, 0).")]
+ViewsOpt = Annotated[str, typer.Option("--views", help="Wrist views of the workspace scan: auto (the fewest that "
+                                       "cover the workspace, + the centre: 5), 1 (the observe view alone, no fusion), 2, "
+                                       "3, 4, 5, 6, 8 or 9 (semkin.app.scan).")]
 
 
 _VERBOSE = False
@@ -259,6 +262,7 @@ def run_cmd(
                                                "(0 < s <= 1).")] = 0.25,
     sensor: SensorOpt = None,
     sensor_seed: SensorSeedOpt = None,
+    views: ViewsOpt = "auto",
     json_out: JsonOpt = False,
 ) -> None:
     """Observe, perceive, route, plan the whole task, execute and verify it in the simulator
@@ -269,10 +273,13 @@ def run_cmd(
     to OUT, and FILE.mcap (--record). report.json exists from the start and is rewritten at every
     phase and step. Exit code: 0 succeeded, 1 failed, 3 refused (2 is a usage error), 130 SIGINT,
     143 SIGTERM (the arm is stopped first)."""
+    from semkin.app.orchestrator import RunOptions
+    from semkin.app.scan import ScanConfig, parse_views
     from semkin.app.session import run_in_sim
 
     if (command is None) == (not from_screen):
         raise SemkinError("give a COMMAND or --from-screen (one of the two)")
+    scan = ScanConfig(views=parse_views(views))
     BACKENDS.entry(backend)  # a typo lists the backends
     CAMERAS.entry(camera)
     if backend not in ("sim", "ur"):  # every registered backend needs its run session
@@ -298,7 +305,7 @@ def run_cmd(
                               dry_run=dry_run)
         with console.status("starting") as status:
             report = _run_on_ur(scene_file, command, r, out, cfg, loopback=loopback, confirm=confirm,
-                                on_phase=lambda p: status.update(f"{p} ..."), pause=status, camera=(camera, cam_cfg))
+                                on_phase=lambda p: status.update(f"{p} ..."), pause=status, camera=(camera, cam_cfg), scan=scan)
         if json_out:
             sys.stdout.write(redact(report.model_dump_json()) + "\n")
         else:
@@ -318,7 +325,7 @@ def run_cmd(
     try:
         with console.status("starting") as status:
             report = run_in_sim(scene_file, command, r, out, video=video, on_phase=lambda p: status.update(f"{p} ..."),
-                                record=record, sensor=sensor, sensor_seed=sensor_seed)
+                                record=record, sensor=sensor, sensor_seed=sensor_seed, options=RunOptions(scan=scan))
     except RunInterrupted as e:  # the arm was stopped and report.json finalised; say so and exit 130 / 143
         if e.report is None:
             raise
@@ -356,7 +363,7 @@ def _camera_config(camera: str, path: Path | None, hand_eye: Path | None) -> Any
 
 
 def _run_on_ur(scene_file: Path | None, command: str, router: Any, out: Path, cfg: Any, loopback: bool, confirm: bool,
-               on_phase: Any, pause: Any, camera: tuple[str, Any] = ("sim", None)) -> Any:
+               on_phase: Any, pause: Any, camera: tuple[str, Any] = ("sim", None), scan: Any = None) -> Any:
     """One run with the ``ur`` backend.
 
     The camera (``camera``: its registry name and config): ``file`` or ``realsense`` is a
@@ -426,7 +433,7 @@ def _run_on_ur(scene_file: Path | None, command: str, router: Any, out: Path, cf
                 return w.observation()
 
         cam = _StandIn()
-    orch = Orchestrator(robot, cam, router, options=RunOptions(verify=not cfg.dry_run), on_phase=on_phase)
+    orch = Orchestrator(robot, cam, router, options=RunOptions(verify=not cfg.dry_run, **({"scan": scan} if scan else {})), on_phase=on_phase)
     try:
         with robot, cam:
             report = orch.run(command)
@@ -714,15 +721,17 @@ def bench_motion(json_out: JsonOpt = False, seed: SeedOpt = 0,
                  task_trials: Annotated[int, typer.Option(help="Whole runs per task family (0 skips the tasks "
                                                                "section).")] = 10,
                  task_families: Annotated[str, typer.Option(help="Comma-separated task families to run (default: "
-                                                                 "all).")] = "") -> None:
+                                                                 "all).")] = "",
+                 views: ViewsOpt = "auto") -> None:
     """Joint-space planning in clutter; pick-and-place planned as one task and executed in physics;
     whole task runs in physics (45 mm cubes, three objects into a bowl, pushes, place_at, towers,
-    recovery under injected faults)."""
+    recovery under injected faults), observed by the workspace scan (--views)."""
+    from semkin.app.scan import parse_views
     from semkin.bench.motion_bench import run_motion_bench
 
     only = tuple(f.strip() for f in task_families.split(",") if f.strip())
     res = run_motion_bench(seed=seed, queries=queries, trials=trials, execute=execute, task_trials=task_trials,
-                           task_families=only)
+                           task_families=only, views=parse_views(views))
     if json_out:
         emit_json(res)
     else:
@@ -734,17 +743,23 @@ def bench_perception(json_out: JsonOpt = False, seed: SeedOpt = 0,
                      scenes: Annotated[int, typer.Option(help="Random scenes besides the examples.")] = 50,
                      boards: Annotated[int, typer.Option(help="Random board scenes (any colour, yaw, layout) besides those.")] = 30,
                      meshes: Annotated[int, typer.Option(help="Random scenes with irregular (mesh) objects besides those.")] = 10,
-                     sensor: BenchSensorOpt = "ideal") -> None:
+                     workspace: Annotated[int, typer.Option(help="Random scenes over the whole workspace (edges, "
+                                                            "partial objects) besides those.")] = 20,
+                     sensor: BenchSensorOpt = "ideal", views: Annotated[str, typer.Option(
+                         "--views", help="1: the observe view alone; auto, 2, 3, 4, 5, 6, 8, 9: a fused workspace scan.")] = "1") -> None:
     """Perception against the simulator's ground truth: detection and IoU, position and size error,
-    colour and shape accuracy, hole indices, time per frame on one core; per-kind breakdowns."""
+    colour and shape accuracy, hole indices, time per frame on one core; per-kind and per-family
+    breakdowns; with --views N also duplicates and partial objects of the fused scan."""
     for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(var, "1")
     import cv2
 
     cv2.setNumThreads(1)
+    from semkin.app.scan import parse_views
     from semkin.bench.perception_bench import run_perception_bench
 
-    res = run_perception_bench(seed=seed, n_random=scenes, sensor=_sensor_name(sensor), n_boards=boards, n_meshes=meshes)
+    res = run_perception_bench(seed=seed, n_random=scenes, sensor=_sensor_name(sensor), n_boards=boards, n_meshes=meshes,
+                               views=parse_views(views), n_workspace=workspace)
     if json_out:
         emit_json(res)
         return

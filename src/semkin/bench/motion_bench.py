@@ -358,7 +358,8 @@ def run_pick_place(rng: np.random.Generator, trials: int, execute: bool = True) 
 
 
 def run_motion_bench(seed: int = 0, queries: int = 200, trials: int = 50, execute: bool = True,
-                     paths: int = 40, task_trials: int = 10, task_families: tuple[str, ...] = ()) -> dict[str, Any]:
+                     paths: int = 40, task_trials: int = 10, task_families: tuple[str, ...] = (),
+                     views: int | str = "auto") -> dict[str, Any]:
     seed_ompl(seed)
     t0 = time.perf_counter()
     rng = np.random.default_rng(seed)
@@ -374,7 +375,7 @@ def run_motion_bench(seed: int = 0, queries: int = 200, trials: int = 50, execut
               and (not execute or (b["execution_success_rate"] or 0) >= 0.95)
               and c["duration_vs_rest_to_rest"]["median"] <= 0.8 and c["duration_vs_toppra_optimum"]["median"] <= 1.1
               and c["dense_check_failures"] == 0 and c["limit_violations"] == 0)
-    d = run_tasks(seed, task_trials, only=task_families) if task_trials > 0 else None
+    d = run_tasks(seed, task_trials, only=task_families, views=views) if task_trials > 0 else None
     passed = passed and (d is None or d["passed"])
     return {"bench": "motion", "seed": seed, "passed": passed, "joint_queries": a, "pick_place": b,
             "time_parameterization": c, "tasks": d,
@@ -749,19 +750,23 @@ class _PlaceAtRouter(_AttrRouter):
         return super().route(command, scene)
 
 
-def run_tasks(seed: int, trials: int, only: tuple[str, ...] = ()) -> dict[str, Any]:
+def run_tasks(seed: int, trials: int, only: tuple[str, ...] = (), views: int | str = "auto") -> dict[str, Any]:
     """``trials`` runs per family, each the whole pipeline (``run_in_sim``: perception, the steps bound to
     the perceived marks, whole-task planning, physics, verification), judged from the simulator's
     final state (not from the pipeline's own verdict, which is reported beside it). ``only`` keeps
-    those families (each keeps its own seeded generator)."""
+    those families (each keeps its own seeded generator). ``views``: the workspace scan's views
+    (``semkin.app.scan``; 1: the observe view alone)."""
     import tempfile
     from pathlib import Path
 
     import yaml
 
+    from semkin.app.orchestrator import RunOptions
+    from semkin.app.scan import ScanConfig
     from semkin.app.session import run_in_sim
     from semkin.bench.faults import FaultLog
 
+    options = RunOptions(scan=ScanConfig(views=views))  # type: ignore[arg-type]
     families: dict[str, Any] = {
         "cube45_pick_place": (case_cube45, lambda c, b, a: judge_cube45(c, a), "placement_error_mm"),
         "bowl_three_objects": (case_bowl3, lambda c, b, a: judge_bowl3(c, a), "farthest_from_bowl_centre_mm"),
@@ -779,7 +784,7 @@ def run_tasks(seed: int, trials: int, only: tuple[str, ...] = ()) -> dict[str, A
     unknown = [f for f in only if f not in families]
     if unknown:
         raise ConfigError(f"task family {unknown[0]!r} is unknown; families: {choices(families)}")
-    out: dict[str, Any] = {"seed": seed, "trials_per_family": trials}
+    out: dict[str, Any] = {"seed": seed, "trials_per_family": trials, "views": views}
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="semkin_tasks_") as tmp:
         for fi, (name, (make, judge, metric)) in enumerate(families.items()):
@@ -798,7 +803,7 @@ def run_tasks(seed: int, trials: int, only: tuple[str, ...] = ()) -> dict[str, A
                 path.write_text(yaml.safe_dump({"name": f"{name}_{trial}", "objects": case["objects"]}))
                 router = (_PlaceAtRouter if name == "place_at" else _AttrRouter)(case["steps"])
                 flog = FaultLog()
-                report = run_in_sim(path, name, router, make_backend=_make_backend(case, flog),
+                report = run_in_sim(path, name, router, make_backend=_make_backend(case, flog), options=options,
                                     sensor=case.get("sensor"), sensor_seed=case.get("sensor_seed"))
                 if judge is None:
                     good, err, outcome = judge_recovery(case, report.evaluation["after"], report)
