@@ -335,7 +335,9 @@ def test_the_tower_command_builds_a_tower_of_three(tmp_path: Path) -> None:
     track1 = r.loop["tracking"][0]
     assert blue in track1["kept"] and str(blue) in track1["moved_m"]
     red = r.steps[0].slots["place_frame"]
-    assert track1["gone"] == [f"{red} (red box): under mark {blue}"]
+    # From straight above the red box is covered (gone, under blue); an oblique view of the scan may
+    # still see its side, and then it keeps its id.
+    assert track1["gone"] == [f"{red} (red box): under mark {blue}"] or red in track1["kept"], track1
 
 
 class _Nudge:

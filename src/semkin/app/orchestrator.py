@@ -91,7 +91,11 @@ class Orchestrator:
         #: Reads a command from the screen (``run(None)``): a ``semkin.semantics.ocr.ScreenReader``, made on first use.
         self.screen_reader: Any = None
         #: Observation: the wrist views of the workspace scan, perceived and fused (one view: observe).
-        self.scanner = Scanner(backend, camera, robot, self.options.scan, self.options.perception)
+        scan = self.options.scan
+        if not camera.live and scan.views != 1:  # recorded frames: one pose, once (the observe view)
+            log.info("camera %s replays recorded frames: one view instead of the scan", camera.name)
+            scan = scan.model_copy(update={"views": 1})
+        self.scanner = Scanner(backend, camera, robot, scan, self.options.perception)
 
     # --- helpers ------------------------------------------------------------------------------
     def _update(self, report: RunReport, check: bool = True) -> None:

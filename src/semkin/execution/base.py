@@ -229,6 +229,9 @@ class Camera(_Device):
     ``_connect``, ``_disconnect`` and ``_observe``."""
 
     kind = "camera"
+    #: Whether each frame shows the world as it is now, from where the arm now holds the camera. A
+    #: replay of recorded frames is not live: it cannot scan the workspace from other poses.
+    live: bool = True
 
     def observe(self) -> Observation:
         self._require_connected("observe")

@@ -94,6 +94,8 @@ class FileCamera(_CameraBase):
     Without a camera pose file the frames are for a :class:`WristCamera`, which poses them from the
     robot's joints and the hand-eye calibration; ``observe()`` alone then fails."""
 
+    live = False  # recorded frames: one pose, once
+
     def __init__(self, rgb: str | Path, depth: str | Path, intrinsics: str | Path,
                  camera_pose: str | Path | None = None) -> None:
         self.frames: list[dict[str, Path | None]] = [
@@ -322,6 +324,8 @@ class WristCamera(Camera):
     def __init__(self, source: FrameSource, robot_state: Callable[[], RobotState], tool0_T_camera: SE3,
                  label: str = "") -> None:
         self.source = source
+        #: Recorded frames (a FileCamera) are not live: they were taken from one pose, once.
+        self.live = not isinstance(source, FileCamera)
         self.robot_state = robot_state
         self.tool0_T_camera = tool0_T_camera
         self.label = label or type(source).__name__
