@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from semkin.library import SymObject
 from semkin.semantics.rules.lexicon import COLORS, NUMBERS
@@ -188,7 +188,7 @@ def evaluate(cond: Condition, ref: Resolver, hole: Callable[[str], SymObject]) -
     if cond.kind in ("exists", "count"):
         np_ = parse_np(cond.subject)
         try:
-            found = ref._resolve(np_.__class__(**{**np_.__dict__, "plural": True, "quant": None, "count": None}),
+            found = ref._resolve(replace(np_, plural=True, quant=None, count=None),
                                  None, "", None, ())
         except Refusal as r:
             if r.status != "infeasible":
