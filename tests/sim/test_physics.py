@@ -69,3 +69,25 @@ def test_cube_squeezed_between_fingers_lifts_10cm_and_holds_2s() -> None:
     types = [e["type"] for e in world.events]
     assert types == ["grasp", "release"]
     assert world.events[-1]["on"] == "table"
+
+
+def test_lying_rods_settle_in_a_bowl_and_on_the_table() -> None:
+    """A rod (a lying peg) in a bowl and one on the table come to rest: no rolling on for ever, no
+    launch from a degenerate cylinder contact (both happened: a rod put in a bowl jumped out of it,
+    one on the table slid off it)."""
+    objs = [
+        {"id": "bowl", "kind": "bowl", "color": "orange", "size": [0.11, 0.11, 0.031], "pose": [0.5518, -0.0403, 0, 0.8079]},
+        {"id": "in_bowl", "kind": "rod", "color": "gray", "size": [0.059, 0.0183, 0.0183],
+         "pose": [0.5491, -0.0389, 0.0337, -0.2172]},
+        {"id": "on_table", "kind": "rod", "color": "black", "size": [0.1078, 0.0186, 0.0186],
+         "pose": [0.3868, 0.15, 0.0, 0.5862]},
+    ]
+    world = SimWorld(parse_scene({"objects": objs}, allow_floating=True))
+    world.run_for(0.5)
+    settled = {o: world.object_pose(o) for o in ("in_bowl", "on_table")}
+    world.run_for(2.0)
+    for o, before in settled.items():
+        after = world.object_pose(o)
+        assert np.linalg.norm(after.t - before.t) < 0.002, o
+        assert float(before.R[:, 2] @ after.R[:, 2]) > np.cos(np.radians(3.0)), o
+    assert world.object_pose("in_bowl").t[2] < 0.015, "the rod stays in the bowl"

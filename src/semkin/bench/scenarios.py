@@ -57,6 +57,7 @@ VIEW_Y = (-0.26, 0.26)
 NOUNS = {
     "box": ("cube", "block"), "cylinder": ("cylinder", "can"), "sphere": ("ball",), "rod": ("pen", "stylus", "marker"),
     "peg": ("peg",), "plate": ("plate", "board", "pad"), "bowl": ("bowl",), "tray": ("tray", "bin"), "button": ("button",),
+    "pegboard": ("pegboard",),
 }
 PICK_KINDS = ("box", "cylinder", "rod", "peg")
 TARGET_KINDS = ("plate", "bowl", "tray")
@@ -250,6 +251,8 @@ def all_objects(spec: SceneSpec) -> list[SceneObject]:
 
 def _refer(o: SceneObject, spec: SceneSpec, rng: np.random.Generator, noun: str | None = None) -> str | None:
     """A phrase naming ``o`` uniquely among the objects of its kind, from ground truth; None if none."""
+    if noun is None and o.kind not in NOUNS:
+        return None  # a kind the templates have no noun for (a mesh object's noun is its shape's)
     noun = noun or str(rng.choice(NOUNS[o.kind]))
     same = [p for p in all_objects(spec) if p.kind == o.kind and p.shape == o.shape]
     same_color = [p for p in same if p.color == o.color]

@@ -215,9 +215,19 @@ def _object_xml(o: SceneObject, spec: SceneSpec) -> tuple[str, list[str]]:
     elif o.kind == "sphere":
         geom("body", "sphere", (0, 0, ez / 2), (ex / 2,), extra='condim="6" friction="0.9 0.01 0.002"')
     elif o.kind == "rod":
+        # Drawn as a cylinder, colliding as a capsule of the same length: MuJoCo's convex collision of a
+        # lying cylinder on a box (the table, a tray) or a cylinder is a degenerate line contact that
+        # sometimes reports a deep penetration and launches the rod off the table; capsule-box and
+        # capsule-plane contacts are analytic and stable. The rounded ends change nothing a rod is used for.
+        r, half = ey / 2, ex / 2
         g.append(
-            f'<geom name="{name}/body" type="cylinder" pos="0 0 {ey / 2:.5f}" size="{ey / 2:.5f} {ex / 2:.5f}" '
-            f'quat="0.7071068 0 0.7071068 0" rgba="{rgba}" density="{dens}"/>'
+            f'<geom name="{name}/body" type="cylinder" pos="0 0 {r:.5f}" size="{r:.5f} {half:.5f}" '
+            f'quat="0.7071068 0 0.7071068 0" rgba="{rgba}" contype="0" conaffinity="0" density="0"/>'
+        )
+        vol_ratio = (math.pi * r * r * 2 * half) / (math.pi * r * r * 2 * max(half - r, 0.0) + 4 / 3 * math.pi * r ** 3)
+        g.append(
+            f'<geom name="{name}/collision" type="capsule" pos="0 0 {r:.5f}" size="{r:.5f} {max(half - r, 1e-4):.5f}" '
+            f'quat="0.7071068 0 0.7071068 0" rgba="{_rgba(o.rgb, 0.0)}" density="{dens * vol_ratio:.1f}" group="3" condim="6" friction="0.9 0.01 0.002"/>'
         )
     elif o.kind == "tray":
         geom("base", "box", (0, 0, WALL_M / 2), (ex / 2, ey / 2, WALL_M / 2))
@@ -231,7 +241,18 @@ def _object_xml(o: SceneObject, spec: SceneSpec) -> tuple[str, list[str]]:
             geom(part, "box", pos, size)
     elif o.kind == "bowl":
         r = ex / 2
-        geom("base", "cylinder", (0, 0, WALL_M / 2), (r - WALL_M * 0.5, WALL_M / 2))
+        rb = r - WALL_M * 0.5
+        # The round base is drawn as a cylinder but collides as four boxes turned by 22.5 deg (a 16-point
+        # star reaching rb to 1.02 rb): MuJoCo's convex collision of a lying cylinder (a rod, a peg) on a
+        # cylinder's flat face is a degenerate line contact that can report a 14 mm penetration and
+        # launch the object (a rod put in a bowl jumped out of it while the scene settled).
+        g.append(f'<geom name="{name}/base" type="cylinder" pos="0 0 {WALL_M / 2:.5f}" size="{_f((rb, WALL_M / 2))}" '
+                 f'rgba="{rgba}" contype="0" conaffinity="0" density="0"/>')
+        for k in range(4):
+            a = math.pi / 8 * k
+            g.append(f'<geom name="{name}/base_c{k}" type="box" pos="0 0 {WALL_M / 2:.5f}" '
+                     f'quat="{_f((math.cos(a / 2), 0, 0, math.sin(a / 2)))}" size="{_f((rb, rb, WALL_M / 2))}" '
+                     f'rgba="{_rgba(o.rgb, 0.0)}" density="{dens * math.pi / 16:.1f}" group="3"/>')
         n = 16
         h = (ez - WALL_M) / 2
         seg = 2 * r * math.tan(math.pi / n) * 1.02
