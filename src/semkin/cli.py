@@ -673,6 +673,8 @@ def bench_router(json_out: JsonOpt = False, seed: SeedOpt = 0,
                  corpus: Annotated[str | None, typer.Option(
                      help="dev | held: score on the independent command corpus (simulated, perceived scenes) "
                           "instead of generated commands")] = None,
+                 failures: Annotated[int, typer.Option(
+                     help="--corpus dev: how many failures to list (taken in turn from each class)")] = 30,
                  ) -> None:
     """Routers on generated commands per family (or on the command corpus with --corpus): translation
     accuracy (symbolic goal reached), refusals, wrong ok, latency."""
@@ -682,7 +684,7 @@ def bench_router(json_out: JsonOpt = False, seed: SeedOpt = 0,
 
         if corpus not in SPLITS:
             raise SemkinError(f"--corpus {corpus!r}: splits are {', '.join(SPLITS)}")
-        res = run_corpus_bench(corpus, router=r, seed=seed)
+        res = run_corpus_bench(corpus, router=r, seed=seed, max_failures=failures)
         if json_out:
             emit_json(res)
             return

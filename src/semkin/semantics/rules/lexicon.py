@@ -6,6 +6,7 @@ Shape nouns map to the shapes perception reports (``Mark.shape``):
 shape                     nouns
 ========================  =========================================================
 rod                       rod, stylus, pen, pencil, marker, screwdriver, stick, bar, wand, chopstick, baton
+object (a mesh)           mug, banana, L-shaped block ("lblock"), screwdriver and bottle (also rod / cylinder)
 box                       cube, block, brick, box (a box something goes *into* is a tray first)
 cylinder                  cylinder, can, tin, bottle, jar, tube, puck, canister ("cylinder" also names a peg,
                           a small cylinder: where no cylinder fits, and when ranking: "the smallest white cylinder")
@@ -31,8 +32,10 @@ press, "once that's done" = then, "N times" / "2x" / "double-press", "again" / "
 
 Typos: a word that is neither in this lexicon nor ordinary English (``PLAIN_WORDS``) and lies within
 one edit (``rapidfuzz`` OSA distance: insert, delete, substitute, swap) of exactly one lexicon word
-of four or more letters with the same first letter is read as that word ("gren" stays unknown:
-green and grey fit equally). Every correction lands in the reasoning.
+of four or more letters with the same first letter is read as that word; where several fit, the one
+a slip of the finger explains (a letter dropped, added or swapped, a neighbouring key: "gren" is green,
+not grey; "buton" is button, not baton) is taken, and a tie still stays unknown. A three-letter word is
+corrected only to a colour by a swap ("rde": red). Every correction lands in the reasoning.
 
 Size words compare extents: big/large (volume), small/little/tiny, tall/short (height; for rods
 "short"/"long" is the length), long, wide/thick, thin/narrow. Position words follow DESIGN.md's
@@ -48,13 +51,16 @@ from semkin.core.palette import PALETTE
 ANY = ("box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "object")
 
 NOUNS: dict[str, tuple[str, ...]] = {
-    **dict.fromkeys(["rod", "stylus", "pen", "pencil", "marker", "screwdriver", "stick", "bar", "wand", "chopstick",
+    **dict.fromkeys(["rod", "stylus", "pen", "pencil", "marker", "stick", "bar", "wand", "chopstick",
                      "baton"], ("rod",)),
+    # The mesh objects: perception calls an irregular object "object"; a screwdriver may also look like a rod.
+    "screwdriver": ("rod", "object"), **dict.fromkeys(["mug", "banana", "lblock"], ("object",)),
     **dict.fromkeys(["cube", "block", "brick"], ("box",)),
     "box": ("box", "tray"),
     # A peg is a small cylinder: "the cylinder" may be one that perception calls a peg (not so a can).
     "cylinder": ("cylinder", "peg"),
-    **dict.fromkeys(["can", "tin", "bottle", "jar", "tube", "puck", "canister"], ("cylinder",)),
+    **dict.fromkeys(["can", "tin", "jar", "tube", "puck", "canister"], ("cylinder",)),
+    "bottle": ("cylinder", "object"),
     **dict.fromkeys(["ball", "sphere", "marble", "orb"], ("sphere",)),
     **dict.fromkeys(["plate", "pad", "mat", "coaster", "tile", "sheet", "platform"], ("plate",)),
     "board": ("plate", "board"),
@@ -196,17 +202,38 @@ def correct_typos(text: str, vocabulary: set[str]) -> tuple[str, list[str]]:
             continue
         if len(w) == 3:
             fits = {"teh": ["the"], "hte": ["the"], "hom": ["home"], "btn": ["button"]}.get(w, [])
+            # A three-letter word is corrected only to a colour by a swap of neighbours ("rde": red).
+            fits = fits or [v for v in COLORS if len(v) == 3 and sorted(v) == sorted(w) and OSA.distance(w, v) == 1]
         else:
             # A typo rarely hits the first letter: "hand" is not "wand", "taken" is not a misspelt "take" either
             # (an inflection of a known word is a word).
             fits = [v for v in vocabulary if len(v) >= 4 and v[0] == w[0] and abs(len(v) - len(w)) <= 1
                     and OSA.distance(w, v) <= 1 and not _inflection(w, v)]
+        if len(fits) > 1:
+            # Several words one edit away: a slip of the finger (a letter dropped, doubled or swapped, or a
+            # neighbouring key) beats a substitution of a far key ("gren": green, not grey; "buton": button,
+            # not baton).
+            fits = [v for v in fits if _slip(w, v)]
         if len(fits) == 1:
             notes.append(f"read {tok!r} as {fits[0]!r} (one edit)")
             out.append(fits[0])
         else:
             out.append(tok)
     return "".join(out), notes
+
+
+#: QWERTY rows: a substitution by a neighbouring key is a slip of the finger.
+_KEY_ROWS = ("qwertyuiop", "asdfghjkl", "zxcvbnm")
+_KEY_AT = {c: (r, k) for r, row in enumerate(_KEY_ROWS) for k, c in enumerate(row)}
+
+
+def _slip(w: str, v: str) -> bool:
+    """Whether typed ``w`` is ``v`` with a letter dropped, added or swapped, or a neighbouring key hit."""
+    if len(w) != len(v) or sorted(w) == sorted(v):
+        return True
+    a, b = next((x, y) for x, y in zip(w, v, strict=True) if x != y)
+    (ra, ka), (rb, kb) = _KEY_AT.get(a, (9, 0)), _KEY_AT.get(b, (-9, 0))
+    return abs(ra - rb) <= 1 and abs(ka - kb) <= 1
 
 
 def _inflection(w: str, v: str) -> bool:

@@ -48,6 +48,7 @@ from semkin.semantics.rules.pegboard import (
     parse_region,
     select_holes,
 )
+from semkin.semantics.rules.synonyms import canonical
 from semkin.semantics.rules.refs import (
     NounPhrase,
     Refusal,
@@ -221,8 +222,10 @@ class RulesRouter:
 
     def route(self, command: str, scene: PerceivedScene) -> TaskInstance:
         schema = InstanceSchema(scene, self.library)
+        command, para = canonical(command)
         try:
             form, notes = read(command, schema.library)
+            notes = para + notes
         except NoParse as e:
             log.debug("rules router: grammar: %s; the pattern rules read it", e)
         else:
@@ -231,6 +234,7 @@ class RulesRouter:
             except NoParse as e:
                 log.debug("rules router: grammar reading set aside (%s); the pattern rules read it", e)
         run = _Run(SymbolicWorld.from_scene(scene), schema)
+        run.ref.notes.extend(para)
         try:
             steps = run.command(command)
         except Refusal as r:
@@ -321,6 +325,7 @@ class _Run:
         self.vocabulary = base_vocabulary() | set(self.verbs) | {"go", "return", "home"}
         self.ref = Resolver(world)
         self.pending: list[SymObject] = []
+        self.pending_np: NounPhrase | None = None  # the phrase the pending objects were picked by
         self.steps: list[Step] = []
 
     def reasoning(self) -> str:
@@ -524,6 +529,7 @@ class _Run:
             np_ = parse_np(rest)
             objs = self._objects(np_, "pick_and_place", "pick_frame", "to pick")
             self.pending = objs
+            self.pending_np = np_
             self.ref.last = objs
             return []
         if cl.verb == "place":
@@ -721,6 +727,8 @@ class _Run:
         if np_obj is None or np_obj.pronoun:
             if self.pending:
                 objs = self.pending
+                if self.pending_np is not None and self.pending_np.quant == "any":
+                    np_obj = self.pending_np  # "take a peg and stick it in X": still any (loose) peg
             elif np_obj is not None:
                 objs = self._objects(np_obj, "pick_and_place", "pick_frame", "to pick")
             else:
@@ -728,11 +736,11 @@ class _Run:
         else:
             objs = None
         if is_region(target) and not re.fullmatch(r"(?:the |a |an )?(?:\w+ )?(?:mark|#)\s*\d+", target):
-            if objs is not None:
+            if objs is not None and not (np_obj is not None and np_obj.quant == "any"):
                 pegs_np: NounPhrase | list[SymObject] | None = objs
             else:
                 pegs_np = np_obj
-            self.pending = []
+            self.pending, self.pending_np = [], None
             return self._fill(pegs_np, target)
         if objs is None:
             assert np_obj is not None

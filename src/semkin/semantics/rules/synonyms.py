@@ -1,0 +1,102 @@
+"""English paraphrases read before both of the rules router's readers (the grammar and the patterns).
+
+Each rule is a general construct of English mapped onto the one form the readers know, not a
+phrasing of one command: a verb's synonyms, politeness and hedges, adverbs of direction, possessives,
+predicative relative clauses, spatial prepositions of the robot's view, fronted partitives and
+counts. :func:`canonical` applies them in order and says what it rewrote (the router puts that in
+``reasoning``). Nothing here resolves a reference or decides an ambiguity: it only rewords.
+
+=====================================  ===================================================================
+said                                   read as
+=====================================  ===================================================================
+pack / stow / load / pop / plop /      put (a placement verb: "pack A and B in the tray")
+stick / gather / relocate / pile
+"would you mind placing", "pls",       the bare imperative ("placing" -> place); hedges dropped
+"just", "or so", "about", "exactly"
+"leftwards", "rightwards"              left, right ("towards the left", "to the left hand side" stay)
+"X by pushing it" / "move X ... by     push X ... (the means names the primitive)
+pushing it"
+"press down on X", "press on X"        press X
+"the bowl that's red", "the cube       the red bowl, the smaller cube (a predicate adjective after the
+that is smaller", "which is big"       noun is the same filter before it)
+"whichever cubes are left of X"        the cubes left of X
+"the board's top left hole", "the      the top left hole of the board (a possessive is an of-phrase);
+green cube's bigger"                   "'s" before an adjective is "is"
+"tinier", "less big", "less small"     smaller, smaller, bigger
+"N cm behind Y" / "N cm in front of Y" N cm above Y / N cm below Y (behind = farther from the robot =
+                                       image up, DESIGN.md)
+"the middle of the left side of the    the left edge of the table (the middle of an edge, a named
+table", "the top middle of the table"  location)
+"of the two orange cubes, VERB the     VERB the small orange cube (a fronted partitive restricts the
+small one ..."                         noun phrase it names)
+"twice: push X ..."                    push X ... twice (a fronted count)
+mug, banana, L-shaped block, ...       the mesh objects' nouns (``lexicon.NOUNS``)
+=====================================  ===================================================================
+"""
+
+from __future__ import annotations
+
+import re
+
+_ADJ = (r"(?:red|green|blue|yellow|orange|purple|pink|white|black|gray|grey|brown|cyan|violet|magenta|big|bigger|biggest|"
+        r"large|larger|largest|small|smaller|smallest|little|tiny|tall|taller|short|shorter|long|longer|wide|thin)")
+_NOUN = r"(?:cube|block|box|bowl|plate|tray|button|ball|cylinder|can|peg|pen|dish|rod|object|thing|one|mug|bottle)"
+
+#: (pattern, replacement), applied in order to the lower-cased command.
+RULES: list[tuple[str, str]] = [
+    # politeness, hedges
+    (r"\b(?:pls|plz|please)\b", " "),
+    (r"\b(?:just|simply)\s+(?=(?:once|twice|a single|one|press|put|place|push|move)\b)", ""),
+    (r",?\s*\bor so\b", ""), (r"\b(?:by )?(?:about|around|roughly|approximately|exactly)\s+(?=\d|one\b|two\b|three\b|four\b|"
+                              r"five\b|six\b|seven\b|eight\b|nine\b|ten\b|twenty\b|fifteen\b)", "by "),
+    (r"\b(?:one press|one push|once) each\b", "once"), (r"\bexactly once\b", "once"), (r"\bevery single\b", "every"),
+    # verbs
+    (r"\b(?:pack|stow|load|pop|plop|stick|relocate|gather|pile)\b(?! up\b)", "put"),
+    (r"\bpress (?:down )?on\b|\bpress down\b(?= the\b)", "press"),
+    (r"\bmove (.+?) over to\b", r"move \1 to"),
+    # directions
+    (r"\bleftwards?\b", "left"), (r"\brightwards?\b", "right"),
+    (r"^(\s*)(?:move|shift|get) (.+?) by pushing (?:it|them)\b", r"\1push \2"),
+    (r"\b(push|slide|shove|nudge|move) (.+?) by pushing (?:it|them)\b", r"push \2"),
+    # possessives and predicates
+    (r"\b(the [\w ]*?)(board|grid|pegboard)'s ((?:[\w-]+ ){0,3}?(?:hole|holes|row|column|corner|corners|centre|center|middle)\b)",
+     r"the \3 of \1\2"),
+    (rf"\b(cube|block|box|bowl|plate|one|button|ball)'s (?={_ADJ}\b|not\b)", r"\1 is "),
+    (rf"\bthe ({_NOUN}) (?:that's|that is|which is|which's) ({_ADJ})(?=\s*(?:$|[,.;!?]|\b(?:into|onto|in|on|inside|to|and|then)\b))",
+     r"the \2 \1"),
+    (rf"\bthe ({_ADJ}(?: {_ADJ})?) ({_NOUN}) (?:that's|that is|which is) ({_ADJ})(?=\s*(?:$|[,.;!?]|\b(?:into|onto|in|on|inside|to|"
+     r"and|then)\b))", r"the \3 \1 \2"),
+    (r"\bwhichever (\w+) (?:are|is)\s+", r"the \1 "),
+    (r"\btinier\b", "smaller"), (r"\btiniest\b", "smallest"), (r"\bless big\b", "smaller"), (r"\bless small\b", "bigger"),
+    # the robot's view: behind = farther (image up), in front of = nearer (image down)
+    (r"(\d(?:\.\d+)? ?(?:cm|mm|m|centimetres?|centimeters?|millimetres?|millimeters?)) behind\b", r"\1 above"),
+    (r"(\d(?:\.\d+)? ?(?:cm|mm|m|centimetres?|centimeters?|millimetres?|millimeters?)) in front of\b", r"\1 below"),
+    # the middle of an edge of the table
+    (r"\bthe (?:middle|centre|center) of the (left|right|top|bottom|far|near|upper|lower)(?: hand)? (?:side|edge)"
+     r"(?= of the (?:table|workspace)\b)", r"the \1 edge"),
+    (r"\bthe (left|right|top|bottom|upper|lower)[- ](?:middle|centre|center)(?= of the (?:table|workspace)\b)", r"the \1 edge"),
+    # fronted partitive and count
+    (rf"^\s*of the (?:two|three|four|\d+) ((?:{_ADJ} )*)({_NOUN})s,\s*(\w+) the ({_ADJ}) one\b", r"\3 the \4 \1\2"),
+    (r"^\s*(twice|three times|four times|once)\s*:\s*(push|press|slide|shove|nudge|hit|tap)\b([^.;]*)", r"\2\3 \1"),
+    # mesh objects
+    (r"\bl[- ]?shaped (block|brick|piece|object)\b|\bl[- ](block|brick)\b", "lblock"),
+]
+_COMPILED = [(re.compile(a), b) for a, b in RULES]
+
+
+def canonical(text: str) -> tuple[str, list[str]]:
+    """``text`` with the paraphrases above reworded, and a note when anything changed."""
+    t = " ".join(text.lower().split())
+    t = re.sub(r"[’‘`]", "'", t)
+    t = re.sub(r"\bwould you mind (placing|putting|moving|pressing|pushing|taking|dropping|setting|stacking|filling|"
+               r"inserting|sliding|going|returning)\b", lambda m: _BARE[m.group(1)], t)
+    for pat, rep in _COMPILED:
+        t = pat.sub(rep, t)
+    t = " ".join(t.split())
+    notes = [f"paraphrase read as {t!r}"] if t != " ".join(text.lower().split()) else []
+    return t, notes
+
+
+_BARE = {"placing": "place", "putting": "put", "moving": "move", "pressing": "press", "pushing": "push",
+         "taking": "take", "dropping": "drop", "setting": "set", "stacking": "stack", "filling": "fill",
+         "inserting": "insert", "sliding": "slide", "going": "go", "returning": "return"}
