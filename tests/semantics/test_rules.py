@@ -282,7 +282,8 @@ def test_equal_sizes_are_a_tie_not_a_guess():
 
 @pytest.mark.parametrize("scene,command,why", [
     (TABLE, "put the green cube in the bowl", "no green cube"),
-    (TABLE, "put the banana in the bowl", "'banana'"),
+    (TABLE, "put the walrus in the bowl", "'walrus'"),
+    (TABLE, "put the banana in the bowl", "there is no banana"),  # a mesh object's noun, none in view
     (TABLE, "press the blue cube", "takes button"),
     (TABLE, "put the bowl in the tray", "pick_frame"),
     (TABLE, "push the blue cube left 40 cm", "outside push's range"),

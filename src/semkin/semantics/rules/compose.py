@@ -175,6 +175,7 @@ class Match:
 
     objects: Entity
     targets: Entity
+    sort: bool = False  # "sort the blocks onto the plates by colour": those of a colour no target has stay
 
 
 Action = PlaceAt | PlaceOn | Pick | PutBack | Tower | Row | Intro | Corners | Match
@@ -557,7 +558,8 @@ def _action(c: Any) -> list[Action]:
         return [_row(c)]
     if d == "match":
         kind = " ".join(_words(_sub(c, "kind")[0]))
-        return [Match(_entity(_nps(c)[0]), Entity("every " + kind.removesuffix("es" if kind.endswith("xes") else "s")))]
+        return [Match(_entity(_nps(c)[0]), Entity("every " + kind.removesuffix("es" if kind.endswith("xes") else "s")),
+                      sort="sort" in _words(c))]
     if d == "corners":
         if not _nps(_sub(c, "corner_head")[0]):
             return []  # "Corners: red top left, ...": the placements that follow say it all
@@ -946,8 +948,15 @@ class Evaluator:
         place = tuple(self.library["pick_and_place"].slots["place_frame"].shapes)
         targets = [t for t in self._marks(a.targets, "to put into", place) if t.id not in {o.id for o in objs}]
         steps = []
+        # "Sort the blocks onto the plates by colour": a block of a colour no plate has stays where it is (sorting
+        # ranges over what can be sorted). "Every block on the plate of its colour" presupposes a plate for each:
+        # refused when one has none, as are named blocks.
+        generic = a.sort and not parse_np(a.objects.text).parts and any(t.color == o.color for o in objs for t in targets)
         for o in objs:
             same = [t for t in targets if t.color == o.color]
+            if not same and generic:
+                self.notes.append(f"{describe(o)}: no {a.targets.text.removeprefix('every ')} is {o.color}; it stays")
+                continue
             if not same:
                 raise Refusal("infeasible", f"no {a.targets.text.removeprefix('every ')} is {o.color} like {describe(o)}; "
                               f"there are {describe_all(targets)}")

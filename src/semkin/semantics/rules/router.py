@@ -181,12 +181,13 @@ _PA_EDGE = re.compile(r"^(?P<obj>.*?)\s*\b(?:in|at|to|onto|on)\s+the\s+(?P<e>" +
 _PA_CENTRE = re.compile(r"^(?P<obj>.*?)\s*\b(?:in|at|to|into|onto|on)\s+the\s+(?:centre|center|middle)\s+of\s+the\s+"
                         r"(?:workspace|table)$")
 _PA_OFFSET = re.compile(r"^(?P<obj>.*?)\s+(?P<n>\d+(?:\.\d+)?)\s*(?P<u>cm|mm|m)\s+(?:to\s+the\s+)?"
-                        r"(?P<d>(?:" + _V + r"[\s-]+(?:and\s+)?(?:to\s+the\s+)?)?(?:left|right)|forwards?|ahead|back(?:wards?)?)"
-                        r"\s+of\s+(?P<ref>.+)$")
+                        r"(?:(?P<d>(?:" + _V + r"[\s-]+(?:and\s+)?(?:to\s+the\s+)?)?(?:left|right)|forwards?|ahead|back(?:wards?)?)"
+                        r"\s+of\s+|(?P<ud>above|below|under|beneath|underneath)\s+)(?P<ref>.+)$")
 _PA_BETWEEN = re.compile(r"^(?P<obj>.*?)\s+(?:midway\s+|halfway\s+)?between\s+(?P<a>.+?)\s+and\s+(?P<b>.+)$")
 _PA_VERTICAL = {"top": "forward", "upper": "forward", "far": "forward", "front": "forward", "forward": "forward",
                 "forwards": "forward", "ahead": "forward", "bottom": "back", "lower": "back", "near": "back",
-                "back": "back", "backward": "back", "backwards": "back"}
+                "back": "back", "backward": "back", "backwards": "back", "above": "forward", "below": "back",
+                "under": "back", "beneath": "back", "underneath": "back"}
 _TIMES = re.compile(r"\s*\b(?:(once)|(twice)|(thrice)|(\d+)\s+times)\b")
 _PLACE_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over)\b")
 _PROTECT = re.compile(r"\b(?:on|at|in|to) the (?:far |very )?(?:left|right|top|bottom|middle|centre)(?: side)?\b"
@@ -201,6 +202,13 @@ _TWO_PLACES = re.compile(r"(.+?\b(?:on|onto|in|into|inside)\b.+?)\s*,?\s+and\s+(
 _AGAIN_WORDS = r"(?:again|once more|one more time|a second time|repeat(?: (?:it|that|this))?(?: once more| again)?)"
 _AGAIN = re.compile(rf"(?:and\s+)?(?:then\s+)?(?:do (?:it|that|this|so)\s+|(?:the )?same (?:thing )?)?{_AGAIN_WORDS}")
 _AGAIN_TAIL = re.compile(rf",?\s*\band\s+((?:then\s+)?(?:do (?:it|that|this|so)\s+)?{_AGAIN_WORDS})(?=\s*(?:[,.;!?]|$))")
+_PLACES = r"(?:place|position|spot|location|places|positions|spots|locations)"
+_START = rf"(?:(?:its|their|the) (?:original|starting|old|previous|initial|first|own|same) {_PLACES}|(?:its|their) {_PLACES})"
+_WHERE = r"where (?:it|they) (?:was|were|started|came from|stood|began|had been)"
+#: "put it back (where it was)", "return the cube to its original place", "move it back to where it started".
+_PUT_BACK = re.compile(rf"(?:put|place|set|move|bring|take|return|carry|get|drop)\s+(?P<obj>.+?)\s+"
+                       rf"(?:back(?:\s+(?:(?:to |in |into |at |on )?{_START}|(?:to )?{_WHERE}|in place|again))?"
+                       rf"|(?:to|in|into|at|on) {_START}|(?:to )?{_WHERE})")
 _WITH = re.compile(r"\s+\bwith\s+(.+)$")
 
 
@@ -371,6 +379,12 @@ class _Run:
         prev: _Clause | None = None
         last: list[Step] = []
         for c in clauses:
+            back = _PUT_BACK.fullmatch(c)
+            if back and "place_at" in self.lib and not _DIST.search(c):  # "move it 5 cm back" is a push
+                new = self._put_back(back.group("obj"), c)
+                self._commit(new)
+                prev, last = _Clause(c, "place", "put"), new
+                continue
             self._missing_primitive(c)
             if _AGAIN.fullmatch(c):
                 new = self._again(c, prev, last)
@@ -429,6 +443,20 @@ class _Run:
         raise Refusal("infeasible", f"{c!r}: no primitive puts an object at a table position this way ({what})"
                       + ("; place_at takes a named table location, 'N cm DIRECTION of X' or 'between A and B'" if have
                          else "; pick_and_place needs an object to put it on or in"))
+
+    def _put_back(self, obj_text: str, c: str) -> list[Step]:
+        """"put it back (where it was)", "return the cube to its original place": ``place_at`` at
+        ``start of N``, where the object stood when the command began."""
+        np_ = parse_np(obj_text)
+        if np_.pronoun and self.pending:
+            objs = self.pending
+        else:
+            objs = self._objects(np_, "place_at", "object", "to put back")
+        self.pending, self.pending_np = [], None
+        self.ref.last = objs
+        self.ref.notes.append(f"{c!r} -> " + ", ".join(f"{describe(o)} back where it was at the start: "
+                                                       f"'start of {o.id}'" for o in objs))
+        return [Step(primitive="place_at", slots={"object": o.id, "position": f"start of {o.id}"}) for o in objs]
 
     def _reads_as_place_at(self, c: str) -> bool:
         """Whether ``c`` is a placement verb followed by one of place_at's position forms."""
@@ -688,7 +716,7 @@ class _Run:
         elif m := _PA_OFFSET.match(rest):
             v = float(m.group("n"))
             dist = v / 100 if m.group("u") == "cm" else v / 1000 if m.group("u") == "mm" else v
-            words = re.sub(r"\b(?:and|to|the)\b", " ", m.group("d")).replace("-", " ").split()
+            words = re.sub(r"\b(?:and|to|the)\b", " ", m.group("d") or m.group("ud")).replace("-", " ").split()
             vert = next((_PA_VERTICAL[w] for w in words if w in _PA_VERTICAL), "")
             side = next((w for w in words if w in ("left", "right")), "")
             direction = f"{vert}_{side}" if vert and side else vert or side

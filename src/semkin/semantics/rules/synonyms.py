@@ -30,6 +30,8 @@ table", "the top middle of the table"  location)
 "of the two orange cubes, VERB the     VERB the small orange cube (a fronted partitive restricts the
 small one ..."                         noun phrase it names)
 "twice: push X ..."                    push X ... twice (a fronted count)
+"line up A, B and C in a row, with B   put B between A and C (the middle one of three named: the others
+in the middle"                         keep their places)
 mug, banana, L-shaped block, ...       the mesh objects' nouns (``lexicon.NOUNS``)
 =====================================  ===================================================================
 """
@@ -92,6 +94,7 @@ def canonical(text: str) -> tuple[str, list[str]]:
                r"inserting|sliding|going|returning)\b", lambda m: _BARE[m.group(1)], t)
     for pat, rep in _COMPILED:
         t = pat.sub(rep, t)
+    t = _middle_of_three(t)
     t = " ".join(t.split())
     notes = [f"paraphrase read as {t!r}"] if t != " ".join(text.lower().split()) else []
     return t, notes
@@ -100,3 +103,21 @@ def canonical(text: str) -> tuple[str, list[str]]:
 _BARE = {"placing": "place", "putting": "put", "moving": "move", "pressing": "press", "pushing": "push",
          "taking": "take", "dropping": "drop", "setting": "set", "stacking": "stack", "filling": "fill",
          "inserting": "insert", "sliding": "slide", "going": "go", "returning": "return"}
+
+
+_THREE = re.compile(r"^(?P<verb>line up|arrange|put|place|set|lay out|set out)\s+(?P<a>.+?),\s*(?P<b>.+?),?\s+and\s+(?P<c>.+?)"
+                    r"(?:\s+in an? (?:row|line|straight line))?,?\s+(?:with|so that|having)\s+(?P<x>.+?)\s+(?:is\s+)?"
+                    r"(?:in the middle|in the centre|between the other two|between them)$")
+
+
+def _middle_of_three(t: str) -> str:
+    """"line up A, B and C (in a row), with B in the middle": B goes between the other two (which stay)."""
+    m = _THREE.match(t)
+    if not m:
+        return t
+    names = [m.group(k).strip() for k in "abc"]
+    x = m.group("x").strip()
+    if names.count(x) != 1:
+        return t
+    others = [n for n in names if n != x]
+    return f"put {x} between {others[0]} and {others[1]}"
