@@ -102,7 +102,7 @@ _SURFACE: list[tuple[str, str]] = [
      lambda m: f"{m.group(2)} {m.group(1)}{' once' if m.group(2) == 'press' else ''}"),  # type: ignore[list-item]
     (r"\bgive ((?:the|each of the|all the|every|each|both)\b[^,.;!?]*?) (\d+ times)", r"press \1 \2"),
     (r"\bdouble[- ]press (.+?)(?=\s*(?:[,.;!?]|$))", r"press \1 twice"),
-    (r"\b(it|them|that one) (?:again|once more|one more time|a second time)\b", r"\1"),
+    (r"(?<!\bdo )\b(it|them|that one)( all)? (?:again|once more|one more time|a second time)\b", r"\1\2"),
     (r"\b(?:and )?repeat (?:that|it|this)(?: once)?(?: more)?\b", "and again"),
     (r"\bin a row\b", ""),
     # relative clauses and filters
@@ -152,7 +152,7 @@ _REWRITES: list[tuple[str, str]] = [
      r"(?: in it)?|(?:already )?(?:holding|containing) (?:a |the )?peg)\b", r"filled \1"),
     (r"\b(please|kindly|carefully|gently|slowly|quickly)\b", " "), (r"\b(?:up|down) to\b", "to"),
 ]
-_SEQ = re.compile(r"\s*(?:;|\.(?!\d)|!|\?|,?\s*\band then\b|,?\s*\bthen\b|,?\s*\bafter that\b|,?\s*\bafterwards\b|"
+_SEQ = re.compile(r"\s*(?:;|\.(?!\d)|!|\?|,?\s*\band then\b|,?\s*\band (?:afterwards|after that|next|finally|lastly)\b,?|,?\s*\bthen\b|,?\s*\bafter that\b|,?\s*\bafterwards\b|"
                   r",?\s*\bnext,|,?\s*\bfinally\b|,?\s*\blastly\b|,?\s*\bat the end\b,?|^\s*first\b,?|,\s*first\b,?|"
                   r"^\s*to (?:begin|start)(?: with)?\b,?|,?\s*\band finally\b)\s*")
 _LEAD = re.compile(r"^(?:and|also|now|then|next|first|finally|lastly|ok|okay|robot|can you|could you|would you|"
@@ -198,7 +198,9 @@ _PROTECT = re.compile(r"\b(?:on|at|in|to) the (?:far |very )?(?:left|right|top|b
                       r"\b(?:in|to) (?:the )?front of\b")
 _REGION_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over|at|along|across|around|adjacent to|next to|beside|surrounding|"
                           r"neighbou?ring)\b")
-_TWO_PLACES = re.compile(r"(.+?\b(?:on|onto|in|into|inside)\b.+?)\s*,?\s+and\s+(.+?\b(?:on|onto|in|into|inside)\b.+)$")
+#: "put X in Y and Z on W", "put A in B, C in D and E in F": placements sharing one verb (gapping).
+_TWO_PLACES = re.compile(r"(.+?\b(?:on|onto|in|into|inside|to)\b.+?)\s*(?:,\s*(?:and\s+)?|\s+and\s+)"
+                         r"(.+?\b(?:on|onto|in|into|inside|to)\b.+)$")
 _AGAIN_WORDS = r"(?:again|once more|one more time|a second time|repeat(?: (?:it|that|this))?(?: once more| again)?)"
 _AGAIN = re.compile(rf"(?:and\s+)?(?:then\s+)?(?:do (?:it|that|this|so)\s+|(?:the )?same (?:thing )?)?{_AGAIN_WORDS}")
 _AGAIN_TAIL = re.compile(rf",?\s*\band\s+((?:then\s+)?(?:do (?:it|that|this|so)\s+)?{_AGAIN_WORDS})(?=\s*(?:[,.;!?]|$))")
@@ -209,6 +211,11 @@ _WHERE = r"where (?:it|they) (?:was|were|started|came from|stood|began|had been)
 _PUT_BACK = re.compile(rf"(?:put|place|set|move|bring|take|return|carry|get|drop)\s+(?P<obj>.+?)\s+"
                        rf"(?:back(?:\s+(?:(?:to |in |into |at |on )?{_START}|(?:to )?{_WHERE}|in place|again))?"
                        rf"|(?:to|in|into|at|on) {_START}|(?:to )?{_WHERE})")
+_AGAIN_END = re.compile(r"(?<!\bdo )\b(cm|mm|it|them|once|twice|times|button|cube|block|ball|peg|left|right|forward|back|up|down)"
+                        r"\s+(?:again|once more|one more time|a second time)(?=\s*(?:[,.;!?]|$))")
+#: "(and then) twice more", "three more times": the clause before, that many times again.
+_MORE = re.compile(r"(?:and\s+)?(?:then\s+)?(?:(?:press|push|hit|do) (?:it|that|them|so)\s+)?"
+                   r"(?:(once|twice|thrice)|(\d+) times) more|(?:and\s+)?(?:then\s+)?(\d+) more times")
 _WITH = re.compile(r"\s+\bwith\s+(.+)$")
 
 
@@ -351,6 +358,8 @@ class _Run:
             self.ref.notes.append(f"read as {norm!r}")
         # "..., and again" / "and once more": a clause of its own that repeats the one before.
         norm = _AGAIN_TAIL.sub(r"; \1", norm)
+        # "push it up 4 cm again": a clause said in full is itself; "again" only marks the repetition.
+        norm = _AGAIN_END.sub(r"\1", norm)
         cond = split_conditional(norm, self._is_clause)
         if cond is not None:
             cnd = cond.cond
@@ -386,8 +395,11 @@ class _Run:
                 prev, last = _Clause(c, "place", "put"), new
                 continue
             self._missing_primitive(c)
-            if _AGAIN.fullmatch(c):
-                new = self._again(c, prev, last)
+            if _AGAIN.fullmatch(c) or (more := _MORE.fullmatch(c)):
+                n = 1
+                if not _AGAIN.fullmatch(c):
+                    n = {"once": 1, "twice": 2, "thrice": 3}.get(more.group(1) or "") or int(more.group(2) or more.group(3))
+                new = self._again(c, prev, last, n)
                 self._commit(new)
                 continue
             cl = self._classify(c, prev)
@@ -489,15 +501,15 @@ class _Run:
             raise Refusal("clarify", f"{text!r}: which hole? {describe_all(holes)}", [h.id for h in holes])
         return holes[0]
 
-    def _again(self, text: str, prev: _Clause | None, last: list[Step]) -> list[Step]:
+    def _again(self, text: str, prev: _Clause | None, last: list[Step], times: int = 1) -> list[Step]:
         """"again", "once more", "repeat that": the previous clause's steps once more. Only presses and
         pushes repeat (a second pick and place of the same object means nothing new: asked, not guessed)."""
         if prev is None or not last:
             raise Refusal("clarify", f"{text!r}: repeat what? nothing was done before it")
         if any(s.primitive not in ("button_press", "push") for s in last):
             raise Refusal("clarify", f"{text!r} after {prev.text!r}: repeat which part? say the action again")
-        self.ref.notes.append(f"{text!r} -> once more: {', '.join(str(s) for s in last)}")
-        return list(last)
+        self.ref.notes.append(f"{text!r} -> {times} more time{'s' if times > 1 else ''}: {', '.join(str(s) for s in last)}")
+        return list(last) * times
 
     def _commit(self, steps: list[Step]) -> None:
         if not steps:
@@ -561,12 +573,6 @@ class _Run:
             self.ref.last = objs
             return []
         if cl.verb == "place":
-            m = _TWO_PLACES.match(rest)
-            if m:
-                # "put X in Y and Z on W": two placements with one verb.
-                first = self._place(m.group(1), cl)
-                self._commit(first)
-                return self._clause(_Clause(f"{cl.verb_word} {m.group(2)}", cl.verb, cl.verb_word))
             return self._place(rest, cl)
         if cl.verb == "fill":
             m = _WITH.search(rest)
@@ -746,6 +752,12 @@ class _Run:
         return [Step(primitive="place_at", slots={"object": o.id, "position": position}) for o in objs]
 
     def _place(self, rest: str, cl: _Clause) -> list[Step]:
+        m = _TWO_PLACES.match(rest)
+        if m and _split_place(m.group(1), cl.verb_word or "")[2] is not None:
+            # "put X in Y and Z on W", "move A to B, C to D": placements sharing one verb.
+            first = self._place(m.group(1), cl)
+            self._commit(first)
+            return self._clause(_Clause(f"{cl.verb_word} {m.group(2)}", cl.verb, cl.verb_word))
         obj_text, prep, target = _split_place(rest, cl.verb_word or "")
         if target is None:
             if not obj_text and self.pending:

@@ -52,6 +52,8 @@ RULES: list[tuple[str, str]] = [
     (r",?\s*\bor so\b", ""), (r"\b(?:by )?(?:about|around|roughly|approximately|exactly)\s+(?=\d|one\b|two\b|three\b|four\b|"
                               r"five\b|six\b|seven\b|eight\b|nine\b|ten\b|twenty\b|fifteen\b)", "by "),
     (r"\b(?:one press|one push|once) each\b", "once"), (r"\bexactly once\b", "once"), (r"\bevery single\b", "every"),
+    # pronouns
+    (r"\b(them|they|those|these) all\b", r"\1"), (r"\ball of (them|those|these)\b", r"\1"),
     # verbs
     (r"\b(?:pack|stow|load|pop|plop|stick|relocate|gather|pile)\b(?! up\b)", "put"),
     (r"\bpress (?:down )?on\b|\bpress down\b(?= the\b)", "press"),
