@@ -6,13 +6,19 @@ Surface forms (after :func:`semkin.semantics.rules.router.normalise`):
   failing that|if it isn't|... B`` (the else part is optional);
 - ``A if C[,;] otherwise B`` and ``A, but only if C. Otherwise B``;
 - ``A unless C, in which case B`` (= if C then B else A);
+- ``check whether C. If so A ...``, ``check for X: if there is one, A ...``, ``compare X with Y: if C ...``
+  (the check adds nothing to the condition); ``whichever of A and B is smaller, put it on the other`` (= if A
+  is smaller than B, put A on B, otherwise B on A); ``..., the reverse if not`` / ``otherwise vice versa``
+  (the else part is the then part's placement turned round: the router);
 - questions: ``is|are|does C? (if so|if yes|then|yes?) A. (if not|otherwise|if no|no?) B``.
 
 Conditions (a typed form, :class:`Condition`):
 
 - ``side``: X is (further) left / right of Y, X is left of / right of Y (image directions; within
   the position margin is a clarify, never a guess);
-- ``size``: X is bigger / larger / smaller / taller / shorter than Y (a clear relative margin);
+- ``size``: X is bigger / larger / smaller / taller / shorter than Y, ``X > Y (in size)`` (a clear relative
+  margin); "X is bigger", "X is the bigger one / of the two": Y is the other object the command names
+  (the router finds it; none or several: clarify);
 - ``exists``: there is (a) X, you see X, X exists / is present; ``count``: there are more than N /
   at least N / fewer than N X;
 - ``hole``: X (a hole: "the centre hole of the square board") is empty / free / open / filled /
@@ -68,10 +74,31 @@ class Conditional:
     anchor: str | None = None  # the action "it" in the condition refers to ("A unless C": A); default ``then``
 
 
-def split_conditional(text: str, is_clause: Callable[[str], bool]) -> Conditional | None:
+#: Said before a condition and adding nothing to it: "check whether C", "compare X with Y: if ...".
+_CHECK = [(re.compile(r"^(?:(?:could|can|would|will) you\s+)?(?:first\s+)?(?:check|see|look|find out|tell me)\s+(?:whether|if)\s+(.+?)\s*[.?:;,]\s*"
+                      rf"(?:{_THEN}|if it is|if they are)?[,.]?\s*(.+)$"), r"if \1, \2"),
+          (re.compile(r"^(?:(?:could|can|would|will) you\s+)?(?:check|look)\s+for\s+(.+?)\s*[:.;,]\s*if there is one,?\s*(.+)$"), r"if there is \1, \2"),
+          (re.compile(r"\s*[;,.]\s*(?:and\s+)?(the reverse|vice versa|the opposite|the other way (?:a)?round) if not$"),
+           r"; otherwise \1"),
+          (re.compile(r"^compare\s+.+?\s+(?:with|and|to|against)\s+.+?\s*[:.;,]\s*(?=if\b|when\b)"), "")]
+#: "whichever of A and B is smaller, put it on (top of) the other (one)".
+_WHICHEVER = re.compile(r"^whichever of (.+?) and (.+?) is (?:the )?(bigger|larger|smaller|taller|shorter)(?: one)?,?\s+"
+                        r"(\w+) it (on|onto|on top of|in|into) the other(?: one)?$")
+
+
+def split_conditional(text: str, is_clause: Callable[[str], bool],
+                      is_placement: Callable[[str], bool] | None = None) -> Conditional | None:
     """The parts of a conditional command, or None when ``text`` is not one. ``is_clause`` tells
-    whether a text starts with an action (a verb the router knows), to find where C ends without a comma."""
+    whether a text starts with an action (a verb the router knows), to find where C ends without a comma;
+    ``is_placement`` whether a whole text is a verbless placement ("small red cube on the green one"), taken
+    as the action of "A if C"."""
     t = text.strip(" .!")
+    for pat, rep in _CHECK:
+        t = pat.sub(rep, t)
+    m = _WHICHEVER.fullmatch(t)
+    if m:
+        a, b, adj, verb, prep = m.groups()
+        return Conditional(parse_condition(f"{a} is {adj} than {b}"), f"{verb} {a} {prep} {b}", f"{verb} {b} {prep} {a}")
     # A unless C, in which case B  ->  if C: B else A
     m = re.fullmatch(r"(.+?),?\s+unless\s+(.+?),\s*in which case\s+(.+)", t)
     if m:
@@ -95,7 +122,7 @@ def split_conditional(text: str, is_clause: Callable[[str], bool]) -> Conditiona
     # A if C, otherwise B  /  A, but only if C. otherwise B
     m = re.fullmatch(rf"(.+?),?\s+(?:but\s+)?(?:only\s+)?if\s+(.+?)(?:[;.!,]\s*|\s+){_ELSE}[,.]?\s*(.+)", t) or \
         re.fullmatch(r"(.+?),?\s+(?:but\s+)?(?:only\s+)?if\s+(.+)", t)
-    if m and is_clause(m.group(1)):
+    if m and (is_clause(m.group(1)) or (is_placement is not None and is_placement(m.group(1)))):
         return Conditional(parse_condition(m.group(2)), m.group(1), m.group(3) if m.lastindex == 3 else None)
     return None
 
@@ -140,6 +167,15 @@ def parse_condition(text: str) -> Condition:
     t = re.sub(r"\bon the (left|right) of\b", r"\1 of", t)
     t = re.sub(r"\bto the (left|right) of\b", r"\1 of", t)
     t = re.sub(r"\bit's\b", "it is", t)
+    # "the blue button is to its left": left of it (the action's object, bound by the router).
+    t = re.sub(r"\b(?:to|on|at) (?:its|their) (left|right)(?: side)?$", r"\1 of it", t)
+    # "X > Y in size", "X < Y": bigger / smaller than.
+    t = re.sub(r"\s*>\s*", " is bigger than ", t)
+    t = re.sub(r"\s*<\s*", " is smaller than ", t)
+    t = re.sub(r"\s+in size$", "", t)
+    # "X is the bigger of the two", "X is the bigger one", "X is bigger": compared with the other object the
+    # command names (``other`` unset; the router finds it).
+    t = re.sub(r"\bis (?:the )?(bigger|larger|smaller|taller|shorter)(?: one| of the two| of them| of both)?$", r"is \1", t)
     # "three or more cubes" = at least three; "there be" (after "should"); "the table has N X" = there are N X.
     t = re.sub(rf"\b({_NUM})\s+or\s+more\b", r"at least \1", t)
     t = re.sub(r"\bthere be\b", "there are", t)
@@ -168,6 +204,9 @@ def parse_condition(text: str) -> Condition:
     m = re.fullmatch(r"(.+?)\s+(?:is\s+|be\s+)?(bigger|larger|smaller|taller|shorter)\s+than\s+(.+)", t)
     if m:
         return Condition("size", m.group(1), m.group(3), m.group(2), text=t)
+    m = re.fullmatch(r"(.+?)\s+(?:is|be)\s+(bigger|larger|smaller|taller|shorter)", t)
+    if m:
+        return Condition("size", m.group(1), None, m.group(2), text=t)
     m = re.fullmatch(r"(.+?)\s+(?:is\s+|be\s+|has been\s+)?(?:already\s+|still\s+)?(empty|free|open|unfilled|vacant|filled|"
                      r"full|occupied|taken|pegged)", t)
     if m:
@@ -215,7 +254,9 @@ def evaluate(cond: Condition, ref: Resolver, hole: Callable[[str], SymObject]) -
         ok = a.color == cond.word
         ref.notes.append(f"condition {cond.text!r}: {describe(a)} -> {ok}")
         return ok, [a]
-    other = cond.other or ""
+    if cond.other is None:
+        raise Refusal("clarify", f"condition {cond.text!r}: {cond.word} than what?", [a.id])
+    other = cond.other
     if re.fullmatch(r"(?:the )?(?:\w+ )?one", other):
         other = re.sub(r"\bone$", "", other).strip() + " " + (parse_np(cond.subject).noun or "one")
     (b,) = ref.resolve(parse_np(other.strip()))

@@ -211,6 +211,7 @@ _WHERE = r"where (?:it|they) (?:was|were|started|came from|stood|began|had been)
 _PUT_BACK = re.compile(rf"(?:put|place|set|move|bring|take|return|carry|get|drop)\s+(?P<obj>.+?)\s+"
                        rf"(?:back(?:\s+(?:(?:to |in |into |at |on )?{_START}|(?:to )?{_WHERE}|in place|again))?"
                        rf"|(?:to|in|into|at|on) {_START}|(?:to )?{_WHERE})")
+_REVERSE = re.compile(r"(?:do )?(?:the reverse|the opposite|the other way (?:a)?round|vice versa|reverse it|swap them)(?: if not)?")
 _AGAIN_END = re.compile(r"(?<!\bdo )\b(cm|mm|it|them|once|twice|times|button|cube|block|ball|peg|left|right|forward|back|up|down)"
                         r"\s+(?:again|once more|one more time|a second time)(?=\s*(?:[,.;!?]|$))")
 #: "(and then) twice more", "three more times": the clause before, that many times again.
@@ -360,7 +361,7 @@ class _Run:
         norm = _AGAIN_TAIL.sub(r"; \1", norm)
         # "push it up 4 cm again": a clause said in full is itself; "again" only marks the repetition.
         norm = _AGAIN_END.sub(r"\1", norm)
-        cond = split_conditional(norm, self._is_clause)
+        cond = split_conditional(norm, self._is_clause, lambda t: _verbless(t.strip(), self.verbs) is not None)
         if cond is not None:
             cnd = cond.cond
             anchor = cond.anchor or cond.then
@@ -373,6 +374,14 @@ class _Run:
                 if obj:
                     self.ref.notes.append(f"condition {cnd.text!r}: 'it' is {obj!r}")
                     cnd = replace(cnd, subject=obj) if re.fullmatch(pron, cnd.subject) else replace(cnd, other=obj)
+            branches = [cond.then, cond.otherwise or ""]
+            cnd = replace(cnd, subject=self._context_noun(cnd.subject, branches))
+            if cnd.other:
+                cnd = replace(cnd, other=self._context_noun(cnd.other, branches))
+            if cnd.kind == "size" and cnd.other is None:
+                cnd = replace(cnd, other=self._other_of_two(cnd, [cond.then, cond.otherwise or ""]))
+            if cond.otherwise is not None and _REVERSE.fullmatch(cond.otherwise.strip(" ,.")):
+                cond = replace(cond, otherwise=self._reversed(cond.then))
             ok, subject = evaluate(cnd, self.ref, self._hole_phrase)
             branch = cond.then if ok else cond.otherwise
             self.ref.notes.append(f"condition {'holds' if ok else 'does not hold'}: "
@@ -481,7 +490,73 @@ class _Run:
 
     def _is_clause(self, text: str) -> bool:
         t = _LEAD.sub("", text.strip(" ,")).strip()
-        return bool(t) and (t.split()[0] in self.verbs or bool(_HOME.fullmatch(t)))
+        return bool(t) and (t.split()[0] in self.verbs or bool(_HOME.fullmatch(t)) or bool(_GOES.match(t)))
+
+    def _placement_nps(self, clause: str) -> list[str]:
+        """The object and target phrases of a placement clause ("put A on B", "A goes on B")."""
+        t = _LEAD.sub("", clause.strip(" ,.")).strip()
+        t = t if t.split()[0] in self.verbs else _verbless(t, self.verbs) or t
+        verb, _, rest = t.partition(" ")
+        if verb not in self.verbs:
+            return []
+        obj, _, target = _split_place(rest, verb)
+        return [p for p in (obj, target or "") if p]
+
+    def _context_noun(self, text: str, branches: list[str]) -> str:
+        """"the green one" / "the green" in a condition: the kind of the objects the branches name ("if the
+        green one is bigger, put the red cube on it": the green cube), where they name one kind."""
+        try:
+            np_ = parse_np(text)
+        except Refusal:
+            return text
+        if np_.pronoun or np_.ids or np_.parts or np_.noun not in (None, "one"):
+            return text
+        nouns = set()
+        for b in branches:
+            for p in self._placement_nps(b):
+                try:
+                    n = parse_np(p)
+                except Refusal:
+                    continue
+                nouns |= {q.noun for q in (n.parts or (n,)) if q.noun and q.noun != "one"}
+        if len(nouns) != 1:
+            return text
+        (noun,) = nouns
+        out = re.sub(r"\s+one$", "", text.strip()) + " " + noun
+        self.ref.notes.append(f"{text!r}: the {noun} the command speaks of -> {out!r}")
+        return out
+
+    def _other_of_two(self, cnd: Any, branches: list[str]) -> str:
+        """"if the green cube is the bigger one, ...": bigger than the one other object the branches name."""
+        (a,) = self.ref.resolve(parse_np(cnd.subject))
+        others: set[int] = set()
+        for b in branches:
+            for p in self._placement_nps(b):
+                np_ = parse_np(p)
+                if np_.pronoun:
+                    continue
+                try:
+                    found = self.ref._resolve(np_, None, "", None, ())
+                except Refusal:
+                    continue
+                others |= {o.id for o in found if o.id != a.id}
+        if len(others) != 1:
+            raise Refusal("clarify", f"condition {cnd.text!r}: {cnd.word} than what? "
+                          + (f"the command names {describe_all([self.world.objects[i] for i in sorted(others)])}" if others
+                             else "no other object is named"), sorted(others | {a.id}))
+        self.ref.notes.append(f"condition {cnd.text!r}: compared with the other object named, mark {min(others)}")
+        return f"mark {min(others)}"
+
+    def _reversed(self, then: str) -> str:
+        """"the reverse" / "vice versa" of "put A on B": "put B on A"."""
+        t = _LEAD.sub("", then.strip(" ,.")).strip()
+        t = t if t.split()[0] in self.verbs else _verbless(t, self.verbs) or t
+        verb, _, rest = t.partition(" ")
+        obj, prep, target = _split_place(rest, verb)
+        if verb not in self.verbs or target is None or not obj:
+            raise Refusal("clarify", f"{then!r}: the reverse of what? say the other action")
+        self.ref.notes.append(f"the reverse of {then!r}: {verb} {target} {prep} {obj}")
+        return f"{verb} {target} {prep} {obj}"
 
     def _hole_phrase(self, text: str) -> SymObject:
         """The one hole a phrase names ("the centre hole of the square board", "it")."""
