@@ -495,6 +495,8 @@ class _Run:
     def _placement_nps(self, clause: str) -> list[str]:
         """The object and target phrases of a placement clause ("put A on B", "A goes on B")."""
         t = _LEAD.sub("", clause.strip(" ,.")).strip()
+        if not t:
+            return []
         t = t if t.split()[0] in self.verbs else _verbless(t, self.verbs) or t
         verb, _, rest = t.partition(" ")
         if verb not in self.verbs:
@@ -549,7 +551,7 @@ class _Run:
 
     def _reversed(self, then: str) -> str:
         """"the reverse" / "vice versa" of "put A on B": "put B on A"."""
-        t = _LEAD.sub("", then.strip(" ,.")).strip()
+        t = _LEAD.sub("", then.strip(" ,.")).strip() or "?"
         t = t if t.split()[0] in self.verbs else _verbless(t, self.verbs) or t
         verb, _, rest = t.partition(" ")
         obj, prep, target = _split_place(rest, verb)
