@@ -109,7 +109,7 @@ NUMBERS: dict[str, int] = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5,
                            "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "a couple of": 2, "a pair of": 2}
 
 DETERMINERS = {"the", "a", "an", "this", "that", "these", "those", "my", "your", "some"}
-FILLERS = {"of", "colored", "coloured", "up", "down", "please", "object's", "again"}
+FILLERS = {"of", "colored", "coloured", "up", "down", "please", "object's", "again", "same"}  # "the same bowl": that bowl
 
 #: Verb classes. "push" is a press for a button, a push for anything given a direction.
 # Verbs come from the primitive library: each primitive's ``ROUTER`` hook lists its verb words by

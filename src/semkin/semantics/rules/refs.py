@@ -205,8 +205,8 @@ def _modifiers(text: str, t: str, kw: dict, ids: list[int], rank_side: tuple[str
             continue
         if w in ("the", "those", "these", "that", "this") and count is None:
             definite = True
-        if w in ("that", "this") and i == 0:
-            kw["demonstrative"] = True
+        if (w in ("that", "this") and i == 0) or (w == "same" and i == 1 and toks[0] == "the"):
+            kw["demonstrative"] = True  # "that bowl", "the same bowl"
         if w in ("a", "an", "any", "either"):
             quant = quant or "any"
         elif w in DETERMINERS or w in FILLERS or w == ",":
@@ -283,6 +283,7 @@ class Resolver:
     notes: list[str] = field(default_factory=list)
     mentioned: set[int] = field(default_factory=set)  # every mark a phrase resolved to so far ("the rest" excludes them)
     last_noun: str | None = None
+    recent: list[int] = field(default_factory=list)  # marks in the order phrases named them, the latest last
 
     def resolve(self, np_: NounPhrase, *, shapes: Sequence[str] | None = None, role: str = "", prep: str | None = None,
                 exclude: Sequence[int] = ()) -> list[SymObject]:
@@ -292,6 +293,7 @@ class Resolver:
         if np_.noun not in (None, "one") and np_.quant != "rest" and "the place" not in role:
             self.last_noun = np_.noun
         self.mentioned.update(o.id for o in out)
+        self.recent = [i for i in self.recent if i not in {o.id for o in out}] + [o.id for o in out]
         return out
 
     def _resolve(self, np_: NounPhrase, shapes: Sequence[str] | None, role: str, prep: str | None,
@@ -329,6 +331,14 @@ class Resolver:
             back = [o for o in self.last if o.shape in shapes_ and (not np_.colors or o.color in np_.colors)]
             if len(back) == 1:
                 return self._fit(np_, back, shapes, role)
+        if np_.demonstrative and self.recent and not (np_.size or np_.position or np_.near or np_.side_of or np_.same_color):
+            # "put X in the pink bowl, then Y in that bowl": the latest mentioned mark of the phrase's kind.
+            shapes_ = {s for g in self._shape_groups(np_, prep) for s in g}
+            latest = next((objs[i] for i in reversed(self.recent) if i in objs and objs[i].shape in shapes_
+                           and (not np_.colors or objs[i].color in np_.colors) and i not in exclude), None)
+            if latest is not None:
+                self.notes.append(f"{np_.text!r}: the {np_.noun or 'one'} named last")
+                return self._fit(np_, [latest], shapes, role)
         groups = self._shape_groups(np_, prep)
         cands: list[SymObject] = []
         for g in groups:

@@ -610,6 +610,15 @@ class _Run:
         if verbless is not None:
             self.ref.notes.append(f"{c!r} read as {verbless!r}")
             return self._classify(verbless, prev)
+        bare = re.sub(r"\s+(?:first|second|third|next|last|at the end|to finish)$", "", c).strip()
+        try:
+            np_ = parse_np(bare)
+        except Refusal:
+            np_ = None
+        if np_ is not None and np_.noun == "button" and not np_.pronoun:
+            # A button named alone ("red button first. Next, ..."): what a button is for, a press.
+            self.ref.notes.append(f"{c!r}: a button named alone -> press it")
+            return _Clause("press " + bare, "press", "press")
         if prev is not None and prev.verb not in (None, "home") and prev.verb_word:
             # Ellipsis: "press the red button, the blue one" -> "press the blue one".
             return _Clause(prev.verb_word + " " + c, prev.verb, prev.verb_word)

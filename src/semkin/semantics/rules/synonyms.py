@@ -32,6 +32,10 @@ small one ..."                         noun phrase it names)
 "twice: push X ..."                    push X ... twice (a fronted count)
 "line up A, B and C in a row, with B   put B between A and C (the middle one of three named: the others
 in the middle"                         keep their places)
+"once they're both in", "when you're     then (a clause boundary); "A before you B": A, then B
+done with them", "after it, B"
+"start with X: into Y", "X follows it   put X into Y
+into Y"
 mug, banana, L-shaped block, ...       the mesh objects' nouns (``lexicon.NOUNS``)
 =====================================  ===================================================================
 """
@@ -79,6 +83,17 @@ RULES: list[tuple[str, str]] = [
     (r"\bthe (?:middle|centre|center) of the (left|right|top|bottom|far|near|upper|lower)(?: hand)? (?:side|edge)"
      r"(?= of the (?:table|workspace)\b)", r"the \1 edge"),
     (r"\bthe (left|right|top|bottom|upper|lower)[- ](?:middle|centre|center)(?= of the (?:table|workspace)\b)", r"the \1 edge"),
+    # sequencing: "once they're both in", "when you're done with them", "after it, ...", "A before you B"
+    (r",?\s*\b(?:once|when|after|as soon as) (?:that's|that is|it's|it is|they're|they are|you're|you are|both are|"
+     r"they've|they have|it has|that has|you've|you have|everything is|all are|that)(?: both| all)? (?:been )?(?:done|there|in|"
+     r"finished|complete|completed|placed|in place|arrived|moved|in there)(?: with (?:it|them|that|this))?\b,?", "; then "),
+    (r",\s*(?:and\s+)?(?:right\s+)?after (?:it|that|this)\b,?", "; then "),
+    (r"\s+\bbefore (?:you |we )?(?=(?:put|place|press|push|move|go|return|take|pick|drop|set|stack|fill)\b)", "; then "),
+    (r"^(?:start|begin) with (the [^:,]+?)\s*:\s*(?=(?:in|into|on|onto)\b)", r"put \1 "),
+    (r"\b(the [\w ]+?) (?:follows|joins|accompanies) (?:it|them)\s+(?=(?:in|into|on|onto)\b)", r"put \1 "),
+    # gapping: "put A in B, and C too" -> put A in B; put C in B
+    (r"\b(put|place|move|drop|set) (.+?) (in|into|on|onto|inside) (the [\w ]+?),? and (the [\w ]+?) (?:too|as well|also)\b",
+     r"\1 \2 \3 \4; \1 \5 \3 \4"),
     # fronted partitive and count
     (rf"^\s*of the (?:two|three|four|\d+) ((?:{_ADJ} )*)({_NOUN})s,\s*(\w+) the ({_ADJ}) one\b", r"\3 the \4 \1\2"),
     (r"^\s*(twice|three times|four times|once)\s*:\s*(push|press|slide|shove|nudge|hit|tap)\b([^.;]*)", r"\2\3 \1"),
