@@ -195,7 +195,7 @@ _PROTECT = re.compile(r"\b(?:on|at|in|to) the (?:far |very )?(?:left|right|top|b
                       r"diagonal|two\b|three\b|\d))|"
                       r"\b(?:closest|nearest|closer|nearer|next|close|near) to\b|\bfrom the\b|"
                       r"\b(?:that is|which is|that's|sitting|lying|resting|standing) (?:on|in|inside)\b|\bleft of\b|\bright of\b|"
-                      r"\b(?:in|to) (?:the )?front of\b")
+                      r"\b(?:in|to) (?:the )?front of\b|\bin colou?r\b")
 _REGION_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over|at|along|across|around|adjacent to|next to|beside|surrounding|"
                           r"neighbou?ring)\b")
 #: "put X in Y and Z on W", "put A in B, C in D and E in F": placements sharing one verb (gapping).
@@ -1071,7 +1071,8 @@ _WANT = re.compile(r"^(?:i want|i'd like|i would like|i need|we need|we want)(?:
 _GOES = re.compile(r"^(.+?)\s+(?:goes|go|should go|belongs|belong|should be|needs to go|must go|has to go)\s+"
                    r"((?:in|into|on|onto|inside|in there)\b.*)$")
 _ARROW = re.compile(r"^(.+?)\s*->\s*(.+)$")
-_BARE_PLACE = re.compile(r"^(.+?)\s+(?:in|into|onto|on|inside)\s+(?:the|a|an|mark|#|it\b|every|each|all|both|row|column).+$")
+_BARE_PLACE = re.compile(r"^(.+?)\s+(?:in|into|onto|on|inside)\s+(?:the|a|an|mark|#|it\b|every|each|all|both|row|column|"
+                         r"(?:top|bottom|left|right|upper|lower|centre|middle|\w+)\s+(?:\w+\s+)?(?:hole|bowl|plate|tray|box|dish|bin))\b.*$")
 
 
 def _verbless(c: str, verbs: Mapping[str, Any]) -> str | None:

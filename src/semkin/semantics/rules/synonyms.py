@@ -94,6 +94,27 @@ RULES: list[tuple[str, str]] = [
     # gapping: "put A in B, and C too" -> put A in B; put C in B
     (r"\b(put|place|move|drop|set) (.+?) (in|into|on|onto|inside) (the [\w ]+?),? and (the [\w ]+?) (?:too|as well|also)\b",
      r"\1 \2 \3 \4; \1 \5 \3 \4"),
+    # filters said after the noun, and vacuous places
+    (rf"\bthe ((?:{_ADJ} )*{_NOUN}) (?:that's |that is |which is )?(?:the )?(?:furthest|farthest|most) (?:to the )?"
+     r"(left|right|top|bottom)\b(?: (?:in|of) the (?:picture|image|table|scene))?", r"the \2most \1"),
+    (r"\b(?:nearest|closest) (?:to )?the (left|right|top|bottom) (?:edge|side|border|end)(?: of the (?:table|picture|image|workspace))?",
+     r"\1most"),
+    (rf"\b({_NOUN}) (?:that's|that is|which is) (second|third|fourth|2nd|3rd|4th) from the (left|right|top|bottom)"
+     r"(?: of the (?:picture|image|table))?", r"\1 \2 from the \3"),
+    (r"\bnext[- ]to[- ](?:the[- ])?(lowest|bottom|bottommost)\b", "second from the bottom"),
+    (r"(?:\btowards?|(?<=cm |mm | m )to) the (bottom|top)(?: of the (?:picture|image|table))?\b"
+     r"(?![\s-]*(?:left|right|row|column|edge|corner|hole|middle|half|of)\b)",
+     lambda m: "down" if m.group(1) == "bottom" else "up"),  # type: ignore[list-item]
+    (rf"\b((?:every|each|all(?: the)?|the|both) (?:{_ADJ} )*{_NOUN}s?) (?:on|from|in) the (?:table|desk|counter|workspace|scene|picture|image)"
+     r"(?! (?:corner|edge|centre|middle|side))\b", r"\1"),
+    (rf"\b((?:every|each|all(?: the)?|the|both) (?:{_ADJ} )*{_NOUN}s?) (?:you (?:can )?see|in view|around|here)\b", r"\1"),
+    # locating, then acting: "find X and put it in Y" -> put X in Y
+    (r"^(?:find|locate|look for|spot|identify|take|grab) (.+?),? (?:and|then) (put|place|move|push|press|drop|slide|set) (?:it|them)\b",
+     r"\2 \1"),
+    # "plug the top left hole with a peg" -> put a peg in the top left hole
+    (r"\b(?:plug|stop|block|cap) (the .+? holes?) with ((?:a|an|one|the) [\w ]*?peg)\b", r"put \2 in \1"),
+    # a fronted topic with a verbless destination: "every cube left of the button: into the bowl"
+    (r"^([^:;.]+?):\s*(?=(?:in|into|on|onto|inside)\b)", r"put \1 "),
     # fronted partitive and count
     (rf"^\s*of the (?:two|three|four|\d+) ((?:{_ADJ} )*)({_NOUN})s,\s*(\w+) the ({_ADJ}) one\b", r"\3 the \4 \1\2"),
     (r"^\s*(twice|three times|four times|once)\s*:\s*(push|press|slide|shove|nudge|hit|tap)\b([^.;]*)", r"\2\3 \1"),
