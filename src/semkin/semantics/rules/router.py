@@ -215,8 +215,9 @@ _REVERSE = re.compile(r"(?:do )?(?:the reverse|the opposite|the other way (?:a)?
 _AGAIN_END = re.compile(r"(?<!\bdo )\b(cm|mm|it|them|once|twice|times|button|cube|block|ball|peg|left|right|forward|back|up|down)"
                         r"\s+(?:again|once more|one more time|a second time)(?=\s*(?:[,.;!?]|$))")
 #: "(and then) twice more", "three more times": the clause before, that many times again.
+_COUNT = r"\d+|two|three|four|five|six|seven|eight|nine|ten"
 _MORE = re.compile(r"(?:and\s+)?(?:then\s+)?(?:(?:press|push|hit|do) (?:it|that|them|so)\s+)?"
-                   r"(?:(once|twice|thrice)|(\d+) times) more|(?:and\s+)?(?:then\s+)?(\d+) more times")
+                   rf"(?:(once|twice|thrice)|({_COUNT}) times) more|(?:and\s+)?(?:then\s+)?({_COUNT}) more times")
 _WITH = re.compile(r"\s+\bwith\s+(.+)$")
 
 
@@ -407,7 +408,8 @@ class _Run:
             if _AGAIN.fullmatch(c) or (more := _MORE.fullmatch(c)):
                 n = 1
                 if not _AGAIN.fullmatch(c):
-                    n = {"once": 1, "twice": 2, "thrice": 3}.get(more.group(1) or "") or int(more.group(2) or more.group(3))
+                    k = more.group(2) or more.group(3) or ""
+                    n = {"once": 1, "twice": 2, "thrice": 3}.get(more.group(1) or "") or int(NUMBERS.get(k, k) or 1)
                 new = self._again(c, prev, last, n)
                 self._commit(new)
                 continue
@@ -541,7 +543,8 @@ class _Run:
                     found = self.ref._resolve(np_, None, "", None, ())
                 except Refusal:
                     continue
-                others |= {o.id for o in found if o.id != a.id}
+                # "the bigger one": bigger than the other thing of its kind (not the button the branch presses).
+                others |= {o.id for o in found if o.id != a.id and o.shape == a.shape}
         if len(others) != 1:
             raise Refusal("clarify", f"condition {cnd.text!r}: {cnd.word} than what? "
                           + (f"the command names {describe_all([self.world.objects[i] for i in sorted(others)])}" if others

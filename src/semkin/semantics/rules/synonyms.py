@@ -84,7 +84,7 @@ RULES: list[tuple[str, str]] = [
      r"(?= of the (?:table|workspace)\b)", r"the \1 edge"),
     (r"\bthe (left|right|top|bottom|upper|lower)[- ](?:middle|centre|center)(?= of the (?:table|workspace)\b)", r"the \1 edge"),
     # sequencing: "once they're both in", "when you're done with them", "after it, ...", "A before you B"
-    (r",?\s*\b(?:once|when|after|as soon as) (?:that's|that is|it's|it is|they're|they are|you're|you are|both are|"
+    (r",?\s*(?:\band\s+)?\b(?:once|when|after|as soon as) (?:that's|that is|it's|it is|they're|they are|you're|you are|both are|"
      r"they've|they have|it has|that has|you've|you have|everything is|all are|that)(?: both| all)? (?:been )?(?:done|there|in|"
      r"finished|complete|completed|placed|in place|arrived|moved|in there)(?: with (?:it|them|that|this))?\b,?", "; then "),
     (r",\s*(?:and\s+)?(?:right\s+)?after (?:it|that|this)\b,?", "; then "),
@@ -150,7 +150,7 @@ _THREE = re.compile(r"^(?P<verb>line up|arrange|put|place|set|lay out|set out)\s
 
 def _middle_of_three(t: str) -> str:
     """"line up A, B and C (in a row), with B in the middle": B goes between the other two (which stay)."""
-    m = _THREE.match(t)
+    m = _THREE.match(t.rstrip(" .!"))
     if not m:
         return t
     names = [m.group(k).strip() for k in "abc"]
