@@ -225,3 +225,33 @@ def test_mesh_nouns():
     check(MESHES, "put the red mug in the tray", PlacedOn(1, 3))
     check(MESHES, "pack the yellow banana into the tray", PlacedOn(2, 3))
     refused(MESHES, "put the green mug in the tray", "infeasible", "green mug")
+
+
+# --- order said vs order done, receivers, asides, bare destinations -------------------------------------------
+@pytest.mark.parametrize("command, goal", [
+    ("Set the green ball on the plate after putting the blue cube in the bowl.",
+     InOrder((PlacedOn(BLUE_CUBE, BOWL), PlacedOn(BALL, PLATE)))),
+    ("The tray should get the blue pen first and the yellow pencil second.",
+     InOrder((PlacedOn(PEN, TRAY), PlacedOn(PENCIL, TRAY)))),
+    ("the bowl gets the green ball, then the plate gets the blue cube",
+     InOrder((PlacedOn(BALL, BOWL), PlacedOn(BLUE_CUBE, PLATE)))),
+    ("press red button > blue cube in tray > home", InOrder((Pressed(RED_BTN), PlacedOn(BLUE_CUBE, TRAY), AtHome()))),
+    ("Put the blue cube and the green ball into the bowl (in any order), then go home.",
+     InOrder((AllOf((PlacedOn(BLUE_CUBE, BOWL), PlacedOn(BALL, BOWL))), AtHome()))),
+    ("Both of them, the blue cube and the green ball, go on the plate.",
+     AllOf((PlacedOn(BLUE_CUBE, PLATE), PlacedOn(BALL, PLATE)))),
+    ("The blue cube on the plate. The green ball: bowl.", AllOf((PlacedOn(BLUE_CUBE, PLATE), PlacedOn(BALL, BOWL)))),
+    ("Put the big red cube on the plate, then stack the blue cube on top.",
+     InOrder((PlacedOn(BIG_RED, PLATE), PlacedOn(BLUE_CUBE, BIG_RED)))),
+    ("Collect the blue cube and the green ball, and place them in the tray.",
+     AllOf((PlacedOn(BLUE_CUBE, TRAY), PlacedOn(BALL, TRAY)))),
+    ("Put the blue cube into the bowl if that bowl is gray, otherwise into the tray.", PlacedOn(BLUE_CUBE, BOWL)),
+    ("Put the blue cube into the tray if that tray is white, otherwise into the bowl.", PlacedOn(BLUE_CUBE, BOWL)),
+])
+def test_order_receivers_and_asides(command, goal):
+    check(TABLE, command, goal)
+
+
+def test_a_comparison_is_no_sequence():
+    inst = ROUTER.route("press the red button if the blue cube > the small red cube", TABLE)
+    assert [s.primitive for s in inst.steps] == ["button_press"], inst

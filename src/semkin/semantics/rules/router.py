@@ -375,8 +375,14 @@ class _Run:
                 if obj:
                     self.ref.notes.append(f"condition {cnd.text!r}: 'it' is {obj!r}")
                     cnd = replace(cnd, subject=obj) if re.fullmatch(pron, cnd.subject) else replace(cnd, other=obj)
+            if cond.otherwise is not None and re.match(r"(?:into|in|onto|on|inside)\b", cond.otherwise.strip()):
+                # "put X into the left bowl if ..., otherwise into the pink bowl": the then part's verb and object.
+                head = self._placement_head(cond.then)
+                if head:
+                    cond = replace(cond, otherwise=f"{head} {cond.otherwise.strip()}")
             branches = [cond.then, cond.otherwise or ""]
             cnd = replace(cnd, subject=self._context_noun(cnd.subject, branches))
+            cnd = replace(cnd, subject=self._demonstrative(cnd.subject, cond.then))
             if cnd.other:
                 cnd = replace(cnd, other=self._context_noun(cnd.other, branches))
             if cnd.kind == "size" and cnd.other is None:
@@ -505,6 +511,26 @@ class _Run:
             return []
         obj, _, target = _split_place(rest, verb)
         return [p for p in (obj, target or "") if p]
+
+    def _placement_head(self, clause: str) -> str | None:
+        """"put the yellow cube" of "put the yellow cube into the left bowl"."""
+        t = _LEAD.sub("", clause.strip(" ,.")).strip()
+        if not t or t.split()[0] not in self.verbs:
+            return None
+        verb, _, rest = t.partition(" ")
+        obj, _, target = _split_place(rest, verb)
+        return f"{verb} {obj}" if target and obj else None
+
+    def _demonstrative(self, text: str, then: str) -> str:
+        """"put X into the left bowl if that bowl is yellow": "that bowl" is the bowl the action names."""
+        m = re.fullmatch(r"(?:that|this|the same) (\w+)", text.strip())
+        if not m:
+            return text
+        named = [p for p in self._placement_nps(then) if re.search(rf"\b{m.group(1)}s?\b", p) and not p.startswith(("that", "this"))]
+        if len(named) != 1:
+            return text
+        self.ref.notes.append(f"{text!r} in the condition: {named[0]!r}, named by the action")
+        return named[0]
 
     def _context_noun(self, text: str, branches: list[str]) -> str:
         """"the green one" / "the green" in a condition: the kind of the objects the branches name ("if the
@@ -1071,11 +1097,12 @@ def _split_place(rest: str, verb: str) -> tuple[str, str | None, str | None]:
 _OBJECT_TARGET = re.compile(r"\b(?:on|onto|in|into|inside) (?:the|a|an) (?:[\w-]+ )?(?:plate|plates|bowl|bowls|tray|box|dish|bin|"
                             r"basket|container|cube|block|pad|mat|crate|cup)\b")
 _WANT = re.compile(r"^(?:i want|i'd like|i would like|i need|we need|we want)(?: you to)?\s+(.+)$")
-_GOES = re.compile(r"^(.+?)\s+(?:goes|go|should go|belongs|belong|should be|needs to go|must go|has to go)\s+"
+_GOES = re.compile(r"^(.+?)\s+(?:goes|go|should go|belongs|belong|should be|needs to go|must go|has to go|sits|should sit|"
+                   r"ends up|should end up)\s+"
                    r"((?:in|into|on|onto|inside|in there)\b.*)$")
 _ARROW = re.compile(r"^(.+?)\s*->\s*(.+)$")
 _BARE_PLACE = re.compile(r"^(.+?)\s+(?:in|into|onto|on|inside)\s+(?:the|a|an|mark|#|it\b|every|each|all|both|row|column|"
-                         r"(?:top|bottom|left|right|upper|lower|centre|middle|\w+)\s+(?:\w+\s+)?(?:hole|bowl|plate|tray|box|dish|bin))\b.*$")
+                         r"(?:\w+\s+){0,2}(?:hole|bowl|plate|tray|box|dish|bin))\b.*$")
 
 
 def _verbless(c: str, verbs: Mapping[str, Any]) -> str | None:

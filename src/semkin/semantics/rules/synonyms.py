@@ -36,6 +36,15 @@ in the middle"                         keep their places)
 done with them", "after it, B"
 "start with X: into Y", "X follows it   put X into Y
 into Y"
+"stack C on B after putting B on A"    put B on A; then stack C on B (the order done, not said)
+"the bowl should get A first and B     put A in the bowl; then put B in the bowl
+second", "the plate gets A"
+"gather A and B, place them in Y"      pick A and B, place them in Y (without a later placement, gather = put)
+"A > B > C" (no comparison around)     A; then B; then C
+"(any order)", "in that order"         dropped (steps run in the order said)
+"both of them, A and B, go in Y"       A and B go in Y
+"X: tray"                              put X in the tray
+"stack the yellow cube on top"         ... onto it (the object just placed)
 mug, banana, L-shaped block, ...       the mesh objects' nouns (``lexicon.NOUNS``)
 =====================================  ===================================================================
 """
@@ -59,6 +68,8 @@ RULES: list[tuple[str, str]] = [
     # pronouns
     (r"\b(them|they|those|these) all\b", r"\1"), (r"\ball of (them|those|these)\b", r"\1"),
     # verbs
+    # "gather / collect A and B, (and) place them in Y": picked first, placed by the next clause
+    (r"\b(?:gather|collect)\b(?=[^,.;]*?,\s*(?:and\s+)?(?:then\s+)?(?:put|place|drop|set|move)\b)", "pick"),
     (r"\b(?:pack|stow|load|pop|plop|stick|relocate|gather|pile)\b(?! up\b)", "put"),
     (r"\bpress (?:down )?on\b|\bpress down\b(?= the\b)", "press"),
     (r"\bmove (.+?) over to\b", r"move \1 to"),
@@ -91,6 +102,16 @@ RULES: list[tuple[str, str]] = [
     (r"\s+\bbefore (?:you |we )?(?=(?:put|place|press|push|move|go|return|take|pick|drop|set|stack|fill)\b)", "; then "),
     (r"^(?:start|begin) with (the [^:,]+?)\s*:\s*(?=(?:in|into|on|onto)\b)", r"put \1 "),
     (r"\b(the [\w ]+?) (?:follows|joins|accompanies) (?:it|them)\s+(?=(?:in|into|on|onto)\b)", r"put \1 "),
+    # asides that add nothing: "(any order)", "in that order" (steps run in the order said)
+    (r"\(?\s*\b(?:in )?(?:any|that|this|either) order\b\s*\)?", " "),
+    # "both of them, A and B, go in Y": the apposition names them
+    (r"^(?:both of them|the two of them|both|all of them|these two|those two),\s*(.+?),\s*(?=(?:go|goes|should|must|into|in|on|onto)\b)",
+     r"\1 "),
+    # "stack the yellow cube on top" after a placement: on top of it (the object just put down)
+    (r"\b(stack|put|place|set|drop) (the [\w ]+?) on top(?=\s*(?:[.;,!]|$))", r"\1 \2 onto it"),
+    # "X: tray" (a fronted topic and a bare destination)
+    (r"(^|[.;]\s*)([^:.;]+?):\s*(?:the\s+)?((?:\w+\s+)?(?:tray|bowl|plate|bin|basket|dish|container))\s*(?=[.;]|$)",
+     r"\1put \2 in the \3"),
     # gapping: "put A in B, and C too" -> put A in B; put C in B
     (r"\b(put|place|move|drop|set) (.+?) (in|into|on|onto|inside) (the [\w ]+?),? and (the [\w ]+?) (?:too|as well|also)\b",
      r"\1 \2 \3 \4; \1 \5 \3 \4"),
@@ -133,6 +154,10 @@ def canonical(text: str) -> tuple[str, list[str]]:
     for pat, rep in _COMPILED:
         t = pat.sub(rep, t)
     t = _middle_of_three(t)
+    t = _after_doing(t)
+    t = _receives(t)
+    if re.search(r" > ", t) and not re.search(r"\b(?:if|when|unless|whether|bigger|smaller|larger|size)\b", t):
+        t = re.sub(r"\s*>\s*", "; then ", t)  # "press red button > green cube in bowl > home": a sequence
     t = " ".join(t.split())
     notes = [f"paraphrase read as {t!r}"] if t != " ".join(text.lower().split()) else []
     return t, notes
@@ -159,3 +184,39 @@ def _middle_of_three(t: str) -> str:
         return t
     others = [n for n in names if n != x]
     return f"put {x} between {others[0]} and {others[1]}"
+
+
+_GERUNDS = {"putting": "put", "placing": "place", "pressing": "press", "pushing": "push", "moving": "move",
+            "stacking": "stack", "setting": "set", "dropping": "drop", "sliding": "slide", "going": "go",
+            "filling": "fill", "taking": "take", "picking": "pick"}
+_AFTER = re.compile(r"^(?P<a>.+?)\s+after\s+(?P<g>" + "|".join(_GERUNDS) + r")\s+(?P<b>.+?)\s*[.!]?$")
+
+
+def _after_doing(t: str) -> str:
+    """"stack C on B after putting B on A": B on A first, then C on B (the order done, not the order said)."""
+    m = _AFTER.match(t)
+    if not m or re.search(r"\b(?:if|when|unless|then|;)\b", m.group("a")):
+        return t
+    return f"{_GERUNDS[m.group('g')]} {m.group('b')}; then {m.group('a')}"
+
+
+_RECEIVES = re.compile(r"^(?P<t>(?:the )?[\w ]+?) (?:should get|gets|should receive|receives|should take) (?P<objs>.+?)\s*[.!]?$")
+_SEGMENTS = re.compile(r"(\s*(?:;|\.(?!\d)|,?\s*\band then\b|,?\s*\bthen\b)\s*)")
+
+
+def _receives(text: str) -> str:
+    """"the pink bowl should get the yellow cube first and the green cube second": each into the pink bowl,
+    in the order said (in each sentence or clause)."""
+    return "".join(_receives_one(seg) for seg in _SEGMENTS.split(text))
+
+
+def _receives_one(t: str) -> str:
+    m = _RECEIVES.match(t)
+    if not m:
+        return t
+    parts = [re.sub(r"\s+(?:first|second|third|next|last|after that)$", "", p.strip())
+             for p in re.split(r",\s*(?:and\s+)?(?:then\s+)?|\s+and\s+(?:then\s+)?", m.group("objs"))]
+    if not all(p.startswith(("the ", "a ", "an ")) for p in parts):
+        return t
+    target = m.group("t") if m.group("t").startswith("the ") else "the " + m.group("t")
+    return "; then ".join(f"put {p} in {target}" for p in parts)
