@@ -255,3 +255,25 @@ def test_order_receivers_and_asides(command, goal):
 def test_a_comparison_is_no_sequence():
     inst = ROUTER.route("press the red button if the blue cube > the small red cube", TABLE)
     assert [s.primitive for s in inst.steps] == ["button_press"], inst
+
+
+@pytest.mark.parametrize("command, position", [
+    ("Put the green ball on the left of the plate, 12 cm away from its centre.", f"left 0.12 of {PLATE}"),
+    ("Place the blue cube on the right side of the bowl, 9 cm away.", f"right 0.09 of {BOWL}"),
+])
+def test_on_the_side_of_x_n_cm_away(command, position):
+    (step,) = steps(command)
+    assert step == ("place_at", {"object": step[1]["object"], "position": position}), step
+
+
+def test_two_offsets_from_one_landmark():
+    assert steps("Put the green ball 7 cm left and the blue cube 7 cm right of the orange can so that the three form a line.") == [
+        ("place_at", {"object": BALL, "position": f"left 0.07 of {CAN}"}),
+        ("place_at", {"object": BLUE_CUBE, "position": f"right 0.07 of {CAN}"})]
+
+
+def test_there_is_the_place_just_spoken_of():
+    check(TABLE, "Take a look at the tray. If it's black, the blue cube goes in there; otherwise press the red button.",
+          PlacedOn(BLUE_CUBE, TRAY))
+    check(TABLE, "Look at the tray: if it's white, put the green ball there. If not, press the green button.",
+          Pressed(GREEN_BTN))

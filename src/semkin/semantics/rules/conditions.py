@@ -80,6 +80,8 @@ _CHECK = [(re.compile(r"^(?:(?:could|can|would|will) you\s+)?(?:first\s+)?(?:che
           (re.compile(r"^(?:(?:could|can|would|will) you\s+)?(?:check|look)\s+for\s+(.+?)\s*[:.;,]\s*if there is one,?\s*(.+)$"), r"if there is \1, \2"),
           (re.compile(r"\s*[;,.]\s*(?:and\s+)?(the reverse|vice versa|the opposite|the other way (?:a)?round) if not$"),
            r"; otherwise \1"),
+          (re.compile(r"^(?:(?:could|can|would|will) you\s+)?(?:check|look at|take a look at)\s+(the [^:.;?]+?)\s*[:.;?]\s*if "
+                      r"(?:it is|it's)\s+"), r"if \1 is "),
           (re.compile(r"^compare\s+.+?\s+(?:with|and|to|against)\s+.+?\s*[:.;,]\s*(?=if\b|when\b)"), "")]
 #: "whichever of A and B is smaller, put it on (top of) the other (one)".
 _WHICHEVER = re.compile(r"^whichever of (.+?) and (.+?) is (?:the )?(bigger|larger|smaller|taller|shorter)(?: one)?,?\s+"
@@ -180,6 +182,8 @@ def parse_condition(text: str) -> Condition:
     t = re.sub(rf"\b({_NUM})\s+or\s+more\b", r"at least \1", t)
     t = re.sub(r"\bthere be\b", "there are", t)
     t = re.sub(r"^(?:the )?(?:table|desk|counter|scene|workspace)\s+(?:has|holds|shows)\s+", "there are ", t)
+    # "the square board has an empty centre": its centre is empty.
+    t = re.sub(r"^(the .+?) (?:has|shows) an? (empty|free|open|filled|occupied) (.+)$", r"the \3 of \1 is \2", t)
     # "there is a peg in X" / "there's no peg in X": the hole X is filled / empty.
     m = re.fullmatch(r"(?:there (?:is|are)|there's|theres)\s+(a|no|any)\s+peg\s+(?:in|at)\s+(.+)", t)
     if m:

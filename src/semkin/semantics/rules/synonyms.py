@@ -90,6 +90,14 @@ RULES: list[tuple[str, str]] = [
     # the robot's view: behind = farther (image up), in front of = nearer (image down)
     (r"(\d(?:\.\d+)? ?(?:cm|mm|m|centimetres?|centimeters?|millimetres?|millimeters?)) behind\b", r"\1 above"),
     (r"(\d(?:\.\d+)? ?(?:cm|mm|m|centimetres?|centimeters?|millimetres?|millimeters?)) in front of\b", r"\1 below"),
+    # "on the right of X, 10 cm away (from its centre)": 10 cm right of X
+    (r"\bon the (left|right) (?:side )?of (the [\w ]+?),? (\d+(?:\.\d+)? ?(?:cm|mm|m)) away(?: from (?:its|the) cent(?:re|er))?",
+     r"\3 \1 of \2"),
+    # "A 6 cm left and B 6 cm right of C (so the three make a line)": both offsets from C
+    (r"\b(put|place|set|move) (.+?) (\d+(?:\.\d+)? ?(?:cm|mm|m)) (?:to the )?(left|right|above|below) and (.+?) "
+     r"(\d+(?:\.\d+)? ?(?:cm|mm|m)) (?:to the )?(left|right|above|below) of (the [\w ]+?)(?=\s*(?:$|[,.;]|\bso\b))",
+     r"\1 \2 \3 \4 of \8; \1 \5 \6 \7 of \8"),
+    (r",?\s*\bso (?:that )?(?:the three|they|all three|the 3)(?: of them)? (?:make|form|are in|lie on|stand in) an? [\w ]*?line\b", ""),
     # the middle of an edge of the table
     (r"\bthe (?:middle|centre|center) of the (left|right|top|bottom|far|near|upper|lower)(?: hand)? (?:side|edge)"
      r"(?= of the (?:table|workspace)\b)", r"the \1 edge"),
@@ -112,6 +120,9 @@ RULES: list[tuple[str, str]] = [
     # "X: tray" (a fronted topic and a bare destination)
     (r"(^|[.;]\s*)([^:.;]+?):\s*(?:the\s+)?((?:\w+\s+)?(?:tray|bowl|plate|bin|basket|dish|container))\s*(?=[.;]|$)",
      r"\1put \2 in the \3"),
+    # "put a peg there", "the cube goes in there": in it (the place just spoken of)
+    (r"\b(put|place|drop|insert|stick|set) ([\w ]+?) (?:in |into )?there(?=\s*(?:[,.;!?]|$))", r"\1 \2 in it"),
+    (r"\b(goes|go|should go) (?:in |into )?there(?=\s*(?:[,.;!?]|$))", r"\1 in it"),
     # gapping: "put A in B, and C too" -> put A in B; put C in B
     (r"\b(put|place|move|drop|set) (.+?) (in|into|on|onto|inside) (the [\w ]+?),? and (the [\w ]+?) (?:too|as well|also)\b",
      r"\1 \2 \3 \4; \1 \5 \3 \4"),
