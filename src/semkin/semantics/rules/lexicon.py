@@ -182,7 +182,7 @@ PLAIN_WORDS = {
     "sort", "sorts", "sorted", "sorting", "port", "part", "parts", "path", "bath", "both", "moth", "piles", "lined", "liner", "twice", "price", "slice", "nice", "mice", "dice", "rice",
     "stand", "stands", "handle", "match", "matches", "watch", "batch", "catch", "latch", "patch",
     "pair", "pairs", "hair", "fair", "chair", "stair", "gather", "rather", "father", "leather", "lather",
-    "time", "tim", "dime", "lime", "done", "more", "mode", "sure", "over", "open", "ones", "same", "fame", "came", "name",
+    "time", "tim", "dime", "lime", "open", "fame", "came", "name",
 }
 
 

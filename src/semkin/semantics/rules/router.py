@@ -48,7 +48,6 @@ from semkin.semantics.rules.pegboard import (
     parse_region,
     select_holes,
 )
-from semkin.semantics.rules.synonyms import canonical
 from semkin.semantics.rules.refs import (
     NounPhrase,
     Refusal,
@@ -58,6 +57,7 @@ from semkin.semantics.rules.refs import (
     describe_all,
     parse_np,
 )
+from semkin.semantics.rules.synonyms import canonical
 from semkin.semantics.schema import InstanceSchema, InstanceValidationError
 
 log = logging.getLogger(__name__)
@@ -411,9 +411,10 @@ class _Run:
                 prev, last = _Clause(c, "place", "put"), new
                 continue
             self._missing_primitive(c)
-            if _AGAIN.fullmatch(c) or (more := _MORE.fullmatch(c)):
+            more = None if _AGAIN.fullmatch(c) else _MORE.fullmatch(c)
+            if _AGAIN.fullmatch(c) or more is not None:
                 n = 1
-                if not _AGAIN.fullmatch(c):
+                if more is not None:
                     k = more.group(2) or more.group(3) or ""
                     n = {"once": 1, "twice": 2, "thrice": 3}.get(more.group(1) or "") or int(NUMBERS.get(k, k) or 1)
                 new = self._again(c, prev, last, n)
