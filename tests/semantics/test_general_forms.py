@@ -277,3 +277,18 @@ def test_there_is_the_place_just_spoken_of():
           PlacedOn(BLUE_CUBE, TRAY))
     check(TABLE, "Look at the tray: if it's white, put the green ball there. If not, press the green button.",
           Pressed(GREEN_BTN))
+
+
+def test_telegraphic_pegs_and_holes_named_alone():
+    from semkin.library import FilledHoles
+    from tests.semantics.test_language import DEMO, holes
+
+    check(DEMO, "peg into top left hole", FilledHoles(holes(DEMO, lambda r, c: (r, c) == (0, 0))))
+    check(DEMO, "The top left hole first, then the bottom right hole.",
+          FilledHoles(holes(DEMO, lambda r, c: (r, c) in ((0, 0), (4, 4)))))
+    assert ROUTER.route("the holes first", DEMO).status != "ok"  # several holes named alone: refused
+
+
+def test_same_bowl_after_a_comma():
+    check(TABLE, "First the blue cube into the bowl. Next the green ball, same bowl.",
+          AllOf((PlacedOn(BLUE_CUBE, BOWL), PlacedOn(BALL, BOWL))))

@@ -649,6 +649,10 @@ class _Run:
             # A button named alone ("red button first. Next, ..."): what a button is for, a press.
             self.ref.notes.append(f"{c!r}: a button named alone -> press it")
             return _Clause("press " + bare, "press", "press")
+        if np_ is not None and np_.noun == "hole" and not np_.pronoun and not np_.many and "fill" in self.verbs:
+            # A hole named alone ("the 3 o'clock hole first, the 9 o'clock hole second"): a peg into it.
+            self.ref.notes.append(f"{c!r}: a hole named alone -> fill it")
+            return _Clause("fill " + bare, "fill", "fill")
         if prev is not None and prev.verb not in (None, "home") and prev.verb_word:
             # Ellipsis: "press the red button, the blue one" -> "press the blue one".
             return _Clause(prev.verb_word + " " + c, prev.verb, prev.verb_word)

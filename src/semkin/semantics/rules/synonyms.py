@@ -123,6 +123,14 @@ RULES: list[tuple[str, str]] = [
     # "put a peg there", "the cube goes in there": in it (the place just spoken of)
     (r"\b(put|place|drop|insert|stick|set) ([\w ]+?) (?:in |into )?there(?=\s*(?:[,.;!?]|$))", r"\1 \2 in it"),
     (r"\b(goes|go|should go) (?:in |into )?there(?=\s*(?:[,.;!?]|$))", r"\1 in it"),
+    # "start with X; after that, Y": X, then Y
+    (r"^(?:start|begin) with (?=the\b)", ""),
+    # "next the green cube, same bowl": into the same bowl
+    (r"\b(the [\w ]+?), (?:the )?same (bowl|plate|tray|dish|bin|basket|box|container)\b", r"put \1 in the same \2"),
+    # telegraphic pegs: "peg into top left hole" (pegs are a supply: any one)
+    (r"(^|[.;,]\s*|\b(?:put|insert|place|stick|drop)\s+)((?:[a-z]+ )?)peg (?=(?:into|in|onto|on)\b)",
+     lambda m: m.group(1) + ("" if m.group(2).strip() in ("a", "the", "one", "that", "this", "each", "every", "another", "any")
+                             else "a ") + m.group(2) + "peg "),  # type: ignore[list-item]
     # gapping: "put A in B, and C too" -> put A in B; put C in B
     (r"\b(put|place|move|drop|set) (.+?) (in|into|on|onto|inside) (the [\w ]+?),? and (the [\w ]+?) (?:too|as well|also)\b",
      r"\1 \2 \3 \4; \1 \5 \3 \4"),
