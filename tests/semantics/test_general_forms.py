@@ -292,3 +292,13 @@ def test_telegraphic_pegs_and_holes_named_alone():
 def test_same_bowl_after_a_comma():
     check(TABLE, "First the blue cube into the bowl. Next the green ball, same bowl.",
           AllOf((PlacedOn(BLUE_CUBE, BOWL), PlacedOn(BALL, BOWL))))
+
+
+def test_a_verb_synonym_is_read_only_where_a_verb_stands():
+    check(TABLE, "put the blue stick in the tray", PlacedOn(PEN, TRAY))  # "stick" the noun: a rod
+    check(TABLE, "Grab the yellow pencil and stick it in the bowl.", PlacedOn(PENCIL, BOWL))
+
+
+def test_a_hedged_distance_keeps_its_form():
+    assert steps("put the blue cube about 6 cm left of the bowl") == [
+        ("place_at", {"object": BLUE_CUBE, "position": f"left 0.06 of {BOWL}"})]

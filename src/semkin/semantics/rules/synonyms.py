@@ -57,20 +57,23 @@ _ADJ = (r"(?:red|green|blue|yellow|orange|purple|pink|white|black|gray|grey|brow
         r"large|larger|largest|small|smaller|smallest|little|tiny|tall|taller|short|shorter|long|longer|wide|thin)")
 _NOUN = r"(?:cube|block|box|bowl|plate|tray|button|ball|cylinder|can|peg|pen|dish|rod|object|thing|one|mug|bottle)"
 
+#: Where a verb stands (a clause's start): "stick it in the hole" is a verb, "the stick" a noun.
+_VERB_AT = r"(^|[,;.:!?]\s*|\b(?:and|then|please|you|to|first|next|now|also|finally|lastly|just)\s+)"
+
 #: (pattern, replacement), applied in order to the lower-cased command.
 RULES: list[tuple[str, str]] = [
     # politeness, hedges
     (r"\b(?:pls|plz|please)\b", " "),
     (r"\b(?:just|simply)\s+(?=(?:once|twice|a single|one|press|put|place|push|move)\b)", ""),
-    (r",?\s*\bor so\b", ""), (r"\b(?:by )?(?:about|around|roughly|approximately|exactly)\s+(?=\d|one\b|two\b|three\b|four\b|"
-                              r"five\b|six\b|seven\b|eight\b|nine\b|ten\b|twenty\b|fifteen\b)", "by "),
+    (r",?\s*\bor so\b", ""), (r"\b(by )?(?:about|around|roughly|approximately|exactly|some)\s+(?=\d|one\b|two\b|three\b|four\b|"
+                              r"five\b|six\b|seven\b|eight\b|nine\b|ten\b|twenty\b|fifteen\b)", r"\1"),
     (r"\b(?:one press|one push|once) each\b", "once"), (r"\bexactly once\b", "once"), (r"\bevery single\b", "every"),
     # pronouns
     (r"\b(them|they|those|these) all\b", r"\1"), (r"\ball of (them|those|these)\b", r"\1"),
     # verbs
     # "gather / collect A and B, (and) place them in Y": picked first, placed by the next clause
-    (r"\b(?:gather|collect)\b(?=[^,.;]*?,\s*(?:and\s+)?(?:then\s+)?(?:put|place|drop|set|move)\b)", "pick"),
-    (r"\b(?:pack|stow|load|pop|plop|stick|relocate|gather|pile)\b(?! up\b)", "put"),
+    (_VERB_AT + r"(?:gather|collect)\b(?=[^,.;]*?,\s*(?:and\s+)?(?:then\s+)?(?:put|place|drop|set|move)\b)", r"\1pick"),
+    (_VERB_AT + r"(?:pack|stow|load|pop|plop|stick|relocate|gather|pile)\b(?! up\b)", r"\1put"),
     (r"\bpress (?:down )?on\b|\bpress down\b(?= the\b)", "press"),
     (r"\bmove (.+?) over to\b", r"move \1 to"),
     # directions
