@@ -302,3 +302,15 @@ def test_a_verb_synonym_is_read_only_where_a_verb_stands():
 def test_a_hedged_distance_keeps_its_form():
     assert steps("put the blue cube about 6 cm left of the bowl") == [
         ("place_at", {"object": BLUE_CUBE, "position": f"left 0.06 of {BOWL}"})]
+
+
+def test_a_wish_for_pegs_is_a_fill():
+    from semkin.library import FilledHoles
+    from tests.semantics.test_language import DEMO, holes
+
+    corners = holes(DEMO, lambda r, c: r in (0, 4) and c in (0, 4))
+    check(DEMO, "All four corner holes should get a peg.", FilledHoles(corners))
+    check(DEMO, "Make sure every corner hole has a peg.", FilledHoles(corners))
+    check(DEMO, "The top row needs pegs.", FilledHoles(holes(DEMO, lambda r, c: r == 0)))
+    check(DEMO, "The left column: fill it.", FilledHoles(holes(DEMO, lambda r, c: c == 0)))
+    check(DEMO, "Every hole in the bottom row gets a peg.", FilledHoles(holes(DEMO, lambda r, c: r == 4)))

@@ -134,6 +134,12 @@ RULES: list[tuple[str, str]] = [
     (r"(^|[.;,]\s*|\b(?:put|insert|place|stick|drop)\s+)((?:[a-z]+ )?)peg (?=(?:into|in|onto|on)\b)",
      lambda m: m.group(1) + ("" if m.group(2).strip() in ("a", "the", "one", "that", "this", "each", "every", "another", "any")
                              else "a ") + m.group(2) + "peg "),  # type: ignore[list-item]
+    # a wish for a state of holes: "both diagonals need pegs", "the holes ... should all get a peg",
+    # "make sure each corner hole has a peg" -> fill them; "both diagonals: fill them"
+    (r"^(?:make sure (?:that )?)?((?:the|both|all|each|every)\b[^:;.]*?\bholes?\b[^:;.]*?|(?:both|all|the) [\w ]*?"
+     r"(?:diagonals?|rows?|columns?|corners?))\s+(?:should (?:all )?|must (?:all )?|all )?(?:need|needs|get|gets|have|has|receive)"
+     r" (?:a )?pegs?(?=\s*(?:[.;,!?]|$))", r"fill \1"),
+    (r"^([^:;.]+?):\s*(fill|peg) (?:it|them)\b", r"\2 \1"),
     # gapping: "put A in B, and C too" -> put A in B; put C in B
     (r"\b(put|place|move|drop|set) (.+?) (in|into|on|onto|inside) (the [\w ]+?),? and (the [\w ]+?) (?:too|as well|also)\b",
      r"\1 \2 \3 \4; \1 \5 \3 \4"),
@@ -240,5 +246,5 @@ def _receives_one(t: str) -> str:
              for p in re.split(r",\s*(?:and\s+)?(?:then\s+)?|\s+and\s+(?:then\s+)?", m.group("objs"))]
     if not all(p.startswith(("the ", "a ", "an ")) for p in parts):
         return t
-    target = m.group("t") if m.group("t").startswith("the ") else "the " + m.group("t")
+    target = m.group("t") if m.group("t").startswith(("the ", "each ", "every ", "all ", "both ")) else "the " + m.group("t")
     return "; then ".join(f"put {p} in {target}" for p in parts)
