@@ -57,6 +57,7 @@ from semkin.semantics.rules.refs import (
     describe_all,
     parse_np,
 )
+from semkin.semantics.rules.synonyms import canonical
 from semkin.semantics.schema import InstanceSchema, InstanceValidationError
 
 log = logging.getLogger(__name__)
@@ -101,7 +102,7 @@ _SURFACE: list[tuple[str, str]] = [
      lambda m: f"{m.group(2)} {m.group(1)}{' once' if m.group(2) == 'press' else ''}"),  # type: ignore[list-item]
     (r"\bgive ((?:the|each of the|all the|every|each|both)\b[^,.;!?]*?) (\d+ times)", r"press \1 \2"),
     (r"\bdouble[- ]press (.+?)(?=\s*(?:[,.;!?]|$))", r"press \1 twice"),
-    (r"\b(it|them|that one) (?:again|once more|one more time|a second time)\b", r"\1"),
+    (r"(?<!\bdo )\b(it|them|that one)( all)? (?:again|once more|one more time|a second time)\b", r"\1\2"),
     (r"\b(?:and )?repeat (?:that|it|this)(?: once)?(?: more)?\b", "and again"),
     (r"\bin a row\b", ""),
     # relative clauses and filters
@@ -151,7 +152,7 @@ _REWRITES: list[tuple[str, str]] = [
      r"(?: in it)?|(?:already )?(?:holding|containing) (?:a |the )?peg)\b", r"filled \1"),
     (r"\b(please|kindly|carefully|gently|slowly|quickly)\b", " "), (r"\b(?:up|down) to\b", "to"),
 ]
-_SEQ = re.compile(r"\s*(?:;|\.(?!\d)|!|\?|,?\s*\band then\b|,?\s*\bthen\b|,?\s*\bafter that\b|,?\s*\bafterwards\b|"
+_SEQ = re.compile(r"\s*(?:;|\.(?!\d)|!|\?|,?\s*\band then\b|,?\s*\band (?:afterwards|after that|next|finally|lastly)\b,?|,?\s*\bthen\b|,?\s*\bafter that\b|,?\s*\bafterwards\b|"
                   r",?\s*\bnext,|,?\s*\bfinally\b|,?\s*\blastly\b|,?\s*\bat the end\b,?|^\s*first\b,?|,\s*first\b,?|"
                   r"^\s*to (?:begin|start)(?: with)?\b,?|,?\s*\band finally\b)\s*")
 _LEAD = re.compile(r"^(?:and|also|now|then|next|first|finally|lastly|ok|okay|robot|can you|could you|would you|"
@@ -180,12 +181,13 @@ _PA_EDGE = re.compile(r"^(?P<obj>.*?)\s*\b(?:in|at|to|onto|on)\s+the\s+(?P<e>" +
 _PA_CENTRE = re.compile(r"^(?P<obj>.*?)\s*\b(?:in|at|to|into|onto|on)\s+the\s+(?:centre|center|middle)\s+of\s+the\s+"
                         r"(?:workspace|table)$")
 _PA_OFFSET = re.compile(r"^(?P<obj>.*?)\s+(?P<n>\d+(?:\.\d+)?)\s*(?P<u>cm|mm|m)\s+(?:to\s+the\s+)?"
-                        r"(?P<d>(?:" + _V + r"[\s-]+(?:and\s+)?(?:to\s+the\s+)?)?(?:left|right)|forwards?|ahead|back(?:wards?)?)"
-                        r"\s+of\s+(?P<ref>.+)$")
+                        r"(?:(?P<d>(?:" + _V + r"[\s-]+(?:and\s+)?(?:to\s+the\s+)?)?(?:left|right)|forwards?|ahead|back(?:wards?)?)"
+                        r"\s+of\s+|(?P<ud>above|below|under|beneath|underneath)\s+)(?P<ref>.+)$")
 _PA_BETWEEN = re.compile(r"^(?P<obj>.*?)\s+(?:midway\s+|halfway\s+)?between\s+(?P<a>.+?)\s+and\s+(?P<b>.+)$")
 _PA_VERTICAL = {"top": "forward", "upper": "forward", "far": "forward", "front": "forward", "forward": "forward",
                 "forwards": "forward", "ahead": "forward", "bottom": "back", "lower": "back", "near": "back",
-                "back": "back", "backward": "back", "backwards": "back"}
+                "back": "back", "backward": "back", "backwards": "back", "above": "forward", "below": "back",
+                "under": "back", "beneath": "back", "underneath": "back"}
 _TIMES = re.compile(r"\s*\b(?:(once)|(twice)|(thrice)|(\d+)\s+times)\b")
 _PLACE_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over)\b")
 _PROTECT = re.compile(r"\b(?:on|at|in|to) the (?:far |very )?(?:left|right|top|bottom|middle|centre)(?: side)?\b"
@@ -193,13 +195,29 @@ _PROTECT = re.compile(r"\b(?:on|at|in|to) the (?:far |very )?(?:left|right|top|b
                       r"diagonal|two\b|three\b|\d))|"
                       r"\b(?:closest|nearest|closer|nearer|next|close|near) to\b|\bfrom the\b|"
                       r"\b(?:that is|which is|that's|sitting|lying|resting|standing) (?:on|in|inside)\b|\bleft of\b|\bright of\b|"
-                      r"\b(?:in|to) (?:the )?front of\b")
+                      r"\b(?:in|to) (?:the )?front of\b|\bin colou?r\b")
 _REGION_PREP = re.compile(r"\b(onto|into|on|in|inside|to|over|at|along|across|around|adjacent to|next to|beside|surrounding|"
                           r"neighbou?ring)\b")
-_TWO_PLACES = re.compile(r"(.+?\b(?:on|onto|in|into|inside)\b.+?)\s*,?\s+and\s+(.+?\b(?:on|onto|in|into|inside)\b.+)$")
+#: "put X in Y and Z on W", "put A in B, C in D and E in F": placements sharing one verb (gapping).
+_TWO_PLACES = re.compile(r"(.+?\b(?:on|onto|in|into|inside|to)\b.+?)\s*(?:,\s*(?:and\s+)?|\s+and\s+)"
+                         r"(.+?\b(?:on|onto|in|into|inside|to)\b.+)$")
 _AGAIN_WORDS = r"(?:again|once more|one more time|a second time|repeat(?: (?:it|that|this))?(?: once more| again)?)"
 _AGAIN = re.compile(rf"(?:and\s+)?(?:then\s+)?(?:do (?:it|that|this|so)\s+|(?:the )?same (?:thing )?)?{_AGAIN_WORDS}")
 _AGAIN_TAIL = re.compile(rf",?\s*\band\s+((?:then\s+)?(?:do (?:it|that|this|so)\s+)?{_AGAIN_WORDS})(?=\s*(?:[,.;!?]|$))")
+_PLACES = r"(?:place|position|spot|location|places|positions|spots|locations)"
+_START = rf"(?:(?:its|their|the) (?:original|starting|old|previous|initial|first|own|same) {_PLACES}|(?:its|their) {_PLACES})"
+_WHERE = r"where (?:it|they) (?:was|were|started|came from|stood|began|had been)"
+#: "put it back (where it was)", "return the cube to its original place", "move it back to where it started".
+_PUT_BACK = re.compile(rf"(?:put|place|set|move|bring|take|return|carry|get|drop)\s+(?P<obj>.+?)\s+"
+                       rf"(?:back(?:\s+(?:(?:to |in |into |at |on )?{_START}|(?:to )?{_WHERE}|in place|again))?"
+                       rf"|(?:to|in|into|at|on) {_START}|(?:to )?{_WHERE})")
+_REVERSE = re.compile(r"(?:do )?(?:the reverse|the opposite|the other way (?:a)?round|vice versa|reverse it|swap them)(?: if not)?")
+_AGAIN_END = re.compile(r"(?<!\bdo )\b(cm|mm|it|them|once|twice|times|button|cube|block|ball|peg|left|right|forward|back|up|down)"
+                        r"\s+(?:again|once more|one more time|a second time)(?=\s*(?:[,.;!?]|$))")
+#: "(and then) twice more", "three more times": the clause before, that many times again.
+_COUNT = r"\d+|two|three|four|five|six|seven|eight|nine|ten"
+_MORE = re.compile(r"(?:and\s+)?(?:then\s+)?(?:(?:press|push|hit|do) (?:it|that|them|so)\s+)?"
+                   rf"(?:(once|twice|thrice)|({_COUNT}) times) more|(?:and\s+)?(?:then\s+)?({_COUNT}) more times")
 _WITH = re.compile(r"\s+\bwith\s+(.+)$")
 
 
@@ -221,8 +239,10 @@ class RulesRouter:
 
     def route(self, command: str, scene: PerceivedScene) -> TaskInstance:
         schema = InstanceSchema(scene, self.library)
+        command, para = canonical(command)
         try:
             form, notes = read(command, schema.library)
+            notes = para + notes
         except NoParse as e:
             log.debug("rules router: grammar: %s; the pattern rules read it", e)
         else:
@@ -231,6 +251,7 @@ class RulesRouter:
             except NoParse as e:
                 log.debug("rules router: grammar reading set aside (%s); the pattern rules read it", e)
         run = _Run(SymbolicWorld.from_scene(scene), schema)
+        run.ref.notes.extend(para)
         try:
             steps = run.command(command)
         except Refusal as r:
@@ -321,6 +342,7 @@ class _Run:
         self.vocabulary = base_vocabulary() | set(self.verbs) | {"go", "return", "home"}
         self.ref = Resolver(world)
         self.pending: list[SymObject] = []
+        self.pending_np: NounPhrase | None = None  # the phrase the pending objects were picked by
         self.steps: list[Step] = []
 
     def reasoning(self) -> str:
@@ -338,7 +360,9 @@ class _Run:
             self.ref.notes.append(f"read as {norm!r}")
         # "..., and again" / "and once more": a clause of its own that repeats the one before.
         norm = _AGAIN_TAIL.sub(r"; \1", norm)
-        cond = split_conditional(norm, self._is_clause)
+        # "push it up 4 cm again": a clause said in full is itself; "again" only marks the repetition.
+        norm = _AGAIN_END.sub(r"\1", norm)
+        cond = split_conditional(norm, self._is_clause, lambda t: _verbless(t.strip(), self.verbs) is not None)
         if cond is not None:
             cnd = cond.cond
             anchor = cond.anchor or cond.then
@@ -351,6 +375,20 @@ class _Run:
                 if obj:
                     self.ref.notes.append(f"condition {cnd.text!r}: 'it' is {obj!r}")
                     cnd = replace(cnd, subject=obj) if re.fullmatch(pron, cnd.subject) else replace(cnd, other=obj)
+            if cond.otherwise is not None and re.match(r"(?:into|in|onto|on|inside)\b", cond.otherwise.strip()):
+                # "put X into the left bowl if ..., otherwise into the pink bowl": the then part's verb and object.
+                head = self._placement_head(cond.then)
+                if head:
+                    cond = replace(cond, otherwise=f"{head} {cond.otherwise.strip()}")
+            branches = [cond.then, cond.otherwise or ""]
+            cnd = replace(cnd, subject=self._context_noun(cnd.subject, branches))
+            cnd = replace(cnd, subject=self._demonstrative(cnd.subject, cond.then))
+            if cnd.other:
+                cnd = replace(cnd, other=self._context_noun(cnd.other, branches))
+            if cnd.kind == "size" and cnd.other is None:
+                cnd = replace(cnd, other=self._other_of_two(cnd, [cond.then, cond.otherwise or ""]))
+            if cond.otherwise is not None and _REVERSE.fullmatch(cond.otherwise.strip(" ,.")):
+                cond = replace(cond, otherwise=self._reversed(cond.then))
             ok, subject = evaluate(cnd, self.ref, self._hole_phrase)
             branch = cond.then if ok else cond.otherwise
             self.ref.notes.append(f"condition {'holds' if ok else 'does not hold'}: "
@@ -366,9 +404,20 @@ class _Run:
         prev: _Clause | None = None
         last: list[Step] = []
         for c in clauses:
+            back = _PUT_BACK.fullmatch(c)
+            if back and "place_at" in self.lib and not _DIST.search(c):  # "move it 5 cm back" is a push
+                new = self._put_back(back.group("obj"), c)
+                self._commit(new)
+                prev, last = _Clause(c, "place", "put"), new
+                continue
             self._missing_primitive(c)
-            if _AGAIN.fullmatch(c):
-                new = self._again(c, prev, last)
+            more = None if _AGAIN.fullmatch(c) else _MORE.fullmatch(c)
+            if _AGAIN.fullmatch(c) or more is not None:
+                n = 1
+                if more is not None:
+                    k = more.group(2) or more.group(3) or ""
+                    n = {"once": 1, "twice": 2, "thrice": 3}.get(more.group(1) or "") or int(NUMBERS.get(k, k) or 1)
+                new = self._again(c, prev, last, n)
                 self._commit(new)
                 continue
             cl = self._classify(c, prev)
@@ -425,6 +474,20 @@ class _Run:
                       + ("; place_at takes a named table location, 'N cm DIRECTION of X' or 'between A and B'" if have
                          else "; pick_and_place needs an object to put it on or in"))
 
+    def _put_back(self, obj_text: str, c: str) -> list[Step]:
+        """"put it back (where it was)", "return the cube to its original place": ``place_at`` at
+        ``start of N``, where the object stood when the command began."""
+        np_ = parse_np(obj_text)
+        if np_.pronoun and self.pending:
+            objs = self.pending
+        else:
+            objs = self._objects(np_, "place_at", "object", "to put back")
+        self.pending, self.pending_np = [], None
+        self.ref.last = objs
+        self.ref.notes.append(f"{c!r} -> " + ", ".join(f"{describe(o)} back where it was at the start: "
+                                                       f"'start of {o.id}'" for o in objs))
+        return [Step(primitive="place_at", slots={"object": o.id, "position": f"start of {o.id}"}) for o in objs]
+
     def _reads_as_place_at(self, c: str) -> bool:
         """Whether ``c`` is a placement verb followed by one of place_at's position forms."""
         t = _LEAD.sub("", c.strip(" ,")).strip()
@@ -436,7 +499,96 @@ class _Run:
 
     def _is_clause(self, text: str) -> bool:
         t = _LEAD.sub("", text.strip(" ,")).strip()
-        return bool(t) and (t.split()[0] in self.verbs or bool(_HOME.fullmatch(t)))
+        return bool(t) and (t.split()[0] in self.verbs or bool(_HOME.fullmatch(t)) or bool(_GOES.match(t)))
+
+    def _placement_nps(self, clause: str) -> list[str]:
+        """The object and target phrases of a placement clause ("put A on B", "A goes on B")."""
+        t = _LEAD.sub("", clause.strip(" ,.")).strip()
+        if not t:
+            return []
+        t = t if t.split()[0] in self.verbs else _verbless(t, self.verbs) or t
+        verb, _, rest = t.partition(" ")
+        if verb not in self.verbs:
+            return []
+        obj, _, target = _split_place(rest, verb)
+        return [p for p in (obj, target or "") if p]
+
+    def _placement_head(self, clause: str) -> str | None:
+        """"put the yellow cube" of "put the yellow cube into the left bowl"."""
+        t = _LEAD.sub("", clause.strip(" ,.")).strip()
+        if not t or t.split()[0] not in self.verbs:
+            return None
+        verb, _, rest = t.partition(" ")
+        obj, _, target = _split_place(rest, verb)
+        return f"{verb} {obj}" if target and obj else None
+
+    def _demonstrative(self, text: str, then: str) -> str:
+        """"put X into the left bowl if that bowl is yellow": "that bowl" is the bowl the action names."""
+        m = re.fullmatch(r"(?:that|this|the same) (\w+)", text.strip())
+        if not m:
+            return text
+        named = [p for p in self._placement_nps(then) if re.search(rf"\b{m.group(1)}s?\b", p) and not p.startswith(("that", "this"))]
+        if len(named) != 1:
+            return text
+        self.ref.notes.append(f"{text!r} in the condition: {named[0]!r}, named by the action")
+        return named[0]
+
+    def _context_noun(self, text: str, branches: list[str]) -> str:
+        """"the green one" / "the green" in a condition: the kind of the objects the branches name ("if the
+        green one is bigger, put the red cube on it": the green cube), where they name one kind."""
+        try:
+            np_ = parse_np(text)
+        except Refusal:
+            return text
+        if np_.pronoun or np_.ids or np_.parts or np_.noun not in (None, "one"):
+            return text
+        nouns = set()
+        for b in branches:
+            for p in self._placement_nps(b):
+                try:
+                    n = parse_np(p)
+                except Refusal:
+                    continue
+                nouns |= {q.noun for q in (n.parts or (n,)) if q.noun and q.noun != "one"}
+        if len(nouns) != 1:
+            return text
+        (noun,) = nouns
+        out = re.sub(r"\s+one$", "", text.strip()) + " " + noun
+        self.ref.notes.append(f"{text!r}: the {noun} the command speaks of -> {out!r}")
+        return out
+
+    def _other_of_two(self, cnd: Any, branches: list[str]) -> str:
+        """"if the green cube is the bigger one, ...": bigger than the one other object the branches name."""
+        (a,) = self.ref.resolve(parse_np(cnd.subject))
+        others: set[int] = set()
+        for b in branches:
+            for p in self._placement_nps(b):
+                np_ = parse_np(p)
+                if np_.pronoun:
+                    continue
+                try:
+                    found = self.ref._resolve(np_, None, "", None, ())
+                except Refusal:
+                    continue
+                # "the bigger one": bigger than the other thing of its kind (not the button the branch presses).
+                others |= {o.id for o in found if o.id != a.id and o.shape == a.shape}
+        if len(others) != 1:
+            raise Refusal("clarify", f"condition {cnd.text!r}: {cnd.word} than what? "
+                          + (f"the command names {describe_all([self.world.objects[i] for i in sorted(others)])}" if others
+                             else "no other object is named"), sorted(others | {a.id}))
+        self.ref.notes.append(f"condition {cnd.text!r}: compared with the other object named, mark {min(others)}")
+        return f"mark {min(others)}"
+
+    def _reversed(self, then: str) -> str:
+        """"the reverse" / "vice versa" of "put A on B": "put B on A"."""
+        t = _LEAD.sub("", then.strip(" ,.")).strip() or "?"
+        t = t if t.split()[0] in self.verbs else _verbless(t, self.verbs) or t
+        verb, _, rest = t.partition(" ")
+        obj, prep, target = _split_place(rest, verb)
+        if verb not in self.verbs or target is None or not obj:
+            raise Refusal("clarify", f"{then!r}: the reverse of what? say the other action")
+        self.ref.notes.append(f"the reverse of {then!r}: {verb} {target} {prep} {obj}")
+        return f"{verb} {target} {prep} {obj}"
 
     def _hole_phrase(self, text: str) -> SymObject:
         """The one hole a phrase names ("the centre hole of the square board", "it")."""
@@ -456,15 +608,15 @@ class _Run:
             raise Refusal("clarify", f"{text!r}: which hole? {describe_all(holes)}", [h.id for h in holes])
         return holes[0]
 
-    def _again(self, text: str, prev: _Clause | None, last: list[Step]) -> list[Step]:
+    def _again(self, text: str, prev: _Clause | None, last: list[Step], times: int = 1) -> list[Step]:
         """"again", "once more", "repeat that": the previous clause's steps once more. Only presses and
         pushes repeat (a second pick and place of the same object means nothing new: asked, not guessed)."""
         if prev is None or not last:
             raise Refusal("clarify", f"{text!r}: repeat what? nothing was done before it")
         if any(s.primitive not in ("button_press", "push") for s in last):
             raise Refusal("clarify", f"{text!r} after {prev.text!r}: repeat which part? say the action again")
-        self.ref.notes.append(f"{text!r} -> once more: {', '.join(str(s) for s in last)}")
-        return list(last)
+        self.ref.notes.append(f"{text!r} -> {times} more time{'s' if times > 1 else ''}: {', '.join(str(s) for s in last)}")
+        return list(last) * times
 
     def _commit(self, steps: list[Step]) -> None:
         if not steps:
@@ -488,6 +640,19 @@ class _Run:
         if verbless is not None:
             self.ref.notes.append(f"{c!r} read as {verbless!r}")
             return self._classify(verbless, prev)
+        bare = re.sub(r"\s+(?:first|second|third|next|last|at the end|to finish)$", "", c).strip()
+        try:
+            np_ = parse_np(bare)
+        except Refusal:
+            np_ = None
+        if np_ is not None and np_.noun == "button" and not np_.pronoun:
+            # A button named alone ("red button first. Next, ..."): what a button is for, a press.
+            self.ref.notes.append(f"{c!r}: a button named alone -> press it")
+            return _Clause("press " + bare, "press", "press")
+        if np_ is not None and np_.noun == "hole" and not np_.pronoun and not np_.many and "fill" in self.verbs:
+            # A hole named alone ("the 3 o'clock hole first, the 9 o'clock hole second"): a peg into it.
+            self.ref.notes.append(f"{c!r}: a hole named alone -> fill it")
+            return _Clause("fill " + bare, "fill", "fill")
         if prev is not None and prev.verb not in (None, "home") and prev.verb_word:
             # Ellipsis: "press the red button, the blue one" -> "press the blue one".
             return _Clause(prev.verb_word + " " + c, prev.verb, prev.verb_word)
@@ -524,15 +689,10 @@ class _Run:
             np_ = parse_np(rest)
             objs = self._objects(np_, "pick_and_place", "pick_frame", "to pick")
             self.pending = objs
+            self.pending_np = np_
             self.ref.last = objs
             return []
         if cl.verb == "place":
-            m = _TWO_PLACES.match(rest)
-            if m:
-                # "put X in Y and Z on W": two placements with one verb.
-                first = self._place(m.group(1), cl)
-                self._commit(first)
-                return self._clause(_Clause(f"{cl.verb_word} {m.group(2)}", cl.verb, cl.verb_word))
             return self._place(rest, cl)
         if cl.verb == "fill":
             m = _WITH.search(rest)
@@ -682,7 +842,7 @@ class _Run:
         elif m := _PA_OFFSET.match(rest):
             v = float(m.group("n"))
             dist = v / 100 if m.group("u") == "cm" else v / 1000 if m.group("u") == "mm" else v
-            words = re.sub(r"\b(?:and|to|the)\b", " ", m.group("d")).replace("-", " ").split()
+            words = re.sub(r"\b(?:and|to|the)\b", " ", m.group("d") or m.group("ud")).replace("-", " ").split()
             vert = next((_PA_VERTICAL[w] for w in words if w in _PA_VERTICAL), "")
             side = next((w for w in words if w in ("left", "right")), "")
             direction = f"{vert}_{side}" if vert and side else vert or side
@@ -712,6 +872,12 @@ class _Run:
         return [Step(primitive="place_at", slots={"object": o.id, "position": position}) for o in objs]
 
     def _place(self, rest: str, cl: _Clause) -> list[Step]:
+        m = _TWO_PLACES.match(rest)
+        if m and _split_place(m.group(1), cl.verb_word or "")[2] is not None:
+            # "put X in Y and Z on W", "move A to B, C to D": placements sharing one verb.
+            first = self._place(m.group(1), cl)
+            self._commit(first)
+            return self._clause(_Clause(f"{cl.verb_word} {m.group(2)}", cl.verb, cl.verb_word))
         obj_text, prep, target = _split_place(rest, cl.verb_word or "")
         if target is None:
             if not obj_text and self.pending:
@@ -721,6 +887,8 @@ class _Run:
         if np_obj is None or np_obj.pronoun:
             if self.pending:
                 objs = self.pending
+                if self.pending_np is not None and self.pending_np.quant == "any":
+                    np_obj = self.pending_np  # "take a peg and stick it in X": still any (loose) peg
             elif np_obj is not None:
                 objs = self._objects(np_obj, "pick_and_place", "pick_frame", "to pick")
             else:
@@ -728,11 +896,11 @@ class _Run:
         else:
             objs = None
         if is_region(target) and not re.fullmatch(r"(?:the |a |an )?(?:\w+ )?(?:mark|#)\s*\d+", target):
-            if objs is not None:
+            if objs is not None and not (np_obj is not None and np_obj.quant == "any"):
                 pegs_np: NounPhrase | list[SymObject] | None = objs
             else:
                 pegs_np = np_obj
-            self.pending = []
+            self.pending, self.pending_np = [], None
             return self._fill(pegs_np, target)
         if objs is None:
             assert np_obj is not None
@@ -934,10 +1102,12 @@ def _split_place(rest: str, verb: str) -> tuple[str, str | None, str | None]:
 _OBJECT_TARGET = re.compile(r"\b(?:on|onto|in|into|inside) (?:the|a|an) (?:[\w-]+ )?(?:plate|plates|bowl|bowls|tray|box|dish|bin|"
                             r"basket|container|cube|block|pad|mat|crate|cup)\b")
 _WANT = re.compile(r"^(?:i want|i'd like|i would like|i need|we need|we want)(?: you to)?\s+(.+)$")
-_GOES = re.compile(r"^(.+?)\s+(?:goes|go|should go|belongs|belong|should be|needs to go|must go|has to go)\s+"
+_GOES = re.compile(r"^(.+?)\s+(?:goes|go|should go|belongs|belong|should be|needs to go|must go|has to go|sits|should sit|"
+                   r"ends up|should end up)\s+"
                    r"((?:in|into|on|onto|inside|in there)\b.*)$")
 _ARROW = re.compile(r"^(.+?)\s*->\s*(.+)$")
-_BARE_PLACE = re.compile(r"^(.+?)\s+(?:in|into|onto|on|inside)\s+(?:the|a|an|mark|#|it\b|every|each|all|both|row|column).+$")
+_BARE_PLACE = re.compile(r"^(.+?)\s+(?:in|into|onto|on|inside)\s+(?:the|a|an|mark|#|it\b|every|each|all|both|row|column|"
+                         r"(?:\w+\s+){0,2}(?:hole|bowl|plate|tray|box|dish|bin))\b.*$")
 
 
 def _verbless(c: str, verbs: Mapping[str, Any]) -> str | None:
