@@ -34,9 +34,14 @@ def test_fronted_topics_and_them_both(command, goal):
     check(TABLE, command, goal)
 
 
-@pytest.mark.parametrize("text", ["Corners: red top left, blue top right", "the square board: fill its middle row"])
+@pytest.mark.parametrize("text", ["Corners: red top left, blue top right"])
 def test_a_colon_without_a_verb_and_pronoun_is_left_alone(text):
     assert ":" in normalise(text)
+
+
+def test_a_board_named_first_is_the_region_s_board():
+    # A pegboard topic ("the square board: ...") is the board of the region after it (rules/pegboard_forms.py).
+    assert normalise("the square board: fill its middle row") == "fill the middle row of the square board"
 
 
 def test_one_after_an_indefinite_is_another_of_its_kind():

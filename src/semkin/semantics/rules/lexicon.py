@@ -182,8 +182,8 @@ PLAIN_WORDS = {
 def correct_typos(text: str, vocabulary: set[str]) -> tuple[str, list[str]]:
     """Words not in ``vocabulary`` nor ordinary English (``PLAIN_WORDS``) that lie within one edit
     (insertion, deletion, substitution or a swap of neighbours) of exactly one vocabulary word of at
-    least 4 letters are replaced by it ("gren" -> "green", "hoels" -> "holes", "teh" -> "the"); a word
-    two vocabulary words fit equally stays as typed (the router then names it as unknown). Returns the
+    least 4 letters are replaced by it ("gren" -> "green", "hoels" -> "holes", "teh" -> "the"; of
+    several, a swap wins: "holse" -> "holes", not "hole"); a word two vocabulary words fit equally stays as typed (the router then names it as unknown). Returns the
     text and one note per correction."""
     from rapidfuzz.distance import OSA
 
@@ -201,6 +201,9 @@ def correct_typos(text: str, vocabulary: set[str]) -> tuple[str, list[str]]:
             # (an inflection of a known word is a word).
             fits = [v for v in vocabulary if len(v) >= 4 and v[0] == w[0] and abs(len(v) - len(w)) <= 1
                     and OSA.distance(w, v) <= 1 and not _inflection(w, v)]
+        if len(fits) > 1:
+            # "holse": a swap of neighbours keeps every letter typed, so "holes" beats "hole" (a letter dropped).
+            fits = [v for v in fits if sorted(v) == sorted(w)] or fits
         if len(fits) == 1:
             notes.append(f"read {tok!r} as {fits[0]!r} (one edit)")
             out.append(fits[0])

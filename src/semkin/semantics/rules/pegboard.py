@@ -49,7 +49,7 @@ _NUM = r"\d+|" + "|".join(k for k in NUMBERS if " " not in k)
 _FILLER = {"the", "of", "hole", "holes", "in", "on", "at", "all", "every", "each", "empty", "remaining", "free", "open",
            "rest", "a", "an", "peg", "pegs", "with", "and", "board", "pegboard", "whole", "entire", "one", "ones",
            "other", "that", "are", "is", "still", "spots", "positions", "places", "fill", "up", "into", "to", ",",
-           "position", "going", "moving", "working", "round"}
+           "position", "going", "moving", "working", "round", "along", "within", "across"}
 
 
 @dataclass(frozen=True)
@@ -62,7 +62,9 @@ class Region:
     indefinite: bool = False  # "a hole", "a corner": any one will do
     literal: bool = False  # "the first N holes": ``count`` names the first N holes, filled ones included
     every_start: str | None = None  # "every other hole ... from the left": the end a grid line's alternation starts at
-    start_filled: bool = False  # "clockwise from / after the filled one": the order starts at the filled hole
+    start_at: tuple[Atom, ...] | None = None  # "clockwise from the top hole / the filled one": the hole the order starts at
+    start_after: bool = False  # "after X", "excluding it": the order starts at the hole after the start
+    both: bool = False  # "both holes on the left": the region must be two holes
 
 
 def is_region(text: str) -> bool:
@@ -82,16 +84,108 @@ def number_base(text: str) -> int:
     return 0 if re.search(r"\b(?:rows?|columns?|cols?)\s+(?:number\s+)?0\b", text) else 1
 
 
+_C = r"(?:top|upper|bottom|lower)[- ](?:left|right)"
+#: Region wordings read as the canonical ones below (each a general form, documented in the module docstring).
+_PHRASES: list[tuple[str, str]] = [
+    (r"\bforth\b(?= (?:row|column|col|line|hole))", "fourth"),
+    (r"\b(row|column|line)s? of (?:holes|spots|positions)\b", r"\1"),
+    (r"\b(\S+) (?:horizontal )?line(?= from the (?:top|bottom)\b)", r"\1 row"),
+    (r"\b(\S+) (?:vertical )?line(?= from the (?:left|right)\b)", r"\1 column"),
+    (r"\bhorizontal (?:line|row)\b", "row"), (r"\bvertical (?:line|column)\b", "column"),
+    # the row nearest the robot is the image's bottom row (the image's up is away from the robot)
+    (r"\b(?:near|nearest|closest)(?= row\b)", "bottom"), (r"\b(?:far|farthest|furthest)(?= row\b)", "top"),
+    (r"\brow (?:that is |that's |which is )?(?:closest|nearest) to (?:the robot|me|you|us)\b", "bottom row"),
+    (r"\brow (?:that is |that's |which is )?(?:farthest|furthest) from (?:the robot|me|you|us)\b", "top row"),
+    (r"\b(bottom row),? the one (?:closest|nearest) to (?:the robot|me|you|us)\b", r"\1"),
+    (r"\b(top row),? the one (?:farthest|furthest) from (?:the robot|me|you|us)\b", r"\1"),
+    (r"\b(row|column) in the (?:middle|centre)\b", r"middle \1"),
+    # diagonals by their ends, a corner they pass through, rising / falling
+    (r"\b(?:the )?(?:corner[- ]to[- ]corner|two) diagonals\b", "both diagonals"),
+    (r"\b(every|each|all)( holes?)? (on|of|in) either diagonal\b", r"\1\2 \3 both diagonals"),
+    (rf"\b({_C})\s*(?:-|/|to|up to|down to|through)\s*({_C})\s+diagonal\b", r"diagonal from \1 to \2"),
+    (rf"\bdiagonal\s*\(\s*(?:from\s+)?({_C})\s+(?:up |down )?to\s+({_C})\s*\)", r"diagonal from \1 to \2"),
+    (rf"\bdiagonal (?:that |which )?(?:through|via|passing through|going through|passes through|goes through|containing|"
+     rf"contains|including|includes|touching|touches) (?:the )?({_C})(?: corner| hole)?", r"diagonal from \1"),
+    (r"\b(?:rising|ascending|uphill|climbing)(?= diagonal\b)", "anti"),
+    (r"\b(?:falling|descending|downhill|sinking)(?= diagonal\b)", "main"),
+    (r",?\s*\bboth of them\b", " "),
+    # lists of row / column / hole numbers: "columns 1, 3 and 5"
+    (rf"\b(row|column|col|hole)s\s+((?:{_NUM})(?:\s*,\s*(?:and\s+)?(?:{_NUM})|\s+and\s+(?:{_NUM}))+)\b",
+     lambda m: " and ".join(f"{m.group(1)} {n}" for n in re.findall(rf"\b(?:{_NUM})\b", m.group(2)))),  # type: ignore[list-item]
+    # adjacency said as touching, bordering, sharing a side
+    (r"\b(?:that|which)\s+(?:touch(?:es)?|borders?|surrounds?|neighbou?rs?|are next to|is next to|are adjacent to|"
+     r"sits? next to|lies? next to|shares? a side with|are beside)\s+(?:the (?:sides|edges) of\s+)?", " adjacent to "),
+    (r"\btouching the (?:sides|edges) of\b", "adjacent to"),
+    # lines chosen by what they hold
+    (r"\b(column|row) (?:that|which) is (?:the )?emptiest\b", r"emptiest \1"),
+    (r"\b(row|column) (?:with|containing|holding) (?:a|the) peg(?: in it)?\b", r"\1 that has a peg"),
+    (r"\bshape of an? x\b|\ban x shape\b", "both diagonals"),
+]
+
+
+_PHRASE_RX = [(re.compile(a), b) for a, b in _PHRASES]
+
+
+def _phrases(t: str) -> str:
+    for rx, b in _PHRASE_RX:
+        t = rx.sub(b, t)  # type: ignore[call-overload]
+    # "the diagonal from A to B and the one from C to D": "the one" is another of the noun before it.
+    return re.sub(r"\b(diagonal|row|column|corner|half|edge)\b(.*?)\b(and|,)\s*the (other )?one\b", r"\1\2\3 the \4\1", t)
+
+
+_TARGET = (r"(?:the\s+)?(?:(?:hole|one|spot|position)\s+at\s+)?(?:\d+ o'clock(?: hole| peg| position| one| spot)?|"
+           r"(?:top|bottom|leftmost|rightmost|topmost|bottommost|lowest|highest|left|right)(?:most)? (?:hole|one|peg)|"
+           r"filled (?:one|hole|peg)|peg(?:ged hole)?|hole (?:number )?\d+)")
+#: Where an order starts: "from / at / after X", "clockwise of X", "the first (one) at X", "X (and) onwards",
+#: "X and the N after it" / "X and the next N" (X and N more).
+_START_AT = re.compile(rf"(?:\b(?:start(?:ing)?|beginning|begin|going|moving|counting|working)\s+((?:counter)?clockwise\s+)?"
+                       rf"(at|from|after|with)|\b((?:counter)?clockwise\s+)?(from|after|of))\s+({_TARGET})(?=\W|$)")
+_START_FIRST = re.compile(rf"\bthe first (?:one |hole |peg )?(?:at|in)\s+({_TARGET})(?=\W|$)")
+_START_ONWARDS = re.compile(rf"({_TARGET})\s+(?:and\s+)?onwards?\b")
+_START_PLUS = re.compile(rf"({_TARGET})\s+and\s+the\s+(?:next\s+({_NUM})(?:\s+holes?)?(?:\s+(?:after|following)\s+(?:it|that one))?|"
+                         rf"({_NUM})\s+(?:holes?\s+)?(?:after|following|beyond)\s+(?:it|that one|that))\b")
+
+
+def _start(t: str) -> tuple[str, tuple[Atom, ...] | None, int | None, bool, int | None, str]:
+    """(text without the start phrase, start atoms, start o'clock, start after it, a count it implies, full match)."""
+    extra = None
+    after = False
+    m = _START_PLUS.search(t)
+    if m:
+        target, n = m.group(1), m.group(2) or m.group(3)
+        extra = _num(n) + 1
+    else:
+        m = _START_FIRST.search(t) or _START_ONWARDS.search(t)
+        if m:
+            target = m.group(1)
+        else:
+            m = next((x for x in _START_AT.finditer(t) if x.group(4) != "of" or x.group(3)), None)
+            if m is None:
+                return t, None, None, False, None, ""
+            target = m.group(5)
+            after = (m.group(2) or m.group(4)) == "after"
+    rest = t[:m.start()] + " " + ((m.group(1) or m.group(3) or "") if m.re is _START_AT else "") + " " + t[m.end():]
+    target = re.sub(r"\b(?:hole|one|spot|position)\s+at\b", " ", target)
+    clock = re.fullmatch(r"\s*(?:the\s+)?(\d+) o'clock(?: hole| position| one| spot)?\s*", target)
+    if clock:
+        return rest, None, int(clock.group(1)) % 12, after, extra, m.group(0)
+    return rest, _atoms_plain(target, target, allow_filled=True), None, after, extra, m.group(0)
+
+
 def parse_region(text: str) -> Region:
     t = " " + " ".join(text.split()) + " "
+    t = _phrases(t)
     # Number words after row / column: "row five" -> "row 5".
     t = _LINE_NUM.sub(lambda m: f"{m.group(1)} {_num(m.group(2))}", t)
     base = number_base(t)
     t = re.sub(r"\b(rows?|columns?|cols?)\s+(?:number\s+)?(\d+)\b", lambda m: f"{m.group(1)} {m.group(2)}@{base}", t)
     # "row 3, column 2" / "row 3 and column 2" is one hole (the intersection), not a union.
-    t = re.sub(r"\b(row \d+@\d)\s*(?:,\s*)?(col(?:umn)?\s+\d+@\d)", r"\1 \2", t)
-    t = re.sub(r"\b(col(?:umn)? \d+@\d)\s*(?:,\s*)?(row\s+\d+@\d)", r"\1 \2", t)
+    t = re.sub(r"\b(row \d+@\d)\s*(?:,\s*)?(?:and\s+)?(col(?:umn)?\s+\d+@\d)", r"\1 \2", t)
+    t = re.sub(r"\b(col(?:umn)? \d+@\d)\s*(?:,\s*)?(?:and\s+)?(row\s+\d+@\d)", r"\1 \2", t)
     t = _CLOCK_LIST.sub(_expand_clock_list, t)
+    # "between 12 and 6 o'clock": the holes strictly inside that arc (one token, before "and" splits parts).
+    t = re.sub(r"\bbetween (?:the )?(\d+) o'clock (?:hole )?and (?:the )?(\d+) o'clock(?: holes?| positions?)?",
+               r" arc@\1@\2 ", t)
     # "the holes above, below, left and right of X" (the four sides, any order) = the holes adjacent to X;
     # "the four neighbours", "(not the diagonals)", "instead" add nothing to the 4-neighbourhood.
     t = FOUR_SIDES.sub(" adjacent to ", t)
@@ -100,7 +194,22 @@ def parse_region(text: str) -> Region:
                r"bordering|surrounding|beside)))", "", t)
     # "the other diagonal, from the top right to the bottom left": the comma adds, it does not list.
     t = re.sub(r"\bdiagonal\s*,\s*(?=(?:going\s+|running\s+)?from\b)", "diagonal ", t)
-    count = None
+    # "including that one" is the default (an order from X starts at X); "excluding it" starts after X.
+    t, n_excl = re.subn(r",?\s*\b(?:excluding (?:that one|it|that hole)|(?:that one|it) excluded|not counting (?:it|that one))\b", " ", t)
+    t = re.sub(r",?\s*\b(?:including (?:that one|it|that hole|the first)|(?:that one|it) included|inclusive)\b", " ", t)
+    # "both holes on the left": both says two.
+    both = bool(re.search(r"\bboth\s+(?:the\s+|of the\s+)?(?:[\w-]+\s+){0,2}?(?:holes|spots|positions)\b", t))
+    t = re.sub(r"\bboth\b(?!\s+diagonals)", " ", t)
+    # Where the order starts: "from the top hole", "clockwise of the 12 o'clock peg", "the first at 1 o'clock".
+    start_at: tuple[Atom, ...] | None = None
+    start = None
+    t, start_at, start, start_after, implied, _ = _start(t) if not _OPPOSITE.search(t) else (t, None, None, False, None, "")
+    start_after = start_after or bool(n_excl)
+    m = re.search(r"\b(?:(?:that|which)\s+)?follows?\s+(?:the\s+)?filled (?:one|hole)\b", t)
+    if m and start_at is None and start is None and not _OPPOSITE.search(t):
+        start_at = (("filled",),)
+        t = t[:m.start()] + " " + t[m.end():]
+    count = implied
     literal = False
     m = _FIRST_N.search(t)
     if m and (m.group(2) or not m.group(4).endswith("s")):
@@ -112,29 +221,21 @@ def parse_region(text: str) -> Region:
         if m:
             count = _num(m.group(1))
             t = t[:m.start()] + " holes " + t[m.end():]
-    # "from / after / starting at the filled one", "the holes that follow the filled one": where the order starts.
-    start_filled = False
-    m = re.search(r"\b(?:(?:start(?:ing)?|beginning|going|moving|counting)\s+)?(?:at|from|after|with)\s+(?:the\s+)?"
-                  r"filled (?:one|hole)\b|\b(?:(?:that|which)\s+)?follows?\s+(?:the\s+)?filled (?:one|hole)\b", t)
-    if m and not _OPPOSITE.search(t):
-        start_filled = True
-        t = t[:m.start()] + " " + t[m.end():]
     order = "reading"
     if re.search(r"\bcounterclockwise\b", t):
         order = "counterclockwise"
     elif re.search(r"\bclockwise\b", t):
         order = "clockwise"
     t = re.sub(r"\b(?:in (?:a |the )?)?(?:counterclockwise|clockwise)(?: order| direction)?\b", " ", t)
-    start = None
-    m = re.search(r"\b(?:start(?:ing)?|beginning|going)\s+(?:at|from|with)\s+(?:the\s+)?(?:hole\s+at\s+)?(\d+) o'clock"
-                  r"(?: hole| position)?", t) or \
-        re.search(r"\bfrom (?:the\s+)?(?:hole\s+at\s+)?(\d+) o'clock(?: hole| position)?", t)
-    if m:
-        start = int(m.group(1)) % 12
-        t = t[:m.start()] + t[m.end():]
-    elif re.search(r"\b(?:start(?:ing)?|beginning)\s+(?:at|from)\s+the top\b", t):
+    if start is None and start_at is None and re.search(r"\b(?:start(?:ing)?|beginning)\s+(?:at|from)\s+the top\b(?![- ](?:left|right))", t):
         start = 0
-        t = re.sub(r"\b(?:start(?:ing)?|beginning)\s+(?:at|from)\s+the top( hole)?\b", " ", t)
+        t = re.sub(r"\b(?:start(?:ing)?|beginning)\s+(?:at|from)\s+the top( hole)?\b(?![- ](?:left|right))", " ", t)
+    # A bare number after the order is the count: "clockwise from the filled hole: fill three", "three of them".
+    if count is None:
+        m = re.search(rf"^\s*({_NUM})\b(?!\s*(?:o'clock|@))|[,:]\s*({_NUM})(?:\s+of them)?\s*(?=[,:]|$)", t)
+        if m:
+            count = _num(m.group(1) or m.group(2))
+            t = t[:m.start()] + " " + t[m.end():]
     # "the column with the most empty holes", "the emptiest row", "the column with no pegs at all"
     t = re.sub(r"\b(?:the )?(?:one )?(column|row) (?:with|that has|having) (?:the )?(?:most|largest number of|greatest number of|"
                r"biggest number of) (?:empty|free|open|unfilled) holes\b", r"the emptiest \1", t)
@@ -157,12 +258,21 @@ def parse_region(text: str) -> Region:
     t = re.sub(r"\bodd[- ]numbered holes\b", "every other hole", t)
     t = re.sub(r"\bin a checkerboard pattern\b", "every other hole", t)
     indefinite = bool(re.match(r"\s*(?:a|an|any|one)\s", t))
-    parts = []
-    for p in re.split(r"\s*(?:,|\band\b|\bplus\b|\bas well as\b)\s*", t):
-        if p.strip():
-            parts.append(_atoms(p, text))
+    pieces = [p for p in re.split(r"\s*(?:,|\band\b|\bplus\b|\bas well as\b)\s*", t) if p.strip()]
+    # "columns 1, 3 and 5 in the top row": a scope at the end of a list holds for every item of it.
+    scope: tuple[Atom, ...] = ()
+    if len(pieces) > 1:
+        m = re.search(r"^(.*?)\s+\b(?:in|of|along|on|within|across)\s+(the\s+(?:[\w-]+\s+){0,2}?(?:row|column|half|diagonal|edge|border))\s*$",
+                      pieces[-1])
+        if m and _atoms_plain(m.group(1), text):
+            pieces[-1] = m.group(1)
+            scope = _atoms_plain(m.group(2), text)
+    parts = [(*_atoms(p, text), *scope) for p in pieces]
+    if any(parts):
+        parts = [p for p in parts if p]  # "the bottom row, all of them": a piece of filler words adds nothing
     return Region(text=text.strip(), parts=tuple(parts), count=count, order=order, start_clock=start,
-                  indefinite=indefinite, literal=literal, every_start=every_start, start_filled=start_filled)
+                  indefinite=indefinite, literal=literal, every_start=every_start, start_at=start_at,
+                  start_after=start_after, both=both)
 
 
 _SIDE = r"(?:(?:directly|immediately|just)\s+)?(?:(?:to|on)\s+the\s+)?(?:above|below|left|right|over|under|beneath)"
@@ -338,6 +448,28 @@ def _extreme(m: re.Match[str]) -> Atom:
         m.group(1), m.group(1)))
 
 
+@_rx(r"\b(left|right|top|bottom)(?:[- ]hand)? holes\b")
+def _side_holes(m: re.Match[str]) -> Atom:
+    """"the left holes": the left half when that is one column (row), else asked (column or half?)."""
+    return ("side_holes", m.group(1))
+
+
+@_rx(r"\barc@(\d+)@(\d+)")
+def _arc(m: re.Match[str]) -> Atom:
+    return ("arc", int(m.group(1)) % 12, int(m.group(2)) % 12, bool(re.search(r"\bhalf\b", m.string)))
+
+
+@_rx(r"\bcross\b")
+def _cross(m: re.Match[str]) -> Atom:
+    raise Refusal("clarify", "a cross: an X (both diagonals) or a plus (the centre and its four neighbours)?")
+
+
+def _line_of(m: re.Match[str]) -> Atom:
+    """"the row that has a peg in its fifth column": the line through the filled hole(s) there."""
+    inner = _atoms_plain(m.group(2), m.group(2)) if m.group(2) else ()
+    return ("line_of", "row" if m.group(1) == "row" else "col", inner)
+
+
 @_rx(r"\bmark@(\d+)")
 def _mark(m: re.Match[str]) -> Atom:
     """A hole the router resolved from "it" / "that hole" (its mark id)."""
@@ -348,6 +480,10 @@ def _mark(m: re.Match[str]) -> Atom:
 def _hole_index(m: re.Match[str]) -> Atom:
     return ("index", int(m.group(1)))
 
+
+# Before the ordinal rows / columns: "the row that has a peg in its fifth column" names the row, not the column.
+_ATOMS.insert(0, (re.compile(r"\b(row|column)\s+(?:that|which)\s+(?:already\s+)?(?:has|contains|holds)\s+(?:a|the|one)\s+peg"
+                             r"(?:\s+(?:in|at)\s+(?:it|its|the)\s+(.*?))?\s*$"), _line_of))
 
 _OPPOSITE = re.compile(r"\b(?:(?:directly|diametrically|right)\s+)?(?:opposite(?:\s+(?:to|of))?|across from|facing|"
                        r"on the other side of the (?:round |circular )?(?:pegboard|board|ring|circle) from)\s+(.*?)"
@@ -384,10 +520,15 @@ def _atoms_plain(part: str, full: str, allow_filled: bool = False) -> tuple[Atom
                 break
             out.append(fn(m))  # type: ignore[operator]
             p = p[:m.start()] + " " + p[m.end():]
+    if any(a[0] == "half" for a in out):  # "between 12 and 6 o'clock on the right": the half says which arc
+        out = [(*a[:3], True) if a[0] == "arc" else a for a in out]
     if allow_filled and re.search(r"\b(?:filled|occupied|full)\b|\bpegs?\b", p):
         out.append(("filled",))
         p = re.sub(r"\b(?:filled|occupied|full)\b", " ", p)
     left = [re.sub(r"@\d$", "", w) for w in p.split() if w not in _FILLER]
+    if "line" in left or "lines" in left:
+        raise Refusal("clarify", f"{full.strip()!r}: a line of holes is a row or a column: which? (say 'row' or 'column', "
+                      "or 'the Nth line from the top' / 'from the left')")
     if left:
         raise Refusal("infeasible", f"I do not understand {' '.join(left)!r} in the pegboard region {full.strip()!r}; "
                       "regions: rows, columns, halves, diagonals, corners, border, centre, holes adjacent to ..., "
@@ -397,8 +538,8 @@ def _atoms_plain(part: str, full: str, allow_filled: bool = False) -> tuple[Atom
 
 
 # --- evaluation on one board --------------------------------------------------------------------------
-GRID_ONLY = {"row", "rows", "col", "cols", "row_index", "col_index", "diag", "corner", "inner", "centre"}
-CIRCLE_ONLY = {"clock", "index"}
+GRID_ONLY = {"row", "rows", "col", "cols", "row_index", "col_index", "diag", "corner", "inner", "centre", "line_of"}
+CIRCLE_ONLY = {"clock", "index", "arc"}
 
 
 def needs(region: Region) -> str | None:
@@ -444,7 +585,10 @@ def select_holes(world: SymbolicWorld, board: SymObject, region: Region) -> list
     if not region.parts:
         chosen = {h.id for h in holes}
     picked = [h for h in holes if h.id in chosen]
-    return _ordered(picked, board, holes, kind, region)
+    if region.both and len(picked) != 2:
+        raise Refusal("clarify", f"'{region.text}' says both, but {len(picked)} holes of board {board.id} fit: "
+                      f"{describe_all(picked)}", [h.id for h in picked])
+    return _ordered(picked, board, holes, kind, region, _start_index(region, world, board, holes, kind))
 
 
 def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObject], kind: str,
@@ -454,7 +598,7 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
     if kind == "circle" and k in GRID_ONLY:
         what = {"row": "rows", "rows": "rows", "row_index": "rows", "col": "columns", "cols": "columns",
                 "col_index": "columns", "diag": "diagonals", "corner": "corners", "inner": "inner holes",
-                "centre": "centre hole"}[k]
+                "centre": "centre hole", "line_of": "rows or columns"}[k]
         raise Refusal("infeasible", f"{where} is a circle of {len(holes)} holes: it has no {what}")
     if kind == "grid" and k in CIRCLE_ONLY:
         raise Refusal("infeasible", f"{where} is a grid: '{region.text}' needs a circular board")
@@ -564,6 +708,27 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
         return left if region.every_start == "left" else right
     if k == "inner":
         return where_rc(lambda r, c: 0 < r < R - 1 and 0 < c < C - 1)
+    if k == "side_holes":
+        half = _eval(("half", atom[1]), world, board, holes, kind, region)
+        j = 1 if atom[1] in ("left", "right") else 0
+        lines = sorted({idx[i][j] for i in half})  # type: ignore[index]
+        if len(lines) > 1:
+            name = "column" if j else "row"
+            raise Refusal("clarify", f"the {atom[1]} holes of {where} ({R}x{C}): the {atom[1]} {name} or the {atom[1]} "
+                          f"half ({len(lines)} {name}s)?", sorted(half))
+        return half
+    if k == "line_of":
+        j = 0 if atom[1] == "row" else 1
+        inner = set.intersection(*[_eval(a, world, board, holes, kind, region) for a in atom[2]]) if atom[2] else set(idx)
+        pegged = [h for h in holes if h.filled and h.id in inner]
+        lines = sorted({h.index[j] for h in pegged})  # type: ignore[index]
+        name = "row" if j == 0 else "column"
+        if not lines:
+            raise Refusal("infeasible", f"no {name} of {where} has a peg there")
+        if len(lines) > 1:
+            raise Refusal("clarify", f"{where}: {len(lines)} {name}s have a peg there ({name}s "
+                          f"{', '.join(str(v + 1) for v in lines)}, counting from 1); which?", [h.id for h in pegged])
+        return where_rc(lambda r, c: (r, c)[j] == lines[0])
     if k == "centre":
         if R % 2 == 0 or C % 2 == 0:
             mids = where_rc(lambda r, c: r in {(R - 1) // 2, R // 2} and c in {(C - 1) // 2, C // 2})
@@ -620,6 +785,18 @@ def _eval_circle(atom: Atom, board: SymObject, holes: list[SymObject], where: st
         return {by_k[atom[1]]}
     if k == "every_other":
         return {by_k[i] for i in range(0, n, 2)}
+    if k == "side_holes":
+        return _eval_circle(("half", atom[1]), board, holes, where)
+    if k == "arc":
+        a, b = 30.0 * atom[1], 30.0 * atom[2]
+        span = (b - a) % 360
+        if span == 0:
+            raise Refusal("infeasible", f"between {atom[1] or 12} and {atom[2] or 12} o'clock: the same hour")
+        arcs = [(a, span)] if span < 180 else [(b, 360 - span)] if span > 180 else [(a, span), (b, span)]
+        if len(arcs) == 2 and not atom[3]:
+            raise Refusal("clarify", f"between {atom[1] or 12} and {atom[2] or 12} o'clock on {where}: on which side? "
+                          "(the two arcs are as long; say 'on the left' / 'on the right')")
+        return {by_k[i] for i in range(n) for s, w in arcs if 1e-6 < (360.0 * i / n - s) % 360 < w - 1e-6}
     if k == "border":
         return set(by_k.values())
     if k == "half":
@@ -670,22 +847,39 @@ def clockwise_angle(h: SymObject, board: SymObject, start_clock: int = 0) -> flo
     return a % (2 * math.pi)
 
 
+def _start_index(region: Region, world: SymbolicWorld, board: SymObject, holes: list[SymObject], kind: str) -> int | None:
+    """The index of the one hole an order starts at ("from the top hole", "after the filled one"), on a circle."""
+    if region.start_at is None:
+        return None
+    what = "the filled hole" if region.start_at == (("filled",),) else "a hole"
+    if kind == "grid":
+        raise Refusal("infeasible", f"board {board.id} is a grid: going round from {what} needs a circular board")
+    ids = set.intersection(*[_eval(a, world, board, holes, kind, region) for a in region.start_at]) if region.start_at else set()
+    found = [h for h in holes if h.id in ids]
+    if not found:
+        raise Refusal("infeasible", f"board {board.id} has no {'filled hole' if what == 'the filled hole' else 'such hole'} "
+                      "to start from")
+    if len(found) > 1:
+        raise Refusal("clarify", f"board {board.id}: start from which hole? {len(found)} fit: {describe_all(found)}",
+                      [h.id for h in found])
+    return int(found[0].index[0])  # type: ignore[index]
+
+
 def _ordered(picked: list[SymObject], board: SymObject, holes: list[SymObject], kind: str,
-             region: Region) -> list[SymObject]:
+             region: Region, start_index: int | None = None) -> list[SymObject]:
     start = region.start_clock or 0
-    if region.start_filled and kind == "grid":
-        raise Refusal("infeasible", f"board {board.id} is a grid: going round from the filled hole needs a circular board")
+    if region.start_after and kind == "grid":
+        raise Refusal("clarify", f"board {board.id} is a grid: after which hole, in which order? name the holes")
     if region.order == "reading" and kind == "grid":
         return sorted(picked, key=lambda h: tuple(h.index or ()))
     if kind == "circle":
         # Round the board by index from the hole at the start (hole 0 is 12 o'clock, indices clockwise).
         n = len(holes)
         by_k = {h.index[0]: h.id for h in holes}  # type: ignore[index]
-        if region.start_filled:
-            s = _filled_index(holes, board)
-        else:
-            s = clock_index(start, n, f"board {board.id}", by_k)
+        s = start_index if start_index is not None else clock_index(start, n, f"board {board.id}", by_k)
         sign = -1 if region.order == "counterclockwise" else 1
+        if region.start_after:
+            picked = [h for h in picked if h.index[0] != s]  # type: ignore[index]
         return sorted(picked, key=lambda h: sign * (h.index[0] - s) % n)  # type: ignore[index]
 
     def ang(h: SymObject) -> tuple[float, float]:
@@ -695,13 +889,3 @@ def _ordered(picked: list[SymObject], board: SymObject, holes: list[SymObject], 
         return (a, float((h.position[0] - board.position[0]) ** 2 + (h.position[1] - board.position[1]) ** 2))
 
     return sorted(picked, key=ang)
-
-
-def _filled_index(holes: list[SymObject], board: SymObject) -> int:
-    filled = [h for h in holes if h.filled]
-    if not filled:
-        raise Refusal("infeasible", f"board {board.id} has no filled hole to start from")
-    if len(filled) > 1:
-        raise Refusal("clarify", f"board {board.id} has {len(filled)} filled holes: start from which? "
-                      f"{describe_all(filled)}", [h.id for h in filled])
-    return int(filled[0].index[0])  # type: ignore[index]

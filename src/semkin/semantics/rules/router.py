@@ -48,6 +48,7 @@ from semkin.semantics.rules.pegboard import (
     parse_region,
     select_holes,
 )
+from semkin.semantics.rules.pegboard_forms import rewrite as pegboard_forms
 from semkin.semantics.rules.refs import (
     NounPhrase,
     Refusal,
@@ -272,6 +273,7 @@ class RulesRouter:
 def normalise(text: str) -> str:
     t = " " + text.lower().strip() + " "
     t = re.sub(r"[’‘`]", "'", t)
+    t = pegboard_forms(t)
     for a, b in _SURFACE:
         t = re.sub(a, b, t)  # type: ignore[call-overload]
     for a, b in _REWRITES:
@@ -491,6 +493,10 @@ class _Run:
         if prev is not None and prev.verb not in (None, "home") and prev.verb_word:
             # Ellipsis: "press the red button, the blue one" -> "press the blue one".
             return _Clause(prev.verb_word + " " + c, prev.verb, prev.verb_word)
+        if "fill" in self.verbs and is_region(c) and any(o.shape == "board" for o in self.world.objects.values()):
+            # "Round board: 2, 4, 8 o'clock", "four pegs, counterclockwise, the first at 9 o'clock": a region alone is filled.
+            self.ref.notes.append(f"{c!r} names pegboard holes and no verb: read as 'fill {c}'")
+            return _Clause("fill " + c, "fill", "fill")
         known = "go home, press X, pick X and put it on Y, push X left N cm, fill the top row (with pegs)"
         raise Refusal("infeasible", f"no primitive does {c!r}; I can: {known}")
 
@@ -829,8 +835,9 @@ class _Run:
                                   f"{describe_all(loose) or 'none'}")
                 loose = avail
                 want = pegs.count if pegs.count else (1 if pegs.quant == "any" else None)
-                if want == 1 and not pegs.count and re.search(r"\b(?:each|every|all)\b", region_text):
-                    # "a peg in each hole of X": distributive, one peg per hole of the region.
+                if want == 1 and not pegs.count and (re.search(r"\b(?:each|every|all)\b", region_text)
+                                                     or region.count or len(region.parts) > 1):
+                    # "a peg in each hole of X", "a peg in three holes", "a peg in A, B and C": one peg per hole.
                     want = None
                     self.ref.notes.append(f"{pegs.text!r} in {region_text!r}: one peg per hole (distributive)")
                 if not pool and (pegs.quant == "all" or (pegs.colors and pegs.plural and not pegs.count)):
@@ -1001,6 +1008,20 @@ def _board_phrase(text: str) -> tuple[str, NounPhrase | None]:
     m = re.search(r"\s*\b(?:of|on|in|from)\s+((?:the\s+)?(?:\w+\s+)?(?:pegboard|board)|mark\s*\d+|#\d+)\s*$", text)
     if m:
         return text[:m.start()].strip(), parse_np(m.group(1).replace("pegboard", "board").replace("board", "pegboard"))
+    # "three holes of the round board clockwise from 1 o'clock": the board named inside the region.
+    m = next((m for m in re.finditer(r"\s*\b(?:of|on|in)\s+((?:the\s+)?(?:[\w-]+\s+){0,3}?(?:pegboard|board|grid))\b(?!')", text)
+              if not text[:m.start()].endswith("side")), None)  # "on the other side of the ring from X" is a relation
+    if m:
+        rest = (text[:m.start()] + " " + text[m.end():]).strip()
+        board = m.group(1)
+        return rest, (NounPhrase(text=board, noun="pegboard") if _BOARD_ADJ.search(board) else
+                      parse_np(board.replace("pegboard", "board").replace("board", "pegboard")))
+    # "the round board, clockwise, the first at 1 o'clock": the board first, the region after it.
+    m = re.match(r"\s*((?:the\s+)?(?:[\w-]+\s+){0,2}?(?:pegboard|board))\s*,\s*(.+)$", text)
+    if m:
+        board = m.group(1)
+        return m.group(2), (NounPhrase(text=board, noun="pegboard") if _BOARD_ADJ.search(board) else
+                            parse_np(board.replace("pegboard", "board").replace("board", "pegboard")))
     m = re.fullmatch(r"\s*(?:the\s+)?(?:(\w+)\s+)?(?:pegboard|board)\s*", text)
     if m:
         return "", parse_np(text.replace("pegboard", "board").replace("board", "pegboard")) if m.group(1) else None
