@@ -33,7 +33,7 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from semkin.library import SymbolicWorld, SymObject
 from semkin.semantics.rules.lexicon import NUMBERS, ORDINALS
@@ -65,6 +65,8 @@ class Region:
     start_at: tuple[Atom, ...] | None = None  # "clockwise from the top hole / the filled one": the hole the order starts at
     start_after: bool = False  # "after X", "excluding it": the order starts at the hole after the start
     both: bool = False  # "both holes on the left": the region must be two holes
+    flip: tuple[bool, bool] = (False, False)  # reading order with rows bottom-up / columns right-to-left ("right to left")
+    every_from: int | None = None  # on a circle, the index "every other hole" counts from (the order's start)
 
 
 def is_region(text: str) -> bool:
@@ -85,11 +87,23 @@ def number_base(text: str) -> int:
 
 
 _C = r"(?:top|upper|bottom|lower)[- ](?:left|right)"
+
+
+def _corner_line(m: re.Match[str]) -> str:
+    """"the line from the top left to the top right corner": the top row; to the bottom right: the diagonal."""
+    (v1, h1), (v2, h2) = (re.split(r"[- ]", c) for c in m.groups())
+    top1, top2 = v1 in ("top", "upper"), v2 in ("top", "upper")
+    if top1 == top2 and h1 != h2:
+        return f"{'top' if top1 else 'bottom'} row"
+    if h1 == h2 and top1 != top2:
+        return f"{h1} column"
+    return f"diagonal from {m.group(1)} to {m.group(2)}"
 #: Region wordings read as the canonical ones below (each a general form, documented in the module docstring).
 _PHRASES: list[tuple[str, str]] = [
     (r"\bforth\b(?= (?:row|column|col|line|hole))", "fourth"),
     (r"\b(row|column|line)s? of (?:holes|spots|positions)\b", r"\1"),
-    (r"\b(\S+) (?:horizontal )?line(?= from the (?:top|bottom)\b)", r"\1 row"),
+    (rf"\b(?:straight )?line (?:going |running )?from (?:the )?({_C})(?: corner)? to (?:the )?({_C})(?: corner)?", _corner_line),
+    (r"\b(\S+) (?:horizontal )?line(?= from the (?:top|bottom)\b(?![- ](?:left|right)))", r"\1 row"),
     (r"\b(\S+) (?:vertical )?line(?= from the (?:left|right)\b)", r"\1 column"),
     (r"\bhorizontal (?:line|row)\b", "row"), (r"\bvertical (?:line|column)\b", "column"),
     # the row nearest the robot is the image's bottom row (the image's up is away from the robot)
@@ -109,6 +123,11 @@ _PHRASES: list[tuple[str, str]] = [
     (r"\b(?:rising|ascending|uphill|climbing)(?= diagonal\b)", "anti"),
     (r"\b(?:falling|descending|downhill|sinking)(?= diagonal\b)", "main"),
     (r",?\s*\bboth of them\b", " "),
+    # "the second hole (from the right) of the top row", "the 2nd and 4th holes in row 3": counted along the line
+    (rf"(?<!every )(?<!each )\b({_ORD})((?:\s*,\s*(?:and\s+)?(?:the\s+)?(?:{_ORD})|\s+and\s+(?:the\s+)?(?:{_ORD}))*)\s+(?:holes?|spots?|positions?|ones?)"
+     r"(?:\s+from\s+the\s+(left|right|top|bottom))?(?=\s+(?:of|in|along|on)\s+(?:the\s+)?(?:[\w-]+\s+){0,3}?(?:row|column|edge)\b)",
+     lambda m: " and ".join(f"nth@{ORDINALS[w]}@{m.group(3) or 's'}"  # type: ignore[list-item]
+                            for w in re.findall(rf"\b(?:{_ORD})\b", m.group(1) + m.group(2)))),
     # lists of row / column / hole numbers: "columns 1, 3 and 5"
     (rf"\b(row|column|col|hole)s\s+((?:{_NUM})(?:\s*,\s*(?:and\s+)?(?:{_NUM})|\s+and\s+(?:{_NUM}))+)\b",
      lambda m: " and ".join(f"{m.group(1)} {n}" for n in re.findall(rf"\b(?:{_NUM})\b", m.group(2)))),  # type: ignore[list-item]
@@ -141,9 +160,15 @@ _TARGET = (r"(?:the\s+)?(?:(?:hole|one|spot|position)\s+at\s+)?(?:\d+ o'clock(?:
 _START_AT = re.compile(rf"(?:\b(?:start(?:ing)?|beginning|begin|going|moving|counting|working)\s+((?:counter)?clockwise\s+)?"
                        rf"(at|from|after|with)|\b((?:counter)?clockwise\s+)?(from|after|of))\s+({_TARGET})(?=\W|$)")
 _START_FIRST = re.compile(rf"\bthe first (?:one |hole |peg )?(?:at|in)\s+({_TARGET})(?=\W|$)")
-_START_ONWARDS = re.compile(rf"({_TARGET})\s+(?:and\s+)?onwards?\b")
+_START_ONWARDS = re.compile(rf"(?:\b(?:from|starting (?:at|from))\s+)?({_TARGET})\s+(?:and\s+)?onwards?\b")
 _START_PLUS = re.compile(rf"({_TARGET})\s+and\s+the\s+(?:next\s+({_NUM})(?:\s+holes?)?(?:\s+(?:after|following)\s+(?:it|that one))?|"
                          rf"({_NUM})\s+(?:holes?\s+)?(?:after|following|beyond)\s+(?:it|that one|that))\b")
+
+
+def without_start(text: str) -> str:
+    """``text`` without the phrase that says where an order starts ("starting at the leftmost hole"):
+    the hole it names is not one of the holes asked for."""
+    return _START_AT.sub(" ", _START_FIRST.sub(" ", text))
 
 
 def _start(t: str) -> tuple[str, tuple[Atom, ...] | None, int | None, bool, int | None, str]:
@@ -200,6 +225,14 @@ def parse_region(text: str) -> Region:
     # "both holes on the left": both says two.
     both = bool(re.search(r"\bboth\s+(?:the\s+|of the\s+)?(?:[\w-]+\s+){0,2}?(?:holes|spots|positions)\b", t))
     t = re.sub(r"\bboth\b(?!\s+diagonals)", " ", t)
+    # every other hole "starting at the left / from the top-left corner / beginning with the left end"
+    m = re.search(r",?\s*\b(?:starting|beginning|counting|going)?\s*(?:at|from|with)\s+the\s+(?:(top|bottom|upper|lower)[- ])?"
+                  r"(left|right|top|bottom)(?:most)?(?:[- ](?:corner|end|hole|side|most hole))?(?: hole)?\b", t)
+    every_start = None
+    if m and re.search(r"\bevery\s+(?:other|second)\b|\balternat|\bodd[- ]numbered\b|\bcheckerboard\b", t):
+        v = {"upper": "top", "lower": "bottom"}.get(m.group(1) or "", m.group(1))
+        every_start = m.group(2) if v is None or (v == "top" and m.group(2) == "left") else f"{v}_{m.group(2)}"
+        t = t[:m.start()] + " " + t[m.end():]
     # Where the order starts: "from the top hole", "clockwise of the 12 o'clock peg", "the first at 1 o'clock".
     start_at: tuple[Atom, ...] | None = None
     start = None
@@ -221,6 +254,18 @@ def parse_region(text: str) -> Region:
         if m:
             count = _num(m.group(1))
             t = t[:m.start()] + " holes " + t[m.end():]
+    # "from right to left", "bottom to top", "from the bottom up": reading order with that line direction reversed.
+    flip = [False, False]
+    for m in list(re.finditer(r",?\s*\b(?:going\s+|working\s+)?(?:from\s+(?:the\s+)?)?(left|right|top|bottom)\s+(?:to\s+(?:the\s+)?"
+                              r"(left|right|top|bottom)|up(?:wards)?\b|down(?:wards)?\b)", t))[::-1]:
+        if re.search(r"(?:top|bottom|upper|lower)[- ]$", t[:m.start(1)]) or re.match(r"[- ](?:left|right)\b", t[m.end(1):]) or \
+                (m.group(2) and re.match(r"[- ](?:left|right)\b", t[m.end(2):])):
+            continue  # a corner ("from top-left to bottom-right"), not a line direction
+        a, b = m.group(1), m.group(2) or ("top" if "up" in m.group(0).split()[-1] else "bottom")
+        if {a, b} not in ({"left", "right"}, {"top", "bottom"}):
+            raise Refusal("infeasible", f"{m.group(0).strip(' ,')!r} in {text.strip()!r}: not a direction along a row or column")
+        flip[0 if a in ("top", "bottom") else 1] = a in ("bottom", "right")
+        t = t[:m.start()] + " " + t[m.end():]
     order = "reading"
     if re.search(r"\bcounterclockwise\b", t):
         order = "counterclockwise"
@@ -243,17 +288,14 @@ def parse_region(text: str) -> Region:
     t = re.sub(r"\b(?:the )?(?:one )?(column|row) (?:with|that has|having) no pegs(?: at all| in it)?\b|"
                r"\b(?:the )?(?:one )?(column|row) (?:that is|that's|which is) (?:still )?(?:completely|totally|entirely) empty\b",
                lambda m: f"the wholly empty {m.group(1) or m.group(2)}", t)
-    # every other hole "starting at the left / from the top-left corner / beginning with the left end"
-    m = re.search(r",?\s*\b(?:starting|beginning|counting|going)?\s*(?:at|from|with)\s+the\s+(?:top[- ])?(left|right)"
-                  r"(?:[- ](?:corner|end|hole|side|most hole))?(?: hole)?\b", t)
-    every_start = None
-    if m and re.search(r"\bevery\s+(?:other|second)\b|\balternat|\bodd[- ]numbered\b|\bcheckerboard\b", t):
-        every_start = m.group(1)
-        t = t[:m.start()] + " " + t[m.end():]
     # "the half (of the board) that's on the right (in the picture)", "the holes on the right side": a half.
     t = re.sub(r"\bhalf(?: of the (?:round |circular |square )?(?:pegboard|board|ring|circle))?\s+(?:that's |that is |which is )?"
                r"(?:on the\s+)?(left|right|top|bottom)\b(?:\s+(?:in|of) the (?:picture|image))?", r"\1 half", t)
     t = re.sub(r"\b(?:on the\s+)?(left|right|top|bottom|upper|lower)\s+(?:side|semicircle|semi-circle)\b", r"\1 half", t)
+    # "the holes on the left / at the top": the side's holes (a half when that is one line, else asked).
+    t = re.sub(r"\bholes\s+(?:on|at)\s+the\s+(left|right|top|bottom)\b(?!\s+(?:of|half|side|row|column|corner|edge|hole))",
+               r"\1 holes", t)
+    t = re.sub(r"\b(arc@\d+@\d+)\s+(?:on|at)\s+the\s+(left|right|top|bottom)\b(?:\s+(?:side|half))?", r"\1 \2 half", t)
     t = re.sub(r"\b(holes?)\s+(?:on the\s+)?(left|right)\s*$", r"\1 \2 half", t)
     t = re.sub(r"\bodd[- ]numbered holes\b", "every other hole", t)
     t = re.sub(r"\bin a checkerboard pattern\b", "every other hole", t)
@@ -262,8 +304,8 @@ def parse_region(text: str) -> Region:
     # "columns 1, 3 and 5 in the top row": a scope at the end of a list holds for every item of it.
     scope: tuple[Atom, ...] = ()
     if len(pieces) > 1:
-        m = re.search(r"^(.*?)\s+\b(?:in|of|along|on|within|across)\s+(the\s+(?:[\w-]+\s+){0,2}?(?:row|column|half|diagonal|edge|border))\s*$",
-                      pieces[-1])
+        m = re.search(r"^(.*?)\s+\b(?:in|of|along|on|within|across)\s+((?:the\s+)?(?:[\w-]+\s+){0,2}?(?:row|column|half|diagonal|"
+                      r"edge|border)(?:\s+\d+@\d)?)\s*$", pieces[-1])
         if m and _atoms_plain(m.group(1), text):
             pieces[-1] = m.group(1)
             scope = _atoms_plain(m.group(2), text)
@@ -272,7 +314,7 @@ def parse_region(text: str) -> Region:
         parts = [p for p in parts if p]  # "the bottom row, all of them": a piece of filler words adds nothing
     return Region(text=text.strip(), parts=tuple(parts), count=count, order=order, start_clock=start,
                   indefinite=indefinite, literal=literal, every_start=every_start, start_at=start_at,
-                  start_after=start_after, both=both)
+                  start_after=start_after, both=both, flip=(flip[0], flip[1]))
 
 
 _SIDE = r"(?:(?:directly|immediately|just)\s+)?(?:(?:to|on)\s+the\s+)?(?:above|below|left|right|over|under|beneath)"
@@ -454,6 +496,11 @@ def _side_holes(m: re.Match[str]) -> Atom:
     return ("side_holes", m.group(1))
 
 
+@_rx(r"\bnth@(-?\d+)@(\w+)")
+def _nth(m: re.Match[str]) -> Atom:
+    return ("nth", int(m.group(1)), m.group(2))
+
+
 @_rx(r"\barc@(\d+)@(\d+)")
 def _arc(m: re.Match[str]) -> Atom:
     return ("arc", int(m.group(1)) % 12, int(m.group(2)) % 12, bool(re.search(r"\bhalf\b", m.string)))
@@ -502,7 +549,12 @@ def _atoms(part: str, full: str) -> tuple[Atom, ...]:
         inner_text = m.group(1) or m.group(2)
         p = p[:m.start()]
         inner = _atoms_plain(inner_text, full, allow_filled=True)
-        return (*_atoms_plain(p, full), ("adjacent", inner, _plural_ref(inner_text)))
+        alt: tuple[Atom, ...] = ()
+        q = re.search(r"\b(?:filled|peg|pegs|occupied)\b.*?\s(?:in|on|along|of)\s+(the\s+(?:[\w@-]+\s+){0,3}?"
+                      r"(?:row|column|half|edge|border|diagonal)\S*)\s*$", inner_text)
+        if q:
+            alt = _atoms_plain(q.group(1), full)
+        return (*_atoms_plain(p, full), ("adjacent", inner, _plural_ref(inner_text), alt))
     return _atoms_plain(p, full)
 
 
@@ -538,7 +590,7 @@ def _atoms_plain(part: str, full: str, allow_filled: bool = False) -> tuple[Atom
 
 
 # --- evaluation on one board --------------------------------------------------------------------------
-GRID_ONLY = {"row", "rows", "col", "cols", "row_index", "col_index", "diag", "corner", "inner", "centre", "line_of"}
+GRID_ONLY = {"row", "rows", "col", "cols", "row_index", "col_index", "diag", "corner", "inner", "centre", "line_of", "nth"}
 CIRCLE_ONLY = {"clock", "index", "arc"}
 
 
@@ -576,11 +628,22 @@ def select_holes(world: SymbolicWorld, board: SymObject, region: Region) -> list
     if not holes:
         raise Refusal("infeasible", f"board {board.id} has no hole marks")
     kind = board_kind(world, board)
+    start_index = _start_index(region, world, board, holes, kind)
+    if kind == "circle" and any(a[0] == "every_other" for part in region.parts for a in part):
+        n = len(holes)
+        by_k = {h.index[0]: h.id for h in holes}  # type: ignore[index]
+        first = start_index if start_index is not None else (
+            clock_index(region.start_clock, n, f"board {board.id}", by_k) if region.start_clock is not None else 0)
+        region = replace(region, every_from=first)
     chosen: set[int] = set()
     for part in region.parts:
         s = {h.id for h in holes}
         for atom in part:
-            s &= _eval(atom, world, board, holes, kind, region)
+            if not (kind == "grid" and atom[0] in _WITHIN):
+                s &= _eval(atom, world, board, holes, kind, region)
+        for atom in part:
+            if kind == "grid" and atom[0] in _WITHIN:
+                s = _within(atom, s, holes, region, f"board {board.id}")
         chosen |= s
     if not region.parts:
         chosen = {h.id for h in holes}
@@ -588,7 +651,56 @@ def select_holes(world: SymbolicWorld, board: SymObject, region: Region) -> list
     if region.both and len(picked) != 2:
         raise Refusal("clarify", f"'{region.text}' says both, but {len(picked)} holes of board {board.id} fit: "
                       f"{describe_all(picked)}", [h.id for h in picked])
-    return _ordered(picked, board, holes, kind, region, _start_index(region, world, board, holes, kind))
+    return _ordered(picked, board, holes, kind, region, start_index)
+
+
+#: Atoms read inside the rest of their part on a grid: "every other hole of the second row" alternates
+#: along that row, "the third hole of the top row" counts along it.
+_WITHIN = {"every_other", "nth"}
+
+
+def _within(atom: Atom, ids: set[int], holes: list[SymObject], region: Region, where: str) -> set[int]:
+    cells = {h.id: (h.index[0], h.index[1]) for h in holes if h.id in ids}  # type: ignore[index]
+    if not cells:
+        return set()
+    rows, cols = {r for r, _ in cells.values()}, {c for _, c in cells.values()}
+    if atom[0] == "nth":
+        k, frm = atom[1], atom[2]
+        if len(rows) == 1 and frm in ("s", "left", "right"):
+            line = sorted(cells, key=lambda i: cells[i][1], reverse=frm == "right")
+        elif len(cols) == 1 and frm in ("s", "top", "bottom"):
+            line = sorted(cells, key=lambda i: cells[i][0], reverse=frm == "bottom")
+        else:
+            raise Refusal("clarify", f"'{region.text}': the {_ordinal(k)} hole of which row or column"
+                          + (f", counted from the {frm}?" if frm != "s" else "?"), sorted(cells))
+        if not -len(line) <= (k - 1 if k > 0 else k) < len(line):
+            raise Refusal("infeasible", f"'{region.text}' on {where}: that line has {len(line)} holes")
+        return {line[k - 1 if k > 0 else k]}
+    # every other hole, from the end named: a checkerboard anchored at that end's hole
+    # (row sign, column sign, which first): the end's hole is the first in that order ("top_left": nearest that corner)
+    signs = {"left": (1, 1, 1), "right": (1, -1, 1), "top": (1, 1, 0), "bottom": (-1, 1, 0), "top_right": (1, -1, 2),
+             "bottom_left": (-1, 1, 2), "bottom_right": (-1, -1, 2)}
+
+    def from_end(end: str) -> set[int]:
+        sr, sc, first = signs[end]
+
+        def key(i: int) -> tuple[int, int]:
+            r, c = sr * cells[i][0], sc * cells[i][1]
+            return (r + c, r) if first == 2 else (c, r) if first == 1 else (r, c)
+        r0, c0 = cells[min(cells, key=key)]
+        return {i for i, (r, c) in cells.items() if (r - r0 + c - c0) % 2 == 0}
+
+    if region.every_start is not None:
+        return from_end(region.every_start)
+    ends = ("top", "bottom") if len(cols) == 1 and len(rows) > 1 else ("left", "right")
+    a, b = from_end(ends[0]), from_end(ends[1])
+    if a != b:
+        raise Refusal("clarify", f"{where}: every other hole starting from which end? ({ends[0]} or {ends[1]})", sorted(cells))
+    return a
+
+
+def _ordinal(k: int) -> str:
+    return "last" if k == -1 else next((w for w, v in ORDINALS.items() if v == k and w.isalpha()), str(k))
 
 
 def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObject], kind: str,
@@ -598,23 +710,29 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
     if kind == "circle" and k in GRID_ONLY:
         what = {"row": "rows", "rows": "rows", "row_index": "rows", "col": "columns", "cols": "columns",
                 "col_index": "columns", "diag": "diagonals", "corner": "corners", "inner": "inner holes",
-                "centre": "centre hole", "line_of": "rows or columns"}[k]
+                "centre": "centre hole", "line_of": "rows or columns",
+                "nth": "rows or columns"}[k]
         raise Refusal("infeasible", f"{where} is a circle of {len(holes)} holes: it has no {what}")
     if kind == "grid" and k in CIRCLE_ONLY:
         raise Refusal("infeasible", f"{where} is a grid: '{region.text}' needs a circular board")
     if k == "adjacent":
-        base = set()
-        for a in atom[1] or (("filled",),):
-            base |= _eval(a, world, board, holes, kind, region) if a[0] != "filled" else set()
-        filled = [h for h in holes if h.filled]
-        if any(a[0] == "filled" for a in atom[1]) or not atom[1]:
-            if not filled:
-                raise Refusal("infeasible", f"{where} has no filled hole to be adjacent to")
-            if len(filled) > 1 and not atom[2]:
-                raise Refusal("clarify", f"{where} has {len(filled)} filled holes: adjacent to which? "
-                              f"{describe_all(filled)}", [h.id for h in filled])
-            base |= {h.id for h in filled}
-        return _neighbours(base, holes, kind) - base
+        base = _base_holes(atom[1], world, board, holes, kind, region, "adjacent to", plural=atom[2])
+        got = _neighbours(base, holes, kind) - base
+        if len(atom) > 3 and atom[3]:
+            # "the holes next to the filled one in the top row": the filled one there, or the top row's holes
+            # next to it? Asked when the two readings differ.
+            try:
+                pegged = _base_holes((("filled",),), world, board, holes, kind, region, "adjacent to", plural=True)
+            except Refusal:
+                return got
+            scope = set.intersection(*[_eval(a, world, board, holes, kind, region) for a in atom[3]])
+            other = (_neighbours(pegged, holes, kind) - pegged) & scope
+            if other != got:
+                raise Refusal("clarify", f"{where}: the holes next to the filled hole there "
+                              f"({describe_all([h for h in holes if h.id in got]) or 'none'}), or the holes there next "
+                              f"to a filled hole ({describe_all([h for h in holes if h.id in other]) or 'none'})?",
+                              sorted(got | other))
+        return got
     if k == "opposite":
         base = _base_holes(atom[1], world, board, holes, kind, region, "opposite")
         return _opposite(base, holes, kind, where)
@@ -623,7 +741,7 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
     if k == "ids":
         return {h.id for h in holes if h.id == atom[1]}
     if kind == "circle":
-        return _eval_circle(atom, board, holes, where)
+        return _eval_circle(atom, board, holes, where, region.every_from)
     R, C = _dims(holes)
     idx = {h.id: h.index for h in holes}
 
@@ -696,16 +814,6 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
             raise Refusal("clarify", f"{where}: {name}s {', '.join(str(v + 1) for v in tied)} (counting from 1) have "
                           f"{best} empty holes each; which?", ids)
         return {h.id for h in holes if h.index[j] == tied[0]}  # type: ignore[index]
-    if k == "every_other":
-        # On a grid: alternate holes from the end named ("from the left"), by (row + column) parity; with no
-        # end named and the two ends giving different holes, asked.
-        left = where_rc(lambda r, c: (r + c) % 2 == 0)
-        right = where_rc(lambda r, c: (r + (C - 1 - c)) % 2 == 0)
-        if region.every_start is None:
-            if left != right:
-                raise Refusal("clarify", f"{where}: every other hole starting from which end? (left or right)")
-            return left
-        return left if region.every_start == "left" else right
     if k == "inner":
         return where_rc(lambda r, c: 0 < r < R - 1 and 0 < c < C - 1)
     if k == "side_holes":
@@ -741,20 +849,21 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
 
 
 def _base_holes(inner: tuple[Atom, ...], world: SymbolicWorld, board: SymObject, holes: list[SymObject], kind: str,
-                region: Region, what: str) -> set[int]:
-    """The holes a relation ("opposite X") is taken from: the region X, or the one filled hole."""
-    base: set[int] = set()
-    for a in inner:
-        if a[0] != "filled":
-            base |= _eval(a, world, board, holes, kind, region)
+                region: Region, what: str, plural: bool = False) -> set[int]:
+    """The holes a relation ("opposite X", "adjacent to X") is taken from: the region X (its atoms
+    intersected: "the peg in the third row" is the filled hole there), by default the one filled hole."""
+    sets = [_eval(a, world, board, holes, kind, region) for a in inner if a[0] != "filled"]
+    base = set.intersection(*sets) if sets else {h.id for h in holes}
     if any(a[0] == "filled" for a in inner) or not inner:
-        filled = [h for h in holes if h.filled]
+        filled = [h for h in holes if h.filled and h.id in base]
         if not filled:
-            raise Refusal("infeasible", f"board {board.id} has no filled hole to be {what}")
-        if len(filled) > 1:
-            raise Refusal("clarify", f"board {board.id} has {len(filled)} filled holes: {what} which? "
-                          f"{describe_all(filled)}", [h.id for h in filled])
-        base |= {filled[0].id}
+            raise Refusal("infeasible", f"board {board.id} has no filled hole {'there ' if sets else ''}to be {what}")
+        if len(filled) > 1 and not plural:
+            raise Refusal("clarify", f"board {board.id} has {len(filled)} filled holes{' there' if sets else ''}: {what} "
+                          f"which? {describe_all(filled)}", [h.id for h in filled])
+        base = {h.id for h in filled}
+    if not base:
+        raise Refusal("infeasible", f"board {board.id}: no hole to be {what}")
     return base
 
 
@@ -773,7 +882,7 @@ def _opposite(base: set[int], holes: list[SymObject], kind: str, where: str) -> 
     return {h.id for h in holes if tuple(h.index or ()) in cells}
 
 
-def _eval_circle(atom: Atom, board: SymObject, holes: list[SymObject], where: str) -> set[int]:
+def _eval_circle(atom: Atom, board: SymObject, holes: list[SymObject], where: str, every_from: int | None = None) -> set[int]:
     n = len(holes)
     by_k = {h.index[0]: h.id for h in holes}  # type: ignore[index]
     k = atom[0]
@@ -784,7 +893,8 @@ def _eval_circle(atom: Atom, board: SymObject, holes: list[SymObject], where: st
             raise Refusal("infeasible", f"hole {atom[1]} does not exist: {where} has holes 0..{n - 1}")
         return {by_k[atom[1]]}
     if k == "every_other":
-        return {by_k[i] for i in range(0, n, 2)}
+        s0 = every_from or 0  # from the order's start; an odd ring stops before the hole next to it
+        return {by_k[(s0 + i) % n] for i in range(0, n - 1, 2)}
     if k == "side_holes":
         return _eval_circle(("half", atom[1]), board, holes, where)
     if k == "arc":
@@ -795,7 +905,7 @@ def _eval_circle(atom: Atom, board: SymObject, holes: list[SymObject], where: st
         arcs = [(a, span)] if span < 180 else [(b, 360 - span)] if span > 180 else [(a, span), (b, span)]
         if len(arcs) == 2 and not atom[3]:
             raise Refusal("clarify", f"between {atom[1] or 12} and {atom[2] or 12} o'clock on {where}: on which side? "
-                          "(the two arcs are as long; say 'on the left' / 'on the right')")
+                          "(the two arcs are as long; say which half, e.g. 'on the right' or 'at the top')")
         return {by_k[i] for i in range(n) for s, w in arcs if 1e-6 < (360.0 * i / n - s) % 360 < w - 1e-6}
     if k == "border":
         return set(by_k.values())
@@ -871,7 +981,11 @@ def _ordered(picked: list[SymObject], board: SymObject, holes: list[SymObject], 
     if region.start_after and kind == "grid":
         raise Refusal("clarify", f"board {board.id} is a grid: after which hole, in which order? name the holes")
     if region.order == "reading" and kind == "grid":
-        return sorted(picked, key=lambda h: tuple(h.index or ()))
+        fr, fc = (-1 if f else 1 for f in region.flip)
+        return sorted(picked, key=lambda h: (fr * h.index[0], fc * h.index[1]))  # type: ignore[index]
+    if any(region.flip):
+        raise Refusal("clarify", f"board {board.id}: '{region.text}' gives two orders (a direction along the lines, and "
+                      f"{region.order if kind == 'grid' else 'round the ring'}): which?")
     if kind == "circle":
         # Round the board by index from the hole at the start (hole 0 is 12 o'clock, indices clockwise).
         n = len(holes)

@@ -38,14 +38,23 @@ _ADJ = (r"(?:square|round|circular|rectangular|big|bigger|biggest|large|larger|l
         r"white|brown|black|grey|red|blue|green|yellow|orange|purple|wooden|left|right|near|far|\d+ ?x ?\d+|\w+[- ]by[- ]\w+|peg)")
 _BOARD = rf"(?:the |this |that )?(?:{_ADJ} ){{0,2}}(?:pegboard|board|grid|ring|circle)"
 _VERB = r"(?:fill|put|insert|place|peg|stick|plug)"
+#: Relations whose object is a hole ("from the hole with the peg", "around the peg that's in the board").
+_REL = (r"from|after|of|beside|around|near|opposite|facing|bordering|surrounding|touching|neighbouring|next to|adjacent to|"
+        r"across from|following")
+#: Words that make a phrase a clause, not a region: a topic is never one.
+_CLAUSE_WORD = re.compile(r"\b(?:pick|take|grab|put|place|move|press|push|fill|insert|stack|drop|lift|get|bring|set|is|are|was|"
+                          r"were|has|have|if|when|unless|whether|does|do)\b")
 _PRONOUN = r"(?:it|them|those|these|that(?: one)?|this(?: one)?|all of them|each of them|every one of them|those holes)"
 
 
-def _if_region(group: int, build: Callable[[re.Match[str]], str]) -> Callable[[re.Match[str]], str]:
-    """The rewrite when group ``group`` names a pegboard region (and does not start with a verb or "if")."""
+def _if_region(group: int, build: Callable[[re.Match[str]], str], clause_ok: bool = False) -> Callable[[re.Match[str]], str]:
+    """The rewrite when group ``group`` names a pegboard region (or the filled hole) and, unless
+    ``clause_ok``, is no clause (no verb, no "is" / "if")."""
     def repl(m: re.Match[str]) -> str:
         subj = m.group(group)
-        if not is_region(subj) or re.match(r"\s*(?:if|when|unless|whether|is|are|does|do)\b", subj):
+        if clause_ok:
+            return build(m) if is_region(subj) else m.group(0)
+        if not (is_region(subj) or re.search(r"\bfilled\b", subj)) or _CLAUSE_WORD.search(subj):
             return m.group(0)
         return build(m)
     return repl
@@ -64,13 +73,18 @@ _FORMS: list[tuple[str, str | Callable[[re.Match[str]], str]]] = [
     (r"\b(?:counter|anti)[- ]?clockwise\b", "counterclockwise"), (r"\bclock-wise\b", "clockwise"),
     (r"\bo ?'? ?clock\b", "o'clock"), (r"\bpeg[- ]board\b", "pegboard"), (r"\bcent(?:er|re)\b", "centre"),
     # references to the filled hole and how an order starts
-    (r"\b(hole|one|spot|position) (?:with|holding|containing) (?:a|the) (?:peg|pin)(?: in it)?\b", r"filled \1"),
+    # (after a relation only: "fill the hole with a peg" names the peg to use)
+    (rf"\b({_REL}) (?:the )?(hole|one|spot|position) (?:with|holding|containing) (?:a|the) (?:peg|pin)(?: in it)?\b",
+     r"\1 the filled \2"),
     (r"\b(?:the )?(one|hole|spot) (?:that's|that is|which is|which's) (?:already )?(?:filled|pegged|occupied|full)\b", r"the filled \1"),
-    (r"\b(?:the|a) (?:peg|pin) (?:that's |that is |which is |already |sitting |standing )*(?:in|on) the (?:peg)?board\b",
-     "the filled hole"),
+    (rf"\b({_REL}|surround) (?:the|a) (?:peg|pin) (?:that's |that is |which is |already |sitting |standing |seated |stuck )+"
+     r"(?:in|on) the (?:peg)?board\b", r"\1 the filled hole"),
     (r"\b(start(?:ing)?|begin(?:ning)?|end(?:ing)?) with\b(?=(?:\s+[\w'-]+){1,5}?\s+(?:holes?|corner|end|o'clock|spot|position)\b)",
      r"\1 at"),
     (r"\bforth\b(?= (?:row|column|col|line|hole))", "fourth"),
+    # relations with "with", before the router reads "with X" as the pegs to use
+    (r"\b(?:that |which )?(?:shares?|sharing) (?:a side|an edge|a border) with\b", "adjacent to"),
+    (r"\b(row|column) (?:with|containing|holding) (?:a|the|one) (?:peg|pin)(?: in it)?\b", r"\1 that has a peg"),
     (r"\b(?:of|on|in|for) the (?:square|round|circular|rectangular|grid|ring) one\b", _board_one),
     (r"^\s*(?:on|for|in|with|using) (the (?:square|round|circular|rectangular) one)\b", _board_one),
     # possessives: "the round board's 2 o'clock hole, its 4 o'clock hole", "the top row's columns 1 and 3"
@@ -79,9 +93,9 @@ _FORMS: list[tuple[str, str | Callable[[re.Match[str]], str]]] = [
     # a board first: "the square pegboard: fill its middle row", "round board: 2, 4, 8 o'clock",
     # "square board, middle row, fill it", "on the round board fill three holes"
     (rf"{_START}(?:on |for |in |with |using )?({_BOARD})\s*[:,]\s*([^.;!?]+?){_END}",
-     lambda m: f"{m.group(1)}{_its(m.group(3))} of {m.group(2)}"),
+     _if_region(3, lambda m: f"{m.group(1)}{_its(m.group(3))} of {m.group(2)}", clause_ok=True)),
     (rf"{_START}(?:on|for|in|with|using) ({_BOARD})\s+({_VERB}\b[^.;!?]*?){_END}",
-     lambda m: f"{m.group(1)}{_its(m.group(3))} of {m.group(2)}"),
+     _if_region(3, lambda m: f"{m.group(1)}{_its(m.group(3))} of {m.group(2)}", clause_ok=True)),
     (r",?\s*\b(?:both|all|each) of them(?=\s*(?:[.;!?]|$))", ""),
     (r"\b(?:the |all the |all )?(?:loose|spare|free|remaining|unused|available|lying) (pegs|pins)\b", r"the \1"),
     # a region, then the holes inside it, no verb: "top row: every second hole from the left end"
@@ -108,7 +122,7 @@ _FORMS: list[tuple[str, str | Callable[[re.Match[str]], str]]] = [
     (r"\b(?:move|go|going|head|work|proceed|continue)\s+((?:counter)?clockwise)\s*,?\s*(?:and\s+)?" + _VERB + r"\b", r"fill"),
     (rf"^\s*(?:go|move|work|travel) (?:a)?round ({_BOARD}) ((?:counter)?clockwise) (?:from|starting (?:at|from)|beginning at) "
      rf"([^,;.]+?),? and ({_VERB}\b[^.;!?]*?){_END}", r"\4 \2 starting at \3 of \1"),
-    (rf"^\s*(from|after)\s+([^,:;.]+?)\s*[,:]\s*((?:then\s+)?{_VERB}\b[^;.]*)", r"\3 starting \1 \2"),
+    (rf"^\s*(from|after)\s+([^,:;.]+?)\s*[,:]\s*((?:then\s+)?{_VERB}\b[^;.]*)", _if_region(2, lambda m: f"{m.group(3)} starting {m.group(1)} {m.group(2)}")),
     # a scope first: "in the top row, (starting at X,) fill every other hole"
     (rf"{_START}(?:in|along|on|across) (the [^,:;.]+?)\s*[,:]\s*((?:starting|beginning) [^,:;.]+?\s*[,:]\s*)?({_VERB}\b[^.;!?]*?){_END}",
      _if_region(2, lambda m: f"{m.group(1)}{m.group(4)} in {m.group(2)} {(m.group(3) or '').strip(' ,:')}")),
@@ -120,13 +134,16 @@ _FORMS: list[tuple[str, str | Callable[[re.Match[str]], str]]] = [
      _if_region(2, lambda m: f"{m.group(1)}fill {m.group(2)}")),
     (rf"{_START}(?:find|take|pick|look for|locate|get) ([^.;!?:]+?) and (?:then )?fill (?:it|them|that one)(?: up| in)?{_END}",
      _if_region(2, lambda m: f"{m.group(1)}fill {m.group(2)}")),
-    (rf"{_START}(?:which|whichever) (row|column|col) (?:is|has|gets) ([^.;!?,]+?)\s*[?,.;]?\s*(?:then\s+)?"
+    (rf"{_START}(?:which|whichever) (row|column|col) (is|has) ([^.;!?,]+?)\s*[?,.;]?\s*(?:then\s+)?"
      rf"fill (?:it|that one|that|this one|that \w+)(?: up| in)?{_END}",
-     lambda m: f"{m.group(1)}fill the {m.group(2)} that is {m.group(3)}"),
+     lambda m: f"{m.group(1)}fill the {m.group(2)} that {m.group(3)} {m.group(4)}"),
     # a topic, then the action on a pronoun: "REGION: fill them", "REGION, fill it up", "REGION, all pegs"
-    (rf"{_START}([^.;!?:]+?)\s*(?:[:,]|-+)\s*(?:and\s+)?(?:then\s+)?(?:please\s+)?{_VERB}\s+{_PRONOUN}(?:\s+(?:up|in|all|with pegs))*"
+    (rf"{_START}([^.;!?:]+?)\s*(?:[:,]|-+)\s*(?:and\s+)?(?:then\s+)?(?:please\s+)?(?:fill|peg|plug|{_VERB} (?:pegs|pins|a peg) "
+     rf"(?:in|into))\s+{_PRONOUN}(?:\s+(?:up|in|all|with pegs))*"
      rf"(\s+(?:of|on|in)\s+[^.;!?]*)?{_END}", _if_region(2, lambda m: f"{m.group(1)}fill {m.group(2)}{m.group(3) or ''}")),
-    (rf"{_START}([^.;!?:]+?)\s*[:,]\s*(?:with\s+)?(?:all\s+)?(?:the\s+)?(?:pegs|pins)(?: in)?(\s+(?:of|on|in)\s+[^.;!?]*)?{_END}",
+    (rf"{_START}([^.;!?:]+?)\s*[:,]\s*(?:with\s+)?(?:all\s+)?(?:the\s+)?(?:pegs|pins)"
+     rf"(?: (?:in|into|for|throughout) (?:all of |each of |every one of |all )?(?:it|them|each|every hole|all|there))?"
+     rf"(\s+(?:of|on|in)\s+[^.;!?]*)?{_END}",
      _if_region(2, lambda m: f"{m.group(1)}fill {m.group(2)}{m.group(3) or ''}")),
 ]
 FORMS: list[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]]] = [(re.compile(a), b) for a, b in _FORMS]

@@ -47,6 +47,7 @@ from semkin.semantics.rules.pegboard import (
     number_base,
     parse_region,
     select_holes,
+    without_start,
 )
 from semkin.semantics.rules.pegboard_forms import rewrite as pegboard_forms
 from semkin.semantics.rules.refs import (
@@ -819,7 +820,7 @@ class _Run:
                           f"already filled ({describe_all(targets)})")
         head = re.split(r"\b(?:adjacent|next to|around|neighbou|surrounding|beside|bordering|touching|near)",
                         FOUR_SIDES.sub(" adjacent to ", region_text))[0]
-        singular_definite = bool(re.search(r"\bthe\b(?:\s+\w+)*\s+hole\b(?!s)", " " + head + " ")) and not region.count
+        singular_definite = bool(re.search(r"\bthe\b(?:\s+\w+)*\s+hole\b(?!s)", " " + without_start(head) + " ")) and not region.count
         loose = [self.world.objects[i] for i in self.world.loose_pegs()]
         explicit: list[SymObject] | None = None
         want = None
@@ -835,8 +836,8 @@ class _Run:
                                   f"{describe_all(loose) or 'none'}")
                 loose = avail
                 want = pegs.count if pegs.count else (1 if pegs.quant == "any" else None)
-                if want == 1 and not pegs.count and (re.search(r"\b(?:each|every|all)\b", region_text)
-                                                     or region.count or len(region.parts) > 1):
+                if want == 1 and (re.search(r"\b(?:each|every|all)\b", region_text)
+                                  or not pegs.count and (region.count or len(region.parts) > 1)):
                     # "a peg in each hole of X", "a peg in three holes", "a peg in A, B and C": one peg per hole.
                     want = None
                     self.ref.notes.append(f"{pegs.text!r} in {region_text!r}: one peg per hole (distributive)")
@@ -1017,7 +1018,8 @@ def _board_phrase(text: str) -> tuple[str, NounPhrase | None]:
         return rest, (NounPhrase(text=board, noun="pegboard") if _BOARD_ADJ.search(board) else
                       parse_np(board.replace("pegboard", "board").replace("board", "pegboard")))
     # "the round board, clockwise, the first at 1 o'clock": the board first, the region after it.
-    m = re.match(r"\s*((?:the\s+)?(?:[\w-]+\s+){0,2}?(?:pegboard|board))\s*,\s*(.+)$", text)
+    m = re.match(r"\s*((?:the\s+)?(?:[\w-]+\s+){0,2}?(?:pegboard|board))\s*(?:,\s*|\s+(?=(?:from|clockwise|counterclockwise|"
+                 r"starting|beginning|going)\b))(.+)$", text)
     if m:
         board = m.group(1)
         return m.group(2), (NounPhrase(text=board, noun="pegboard") if _BOARD_ADJ.search(board) else
