@@ -128,8 +128,9 @@ def test_clock_on_other_circles():
 
 
 def test_turned_board_counts_from_hole_0():
-    # A board turned by 18 deg (under 45: perception keeps its own indices, hole 0 is 12 o'clock).
-    c = circle(filled=(), yaw=0.31)
+    # A ring turned by 11 deg: hole 0 is still the one nearest 12 o'clock (perception indexes a ring from
+    # the hole nearest image-up), so o'clock words, read on the turned ring, start at it.
+    c = circle(filled=(), yaw=0.2)
     route_ok(c, "fill the first 3 empty holes clockwise from 12 o'clock", (0, 1, 2))
     route_ok(c, "fill the first 2 empty holes counter-clockwise from 12 o'clock", (0, 11))
 

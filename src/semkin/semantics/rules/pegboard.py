@@ -633,7 +633,8 @@ def select_holes(world: SymbolicWorld, board: SymObject, region: Region) -> list
         n = len(holes)
         by_k = {h.index[0]: h.id for h in holes}  # type: ignore[index]
         first = start_index if start_index is not None else (
-            clock_index(region.start_clock, n, f"board {board.id}", by_k) if region.start_clock is not None else 0)
+            clock_index(region.start_clock, n, f"board {board.id}", by_k, ring_offset(holes, board))
+            if region.start_clock is not None else 0)
         region = replace(region, every_from=first)
     chosen: set[int] = set()
     for part in region.parts:
@@ -887,7 +888,7 @@ def _eval_circle(atom: Atom, board: SymObject, holes: list[SymObject], where: st
     by_k = {h.index[0]: h.id for h in holes}  # type: ignore[index]
     k = atom[0]
     if k == "clock":
-        return {by_k[clock_index(atom[1], n, where, by_k)]}
+        return {by_k[clock_index(atom[1], n, where, by_k, ring_offset(holes, board))]}
     if k == "index":
         if not 0 <= atom[1] < n:
             raise Refusal("infeasible", f"hole {atom[1]} does not exist: {where} has holes 0..{n - 1}")
@@ -917,16 +918,26 @@ def _eval_circle(atom: Atom, board: SymObject, holes: list[SymObject], where: st
     raise Refusal("infeasible", f"region {atom!r} is not known")  # pragma: no cover
 
 
-def clock_index(clock: int, n: int, where: str, by_k: dict[int, int] | None = None) -> int:
-    """The index of the hole at ``clock`` o'clock on a circle of ``n`` holes (hole 0 at 12 o'clock,
-    indices clockwise): the one within half a hole spacing; exactly half way is a clarify."""
-    pos = (clock % 12) * n / 12  # in hole spacings from hole 0
+def clock_index(clock: int, n: int, where: str, by_k: dict[int, int] | None = None, offset_deg: float = 0.0) -> int:
+    """The index of the hole at ``clock`` o'clock on a circle of ``n`` holes (hole 0 nearest 12 o'clock,
+    indices clockwise, the ring turned ``offset_deg`` clockwise from hole 0 at 12 exactly): the one
+    within half a hole spacing; (within 5 % of a spacing of) half way between two holes is a clarify."""
+    pos = ((clock % 12) * 30.0 - offset_deg) % 360.0 * n / 360.0  # in hole spacings from hole 0
     lo = math.floor(pos + 1e-9)
-    if abs(pos - lo - 0.5) < 1e-9:
+    if abs(pos - lo - 0.5) < 0.05:
         pair = [lo % n, (lo + 1) % n]
         raise Refusal("clarify", f"{where} has {n} holes: {clock or 12} o'clock is half way between holes {pair[0]} and "
                       f"{pair[1]}; say which", [by_k[i] for i in pair] if by_k else ())
     return int(round(pos)) % n
+
+
+def ring_offset(holes: Sequence[SymObject], board: SymObject) -> float:
+    """How far (degrees, clockwise) a ring is turned from hole 0 exactly at 12 o'clock: the circular
+    mean of each hole's measured angle minus its nominal one (perception indexes from the hole nearest
+    image-up, so this lies within half a spacing); o'clock words are read on the turned ring."""
+    n = len(holes)
+    d = [math.radians(math.degrees(clockwise_angle(h, board)) - 360.0 * h.index[0] / n) for h in holes]  # type: ignore[index]
+    return math.degrees(math.atan2(sum(math.sin(x) for x in d), sum(math.cos(x) for x in d)))
 
 
 def _extreme_hole(side: str, board: SymObject, holes: list[SymObject], where: str) -> set[int]:
@@ -990,7 +1001,8 @@ def _ordered(picked: list[SymObject], board: SymObject, holes: list[SymObject], 
         # Round the board by index from the hole at the start (hole 0 is 12 o'clock, indices clockwise).
         n = len(holes)
         by_k = {h.index[0]: h.id for h in holes}  # type: ignore[index]
-        s = start_index if start_index is not None else clock_index(start, n, f"board {board.id}", by_k)
+        s = start_index if start_index is not None else 0 if region.start_clock is None else \
+            clock_index(start, n, f"board {board.id}", by_k, ring_offset(holes, board))
         sign = -1 if region.order == "counterclockwise" else 1
         if region.start_after:
             picked = [h for h in picked if h.index[0] != s]  # type: ignore[index]
