@@ -134,7 +134,7 @@ PLAIN_WORDS = {
     "color", "colored", "when", "than", "that", "this", "them", "they", "there", "here", "where", "what", "which", "with", "will", "have",
     "has", "must", "need", "needs", "also", "just", "only", "some", "same", "sure", "make", "goes", "sits", "lies",
     "rest", "very", "well", "much", "more", "most", "less", "over", "under", "back", "then", "once", "onto", "into",
-    "forth", "plus", "cross", "onwards", "line", "lines", "spot", "spots", "bin", "pin", "pen", "pens", "pins", "bins", "tin", "tins", "can", "cans", "cap", "cup",
+    "forth", "plus", "cross", "onwards", "spot", "spots", "bin", "pin", "pen", "pens", "pins", "bins", "tin", "tins", "can", "cans", "cap", "cup",
     "cups", "peg", "pegs", "leg", "beg", "ball", "bell", "tall", "call", "wall", "fall", "all", "row", "now", "how",
     "low", "lower", "power", "tower", "towers", "bowl", "bowls", "howl", "cube", "tube", "tubes", "cubes", "pad", "pads",
     "bad", "lid", "hold", "holds", "hole", "holes", "whole", "role", "pole", "side", "sides", "wide", "hide", "ride",

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 from semkin.library import SymbolicWorld, SymObject
@@ -99,7 +99,7 @@ def _corner_line(m: re.Match[str]) -> str:
         return f"{h1} column"
     return f"diagonal from {m.group(1)} to {m.group(2)}"
 #: Region wordings read as the canonical ones below (each a general form, documented in the module docstring).
-_PHRASES: list[tuple[str, str]] = [
+_PHRASES: list[tuple[str, str | Callable[[re.Match[str]], str]]] = [
     (r"\bforth\b(?= (?:row|column|col|line|hole))", "fourth"),
     (r"\b(row|column|line)s? of (?:holes|spots|positions)\b", r"\1"),
     (rf"\b(?:straight )?line (?:going |running )?from (?:the )?({_C})(?: corner)? to (?:the )?({_C})(?: corner)?", _corner_line),
@@ -126,15 +126,17 @@ _PHRASES: list[tuple[str, str]] = [
     # "the second hole (from the right) of the top row", "the 2nd and 4th holes in row 3": counted along the line
     (rf"(?<!every )(?<!each )\b({_ORD})((?:\s*,\s*(?:and\s+)?(?:the\s+)?(?:{_ORD})|\s+and\s+(?:the\s+)?(?:{_ORD}))*)\s+(?:holes?|spots?|positions?|ones?)"
      r"(?:\s+from\s+the\s+(left|right|top|bottom))?(?=\s+(?:of|in|along|on)\s+(?:the\s+)?(?:[\w-]+\s+){0,3}?(?:row|column|edge)\b)",
-     lambda m: " and ".join(f"nth@{ORDINALS[w]}@{m.group(3) or 's'}"  # type: ignore[list-item]
+     lambda m: " and ".join(f"nth@{ORDINALS[w]}@{m.group(3) or 's'}"
                             for w in re.findall(rf"\b(?:{_ORD})\b", m.group(1) + m.group(2)))),
     # lists of row / column / hole numbers: "columns 1, 3 and 5"
     (rf"\b(row|column|col|hole)s\s+((?:{_NUM})(?:\s*,\s*(?:and\s+)?(?:{_NUM})|\s+and\s+(?:{_NUM}))+)\b",
-     lambda m: " and ".join(f"{m.group(1)} {n}" for n in re.findall(rf"\b(?:{_NUM})\b", m.group(2)))),  # type: ignore[list-item]
+     lambda m: " and ".join(f"{m.group(1)} {n}" for n in re.findall(rf"\b(?:{_NUM})\b", m.group(2)))),
     # adjacency said as touching, bordering, sharing a side
     (r"\b(?:that|which)\s+(?:touch(?:es)?|borders?|surrounds?|neighbou?rs?|are next to|is next to|are adjacent to|"
      r"sits? next to|lies? next to|shares? a side with|are beside)\s+(?:the (?:sides|edges) of\s+)?", " adjacent to "),
     (r"\btouching the (?:sides|edges) of\b", "adjacent to"),
+    (r"\b(adjacent to|next to|around|touching|surrounding|neighbouring|beside|bordering) the (?:middle|centre|central) one\b",
+     r"\1 the centre hole"),
     # lines chosen by what they hold
     (r"\b(column|row) (?:that|which) is (?:the )?emptiest\b", r"emptiest \1"),
     (r"\b(row|column) (?:with|containing|holding) (?:a|the) peg(?: in it)?\b", r"\1 that has a peg"),
@@ -147,7 +149,7 @@ _PHRASE_RX = [(re.compile(a), b) for a, b in _PHRASES]
 
 def _phrases(t: str) -> str:
     for rx, b in _PHRASE_RX:
-        t = rx.sub(b, t)  # type: ignore[call-overload]
+        t = rx.sub(b, t)
     # "the diagonal from A to B and the one from C to D": "the one" is another of the noun before it.
     return re.sub(r"\b(diagonal|row|column|corner|half|edge)\b(.*?)\b(and|,)\s*the (other )?one\b", r"\1\2\3 the \4\1", t)
 
@@ -637,7 +639,8 @@ def select_holes(world: SymbolicWorld, board: SymObject, region: Region) -> list
             if region.start_clock is not None else 0)
         region = replace(region, every_from=first)
     chosen: set[int] = set()
-    for part in region.parts:
+    first_part: dict[int, int] = {}  # hole id -> the first part of the list naming it
+    for n_part, part in enumerate(region.parts):
         s = {h.id for h in holes}
         for atom in part:
             if not (kind == "grid" and atom[0] in _WITHIN):
@@ -645,6 +648,8 @@ def select_holes(world: SymbolicWorld, board: SymObject, region: Region) -> list
         for atom in part:
             if kind == "grid" and atom[0] in _WITHIN:
                 s = _within(atom, s, holes, region, f"board {board.id}")
+        for i in s:
+            first_part.setdefault(i, n_part)
         chosen |= s
     if not region.parts:
         chosen = {h.id for h in holes}
@@ -652,7 +657,11 @@ def select_holes(world: SymbolicWorld, board: SymObject, region: Region) -> list
     if region.both and len(picked) != 2:
         raise Refusal("clarify", f"'{region.text}' says both, but {len(picked)} holes of board {board.id} fit: "
                       f"{describe_all(picked)}", [h.id for h in picked])
-    return _ordered(picked, board, holes, kind, region, start_index)
+    ordered = _ordered(picked, board, holes, kind, region, start_index)
+    if len(region.parts) > 1 and region.order == "reading" and region.start_clock is None and start_index is None:
+        # "the 6 o'clock hole and the 12 o'clock hole": a list is filled in the order said
+        ordered.sort(key=lambda h: first_part.get(h.id, 0))
+    return ordered
 
 
 #: Atoms read inside the rest of their part on a grid: "every other hole of the second row" alternates
@@ -829,14 +838,14 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
     if k == "line_of":
         j = 0 if atom[1] == "row" else 1
         inner = set.intersection(*[_eval(a, world, board, holes, kind, region) for a in atom[2]]) if atom[2] else set(idx)
-        pegged = [h for h in holes if h.filled and h.id in inner]
-        lines = sorted({h.index[j] for h in pegged})  # type: ignore[index]
+        seated = [h for h in holes if h.filled and h.id in inner]
+        lines = sorted({h.index[j] for h in seated})  # type: ignore[index]
         name = "row" if j == 0 else "column"
         if not lines:
             raise Refusal("infeasible", f"no {name} of {where} has a peg there")
         if len(lines) > 1:
             raise Refusal("clarify", f"{where}: {len(lines)} {name}s have a peg there ({name}s "
-                          f"{', '.join(str(v + 1) for v in lines)}, counting from 1); which?", [h.id for h in pegged])
+                          f"{', '.join(str(v + 1) for v in lines)}, counting from 1); which?", [h.id for h in seated])
         return where_rc(lambda r, c: (r, c)[j] == lines[0])
     if k == "centre":
         if R % 2 == 0 or C % 2 == 0:

@@ -103,6 +103,7 @@ _FORMS: list[tuple[str, str | Callable[[re.Match[str]], str]]] = [
      lambda m: (f"{m.group(1)}fill {m.group(3)} in {m.group(2)}" if is_region(m.group(2)) and is_region(m.group(3))
                 and re.match(r"\s*(?:the\s+)?(?:[\w-]+\s+){0,2}(?:row|column|half|diagonal|edge|border|ring|circle)\s*$", m.group(2))
                 and not re.match(rf"\s*{_VERB}\b", m.group(3)) else m.group(0))),
+    (r"\b(?:the )?(?:whole|entire|complete|full) (pegboard|board|grid|ring|circle)\b", r"all holes of the \1"),
     # the pegs named first; shapes
     (rf"\buse ({_PEGS}|(?:the |all the |all )?(?:loose |spare |free |remaining )?(?:pegs|pins)) to ({_VERB})\b([^.;!?]*?){_END}",
      r"\2\3 with \1"),
