@@ -247,3 +247,45 @@ def test_forms_leave_other_commands_alone(command):
     text = " ".join(command.lower().split())
     assert rewrite(text) == text
     assert "fill" not in normalise(command)
+
+
+# --- more of the board: quadrants, middle lines, lines from the end, one step from a hole -----------------
+G44 = grid(4, 4, filled=((1, 1),))
+
+
+@pytest.mark.parametrize("command, expected", [
+    ("fill the top-left quadrant", ((0, 0), (0, 1), (1, 0))),
+    ("fill the bottom right quarter of the board", ((2, 2), (2, 3), (3, 2), (3, 3))),
+    ("fill the middle two columns", ((0, 1), (0, 2), (1, 2), (2, 1), (2, 2), (3, 1), (3, 2))),
+    ("fill the penultimate column", ((0, 2), (1, 2), (2, 2), (3, 2))),
+    ("fill the second-to-last row", ((2, 0), (2, 1), (2, 2), (2, 3))),
+    ("fill the final row", ((3, 0), (3, 1), (3, 2), (3, 3))),
+])
+def test_quadrants_middle_lines_and_lines_from_the_end(command, expected):
+    route_ok(G44, command, expected)
+
+
+@pytest.mark.parametrize("command, expected", [
+    ("fill the hole to the left of the filled one", ((1, 0),)),
+    ("fill the hole just above the peg", ((0, 1),)),
+    ("fill the holes on either side of the peg", ((1, 0), (1, 2))),
+])
+def test_one_step_from_a_hole(command, expected):
+    route_ok(G44, command, expected)
+
+
+def test_a_hole_and_its_neighbours():
+    route_ok(grid(5, 5), "fill the centre and its neighbours", ((2, 2), (1, 2), (2, 1), (2, 3), (3, 2)))
+    route_ok(G5, "fill the centre hole and the four around it", ((1, 2), (2, 1), (2, 3), (3, 2)))
+    route_ok(C12, "fill the holes either side of the filled one", (2, 4))
+    route_ok(C12, "fill the hole just clockwise of the filled one", (4,))
+
+
+@pytest.mark.parametrize("scene, command, status, words", [
+    (G44, "fill the holes above the peg", "clarify", "every hole above"),
+    (G44, "fill the middle three rows", "clarify", "no middle 3"),
+    (C12, "fill the hole above the filled one", "clarify", "clockwise"),
+    (G44, "fill the centre and its neighbours", "clarify", "no single centre"),
+])
+def test_more_refusals(scene, command, status, words):
+    refused(scene, command, status, words)

@@ -113,6 +113,16 @@ _PHRASES: list[tuple[str, str | Callable[[re.Match[str]], str]]] = [
     (r"\b(bottom row),? the one (?:closest|nearest) to (?:the robot|me|you|us)\b", r"\1"),
     (r"\b(top row),? the one (?:farthest|furthest) from (?:the robot|me|you|us)\b", r"\1"),
     (r"\b(row|column) in the (?:middle|centre)\b", r"middle \1"),
+    (r"\bfinal(?= (?:row|column|col|hole)\b)", "last"),
+    (rf"\b({_ORD})[- ]to[- ]last (row|column)\b", lambda m: f"{m.group(1)} {m.group(2)} from the "
+     f"{'bottom' if m.group(2) == 'row' else 'right'}"),
+    (r"\b(?:penultimate|next[- ]to[- ]last) (row|column)\b|\blast (row|column) but one\b",
+     lambda m: f"second {m.group(1) or m.group(2)} from the {'bottom' if (m.group(1) or m.group(2)) == 'row' else 'right'}"),
+    (r"\b(top|upper|bottom|lower)[- ](left|right)(?:[- ]hand)? (?:quadrant|quarter)(?: of the (?:peg)?board)?\b", r"\1 half \2 half"),
+    (rf"\b(?:middle|centre|central) ({_NUM}) (rows|columns)\b|\b({_NUM}) (?:middle|centre|central) (rows|columns)\b",
+     lambda m: f"midlines@{_num(m.group(1) or m.group(3))}@{(m.group(2) or m.group(4))[:3]}"),
+    (r"\bthe holes? (?:just |immediately |directly )?((?:counter)?clockwise) (?:of|from|after) ", r"the next hole \1 after "),
+    (r"\b(?:on )?(?:either|both|each) sides? of\b", "beside@"),
     # diagonals by their ends, a corner they pass through, rising / falling
     (r"\b(?:the )?(?:corner[- ]to[- ]corner|two) diagonals\b", "both diagonals"),
     (r"\b(every|each|all)( holes?)? (on|of|in) either diagonal\b", r"\1\2 \3 both diagonals"),
@@ -135,8 +145,8 @@ _PHRASES: list[tuple[str, str | Callable[[re.Match[str]], str]]] = [
     (r"\b(?:that|which)\s+(?:touch(?:es)?|borders?|surrounds?|neighbou?rs?|are next to|is next to|are adjacent to|"
      r"sits? next to|lies? next to|shares? a side with|are beside)\s+(?:the (?:sides|edges) of\s+)?", " adjacent to "),
     (r"\btouching the (?:sides|edges) of\b", "adjacent to"),
-    (r"\b(adjacent to|next to|around|touching|surrounding|neighbouring|beside|bordering) the (?:middle|centre|central) one\b",
-     r"\1 the centre hole"),
+    (r"\b(adjacent to|next to|around|touching|surrounding|neighbouring|beside|bordering|above|below|under|over|beneath|left of|"
+     r"right of|opposite|across from|side of) the (?:middle|centre|central) one\b", r"\1 the centre hole"),
     # lines chosen by what they hold
     (r"\b(column|row) (?:that|which) is (?:the )?emptiest\b", r"emptiest \1"),
     (r"\b(row|column) (?:with|containing|holding) (?:a|the) peg(?: in it)?\b", r"\1 that has a peg"),
@@ -150,6 +160,12 @@ _PHRASE_RX = [(re.compile(a), b) for a, b in _PHRASES]
 def _phrases(t: str) -> str:
     for rx, b in _PHRASE_RX:
         t = rx.sub(b, t)
+    # "the centre hole and the holes around it", "the centre and its neighbours": "it" is the first item.
+    t = re.sub(r"^(\s*.+?)\s+(and|plus|as well as)\s+(?:the\s+)?(?:(?:four|4|two|2)\s+)?(?:holes?\s+|ones\s+)?"
+               r"(around|next to|adjacent to|surrounding|bordering|touching|beside|neighbou?ring)\s+(?:it|that one|that hole|this one)\b",
+               r"\1 \2 the holes \3 \1", t)
+    t = re.sub(r"^(\s*.+?)\s+(and|plus|as well as)\s+its\s+(?:(?:four|4|two|2)\s+)?(?:neighbou?rs|adjacent holes|neighbou?ring holes)\b",
+               r"\1 \2 the holes adjacent to \1", t)
     # "the diagonal from A to B and the one from C to D": "the one" is another of the noun before it.
     return re.sub(r"\b(diagonal|row|column|corner|half|edge)\b(.*?)\b(and|,)\s*the (other )?one\b", r"\1\2\3 the \4\1", t)
 
@@ -498,6 +514,11 @@ def _side_holes(m: re.Match[str]) -> Atom:
     return ("side_holes", m.group(1))
 
 
+@_rx(r"\bmidlines@(\d+)@(row|col)")
+def _mid_lines(m: re.Match[str]) -> Atom:
+    return ("mid_lines", m.group(2), int(m.group(1)))
+
+
 @_rx(r"\bnth@(-?\d+)@(\w+)")
 def _nth(m: re.Match[str]) -> Atom:
     return ("nth", int(m.group(1)), m.group(2))
@@ -545,6 +566,17 @@ def _atoms(part: str, full: str) -> tuple[Atom, ...]:
     if m:
         inner_text = m.group(1)
         return (*_atoms_plain(p[:m.start()], full), ("opposite", _atoms_plain(inner_text, full, allow_filled=True)))
+    m = re.search(r"\bbeside@\s*(.*)$|\b(?:(?:directly|just|immediately|right)\s+)?(above|below|under|over|beneath|"
+                  r"(?:on the |to the )?(?:left|right) of)\s+(.*)$", p)
+    if m:
+        plural = bool(re.search(r"\bholes\b", p[:m.start()]))
+        inner_text = m.group(1) if m.group(1) is not None else m.group(3)
+        inner = _atoms_plain(inner_text, full, allow_filled=True)
+        side = "beside" if m.group(1) is not None else re.sub(r"^(?:on|to) the ", "", m.group(2)).replace(" of", "")
+        side = {"under": "below", "beneath": "below", "over": "above"}.get(side, side)
+        if side != "beside" and plural:
+            raise Refusal("clarify", f"{full.strip()!r}: the hole just {side} it, or every hole {side} it in that line?")
+        return (*_atoms_plain(p[:m.start()], full), ("step", side, inner, _plural_ref(inner_text)))
     m = re.search(r"\b(?:adjacent to|next to|around|neighbou?ring|surrounding|beside|bordering|touching|near)\s+(.*)$|"
                   r"\bneighbou?rs of\s+(.*)$", p)
     if m:
@@ -592,14 +624,15 @@ def _atoms_plain(part: str, full: str, allow_filled: bool = False) -> tuple[Atom
 
 
 # --- evaluation on one board --------------------------------------------------------------------------
-GRID_ONLY = {"row", "rows", "col", "cols", "row_index", "col_index", "diag", "corner", "inner", "centre", "line_of", "nth"}
+GRID_ONLY = {"row", "rows", "col", "cols", "row_index", "col_index", "diag", "corner", "inner", "centre", "line_of", "nth", "mid_lines"}
 CIRCLE_ONLY = {"clock", "index", "arc"}
 
 
 def needs(region: Region) -> str | None:
     """'grid' or 'circle' when the region only makes sense on that kind of board."""
     kinds = {a[0] for part in region.parts for a in part}
-    kinds |= {b[0] for part in region.parts for a in part if a[0] == "adjacent" for b in a[1]}
+    kinds |= {b[0] for part in region.parts for a in part if a[0] in ("adjacent", "opposite") for b in a[1]}
+    kinds |= {b[0] for part in region.parts for a in part if a[0] == "step" for b in a[2]}
     if kinds & GRID_ONLY:
         return "grid"
     if kinds & CIRCLE_ONLY:
@@ -721,7 +754,7 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
         what = {"row": "rows", "rows": "rows", "row_index": "rows", "col": "columns", "cols": "columns",
                 "col_index": "columns", "diag": "diagonals", "corner": "corners", "inner": "inner holes",
                 "centre": "centre hole", "line_of": "rows or columns",
-                "nth": "rows or columns"}[k]
+                "nth": "rows or columns", "mid_lines": "rows or columns"}[k]
         raise Refusal("infeasible", f"{where} is a circle of {len(holes)} holes: it has no {what}")
     if kind == "grid" and k in CIRCLE_ONLY:
         raise Refusal("infeasible", f"{where} is a grid: '{region.text}' needs a circular board")
@@ -742,6 +775,22 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
                               f"({describe_all([h for h in holes if h.id in got]) or 'none'}), or the holes there next "
                               f"to a filled hole ({describe_all([h for h in holes if h.id in other]) or 'none'})?",
                               sorted(got | other))
+        return got
+    if k == "step":
+        # "the hole above X" (one step in the image), "the holes either side of X" (left and right; on a ring,
+        # its two neighbours)
+        base = _base_holes(atom[2], world, board, holes, kind, region, f"{atom[1]} of", plural=atom[3])
+        if kind == "circle":
+            if atom[1] != "beside":
+                raise Refusal("clarify", f"{where} is a ring: '{atom[1]}' a hole names no one hole; say clockwise or "
+                              "counterclockwise of it")
+            return _neighbours(base, holes, kind) - base
+        by_id = {h.id: h for h in holes}
+        steps = {"above": [(-1, 0)], "below": [(1, 0)], "left": [(0, -1)], "right": [(0, 1)], "beside": [(0, -1), (0, 1)]}[atom[1]]
+        cells = {(by_id[i].index[0] + dr, by_id[i].index[1] + dc) for i in base for dr, dc in steps}  # type: ignore[index]
+        got = {h.id for h in holes if tuple(h.index or ()) in cells}
+        if not got:
+            raise Refusal("infeasible", f"{where}: no hole {atom[1]} {describe_all([by_id[i] for i in base])}")
         return got
     if k == "opposite":
         base = _base_holes(atom[1], world, board, holes, kind, region, "opposite")
@@ -826,6 +875,16 @@ def _eval(atom: Atom, world: SymbolicWorld, board: SymObject, holes: list[SymObj
         return {h.id for h in holes if h.index[j] == tied[0]}  # type: ignore[index]
     if k == "inner":
         return where_rc(lambda r, c: 0 < r < R - 1 and 0 < c < C - 1)
+    if k == "mid_lines":
+        n, name = (R, "rows") if atom[1] == "row" else (C, "columns")
+        want = atom[2]
+        if want > n:
+            raise Refusal("infeasible", f"{where} has {n} {name}, not {want}")
+        if (n - want) % 2:
+            raise Refusal("clarify", f"{where} has {n} {name}: no middle {want} (they would sit off centre); which?")
+        j = 0 if atom[1] == "row" else 1
+        lo = (n - want) // 2
+        return {i for i, rc in idx.items() if lo <= rc[j] < lo + want}  # type: ignore[index]
     if k == "side_holes":
         half = _eval(("half", atom[1]), world, board, holes, kind, region)
         j = 1 if atom[1] in ("left", "right") else 0

@@ -820,7 +820,8 @@ class _Run:
                           f"already filled ({describe_all(targets)})")
         head = re.split(r"\b(?:adjacent|next to|around|neighbou|surrounding|beside|bordering|touching|near)",
                         FOUR_SIDES.sub(" adjacent to ", region_text))[0]
-        singular_definite = bool(re.search(r"\bthe\b(?:\s+\w+)*\s+hole\b(?!s)", " " + without_start(head) + " ")) and not region.count
+        singular_definite = bool(re.search(r"\bthe\b(?:\s+\w+)*\s+hole\b(?!s)", " " + without_start(head) + " ")) and not region.count \
+            and len(region.parts) <= 1
         loose = [self.world.objects[i] for i in self.world.loose_pegs()]
         explicit: list[SymObject] | None = None
         want = None
