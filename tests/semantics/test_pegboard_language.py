@@ -289,3 +289,26 @@ def test_a_hole_and_its_neighbours():
 ])
 def test_more_refusals(scene, command, status, words):
     refused(scene, command, status, words)
+
+
+G33 = grid(3, 3, filled=((0, 0),), pegs=9)
+
+
+@pytest.mark.parametrize("command, expected", [
+    ("fill the last two holes", ((2, 1), (2, 2))),
+    ("fill the last empty hole of the top row", ((0, 2),)),
+    ("fill the hole in the middle of the top row", ((0, 1),)),
+    ("fill the middle hole of the left column", ((1, 0),)),
+    ("fill 3 holes around the edge clockwise from the top left corner", ((0, 1), (0, 2), (1, 2))),
+    ("fill the border going counterclockwise from the top-right", ((0, 2), (0, 1), (1, 0), (2, 0), (2, 1), (2, 2), (1, 2))),
+])
+def test_the_last_holes_a_line_s_middle_and_round_the_border(command, expected):
+    route_ok(G33, command, expected)
+
+
+@pytest.mark.parametrize("scene, command, status, words", [
+    (grid(4, 4), "fill the middle hole of the top row", "clarify", "no single middle"),
+    (G33, "fill three holes clockwise from the filled one", "infeasible", "round its border"),
+])
+def test_refusals_of_lines_and_orders(scene, command, status, words):
+    refused(scene, command, status, words)

@@ -35,6 +35,8 @@ import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
+import numpy as np
+
 from semkin.library import SymbolicWorld, SymObject
 from semkin.semantics.rules.lexicon import NUMBERS, ORDINALS
 from semkin.semantics.rules.refs import Refusal, describe_all
@@ -67,6 +69,7 @@ class Region:
     both: bool = False  # "both holes on the left": the region must be two holes
     flip: tuple[bool, bool] = (False, False)  # reading order with rows bottom-up / columns right-to-left ("right to left")
     every_from: int | None = None  # on a circle, the index "every other hole" counts from (the order's start)
+    last: bool = False  # "the last N (empty) holes": taken from the end of the order (select_holes gives it reversed)
 
 
 def is_region(text: str) -> bool:
@@ -113,6 +116,9 @@ _PHRASES: list[tuple[str, str | Callable[[re.Match[str]], str]]] = [
     (r"\b(bottom row),? the one (?:closest|nearest) to (?:the robot|me|you|us)\b", r"\1"),
     (r"\b(top row),? the one (?:farthest|furthest) from (?:the robot|me|you|us)\b", r"\1"),
     (r"\b(row|column) in the (?:middle|centre)\b", r"middle \1"),
+    # "around / along the edge" goes along it (the border), not round its neighbours
+    (r"\b(?:a)?round the (?:edge|edges|border|rim|perimeter|outside|outer ring|(?:round |circular )?(?:pegboard|board|ring|circle))\b|\balong the (?:edge|edges|border|rim|perimeter)\b",
+     "on the border"),
     (r"\bfinal(?= (?:row|column|col|hole)\b)", "last"),
     (rf"\b({_ORD})[- ]to[- ]last (row|column)\b", lambda m: f"{m.group(1)} {m.group(2)} from the "
      f"{'bottom' if m.group(2) == 'row' else 'right'}"),
@@ -133,6 +139,10 @@ _PHRASES: list[tuple[str, str | Callable[[re.Match[str]], str]]] = [
     (r"\b(?:rising|ascending|uphill|climbing)(?= diagonal\b)", "anti"),
     (r"\b(?:falling|descending|downhill|sinking)(?= diagonal\b)", "main"),
     (r",?\s*\bboth of them\b", " "),
+    # "the middle hole of the top row", "the hole in the middle of the left column": the line's middle hole
+    (r"\b(?:middle|centre|central) (?:hole|one|spot) (?=(?:of|in|along|on) (?:the )?(?:[\w-]+ ){0,3}?(?:row|column|edge)\b)",
+     "nth@0@mid "),
+    (r"\b(?:hole|one|spot) (?:in|at) the (?:middle|centre) of (?=(?:the )?(?:[\w-]+ ){0,3}?(?:row|column|edge)\b)", "nth@0@mid of "),
     # "the second hole (from the right) of the top row", "the 2nd and 4th holes in row 3": counted along the line
     (rf"(?<!every )(?<!each )\b({_ORD})((?:\s*,\s*(?:and\s+)?(?:the\s+)?(?:{_ORD})|\s+and\s+(?:the\s+)?(?:{_ORD}))*)\s+(?:holes?|spots?|positions?|ones?)"
      r"(?:\s+from\s+the\s+(left|right|top|bottom))?(?=\s+(?:of|in|along|on)\s+(?:the\s+)?(?:[\w-]+\s+){0,3}?(?:row|column|edge)\b)",
@@ -172,7 +182,8 @@ def _phrases(t: str) -> str:
 
 _TARGET = (r"(?:the\s+)?(?:(?:hole|one|spot|position)\s+at\s+)?(?:\d+ o'clock(?: hole| peg| position| one| spot)?|"
            r"(?:top|bottom|leftmost|rightmost|topmost|bottommost|lowest|highest|left|right)(?:most)? (?:hole|one|peg)|"
-           r"filled (?:one|hole|peg)|peg(?:ged hole)?|hole (?:number )?\d+)")
+           r"filled (?:one|hole|peg)|peg(?:ged hole)?|hole (?:number )?\d+|"
+           r"(?:top|upper|bottom|lower)[- ](?:left|right)(?: corner)?(?: hole)?)")
 #: Where an order starts: "from / at / after X", "clockwise of X", "the first (one) at X", "X (and) onwards",
 #: "X and the N after it" / "X and the next N" (X and N more).
 _START_AT = re.compile(rf"(?:\b(?:start(?:ing)?|beginning|begin|going|moving|counting|working)\s+((?:counter)?clockwise\s+)?"
@@ -202,7 +213,10 @@ def _start(t: str) -> tuple[str, tuple[Atom, ...] | None, int | None, bool, int 
         if m:
             target = m.group(1)
         else:
-            m = next((x for x in _START_AT.finditer(t) if x.group(4) != "of" or x.group(3)), None)
+            # a corner starts an order only round the board ("clockwise from the top left corner"), not a diagonal
+            m = next((x for x in _START_AT.finditer(t) if (x.group(4) != "of" or x.group(3))
+                      and (re.search(r"\bclockwise\b|\bcounterclockwise\b", t) or not re.search(r"(?:left|right)\b", x.group(5)))),
+                     None)
             if m is None:
                 return t, None, None, False, None, ""
             target = m.group(5)
@@ -261,11 +275,12 @@ def parse_region(text: str) -> Region:
         start_at = (("filled",),)
         t = t[:m.start()] + " " + t[m.end():]
     count = implied
-    literal = False
+    literal = last = False
     m = _FIRST_N.search(t)
     if m and (m.group(2) or not m.group(4).endswith("s")):
         count = _num(m.group(2)) if m.group(2) else 1
-        literal = m.group(1) == "first" and not m.group(3)
+        literal = m.group(1) in ("first", "last") and not m.group(3)
+        last = m.group(1) == "last"
         t = t[:m.start()] + " holes " + t[m.end():]
     else:
         m = re.search(rf"\b({_NUM})\s+(?:(?:more|{_EMPTY}|of the)\s+)?(?:holes?|pegs?|spots?)\b", t)
@@ -332,7 +347,7 @@ def parse_region(text: str) -> Region:
         parts = [p for p in parts if p]  # "the bottom row, all of them": a piece of filler words adds nothing
     return Region(text=text.strip(), parts=tuple(parts), count=count, order=order, start_clock=start,
                   indefinite=indefinite, literal=literal, every_start=every_start, start_at=start_at,
-                  start_after=start_after, both=both, flip=(flip[0], flip[1]))
+                  start_after=start_after, both=both, flip=(flip[0], flip[1]), last=last)
 
 
 _SIDE = r"(?:(?:directly|immediately|just)\s+)?(?:(?:to|on)\s+the\s+)?(?:above|below|left|right|over|under|beneath)"
@@ -340,7 +355,7 @@ _SIDE = r"(?:(?:directly|immediately|just)\s+)?(?:(?:to|on)\s+the\s+)?(?:above|b
 FOUR_SIDES = re.compile(rf"\b{_SIDE}(?:\s*,\s*(?:and\s+)?{_SIDE}|\s+and\s+{_SIDE}){{3}}\s*(?:of\b|(?=\s*mark@))")
 _EMPTY = r"empty|free|open|unfilled|vacant|remaining"
 #: "the first 3 empty holes", "the next two holes", "the first hole"
-_FIRST_N = re.compile(rf"\b(first|next)\s+(?:({_NUM})\s+)?(?:({_EMPTY})\s+)?(holes?|spots?)\b")
+_FIRST_N = re.compile(rf"\b(first|next|last)\s+(?:({_NUM})\s+)?(?:({_EMPTY})\s+)?(holes?|spots?)\b")
 _HOUR = r"\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve"
 #: "3, 6 and 9 o'clock", "3 and 9 o'clock", "two, four and eight o'clock", "2, 4, 8 o'clock"
 _HOUR_FIRST = r"(?<!the )(?<!filled )one|\d{1,2}|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve"
@@ -694,7 +709,7 @@ def select_holes(world: SymbolicWorld, board: SymObject, region: Region) -> list
     if len(region.parts) > 1 and region.order == "reading" and region.start_clock is None and start_index is None:
         # "the 6 o'clock hole and the 12 o'clock hole": a list is filled in the order said
         ordered.sort(key=lambda h: first_part.get(h.id, 0))
-    return ordered
+    return ordered[::-1] if region.last else ordered
 
 
 #: Atoms read inside the rest of their part on a grid: "every other hole of the second row" alternates
@@ -709,13 +724,19 @@ def _within(atom: Atom, ids: set[int], holes: list[SymObject], region: Region, w
     rows, cols = {r for r, _ in cells.values()}, {c for _, c in cells.values()}
     if atom[0] == "nth":
         k, frm = atom[1], atom[2]
+        if frm == "mid" and (len(rows) == 1 or len(cols) == 1):
+            line = sorted(cells, key=lambda i: cells[i])
+            if len(line) % 2 == 0:
+                raise Refusal("clarify", f"'{region.text}': that line has {len(line)} holes, no single middle one; which?",
+                              line[len(line) // 2 - 1:len(line) // 2 + 1])
+            return {line[len(line) // 2]}
         if len(rows) == 1 and frm in ("s", "left", "right"):
             line = sorted(cells, key=lambda i: cells[i][1], reverse=frm == "right")
         elif len(cols) == 1 and frm in ("s", "top", "bottom"):
             line = sorted(cells, key=lambda i: cells[i][0], reverse=frm == "bottom")
         else:
-            raise Refusal("clarify", f"'{region.text}': the {_ordinal(k)} hole of which row or column"
-                          + (f", counted from the {frm}?" if frm != "s" else "?"), sorted(cells))
+            raise Refusal("clarify", f"'{region.text}': the {_ordinal(k) if frm != 'mid' else 'middle'} hole of which row or column"
+                          + (f", counted from the {frm}?" if frm not in ("s", "mid") else "?"), sorted(cells))
         if not -len(line) <= (k - 1 if k > 0 else k) < len(line):
             raise Refusal("infeasible", f"'{region.text}' on {where}: that line has {len(line)} holes")
         return {line[k - 1 if k > 0 else k]}
@@ -1037,12 +1058,11 @@ def clockwise_angle(h: SymObject, board: SymObject, start_clock: int = 0) -> flo
 
 
 def _start_index(region: Region, world: SymbolicWorld, board: SymObject, holes: list[SymObject], kind: str) -> int | None:
-    """The index of the one hole an order starts at ("from the top hole", "after the filled one"), on a circle."""
+    """The one hole an order starts at ("from the top hole", "after the filled one"): its index on a
+    circle, its id on a grid (where the order goes round the board's centre from it)."""
     if region.start_at is None:
         return None
     what = "the filled hole" if region.start_at == (("filled",),) else "a hole"
-    if kind == "grid":
-        raise Refusal("infeasible", f"board {board.id} is a grid: going round from {what} needs a circular board")
     ids = set.intersection(*[_eval(a, world, board, holes, kind, region) for a in region.start_at]) if region.start_at else set()
     found = [h for h in holes if h.id in ids]
     if not found:
@@ -1051,6 +1071,13 @@ def _start_index(region: Region, world: SymbolicWorld, board: SymObject, holes: 
     if len(found) > 1:
         raise Refusal("clarify", f"board {board.id}: start from which hole? {len(found)} fit: {describe_all(found)}",
                       [h.id for h in found])
+    if kind == "grid":
+        h = found[0]
+        on_ring = all(any(a[0] == "border" for a in part) for part in region.parts) and region.parts
+        if region.order == "reading" or not on_ring or float(np.hypot(*(h.position[:2] - board.position[:2]))) < 0.005:
+            raise Refusal("infeasible", f"board {board.id} is a grid: going round from {what} needs a circular board "
+                          "(on a grid: round its border, clockwise or counterclockwise)")
+        return int(h.id)
     return int(found[0].index[0])  # type: ignore[index]
 
 
@@ -1076,8 +1103,12 @@ def _ordered(picked: list[SymObject], board: SymObject, holes: list[SymObject], 
             picked = [h for h in picked if h.index[0] != s]  # type: ignore[index]
         return sorted(picked, key=lambda h: sign * (h.index[0] - s) % n)  # type: ignore[index]
 
+    base = 0.0
+    if start_index is not None:  # a grid's start hole (its id): the order goes round from its angle
+        base = clockwise_angle(next(h for h in holes if h.id == start_index), board, start)
+
     def ang(h: SymObject) -> tuple[float, float]:
-        a = round(clockwise_angle(h, board, start), 6)
+        a = round((clockwise_angle(h, board, start) - base) % (2 * math.pi), 6)
         if region.order == "counterclockwise":
             a = (2 * math.pi - a) % (2 * math.pi)
         return (a, float((h.position[0] - board.position[0]) ** 2 + (h.position[1] - board.position[1]) ** 2))

@@ -873,7 +873,7 @@ class _Run:
         if want > len(loose):
             raise Refusal("infeasible", f"{where}: needs {want} pegs, only {len(loose)} loose pegs"
                           + (f" ({describe_all(loose)})" if loose else ""))
-        holes = empty[:want]
+        holes = empty[:want][::-1] if region.last else empty[:want]  # "the last two holes": in the order, not from its end
         if want < len(empty):
             self.ref.notes.append(f"{where}: {want} of {len(empty)} empty holes, taking the first in "
                                   f"{region.order} order")
