@@ -1,44 +1,68 @@
 """Pegboard regions: which holes "the middle row", "the corners", "3 holes of the border clockwise" mean.
 
 Indices come from the hole marks (perception computed them: grid (row, col) from the image's
-top-left, circle (k,) clockwise from 12 o'clock); the words follow DESIGN.md:
+top-left, circle (k,) clockwise from the hole nearest 12 o'clock); the words follow DESIGN.md
+(wordings are first rewritten to the canonical ones by :mod:`~semkin.semantics.rules.pegboard_words`,
+clause forms by :mod:`~semkin.semantics.rules.pegboard_forms`):
 
 - rows: top / bottom / middle / first..last (counted from the top; "from the bottom" counts up),
-  "the top two rows". ``row N`` / ``column N`` are read as people count: 1-based, "row 1" is the
-  top row (index 0), "column 1" the leftmost; number words too ("row five"). A command that names a
-  row or column 0 counts from 0 throughout ("row 0 column 4" = index (0, 4)), and the reasoning
-  says which reading was taken. "Row 3, column 2" (with or without the comma or "and") is one hole,
-  the intersection;
-- columns: left / right / middle / first..last (from the left), ``column N``;
-- halves: upper / lower / left / right half (an odd board's middle row or column is in neither);
+  "the top two rows", "the middle two rows", penultimate / second-to-last, "the Nth line from the
+  top", the row nearest the robot (the bottom row). ``row N`` / ``column N`` are read as people
+  count: 1-based, "row 1" is the top row (index 0), "column 1" the leftmost; number words too ("row
+  five"), lists ("columns 1, 3 and 5"). A command that names a row or column 0 counts from 0
+  throughout ("row 0 column 4" = index (0, 4)), and the reasoning says which reading was taken.
+  "Row 3, column 2" (with or without the comma or "and") is one hole, the intersection;
+- columns: left / right / middle / first..last (from the left), ``column N``, "the Nth line from the left";
+  a bare "line" is asked (row or column?);
+- a line by what it holds: "the row with the peg", "the row that has a peg in its fifth column"
+  (two such lines: asked); the Nth / middle / last hole of a line ("the second hole from the right
+  in the top row"; an even line's middle is asked);
+- halves: upper / lower / left / right half (an odd board's middle row or column is in neither),
+  quadrants; "the left holes": the left half when that is one column, else asked; "both holes ..."
+  must be two holes (else asked);
 - diagonals: "the diagonal" is the main one (top-left to bottom-right), "the other / anti diagonal",
-  "both diagonals" (square boards only);
-- corners: "the corners", "the top left corner"; border / edge / perimeter; inner holes; the centre;
-- the holes adjacent to (4-neighbourhood; on a circle the two neighbours) the filled one / a region;
-- circles: "N o'clock", "every other hole", "top / bottom / left / right hole", halves by position;
-- "N holes", "N empty holes", "the first N empty holes", "the next N holes" take the first N
-  *empty* holes in the order asked for: reading order (row by row from the top-left; clockwise
-  from 12 o'clock on a circle) unless "clockwise" / "counter-clockwise" (around the board's centre,
-  from 12 o'clock or "starting at / from N o'clock"); the steps insert the pegs in that order.
-  "The first N holes" are the first N holes themselves: when some of them are already filled, that
-  and "the first N empty holes" differ, and the router asks which;
-- o'clock on a circle of N holes (indexed clockwise from hole 0 = 12 o'clock, as perception
-  reports them): k o'clock is the hole whose index angle (360 deg * i / N) lies within half a hole
-  spacing of k * 30 deg; exactly half way between two holes is a clarify. Lists: "the holes at 3,
-  6 and 9 o'clock".
+  "both / either diagonals", by their ends ("from A to B", "the A-to-B diagonal", "through A",
+  rising / falling; corners that are not a diagonal's ends: infeasible), square boards only;
+- corners: "the corners", "the top left corner"; border / edge / perimeter ("around the edge" is
+  along it); inner holes; the centre;
+- the holes adjacent to (4-neighbourhood; on a circle the two neighbours) the filled one / a region
+  ("the peg in the third row" is the filled hole there; "the holes next to the peg in the top row",
+  when the two attachments give different holes, is asked); one step ("the hole above / left of X",
+  "either side of X": its row neighbours); "X and its neighbours";
+- circles: "N o'clock", "every other hole" (from the order's start), "top / bottom / left / right
+  hole", halves by position, the holes strictly between two hours (the shorter arc; opposite hours
+  need a half: "on the right");
+- "N holes", "N empty holes", "the first / last N empty holes", "the next N holes" take the first
+  (last) N *empty* holes in the order asked for: reading order (row by row from the top-left;
+  clockwise from 12 o'clock on a circle; "from right to left", "bottom up" reverse a line's
+  direction; a list of parts in the order said) unless "clockwise" / "counter-clockwise" (around the
+  board's centre, from 12 o'clock or "starting at / from N o'clock"); the steps insert the pegs in
+  that order. An order may start at any one hole: "from the top hole / the filled one / the 9
+  o'clock peg", "the first at 1 o'clock", "X and the three after it" (X included; "after X",
+  "excluding it": X left out), "X onwards"; on a grid only round its border. "The first N holes"
+  are the first N holes themselves: when some of them are already filled, that and "the first N
+  empty holes" differ, and the router asks which;
+- o'clock on a circle of N holes: k o'clock is the hole within half a hole spacing of k * 30 deg,
+  on the ring as perceived (indices clockwise from the hole nearest 12 o'clock, the ring's measured
+  turn taken into account); within 5 % of a spacing of half way between two holes is a clarify.
+  Lists: "the holes at 3, 6 and 9 o'clock".
 """
 
 from __future__ import annotations
 
 import math
 import re
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from semkin.library import SymbolicWorld, SymObject
-from semkin.semantics.rules.lexicon import NUMBERS, ORDINALS
+from semkin.semantics.rules.lexicon import ORDINALS
+from semkin.semantics.rules.pegboard_words import NUM as _NUM
+from semkin.semantics.rules.pegboard_words import ORD as _ORD
+from semkin.semantics.rules.pegboard_words import number as _num
+from semkin.semantics.rules.pegboard_words import phrases
 from semkin.semantics.rules.refs import Refusal, describe_all
 
 Atom = tuple  # ("row", k), ("col", k), ("half", side), ("diag", kind), ("corner", which), ...
@@ -46,8 +70,6 @@ Atom = tuple  # ("row", k), ("col", k), ("half", side), ("diag", kind), ("corner
 REGION_WORDS = re.compile(r"\b(rows?|columns?|cols?|half|halves|diagonals?|corners?|border|edges?|perimeter|rim|"
                           r"outer|inner|interior|holes?|o'clock|clockwise|counterclockwise|centre|middle hole|"
                           r"adjacent|neighbou?rs?|neighbou?ring|surrounding)\b")
-_ORD = "|".join(sorted(ORDINALS, key=len, reverse=True))
-_NUM = r"\d+|" + "|".join(k for k in NUMBERS if " " not in k)
 _FILLER = {"the", "of", "hole", "holes", "in", "on", "at", "all", "every", "each", "empty", "remaining", "free", "open",
            "rest", "a", "an", "peg", "pegs", "with", "and", "board", "pegboard", "whole", "entire", "one", "ones",
            "other", "that", "are", "is", "still", "spots", "positions", "places", "fill", "up", "into", "to", ",",
@@ -76,10 +98,6 @@ def is_region(text: str) -> bool:
     return bool(REGION_WORDS.search(text))
 
 
-def _num(s: str) -> int:
-    return int(s) if s.isdigit() else NUMBERS[s]
-
-
 _LINE_NUM = re.compile(rf"\b(rows?|columns?|cols?)\s+(?:number\s+)?({_NUM})\b")
 
 
@@ -87,97 +105,6 @@ def number_base(text: str) -> int:
     """How ``row N`` / ``column N`` count in ``text``: 1 (as people count: row 1 = the top row) unless
     a row or column 0 is named, then 0 (the speaker counts from 0, as the scene facts do)."""
     return 0 if re.search(r"\b(?:rows?|columns?|cols?)\s+(?:number\s+)?0\b", text) else 1
-
-
-_C = r"(?:top|upper|bottom|lower)[- ](?:left|right)"
-
-
-def _corner_line(m: re.Match[str]) -> str:
-    """"the line from the top left to the top right corner": the top row; to the bottom right: the diagonal."""
-    (v1, h1), (v2, h2) = (re.split(r"[- ]", c) for c in m.groups())
-    top1, top2 = v1 in ("top", "upper"), v2 in ("top", "upper")
-    if top1 == top2 and h1 != h2:
-        return f"{'top' if top1 else 'bottom'} row"
-    if h1 == h2 and top1 != top2:
-        return f"{h1} column"
-    return f"diagonal from {m.group(1)} to {m.group(2)}"
-#: Region wordings read as the canonical ones below (each a general form, documented in the module docstring).
-_PHRASES: list[tuple[str, str | Callable[[re.Match[str]], str]]] = [
-    (r"\bforth\b(?= (?:row|column|col|line|hole))", "fourth"),
-    (r"\b(row|column|line)s? of (?:holes|spots|positions)\b", r"\1"),
-    (rf"\b(?:straight )?line (?:going |running )?from (?:the )?({_C})(?: corner)? to (?:the )?({_C})(?: corner)?", _corner_line),
-    (r"\b(\S+) (?:horizontal )?line(?= from the (?:top|bottom)\b(?![- ](?:left|right)))", r"\1 row"),
-    (r"\b(\S+) (?:vertical )?line(?= from the (?:left|right)\b)", r"\1 column"),
-    (r"\bhorizontal (?:line|row)\b", "row"), (r"\bvertical (?:line|column)\b", "column"),
-    # the row nearest the robot is the image's bottom row (the image's up is away from the robot)
-    (r"\b(?:near|nearest|closest)(?= row\b)", "bottom"), (r"\b(?:far|farthest|furthest)(?= row\b)", "top"),
-    (r"\brow (?:that is |that's |which is )?(?:closest|nearest) to (?:the robot|me|you|us)\b", "bottom row"),
-    (r"\brow (?:that is |that's |which is )?(?:farthest|furthest) from (?:the robot|me|you|us)\b", "top row"),
-    (r"\b(bottom row),? the one (?:closest|nearest) to (?:the robot|me|you|us)\b", r"\1"),
-    (r"\b(top row),? the one (?:farthest|furthest) from (?:the robot|me|you|us)\b", r"\1"),
-    (r"\b(row|column) in the (?:middle|centre)\b", r"middle \1"),
-    # "around / along the edge" goes along it (the border), not round its neighbours
-    (r"\b(?:a)?round the (?:edge|edges|border|rim|perimeter|outside|outer ring|(?:round |circular )?(?:pegboard|board|ring|circle))\b|\balong the (?:edge|edges|border|rim|perimeter)\b",
-     "on the border"),
-    (r"\bfinal(?= (?:row|column|col|hole)\b)", "last"),
-    (rf"\b({_ORD})[- ]to[- ]last (row|column)\b", lambda m: f"{m.group(1)} {m.group(2)} from the "
-     f"{'bottom' if m.group(2) == 'row' else 'right'}"),
-    (r"\b(?:penultimate|next[- ]to[- ]last) (row|column)\b|\blast (row|column) but one\b",
-     lambda m: f"second {m.group(1) or m.group(2)} from the {'bottom' if (m.group(1) or m.group(2)) == 'row' else 'right'}"),
-    (r"\b(top|upper|bottom|lower)[- ](left|right)(?:[- ]hand)? (?:quadrant|quarter)(?: of the (?:peg)?board)?\b", r"\1 half \2 half"),
-    (rf"\b(?:middle|centre|central) ({_NUM}) (rows|columns)\b|\b({_NUM}) (?:middle|centre|central) (rows|columns)\b",
-     lambda m: f"midlines@{_num(m.group(1) or m.group(3))}@{(m.group(2) or m.group(4))[:3]}"),
-    (r"\bthe holes? (?:just |immediately |directly )?((?:counter)?clockwise) (?:of|from|after) ", r"the next hole \1 after "),
-    (r"\b(?:on )?(?:either|both|each) sides? of\b", "beside@"),
-    # diagonals by their ends, a corner they pass through, rising / falling
-    (r"\b(?:the )?(?:corner[- ]to[- ]corner|two) diagonals\b", "both diagonals"),
-    (r"\b(every|each|all)( holes?)? (on|of|in) either diagonal\b", r"\1\2 \3 both diagonals"),
-    (rf"\b({_C})\s*(?:-|/|to|up to|down to|through)\s*({_C})\s+diagonal\b", r"diagonal from \1 to \2"),
-    (rf"\bdiagonal\s*\(\s*(?:from\s+)?({_C})\s+(?:up |down )?to\s+({_C})\s*\)", r"diagonal from \1 to \2"),
-    (rf"\bdiagonal (?:that |which )?(?:through|via|passing through|going through|passes through|goes through|containing|"
-     rf"contains|including|includes|touching|touches) (?:the )?({_C})(?: corner| hole)?", r"diagonal from \1"),
-    (r"\b(?:rising|ascending|uphill|climbing)(?= diagonal\b)", "anti"),
-    (r"\b(?:falling|descending|downhill|sinking)(?= diagonal\b)", "main"),
-    (r",?\s*\bboth of them\b", " "),
-    # "the middle hole of the top row", "the hole in the middle of the left column": the line's middle hole
-    (r"\b(?:middle|centre|central) (?:hole|one|spot) (?=(?:of|in|along|on) (?:the )?(?:[\w-]+ ){0,3}?(?:row|column|edge)\b)",
-     "nth@0@mid "),
-    (r"\b(?:hole|one|spot) (?:in|at) the (?:middle|centre) of (?=(?:the )?(?:[\w-]+ ){0,3}?(?:row|column|edge)\b)", "nth@0@mid of "),
-    # "the second hole (from the right) of the top row", "the 2nd and 4th holes in row 3": counted along the line
-    (rf"(?<!every )(?<!each )\b({_ORD})((?:\s*,\s*(?:and\s+)?(?:the\s+)?(?:{_ORD})|\s+and\s+(?:the\s+)?(?:{_ORD}))*)\s+(?:holes?|spots?|positions?|ones?)"
-     r"(?:\s+from\s+the\s+(left|right|top|bottom))?(?=\s+(?:of|in|along|on)\s+(?:the\s+)?(?:[\w-]+\s+){0,3}?(?:row|column|edge)\b)",
-     lambda m: " and ".join(f"nth@{ORDINALS[w]}@{m.group(3) or 's'}"
-                            for w in re.findall(rf"\b(?:{_ORD})\b", m.group(1) + m.group(2)))),
-    # lists of row / column / hole numbers: "columns 1, 3 and 5"
-    (rf"\b(row|column|col|hole)s\s+((?:{_NUM})(?:\s*,\s*(?:and\s+)?(?:{_NUM})|\s+and\s+(?:{_NUM}))+)\b",
-     lambda m: " and ".join(f"{m.group(1)} {n}" for n in re.findall(rf"\b(?:{_NUM})\b", m.group(2)))),
-    # adjacency said as touching, bordering, sharing a side
-    (r"\b(?:that|which)\s+(?:touch(?:es)?|borders?|surrounds?|neighbou?rs?|are next to|is next to|are adjacent to|"
-     r"sits? next to|lies? next to|shares? a side with|are beside)\s+(?:the (?:sides|edges) of\s+)?", " adjacent to "),
-    (r"\btouching the (?:sides|edges) of\b", "adjacent to"),
-    (r"\b(adjacent to|next to|around|touching|surrounding|neighbouring|beside|bordering|above|below|under|over|beneath|left of|"
-     r"right of|opposite|across from|side of) the (?:middle|centre|central) one\b", r"\1 the centre hole"),
-    # lines chosen by what they hold
-    (r"\b(column|row) (?:that|which) is (?:the )?emptiest\b", r"emptiest \1"),
-    (r"\b(row|column) (?:with|containing|holding) (?:a|the) peg(?: in it)?\b", r"\1 that has a peg"),
-    (r"\bshape of an? x\b|\ban x shape\b", "both diagonals"),
-]
-
-
-_PHRASE_RX = [(re.compile(a), b) for a, b in _PHRASES]
-
-
-def _phrases(t: str) -> str:
-    for rx, b in _PHRASE_RX:
-        t = rx.sub(b, t)
-    # "the centre hole and the holes around it", "the centre and its neighbours": "it" is the first item.
-    t = re.sub(r"^(\s*.+?)\s+(and|plus|as well as)\s+(?:the\s+)?(?:(?:four|4|two|2)\s+)?(?:holes?\s+|ones\s+)?"
-               r"(around|next to|adjacent to|surrounding|bordering|touching|beside|neighbou?ring)\s+(?:it|that one|that hole|this one)\b",
-               r"\1 \2 the holes \3 \1", t)
-    t = re.sub(r"^(\s*.+?)\s+(and|plus|as well as)\s+its\s+(?:(?:four|4|two|2)\s+)?(?:neighbou?rs|adjacent holes|neighbou?ring holes)\b",
-               r"\1 \2 the holes adjacent to \1", t)
-    # "the diagonal from A to B and the one from C to D": "the one" is another of the noun before it.
-    return re.sub(r"\b(diagonal|row|column|corner|half|edge)\b(.*?)\b(and|,)\s*the (other )?one\b", r"\1\2\3 the \4\1", t)
 
 
 _TARGET = (r"(?:the\s+)?(?:(?:hole|one|spot|position)\s+at\s+)?(?:\d+ o'clock(?: hole| peg| position| one| spot)?|"
@@ -231,7 +158,7 @@ def _start(t: str) -> tuple[str, tuple[Atom, ...] | None, int | None, bool, int 
 
 def parse_region(text: str) -> Region:
     t = " " + " ".join(text.split()) + " "
-    t = _phrases(t)
+    t = phrases(t)
     # Number words after row / column: "row five" -> "row 5".
     t = _LINE_NUM.sub(lambda m: f"{m.group(1)} {_num(m.group(2))}", t)
     base = number_base(t)
