@@ -312,3 +312,33 @@ def test_the_last_holes_a_line_s_middle_and_round_the_border(command, expected):
 ])
 def test_refusals_of_lines_and_orders(scene, command, status, words):
     refused(scene, command, status, words)
+
+
+@pytest.mark.parametrize("command, expected", [
+    ("put pins in the slots of the top row", ((0, 1), (0, 2), (0, 3))),
+    ("stick pegs into every spot in the bottom row", ((3, 0), (3, 1), (3, 2), (3, 3))),
+    ("fill the top row of the plate with holes", ((0, 1), (0, 2), (0, 3))),
+    ("fill row no. 2", ((1, 0), (1, 1), (1, 2), (1, 3))),
+    ("fill row three's holes", ((2, 0), (2, 1), (2, 2), (2, 3))),
+])
+def test_synonyms_and_numbering(command, expected):
+    route_ok(grid(4, 4, filled=((0, 0),)), command, expected)
+
+
+@pytest.mark.parametrize("command, expected", [
+    ("fill the bottom corners", ((3, 0), (3, 3))),
+    ("fill the corner holes on the right", ((0, 3), (3, 3))),
+    ("fill the two left corners", ((3, 0),)),
+])
+def test_corners_of_one_side(command, expected):
+    route_ok(grid(4, 4, filled=((0, 0),)), command, expected)
+
+
+def test_starts_named_by_a_side_or_a_peg_at_an_hour():
+    c = circle(16, filled=(0, 4, 8), pegs=6)
+    route_ok(c, "fill three holes counter clockwise starting at the bottom", (7, 6, 5))
+    route_ok(c, "fill the next two slots clockwise after the peg at 6 o'clock", (9, 10))
+
+
+def test_put_back_keeps_its_spot():
+    assert "same spot" in normalise("put the peg back in the same spot")

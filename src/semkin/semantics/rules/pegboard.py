@@ -107,7 +107,7 @@ def number_base(text: str) -> int:
     return 0 if re.search(r"\b(?:rows?|columns?|cols?)\s+(?:number\s+)?0\b", text) else 1
 
 
-_TARGET = (r"(?:the\s+)?(?:(?:hole|one|spot|position)\s+at\s+)?(?:\d+ o'clock(?: hole| peg| position| one| spot)?|"
+_TARGET = (r"(?:the\s+)?(?:(?:hole|one|spot|position|peg)\s+at\s+)?(?:\d+ o'clock(?: hole| peg| position| one| spot)?|"
            r"(?:top|bottom|leftmost|rightmost|topmost|bottommost|lowest|highest|left|right)(?:most)? (?:hole|one|peg)|"
            r"filled (?:one|hole|peg)|peg(?:ged hole)?|hole (?:number )?\d+|"
            r"(?:top|upper|bottom|lower)[- ](?:left|right)(?: corner)?(?: hole)?)")
@@ -150,6 +150,7 @@ def _start(t: str) -> tuple[str, tuple[Atom, ...] | None, int | None, bool, int 
             after = (m.group(2) or m.group(4)) == "after"
     rest = t[:m.start()] + " " + ((m.group(1) or m.group(3) or "") if m.re is _START_AT else "") + " " + t[m.end():]
     target = re.sub(r"\b(?:hole|one|spot|position)\s+at\b", " ", target)
+    target = re.sub(r"\bpeg\s+at\b", "peg", target)  # "the peg at 6 o'clock": the filled hole there
     clock = re.fullmatch(r"\s*(?:the\s+)?(\d+) o'clock(?: hole| position| one| spot)?\s*", target)
     if clock:
         return rest, None, int(clock.group(1)) % 12, after, extra, m.group(0)
@@ -232,9 +233,10 @@ def parse_region(text: str) -> Region:
     elif re.search(r"\bclockwise\b", t):
         order = "clockwise"
     t = re.sub(r"\b(?:in (?:a |the )?)?(?:counterclockwise|clockwise)(?: order| direction)?\b", " ", t)
-    if start is None and start_at is None and re.search(r"\b(?:start(?:ing)?|beginning)\s+(?:at|from)\s+the top\b(?![- ](?:left|right))", t):
-        start = 0
-        t = re.sub(r"\b(?:start(?:ing)?|beginning)\s+(?:at|from)\s+the top( hole)?\b(?![- ](?:left|right))", " ", t)
+    m = re.search(r"\b(?:start(?:ing)?|beginning)\s+(?:at|from)\s+the (top|bottom|left|right)( hole)?\b(?![- ](?:left|right))", t)
+    if start is None and start_at is None and m:
+        start = {"top": 0, "right": 3, "bottom": 6, "left": 9}[m.group(1)]  # "starting at the bottom": 6 o'clock
+        t = t[:m.start()] + " " + t[m.end():]
     # A bare number after the order is the count: "clockwise from the filled hole: fill three", "three of them".
     if count is None:
         m = re.search(rf"^\s*({_NUM})\b(?!\s*(?:o'clock|@))|[,:]\s*({_NUM})(?:\s+of them)?\s*(?=[,:]|$)", t)

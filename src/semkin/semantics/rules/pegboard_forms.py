@@ -20,6 +20,8 @@ command about other objects. The forms (general, not tied to one phrasing):
   "skip-fill X", "X: peg, gap, peg, gap" (every other hole of X);
 - how the order is said: "starting / beginning with X" = "starting at X", "move / go clockwise and
   fill ...", "from X, fill ...", "go round BOARD clockwise from X and fill ...";
+- synonyms where the command is about a pegboard: slot / spot -> hole, stick / pin -> peg, "the
+  plate with holes" -> the pegboard, "row no. 2" / "row #2" -> row 2, "the outer ring" -> the border;
 - references to the filled hole: "the hole with the peg", "the one that's (already) filled",
   "the peg (that's) in the board" (as a place) are "the filled hole".
 """
@@ -60,6 +62,23 @@ def _if_region(group: int, build: Callable[[re.Match[str]], str], clause_ok: boo
     return repl
 
 
+_PEGBOARD_TALK = re.compile(r"\b(?:pegs?|pins?|pegboard|board|rows?|columns?|o'clock|holes?|ring)\b")
+
+
+def _synonyms(m: re.Match[str]) -> str:
+    """slot / spot -> hole, stick -> peg, "the plate with holes" -> the pegboard, "stick X into" -> put."""
+    t = m.group(0)
+    if not _PEGBOARD_TALK.search(t) and not re.search(r"\bslots?\b|\bplate with holes\b", t):
+        return t
+    t = re.sub(r"\bslot(s?)\b", r"hole\1", t)
+    t = re.sub(r"(?<!same )(?<!its )(?<!their )(?<!original )(?<!old )(?<!starting )(?<!previous )\bspot(s?)\b", r"hole\1", t)
+    t = re.sub(r"\b(?:the |a )?(?:plate|board|panel) with (?:the )?holes(?: in it)?\b", "the pegboard", t)
+    t = re.sub(r"\bsticks\b", "pegs", t)
+    t = re.sub(r"\bstick (?=(?:the |a |an |all |every |each |one |two |three |four |five |six )?(?:\w+ )?(?:pegs?|pins?|them|it)\b)",
+               "put ", t)
+    return re.sub(r"\b(?:a|one) stick\b", "a peg", t)
+
+
 def _its(text: str) -> str:
     return re.sub(r"\bits\b", "the", text)
 
@@ -72,6 +91,10 @@ _FORMS: list[tuple[str, str | Callable[[re.Match[str]], str]]] = [
     # spellings the forms below rely on (the router's own rewrites come later)
     (r"\b(?:counter|anti)[- ]?clockwise\b", "counterclockwise"), (r"\bclock-wise\b", "clockwise"),
     (r"\bo ?'? ?clock\b", "o'clock"), (r"\bpeg[- ]board\b", "pegboard"), (r"\bcent(?:er|re)\b", "centre"),
+    # pegboard synonyms, where the command is about a pegboard
+    (r"^.*$", _synonyms),
+    (r"\b(row|column|col|hole)s? (?:#|no\.?|nr\.?|num\.?) ?(\d+)\b", r"\1 \2"),
+    (r"\b(?:the )?(?:outside|outer) (?:ring|circle|edge)(?: of holes)?\b", "the border"),
     # references to the filled hole and how an order starts
     # (after a relation only: "fill the hole with a peg" names the peg to use)
     (rf"\b({_REL}) (?:the )?(hole|one|spot|position) (?:with|holding|containing) (?:a|the) (?:peg|pin)(?: in it)?\b",

@@ -58,6 +58,12 @@ _PHRASES: list[tuple[str, str | Callable[[re.Match[str]], str]]] = [
     (r"\b(?:a)?round the (?:edge|edges|border|rim|perimeter|outside|outer ring|(?:round |circular )?(?:pegboard|board|ring|circle))\b|\balong the (?:edge|edges|border|rim|perimeter)\b",
      "on the border"),
     (r"\bfinal(?= (?:row|column|col|hole)\b)", "last"),
+    # "the bottom corners", "the corner holes on the right": the corners in that half
+    (r"(?<![\w-])(?<!top )(?<!bottom )(?<!upper )(?<!lower )(?:the )?(?:two |2 )?(top|bottom|left|right|upper|lower)(?:[- ]hand)? "
+     r"corner(?: hole)?s\b", r"corners \1 half"),
+    (r"\bcorner(?: hole)?s (?:on|at) the (top|bottom|left|right)\b", r"corners \1 half"),
+    # "row three's holes": the holes of row three
+    (r"\b((?:the )?(?:[\w-]+ ){0,2}?(?:row|column|diagonal|half|edge|border)(?: \w+)?)'s (?:holes|spots|positions)\b", r"\1"),
     (rf"\b({ORD})[- ]to[- ]last (row|column)\b", lambda m: f"{m.group(1)} {m.group(2)} from the "
      f"{'bottom' if m.group(2) == 'row' else 'right'}"),
     (r"\b(?:penultimate|next[- ]to[- ]last) (row|column)\b|\blast (row|column) but one\b",
