@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from semkin.semantics import RulesRouter
+from semkin.semantics import RulesRouter, SymbolicWorld
 from semkin.semantics.rules.router import normalise
 from semkin.semantics.synthetic import ObjectSpec as O
 from semkin.semantics.synthetic import build_scene
@@ -342,3 +342,13 @@ def test_starts_named_by_a_side_or_a_peg_at_an_hour():
 
 def test_put_back_keeps_its_spot():
     assert "same spot" in normalise("put the peg back in the same spot")
+
+
+def test_an_indefinite_peg_to_pick_is_a_loose_one():
+    # "take a blue peg": a loose one, never one pulled out of its hole (that would empty the hole)
+    scene = grid(2, 2, filled=((0, 1),), pegs=2)
+    for command in ("Take a peg and stick it in the top-left hole.", "grab any peg and put it in the bottom right hole"):
+        inst = ROUTER.route(command, scene)
+        assert inst.status == "ok", inst
+        loose = set(SymbolicWorld.from_scene(scene).loose_pegs())
+        assert len(loose) == 2 and all(s.slots["pick_frame"] in loose for s in inst.steps), inst

@@ -530,6 +530,13 @@ class _Run:
                 return self._place(rest, cl)
             np_ = parse_np(rest)
             objs = self._objects(np_, "pick_and_place", "pick_frame", "to pick")
+            if np_.quant == "any" and all(o.shape == "peg" for o in objs) and any(self.world.in_hole(o.id) for o in objs):
+                # "take a blue peg": any one will do, so a loose one, not one pulled out of its hole
+                loose = [self.world.objects[i] for i in self.world.loose_pegs()
+                         if not np_.colors or self.world.objects[i].color in np_.colors]
+                if len(loose) >= len(objs):
+                    self.ref.notes.append(f"{np_.text!r}: a loose one, {describe_all(loose[:len(objs)])} (not a seated peg)")
+                    objs = loose[:len(objs)]
             self.pending = objs
             self.ref.last = objs
             return []
