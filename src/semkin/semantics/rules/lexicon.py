@@ -140,7 +140,7 @@ PLAIN_WORDS = {
     "color", "colored", "when", "than", "that", "this", "them", "they", "there", "here", "where", "what", "which", "with", "will", "have",
     "has", "must", "need", "needs", "also", "just", "only", "some", "same", "sure", "make", "goes", "sits", "lies",
     "rest", "very", "well", "much", "more", "most", "less", "over", "under", "back", "then", "once", "onto", "into",
-    "forth", "spot", "spots", "bin", "pin", "pen", "pens", "pins", "bins", "tin", "tins", "can", "cans", "cap", "cup",
+    "forth", "plus", "cross", "onwards", "spot", "spots", "bin", "pin", "pen", "pens", "pins", "bins", "tin", "tins", "can", "cans", "cap", "cup",
     "cups", "peg", "pegs", "leg", "beg", "ball", "bell", "tall", "call", "wall", "fall", "all", "row", "now", "how",
     "low", "lower", "power", "tower", "towers", "bowl", "bowls", "howl", "cube", "tube", "tubes", "cubes", "pad", "pads",
     "bad", "lid", "hold", "holds", "hole", "holes", "whole", "role", "pole", "side", "sides", "wide", "hide", "ride",
@@ -189,8 +189,8 @@ PLAIN_WORDS = {
 def correct_typos(text: str, vocabulary: set[str]) -> tuple[str, list[str]]:
     """Words not in ``vocabulary`` nor ordinary English (``PLAIN_WORDS``) that lie within one edit
     (insertion, deletion, substitution or a swap of neighbours) of exactly one vocabulary word of at
-    least 4 letters are replaced by it ("gren" -> "green", "hoels" -> "holes", "teh" -> "the"); a word
-    two vocabulary words fit equally stays as typed (the router then names it as unknown). Returns the
+    least 4 letters are replaced by it ("gren" -> "green", "hoels" -> "holes", "teh" -> "the"; of
+    several, a swap wins: "holse" -> "holes", not "hole"); a word two vocabulary words fit equally stays as typed (the router then names it as unknown). Returns the
     text and one note per correction."""
     from rapidfuzz.distance import OSA
 
@@ -211,10 +211,11 @@ def correct_typos(text: str, vocabulary: set[str]) -> tuple[str, list[str]]:
             fits = [v for v in vocabulary if len(v) >= 4 and v[0] == w[0] and abs(len(v) - len(w)) <= 1
                     and OSA.distance(w, v) <= 1 and not _inflection(w, v)]
         if len(fits) > 1:
-            # Several words one edit away: a slip of the finger (a letter dropped, doubled or swapped, or a
-            # neighbouring key) beats a substitution of a far key ("gren": green, not grey; "buton": button,
-            # not baton).
-            fits = [v for v in fits if _slip(w, v)]
+            # Several words one edit away: a swap of neighbours keeps every letter typed ("holse": "holes",
+            # not "hole", a letter dropped); else a slip of the finger (a letter dropped, doubled or swapped,
+            # or a neighbouring key) beats a substitution of a far key ("gren": green, not grey; "buton":
+            # button, not baton).
+            fits = [v for v in fits if sorted(v) == sorted(w)] or [v for v in fits if _slip(w, v)]
         if len(fits) == 1:
             notes.append(f"read {tok!r} as {fits[0]!r} (one edit)")
             out.append(fits[0])

@@ -47,7 +47,9 @@ from semkin.semantics.rules.pegboard import (
     number_base,
     parse_region,
     select_holes,
+    without_start,
 )
+from semkin.semantics.rules.pegboard_forms import rewrite as pegboard_forms
 from semkin.semantics.rules.refs import (
     NounPhrase,
     Refusal,
@@ -293,6 +295,7 @@ class RulesRouter:
 def normalise(text: str) -> str:
     t = " " + text.lower().strip() + " "
     t = re.sub(r"[’‘`]", "'", t)
+    t = pegboard_forms(t)
     for a, b in _SURFACE:
         t = re.sub(a, b, t)  # type: ignore[call-overload]
     for a, b in _REWRITES:
@@ -656,6 +659,10 @@ class _Run:
         if prev is not None and prev.verb not in (None, "home") and prev.verb_word:
             # Ellipsis: "press the red button, the blue one" -> "press the blue one".
             return _Clause(prev.verb_word + " " + c, prev.verb, prev.verb_word)
+        if "fill" in self.verbs and is_region(c) and any(o.shape == "board" for o in self.world.objects.values()):
+            # "Round board: 2, 4, 8 o'clock", "four pegs, counterclockwise, the first at 9 o'clock": a region alone is filled.
+            self.ref.notes.append(f"{c!r} names pegboard holes and no verb: read as 'fill {c}'")
+            return _Clause("fill " + c, "fill", "fill")
         known = "go home, press X, pick X and put it on Y, push X left N cm, fill the top row (with pegs)"
         raise Refusal("infeasible", f"no primitive does {c!r}; I can: {known}")
 
@@ -688,6 +695,13 @@ class _Run:
                 return self._place(rest, cl)
             np_ = parse_np(rest)
             objs = self._objects(np_, "pick_and_place", "pick_frame", "to pick")
+            if np_.quant == "any" and all(o.shape == "peg" for o in objs) and any(self.world.in_hole(o.id) for o in objs):
+                # "take a blue peg": any one will do, so a loose one, not one pulled out of its hole
+                loose = [self.world.objects[i] for i in self.world.loose_pegs()
+                         if not np_.colors or self.world.objects[i].color in np_.colors]
+                if len(loose) >= len(objs):
+                    self.ref.notes.append(f"{np_.text!r}: a loose one, {describe_all(loose[:len(objs)])} (not a seated peg)")
+                    objs = loose[:len(objs)]
             self.pending = objs
             self.pending_np = np_
             self.ref.last = objs
@@ -981,7 +995,8 @@ class _Run:
                           f"already filled ({describe_all(targets)})")
         head = re.split(r"\b(?:adjacent|next to|around|neighbou|surrounding|beside|bordering|touching|near)",
                         FOUR_SIDES.sub(" adjacent to ", region_text))[0]
-        singular_definite = bool(re.search(r"\bthe\b(?:\s+\w+)*\s+hole\b(?!s)", " " + head + " ")) and not region.count
+        singular_definite = bool(re.search(r"\bthe\b(?:\s+\w+)*\s+hole\b(?!s)", " " + without_start(head) + " ")) and not region.count \
+            and len(region.parts) <= 1
         loose = [self.world.objects[i] for i in self.world.loose_pegs()]
         explicit: list[SymObject] | None = None
         want = None
@@ -997,8 +1012,9 @@ class _Run:
                                   f"{describe_all(loose) or 'none'}")
                 loose = avail
                 want = pegs.count if pegs.count else (1 if pegs.quant == "any" else None)
-                if want == 1 and not pegs.count and re.search(r"\b(?:each|every|all)\b", region_text):
-                    # "a peg in each hole of X": distributive, one peg per hole of the region.
+                if want == 1 and (re.search(r"\b(?:each|every|all)\b", region_text)
+                                  or not pegs.count and (region.count or len(region.parts) > 1)):
+                    # "a peg in each hole of X", "a peg in three holes", "a peg in A, B and C": one peg per hole.
                     want = None
                     self.ref.notes.append(f"{pegs.text!r} in {region_text!r}: one peg per hole (distributive)")
                 if not pool and (pegs.quant == "all" or (pegs.colors and pegs.plural and not pegs.count)):
@@ -1032,7 +1048,7 @@ class _Run:
         if want > len(loose):
             raise Refusal("infeasible", f"{where}: needs {want} pegs, only {len(loose)} loose pegs"
                           + (f" ({describe_all(loose)})" if loose else ""))
-        holes = empty[:want]
+        holes = empty[:want][::-1] if region.last else empty[:want]  # "the last two holes": in the order, not from its end
         if want < len(empty):
             self.ref.notes.append(f"{where}: {want} of {len(empty)} empty holes, taking the first in "
                                   f"{region.order} order")
@@ -1171,6 +1187,21 @@ def _board_phrase(text: str) -> tuple[str, NounPhrase | None]:
     m = re.search(r"\s*\b(?:of|on|in|from)\s+((?:the\s+)?(?:\w+\s+)?(?:pegboard|board)|mark\s*\d+|#\d+)\s*$", text)
     if m:
         return text[:m.start()].strip(), parse_np(m.group(1).replace("pegboard", "board").replace("board", "pegboard"))
+    # "three holes of the round board clockwise from 1 o'clock": the board named inside the region.
+    m = next((m for m in re.finditer(r"\s*\b(?:of|on|in)\s+((?:the\s+)?(?:[\w-]+\s+){0,3}?(?:pegboard|board|grid))\b(?!')", text)
+              if not text[:m.start()].endswith("side")), None)  # "on the other side of the ring from X" is a relation
+    if m:
+        rest = (text[:m.start()] + " " + text[m.end():]).strip()
+        board = m.group(1)
+        return rest, (NounPhrase(text=board, noun="pegboard") if _BOARD_ADJ.search(board) else
+                      parse_np(board.replace("pegboard", "board").replace("board", "pegboard")))
+    # "the round board, clockwise, the first at 1 o'clock": the board first, the region after it.
+    m = re.match(r"\s*((?:the\s+)?(?:[\w-]+\s+){0,2}?(?:pegboard|board))\s*(?:,\s*|\s+(?=(?:from|clockwise|counterclockwise|"
+                 r"starting|beginning|going)\b))(.+)$", text)
+    if m:
+        board = m.group(1)
+        return m.group(2), (NounPhrase(text=board, noun="pegboard") if _BOARD_ADJ.search(board) else
+                            parse_np(board.replace("pegboard", "board").replace("board", "pegboard")))
     m = re.fullmatch(r"\s*(?:the\s+)?(?:(\w+)\s+)?(?:pegboard|board)\s*", text)
     if m:
         return "", parse_np(text.replace("pegboard", "board").replace("board", "pegboard")) if m.group(1) else None
