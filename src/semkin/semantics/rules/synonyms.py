@@ -88,7 +88,7 @@ RULES: list[tuple[str, str]] = [
      r"the \2 \1"),
     (rf"\bthe ({_ADJ}(?: {_ADJ})?) ({_NOUN}) (?:that's|that is|which is) ({_ADJ})(?=\s*(?:$|[,.;!?]|\b(?:into|onto|in|on|inside|to|"
      r"and|then)\b))", r"the \3 \1 \2"),
-    (r"\bwhichever (\w+) (?:are|is)\s+", r"the \1 "),
+    (r"\bwhichever (?!(?:row|column|col|line)s?\b)(\w+) (?:are|is)\s+", r"the \1 "),
     (r"\btinier\b", "smaller"), (r"\btiniest\b", "smallest"), (r"\bless big\b", "smaller"), (r"\bless small\b", "bigger"),
     # the robot's view: behind = farther (image up), in front of = nearer (image down)
     (r"(\d(?:\.\d+)? ?(?:cm|mm|m|centimetres?|centimeters?|millimetres?|millimeters?)) behind\b", r"\1 above"),
@@ -156,7 +156,7 @@ RULES: list[tuple[str, str]] = [
      lambda m: "down" if m.group(1) == "bottom" else "up"),  # type: ignore[list-item]
     (rf"\b((?:every|each|all(?: the)?|the|both) (?:{_ADJ} )*{_NOUN}s?) (?:on|from|in) the (?:table|desk|counter|workspace|scene|picture|image)"
      r"(?! (?:corner|edge|centre|middle|side))\b", r"\1"),
-    (rf"\b((?:every|each|all(?: the)?|the|both) (?:{_ADJ} )*{_NOUN}s?) (?:you (?:can )?see|in view|around|here)\b", r"\1"),
+    (rf"\b((?:every|each|all(?: the)?|the|both) (?:{_ADJ} )*{_NOUN}s?) (?:you (?:can )?see|in view|around(?=\s*(?:[,.;!?]|$))|here)\b", r"\1"),
     # locating, then acting: "find X and put it in Y" -> put X in Y
     (r"^(?:find|locate|look for|spot|identify|take|grab) (.+?),? (?:and|then) (put|place|move|push|press|drop|slide|set) (?:it|them)\b",
      r"\2 \1"),
