@@ -205,3 +205,26 @@ def test_container_interior_points_read_a_wrist_view_of_a_fused_scan() -> None:
     # the fused image's virtual camera has no usable depth for it: the view above the bowl is read
     nearest = min(scene.views, key=lambda v: math.dist(v.observation.world_T_camera.t[:2], (0.62, 0.25)))
     assert interior_points(scene, bowl, box) == interior_points(nearest, bowl, box) > 0
+
+
+def test_fusion_reuses_each_views_geometry_and_drops_it_after() -> None:
+    """``perceive`` hands its frame geometry to the fusion, which gives what it gives when it has to
+    recompute it; the fused scene's views keep no geometry (megabytes per view)."""
+    from dataclasses import replace
+
+    world = SimWorld(parse_scene(EDGES))
+    world.run_for(0.1)
+    plan = ScanPlan.build(ScanConfig(views=2))
+    pairs = []
+    for v in plan.views:
+        world.reset(q=v.q)
+        obs = world.observation()
+        pairs.append((obs, perceive(obs)))
+    world.close()
+    assert all(s.geometry is not None for _, s in pairs)
+    fast = fuse(pairs, plan.config.fusion())
+    slow = fuse([(o, replace(s, geometry=None)) for o, s in pairs], plan.config.fusion())
+    assert all(v.geometry is None for v in fast.views)
+    assert [(m.id, m.shape, m.color, m.box_xyxy) for m in fast.marks] == [(m.id, m.shape, m.color, m.box_xyxy) for m in slow.marks]
+    assert all(np.array_equal(a.mask, b.mask) for a, b in zip(fast.marks, slow.marks, strict=True))
+    assert np.array_equal(fast.observation.rgb, slow.observation.rgb)

@@ -132,14 +132,19 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
         n_keep = int(np.count_nonzero(keep))
         if n_keep >= max(8, len(keep) // 4) and n_keep < len(keep):
             sel, trimmed = pts[keep], True
-    centre, yaw, long, short = footprint(sel[:, :2])
+    sel_mm = _mm(sel[:, :2])
+    centre, yaw, long, short = footprint_mm(sel_mm)
     height = quantile(sel[:, 2], 0.99)
     if trimmed:
         # The edge pixels left out are about one pixel on every side: give them back, but never
-        # beyond the footprint of all the points (which flying pixels can only make larger).
+        # beyond the footprint of all the points (which flying pixels can only make larger). A
+        # rectangle depends on its points' convex hull only: that of the kept points plus the
+        # edge points is the hull of all.
+        assert keep is not None
         cam_h = float(table_T_world.apply(geometry.camera.world_T_camera.t[None])[0, 2])
         gsd = max(cam_h - base - height, 0.05) / geometry.camera.info.fx
-        _, _, long_all, short_all = footprint(pts[:, :2])
+        hull = cv2.convexHull(sel_mm).reshape(-1, 2)
+        _, _, long_all, short_all = footprint_mm(np.concatenate([hull, _mm(pts[~keep, :2])]))
         long, short = min(long + 2 * gsd, long_all), min(short + 2 * gsd, short_all)
     return Measurement(centre, yaw, long, short, height, n_ok, pts, base,
                        reliable=keep if trimmed else None)
@@ -147,7 +152,16 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
 
 def footprint(xy: F64) -> tuple[F64, float, float, float]:
     """Minimum-area rectangle of 2D points (m): centre, long-axis angle, long side, short side."""
-    (cx, cy), (w, h), ang = cv2.minAreaRect((xy * 1000.0).astype(np.float32))
+    return footprint_mm(_mm(xy))
+
+
+def _mm(xy: F64) -> NDArray[np.float32]:
+    return (xy * 1000.0).astype(np.float32)
+
+
+def footprint_mm(xy_mm: NDArray[np.float32]) -> tuple[F64, float, float, float]:
+    """``footprint`` of points given in mm as float32 (what OpenCV takes); the result in m."""
+    (cx, cy), (w, h), ang = cv2.minAreaRect(xy_mm)
     a = math.radians(ang)
     if w < h:
         w, h = h, w
@@ -225,8 +239,8 @@ def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rg
     (against the light measured on the table round the region, ``colors.name_by_reflectance``) or
     "calibrated" (nearest calibrated rendered colour; confidence 1)."""
     crop = part if part is not None else (region.cap if region.cap is not None else region.crop)
-    inner = cv2.erode(crop.astype(np.uint8), _K3).astype(bool)
-    if inner.sum() >= 10:
+    inner = cv2.erode(crop.view(np.uint8), _K3).view(bool)
+    if np.count_nonzero(inner) >= 10:
         crop = inner
     r, c = np.nonzero(crop)
     r, c = r + region.box[0], c + region.box[1]
@@ -234,8 +248,9 @@ def region_color(region: Region, geometry: SceneGeometry, colors: ColorModel, rg
         k = int(math.ceil(len(r) / 1200))
         r, c = r[::k], c[::k]
     up = geometry.up_facing(r, c)
-    px = rgb[r[up], c[up]] if up.sum() >= 5 else rgb[r, c]
-    if not up.sum() >= 5:
+    n_up = int(np.count_nonzero(up))
+    px = rgb[r[up], c[up]] if n_up >= 5 else rgb[r, c]
+    if not n_up >= 5:
         # No flat top seen: the brightest fifth is the best lit, closest to the top-face calibration.
         lum = px.astype(np.float64).sum(axis=1)
         px = px[lum >= quantile(lum, 0.8)]
@@ -272,18 +287,19 @@ def _ring_light(region: Region, geometry: SceneGeometry, rgb: NDArray[np.uint8],
     if light is None:
         # Once per frame (kept on the geometry, which belongs to this frame only).
         if "_table_light" not in geometry.__dict__:
-            rr, cc = np.nonzero(_table_pixels(geometry))
+            rr, cc = _table_pixels(geometry)
             geometry.__dict__["_table_light"] = table_light(rgb, rr, cc)
         light = geometry.__dict__["_table_light"]
     return light
 
 
-def _table_pixels(geometry: SceneGeometry, stride: int = 8) -> NDArray[np.bool_]:
-    """A subsample of the pixels on the table plane, full-size mask."""
-    m = np.zeros(geometry.height.shape, dtype=bool)
+def _table_pixels(geometry: SceneGeometry, stride: int = 8) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """(rows, cols) of a subsample (every ``stride``-th row and column) of the table-plane pixels."""
+    sl = (slice(None, None, stride), slice(None, None, stride))
     with np.errstate(invalid="ignore"):
-        m[::stride, ::stride] = (np.abs(geometry.height[::stride, ::stride]) < 0.002) & geometry.roi[::stride, ::stride]
-    return m
+        on = (np.abs(geometry.height[sl]) < 0.002) & geometry.roi[sl]
+    rr, cc = np.nonzero(on)
+    return rr * stride, cc * stride
 
 
 def classify_shape(m: Measurement, hint: str | None, config: PerceptionConfig, holds_others: bool = False) -> str:

@@ -72,8 +72,8 @@ class ColorModel:
     table_rgb: NDArray[np.float64] | None = None
 
     def classify(self, rgb: NDArray[np.uint8], gains: NDArray[np.floating] | None = None) -> NDArray[np.uint8]:
-        """Colour class index per pixel of an (H, W, 3) uint8 image (white balanced by ``gains``
-        per channel first, if given)."""
+        """Colour class index per pixel of a (..., 3) uint8 array: an image or a list of pixels
+        (white balanced by ``gains`` per channel first, if given)."""
         lut = self.lut.reshape(-1)
         if gains is not None:
             # The white balance folded into the class lookup: each 8-level bin's centre, scaled.

@@ -47,8 +47,8 @@ returns one :class:`~semkin.perception.types.PerceivedScene`:
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
-from dataclasses import dataclass, field
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field, replace
 
 import cv2
 import numpy as np
@@ -97,11 +97,59 @@ class FusionConfig(BaseModel):
 
 
 @dataclass(eq=False)
+class _Foot:
+    """A set of top-down pixels: a mask ``crop`` whose (0, 0) is grid pixel (``r0``, ``c0``)."""
+
+    r0: int
+    c0: int
+    crop: NDArray[np.bool_]
+
+    @staticmethod
+    def empty() -> _Foot:
+        return _Foot(0, 0, np.zeros((0, 0), bool))
+
+    @property
+    def area(self) -> int:
+        cached = self.__dict__.get("_area")
+        if cached is None:
+            cached = self.__dict__["_area"] = int(np.count_nonzero(self.crop))
+        return cached
+
+    @property
+    def box(self) -> tuple[int, int, int, int]:
+        """(row0, col0, row1, col1), end-exclusive."""
+        return self.r0, self.c0, self.r0 + self.crop.shape[0], self.c0 + self.crop.shape[1]
+
+    def pixels(self) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+        """(rows, cols) in the grid, in raster order."""
+        r, c = np.nonzero(self.crop)
+        return r + self.r0, c + self.c0
+
+    def inter(self, other: _Foot) -> int:
+        """How many pixels the two share."""
+        a, b = self.box, other.box
+        r0, c0, r1, c1 = max(a[0], b[0]), max(a[1], b[1]), min(a[2], b[2]), min(a[3], b[3])
+        if r1 <= r0 or c1 <= c0:
+            return 0
+        return int(np.count_nonzero(self.crop[r0 - a[0]:r1 - a[0], c0 - a[1]:c1 - a[1]]
+                                    & other.crop[r0 - b[0]:r1 - b[0], c0 - b[1]:c1 - b[1]]))
+
+    def union(self, other: _Foot) -> _Foot:
+        if not self.crop.size:
+            return other
+        a, b = self.box, other.box
+        r0, c0, r1, c1 = min(a[0], b[0]), min(a[1], b[1]), max(a[2], b[2]), max(a[3], b[3])
+        crop = np.zeros((r1 - r0, c1 - c0), bool)
+        for f, (fr0, fc0, fr1, fc1) in ((self, a), (other, b)):
+            crop[fr0 - r0:fr1 - r0, fc0 - c0:fc1 - c0] |= f.crop
+        return _Foot(r0, c0, crop)
+
+
+@dataclass(eq=False)
 class _Sighting:
     view: int
     mark: Mark
-    rows: NDArray[np.intp]  # top-down footprint pixels
-    cols: NDArray[np.intp]
+    foot: _Foot  # top-down footprint
     cut: bool
     top_m: float
     holes: list[Mark] = field(default_factory=list)
@@ -109,7 +157,7 @@ class _Sighting:
 
     @property
     def area(self) -> int:
-        return len(self.rows)
+        return self.foot.area
 
     @property
     def board_like(self) -> bool:
@@ -129,56 +177,55 @@ def ortho_observation(grid: OrthoGrid, rgb: NDArray[np.uint8], height_m: NDArray
     return Observation(rgb, depth, CameraInfo(W, H, K), SE3(R, centre), np.asarray(joints, float), float(gripper_m), time_s)
 
 
-def _render_view(grid: OrthoGrid, geom: SceneGeometry, rgb: NDArray[np.uint8]
-                 ) -> tuple[NDArray[np.intp], NDArray[np.float32], NDArray[np.uint32]]:
-    """Top-down z-buffer of one view: flat cell indices, their top height and colour (0xRRGGBB)."""
+def _render_view(grid: OrthoGrid, geom: SceneGeometry
+                 ) -> tuple[NDArray[np.float32], NDArray[np.int32]]:
+    """Top-down z-buffer of one view over the whole grid (flat): each cell's top height (-inf where
+    the view saw nothing) and that point's pixel (flat index into the view's image)."""
     H, W = grid.shape
     X, Y, Z = geom.xyz
-    ok = geom.valid & np.isfinite(Z)
     inv = np.float32(1.0 / grid.pixel_m)
-    r = np.floor((np.float32(grid.x_m[1]) - X[ok]) * inv).astype(np.int64)
-    c = np.floor((np.float32(grid.y_m[1]) - Y[ok]) * inv).astype(np.int64)
-    inside = (r >= 0) & (r < H) & (c >= 0) & (c < W)
-    cell = (r * W + c)[inside]
-    z = Z[ok][inside]
+    with np.errstate(invalid="ignore"):
+        rf = (np.float32(grid.x_m[1]) - X) * inv
+        cf = (np.float32(grid.y_m[1]) - Y) * inv
+        # No depth: NaN, which fails every comparison.
+        src = np.flatnonzero((rf >= 0) & (rf < H) & (cf >= 0) & (cf < W))
+    # Non-negative: truncation is the floor.
+    cell = rf.ravel().take(src).astype(np.int32) * np.int32(W) + cf.ravel().take(src).astype(np.int32)
+    z = Z.ravel().take(src)
     top = np.full(H * W, -np.inf, np.float32)
     np.maximum.at(top, cell, z)
-    win = z >= top[cell]  # the highest point of each cell (ties: the same height, any colour of them)
-    seen = np.nonzero(np.isfinite(top))[0]
-    # Colours packed in one uint32 per pixel: 1-D gathers and scatters, several times faster.
-    packed = (rgb[..., 0].astype(np.uint32) << 16) | (rgb[..., 1].astype(np.uint32) << 8) | rgb[..., 2]
-    src = np.flatnonzero(ok)[inside][win]
-    colour = np.zeros(H * W, np.uint32)
-    colour[cell[win]] = packed.ravel()[src]
-    return seen, top[seen], colour[seen]
+    win = np.flatnonzero(z >= top.take(cell))  # the highest point of each cell (ties: the same height, any of them)
+    pixel = np.zeros(H * W, np.int32)
+    pixel[cell.take(win)] = src.take(win)
+    return top, pixel
 
 
-def _footprint(grid: OrthoGrid, geom: SceneGeometry, m: Mark) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+def _footprint(grid: OrthoGrid, geom: SceneGeometry, m: Mark) -> _Foot:
     """Top-down pixels of a view mark: its mask's world points (rays without depth meet the plane of
     the mark's top), closed by one pixel."""
     H, W = grid.shape
     x0, y0, x1, y1 = m.box_xyxy
     rr, cc = np.nonzero(m.mask[y0:y1, x0:x1])
     rr, cc = rr + y0, cc + x0
-    X, Y, _ = geom.xyz
-    px, py = X[rr, cc].astype(float), Y[rr, cc].astype(float)
-    bad = ~(np.isfinite(px) & np.isfinite(py))
+    flat = rr * geom.height.shape[1] + cc
+    px, py = geom.xyz[0].ravel().take(flat).astype(float), geom.xyz[1].ravel().take(flat).astype(float)
+    bad = ~np.isfinite(px)  # x and y are NaN together (no depth)
     if bad.any():
         p = geom.camera.intersect_plane(cc[bad], rr[bad], [0.0, 0.0, 1.0], float(m.world_T_mark.t[2]))
         px[bad], py[bad] = p[..., 0], p[..., 1]
     r, c = grid.pixels(px, py)
     keep = (r >= 0) & (r < H) & (c >= 0) & (c < W)
     if not keep.any():
-        return np.zeros(0, np.intp), np.zeros(0, np.intp)
+        return _Foot.empty()
     r, c = r[keep], c[keep]
-    r0, c0 = int(r.min()), int(c.min())
-    crop = np.zeros((int(r.max()) - r0 + 3, int(c.max()) - c0 + 3), np.uint8)
-    crop[r - r0 + 1, c - c0 + 1] = 1
-    closed = cv2.morphologyEx(crop, cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8))
-    fr, fc = np.nonzero(closed)
-    fr, fc = fr + r0 - 1, fc + c0 - 1
-    keep = (fr >= 0) & (fr < H) & (fc >= 0) & (fc < W)
-    return fr[keep], fc[keep]
+    r0, c0 = int(r.min()) - 1, int(c.min()) - 1
+    crop = np.zeros((int(r.max()) - r0 + 2, int(c.max()) - c0 + 2), np.uint8)
+    crop[r - r0, c - c0] = 1
+    closed = cv2.morphologyEx(crop, cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8)).view(bool)
+    # The one-pixel frame may reach past the grid's edge: cut it there.
+    a0, b0 = max(-r0, 0), max(-c0, 0)
+    a1, b1 = min(H - r0, closed.shape[0]), min(W - c0, closed.shape[1])
+    return _Foot(r0 + a0, c0 + b0, closed[a0:a1, b0:b1])
 
 
 def _is_cut(m: Mark, border_px: int) -> bool:
@@ -218,45 +265,46 @@ def fuse(views: Sequence[tuple[Observation, PerceivedScene]], config: FusionConf
     grid = cfg.grid()
     H, W = grid.shape
     best_d = np.full(H * W, np.inf, np.float32)
-    height = np.full(H * W, np.nan, np.float32)
-    packed = np.full(H * W, (UNSEEN_RGB[0] << 16) | (UNSEEN_RGB[1] << 8) | UNSEEN_RGB[2], np.uint32)
+    height = np.full(H * W, -np.inf, np.float32)
+    # Which point each cell shows: its pixel in all the views' images one after another; the
+    # one past the last (``unseen``) is the colour of cells no view saw.
+    offsets = np.cumsum([0] + [o.rgb.shape[0] * o.rgb.shape[1] for o, _ in views])
+    unseen = int(offsets[-1])
+    best_pixel = np.full(H * W, unseen, np.int32)
     row_x, _ = grid.world_xy(np.arange(H), np.zeros(H))
     _, col_y = grid.world_xy(np.zeros(W), np.arange(W))
     row_x, col_y = row_x.astype(np.float32), col_y.astype(np.float32)
     sightings: list[_Sighting] = []
     for v, (obs, scene) in enumerate(views):
-        geom = compute_geometry(obs, pcfg)
-        cell, z, col = _render_view(grid, geom, obs.rgb)
+        geom = scene.geometry if scene.geometry is not None else compute_geometry(obs, pcfg)
+        top, pixel = _render_view(grid, geom)
         cam = geom.camera.world_T_camera.t.astype(np.float32)
-        d = np.hypot(row_x[cell // W] - cam[0], col_y[cell % W] - cam[1])
-        better = d < best_d[cell]
-        cb = cell[better]
-        best_d[cb] = d[better]
-        height[cb] = z[better]
-        packed[cb] = col[better]
+        # Squared horizontal distance of every cell to this camera: a row term plus a column term.
+        d = np.add.outer((row_x - cam[0]) ** 2, (col_y - cam[1]) ** 2).ravel()
+        better = (d < best_d) & (top > -np.inf)
+        np.copyto(best_d, d, where=better)
+        np.copyto(height, top, where=better)
+        pixel += np.int32(offsets[v])
+        np.copyto(best_pixel, pixel, where=better)
         ih, iw = obs.rgb.shape[:2]
         for m in scene.marks:
             if m.shape == "hole":
                 continue
-            r, c = _footprint(grid, geom, m)
-            if len(r) == 0:
+            foot = _footprint(grid, geom, m)
+            if foot.area == 0:
                 continue
             lx, ly = m.label_xy
             cd = float(np.hypot((lx - iw / 2) / (iw / 2), (ly - ih / 2) / (ih / 2)) / np.sqrt(2))
-            s = _Sighting(v, m, r, c, _is_cut(m, cfg.border_px), float(m.world_T_mark.t[2]), centre_dist=cd)
+            s = _Sighting(v, m, foot, _is_cut(m, cfg.border_px), float(m.world_T_mark.t[2]), centre_dist=cd)
             if m.shape == "board":
                 s.holes = [h for h in scene.marks if h.shape == "hole" and h.board == m.id]
             sightings.append(s)
-    image = np.stack([(packed >> 16) & 255, (packed >> 8) & 255, packed & 255], axis=-1).astype(np.uint8).reshape(H, W, 3)
+    height[~np.isfinite(height)] = np.nan
+    colours = np.concatenate([*(o.rgb.reshape(-1, 3) for o, _ in views), np.array([UNSEEN_RGB], np.uint8)])
+    image = colours.take(best_pixel, axis=0).reshape(H, W, 3)
     height_img = height.reshape(H, W)
     if cfg.fill_px > 0:
-        unseen = ~np.isfinite(height_img)
-        near = cv2.dilate((~unseen).astype(np.uint8), np.ones((2 * cfg.fill_px + 1,) * 2, np.uint8)).astype(bool)
-        # A gap is filled only where seen cells lie on both sides within fill_px (closing).
-        closed = cv2.erode(near.astype(np.uint8), np.ones((2 * cfg.fill_px + 1,) * 2, np.uint8)).astype(bool)
-        gaps = unseen & closed
-        if gaps.any():
-            image = np.asarray(cv2.inpaint(np.ascontiguousarray(image), gaps.astype(np.uint8), 2, cv2.INPAINT_TELEA), np.uint8)
+        image = _fill_gaps(image, np.isfinite(height_img), cfg.fill_px)
     clusters = _cluster(sightings, grid, cfg)
     last_obs = views[-1][0]
     obs = ortho_observation(grid, np.ascontiguousarray(image), height_img, last_obs.joint_positions,
@@ -266,26 +314,51 @@ def fuse(views: Sequence[tuple[Observation, PerceivedScene]], config: FusionConf
     timings = {"total": time.perf_counter() - t0, "cpu_total": time.thread_time() - c0,
                "views_total": sum(s.timings_s.get("total", 0.0) for _, s in views),
                "views_cpu_total": sum(s.timings_s.get("cpu_total", 0.0) for _, s in views)}
-    return PerceivedScene(obs, tuple(marks), som, boxes, pcfg.labels, timings, views=tuple(s for _, s in views),
-                          sources=sources, ortho=grid)
+    kept = tuple(replace(s, geometry=None) if s.geometry is not None else s for _, s in views)
+    return PerceivedScene(obs, tuple(marks), som, boxes, pcfg.labels, timings, views=kept, sources=sources, ortho=grid)
+
+
+def _fill_gaps(image: NDArray[np.uint8], seen: NDArray[np.bool_], fill_px: int) -> NDArray[np.uint8]:
+    """Unseen cells with seen cells on both sides within ``fill_px`` (a closing of the seen cells)
+    take the mean colour of their seen neighbours, grown inwards one pixel a round."""
+    k = np.ones((2 * fill_px + 1,) * 2, np.uint8)
+    gaps = ~seen & cv2.erode(cv2.dilate(seen.view(np.uint8), k), k).view(bool)
+    if not gaps.any():
+        return image
+    # Work in the gaps' bounding box only (grown by the fill distance).
+    rows, cols = np.flatnonzero(gaps.any(axis=1)), np.flatnonzero(gaps.any(axis=0))
+    H, W = seen.shape
+    r0, r1 = max(int(rows[0]) - fill_px - 1, 0), min(int(rows[-1]) + fill_px + 2, H)
+    c0, c1 = max(int(cols[0]) - fill_px - 1, 0), min(int(cols[-1]) + fill_px + 2, W)
+    out = image.copy()
+    img = out[r0:r1, c0:c1].astype(np.float32)
+    have = seen[r0:r1, c0:c1].astype(np.float32)
+    todo = gaps[r0:r1, c0:c1].copy()
+    img *= have[..., None]
+    for _ in range(fill_px + 1):
+        if not todo.any():
+            break
+        s = cv2.boxFilter(img, -1, (3, 3), normalize=False, borderType=cv2.BORDER_CONSTANT)
+        n = cv2.boxFilter(have, -1, (3, 3), normalize=False, borderType=cv2.BORDER_CONSTANT)
+        now = todo & (n > 0)
+        img[now] = s[now] / n[now][:, None]
+        have[now] = 1.0
+        todo &= ~now
+    region = out[r0:r1, c0:c1]
+    fill = gaps[r0:r1, c0:c1] & ~todo
+    region[fill] = np.clip(np.rint(img[fill]), 0, 255).astype(np.uint8)
+    return out
 
 
 def _cluster(sightings: list[_Sighting], grid: OrthoGrid, cfg: FusionConfig) -> list[list[_Sighting]]:
     """Sightings grouped into objects: greedy, best overlap first, never two of one view."""
-    H, W = grid.shape
-    flat = [np.unique(s.rows * W + s.cols) for s in sightings]
-    boxes = [(s.rows.min(), s.cols.min(), s.rows.max(), s.cols.max()) for s in sightings]
     pairs: list[tuple[float, int, int]] = []
     for i in range(len(sightings)):
         for j in range(i + 1, len(sightings)):
             a, b = sightings[i], sightings[j]
             if a.view == b.view:
                 continue
-            ba, bb = boxes[i], boxes[j]
-            if ba[0] > bb[2] or bb[0] > ba[2] or ba[1] > bb[3] or bb[1] > ba[3]:
-                continue
-            inter = len(np.intersect1d(flat[i], flat[j], assume_unique=True))
-            ov = inter / max(min(len(flat[i]), len(flat[j])), 1)
+            ov = a.foot.inter(b.foot) / max(min(a.area, b.area), 1)
             if _same_object(a, b, ov, cfg):
                 pairs.append((ov, i, j))
     pairs.sort(key=lambda p: (-p[0], p[1], p[2]))
@@ -303,17 +376,17 @@ def _cluster(sightings: list[_Sighting], grid: OrthoGrid, cfg: FusionConfig) -> 
     # A group seen only cut that lies mostly (>= overlap_min of it) on the footprint of an object
     # seen whole is a piece of that object (its colour or height misread at the border), not
     # another, partial object.
-    foot = {g: np.unique(np.concatenate([flat[k] for k in ks])) for g, ks in members.items()}
+    foot = {g: _union(sightings[k].foot for k in ks) for g, ks in members.items()}
     whole = [g for g, ks in members.items() if any(not sightings[k].cut for k in ks)]
     for g in [g for g, ks in members.items() if all(sightings[k].cut for k in ks)]:
         best, share = None, 0.0
         for w in whole:
-            inter = len(np.intersect1d(foot[g], foot[w], assume_unique=True))
-            if inter / max(len(foot[g]), 1) > share:
-                best, share = w, inter / max(len(foot[g]), 1)
+            inter = foot[g].inter(foot[w])
+            if inter / max(foot[g].area, 1) > share:
+                best, share = w, inter / max(foot[g].area, 1)
         if best is not None and share >= cfg.overlap_min:
             members[best] += members.pop(g)
-            foot[best] = np.union1d(foot[best], foot.pop(g))
+            foot[best] = foot[best].union(foot.pop(g))
     # One view may give one object two marks (an oblique look at a tray splits it): two groups on
     # the same footprint (``same_place_overlap``) at the same height are one object.
     merged = True
@@ -326,15 +399,22 @@ def _cluster(sightings: list[_Sighting], grid: OrthoGrid, cfg: FusionConfig) -> 
                 top_b = max(sightings[k].top_m for k in members[gb])
                 if abs(top_a - top_b) > max(cfg.height_tol_m, cfg.height_tol_frac * max(top_a, top_b)):
                     continue
-                inter = len(np.intersect1d(foot[ga], foot[gb], assume_unique=True))
-                if inter / max(min(len(foot[ga]), len(foot[gb])), 1) >= cfg.same_place_overlap:
+                inter = foot[ga].inter(foot[gb])
+                if inter / max(min(foot[ga].area, foot[gb].area), 1) >= cfg.same_place_overlap:
                     members[ga] += members.pop(gb)
-                    foot[ga] = np.union1d(foot[ga], foot.pop(gb))
+                    foot[ga] = foot[ga].union(foot.pop(gb))
                     merged = True
                     break
             if merged:
                 break
     return [[sightings[k] for k in sorted(ks)] for _, ks in sorted(members.items())]
+
+
+def _union(feet: Iterable[_Foot]) -> _Foot:
+    out = _Foot.empty()
+    for f in feet:
+        out = out.union(f)
+    return out
 
 
 @dataclass
@@ -379,11 +459,11 @@ def _fused_marks(clusters: list[list[_Sighting]], grid: OrthoGrid, cfg: FusionCo
             # did not; otherwise the least oblique view.
             best = min(whole, key=lambda s: (not (s.board_like and s.holes), s.centre_dist, s.view))
             ordered = [best, *[s for s in cl if s is not best]]
-            tops.append(_Fused(best.rows, best.cols, best.mark, False, ordered, best.holes))
+            r, c = best.foot.pixels()
+            tops.append(_Fused(r, c, best.mark, False, ordered, best.holes))
         else:
             big = max(cl, key=lambda s: (s.area, -s.view))
-            flat = np.unique(np.concatenate([s.rows * W + s.cols for s in cl]))
-            r, c = np.divmod(flat, W)
+            r, c = _union(s.foot for s in cl).pixels()
             ordered = [big, *[s for s in cl if s is not big]]
             tops.append(_Fused(r, c, big.mark, True, ordered, []))
 

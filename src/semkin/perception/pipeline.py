@@ -111,7 +111,7 @@ def perceive(observation: Observation, config: PerceptionConfig | None = None,
     timings = {"geometry": t1 - t0, "segment": t2 - t1, "marks": t3 - t2, "labels": t4 - t3, "draw": t5 - t4,
                "total": t5 - t0, "cpu_total": time.thread_time() - c0}
     log.info("perceived %d marks in %.1f ms", len(marks), 1000 * (t5 - t0))
-    return PerceivedScene(observation, tuple(marks), som, boxes, cfg.labels, timings)
+    return PerceivedScene(observation, tuple(marks), som, boxes, cfg.labels, timings, geometry=geom)
 
 
 def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: PerceptionConfig) -> list[_Draft]:

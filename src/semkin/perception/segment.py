@@ -62,6 +62,14 @@ class Region:
         r0, r1, c0, c1 = int(rows.min()), int(rows.max()) + 1, int(cols.min()), int(cols.max()) + 1
         return Region((r0, c0, r1, c1), mask[r0:r1, c0:c1].copy(), mask.shape, **kw)  # type: ignore[arg-type]
 
+    @staticmethod
+    def from_pixels(rows: NDArray[np.intp], cols: NDArray[np.intp], shape: tuple[int, int], **kw) -> Region:  # noqa: ANN003
+        """The region of the given (non-empty) pixels of a ``shape`` image, its crop cut to their box."""
+        r0, c0 = int(rows.min()), int(cols.min())
+        crop = np.zeros((int(rows.max()) + 1 - r0, int(cols.max()) + 1 - c0), dtype=bool)
+        crop[rows - r0, cols - c0] = True
+        return Region((r0, c0, r0 + crop.shape[0], c0 + crop.shape[1]), crop, shape, **kw)
+
     @property
     def area(self) -> int:
         """Pixel count (computed once: a region's crop is never changed after it is made)."""
@@ -139,8 +147,13 @@ class RGBDSegmenter:
         # A 3x3 median first: sensor noise would otherwise flip pixels near a colour-class boundary
         # into specks (each a fragment to merge); edges between objects stay where they are.
         smooth = np.asarray(cv2.medianBlur(np.ascontiguousarray(observation.rgb[r0:r1, c0:c1]), 3), dtype=np.uint8)
-        cls = self.colors.classify(smooth, gains)
-        grp = self.colors.group[cls]
+        # Colour classes of the foreground pixels only (about a fifth of its box); the rest stays 0
+        # and is never read (labels live on the foreground).
+        cls_fg = self.colors.classify(smooth[fg], gains)
+        cls = np.zeros(fg.shape, np.uint8)
+        cls[fg] = cls_fg
+        grp = np.zeros(fg.shape, np.uint8)
+        grp[fg] = self.colors.group[cls_fg]
         labels, n, boxes = _split_by_group(fg, grp, geometry.height[r0:r1, c0:c1])
         if n == 0:
             return []
@@ -205,16 +218,17 @@ def _assign_seams(lab: NDArray[np.int32], seam: NDArray[np.bool_], height: NDArr
     Works on flat indices into copies padded by one pixel (label 0, height NaN): a neighbour is
     the pixel's index plus a constant, with no clipping at the border."""
     H, W = lab.shape
-    rows, cols = np.nonzero(seam)
-    if len(rows) == 0:
-        return
     Wp = W + 2
+    sp = np.zeros((H + 2, Wp), bool)
+    sp[1:-1, 1:-1] = seam
+    idx = np.flatnonzero(sp)  # flat indices into the padded copies (one pass, no (row, col) pair)
+    if len(idx) == 0:
+        return
     lp = np.zeros((H + 2, Wp), np.int32)
     lp[1:-1, 1:-1] = lab
     hp = np.full((H + 2, Wp), np.nan, np.float32)
     hp[1:-1, 1:-1] = height
     lflat, hflat = lp.reshape(-1), hp.reshape(-1)
-    idx = (rows + 1) * Wp + (cols + 1)
     steps = [dr * Wp + dc for dr, dc in _OFFSETS]
     hs = hflat[idx]
     for _ in range(rounds):
@@ -451,11 +465,10 @@ def split_by_footprint(regions: list[Region], geometry: SceneGeometry, min_px: i
             crop |= reg.crop & ~_ok_crop(reg, rows, cols, ok)
             out.append(Region(reg.box, crop, reg.shape, reg.hint, reg.color_class, reg.cap))
             continue
+        r_ok, c_ok = rows[ok], cols[ok]
         for k in big:
             sel = piece == k
-            m = np.zeros(reg.shape, dtype=bool)
-            m[rows[ok][sel], cols[ok][sel]] = True
-            out.append(Region.from_mask(m, hint=reg.hint, color_class=reg.color_class))
+            out.append(Region.from_pixels(r_ok[sel], c_ok[sel], reg.shape, hint=reg.hint, color_class=reg.color_class))
     return out
 
 

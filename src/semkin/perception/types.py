@@ -7,13 +7,16 @@ These types are the contract between perception and the routers: a router sees `
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from semkin.core.observation import Observation
 from semkin.core.se3 import SE3
+
+if TYPE_CHECKING:
+    from semkin.perception.geometry import SceneGeometry
 
 Shape = Literal["box", "cylinder", "sphere", "rod", "plate", "bowl", "tray", "button", "peg", "board", "hole", "object",
                 "partial"]
@@ -114,6 +117,10 @@ class PerceivedScene:
     sources: dict[int, tuple[tuple[int, int], ...]] = field(default_factory=dict)
     #: ... and the top-down grid of ``observation`` (an orthographic image; see ``OrthoGrid``).
     ortho: OrthoGrid | None = None
+    #: The frame geometry ``perceive`` measured from (``semkin.perception.geometry.SceneGeometry``;
+    #: fusion reuses it instead of recomputing it). Only on a scene fresh from ``perceive``: a fused
+    #: scene's views do not keep it (five frames' point images are megabytes).
+    geometry: SceneGeometry | None = field(default=None, repr=False, compare=False)
 
     def label(self, mark_id: int) -> str:
         """The text drawn for a mark: its id, or letters (1 -> A, 27 -> AA)."""
