@@ -121,8 +121,11 @@ def test_region_boxes_from_component_stats_are_tight():
     fg = rng.random((60, 80)) < 0.6
     grp = rng.integers(0, 3, (60, 80)).astype(np.uint8)
     height = rng.random((60, 80)).astype(np.float32)
-    labels, n, boxes = _split_by_group(fg, grp, height)
-    labels, n, boxes = _merge_fragments(labels, n, 20, boxes)
+    labels, n, boxes, area = _split_by_group(fg, grp, height)
+    assert np.array_equal(area[1:], np.bincount(labels.ravel(), minlength=n + 1)[1:])  # counts from the stats
+    slow_merge = _merge_fragments(labels, n, 20, boxes)
+    labels, n, boxes = _merge_fragments(labels, n, 20, boxes, area)
+    assert np.array_equal(labels, slow_merge[0]) and np.array_equal(boxes, slow_merge[2])
     cls = grp.copy()
     fast = _regions(labels, n, cls, 1, (0, 0), labels.shape, boxes)
     slow = _regions(labels, n, cls, 1, (0, 0), labels.shape)

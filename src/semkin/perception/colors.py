@@ -45,12 +45,16 @@ NEUTRAL = ("white", "gray", "black", "table", "hole", "button_base")
 WORKCELL = ("table", "hole", "button_base")
 
 
+#: sRGB (linear) -> CIE XYZ, each row divided by the D65 white's coordinate.
+_XYZ_N = (np.array([[0.4124564, 0.3575761, 0.1804375], [0.2126729, 0.7151522, 0.0721750],
+                    [0.0193339, 0.1191920, 0.9503041]]) / np.array([0.95047, 1.0, 1.08883])[:, None]).T
+
+
 def srgb_to_lab(rgb: ArrayLike) -> NDArray[np.float64]:
     """CIELAB (D65) of sRGB colours in 0..255, shape (..., 3)."""
     c = np.asarray(rgb, dtype=np.float64) / 255.0
     lin = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
-    M = np.array([[0.4124564, 0.3575761, 0.1804375], [0.2126729, 0.7151522, 0.0721750], [0.0193339, 0.1191920, 0.9503041]])
-    xyz = lin @ M.T / np.array([0.95047, 1.0, 1.08883])
+    xyz = lin @ _XYZ_N
     f = np.where(xyz > (6 / 29) ** 3, np.cbrt(xyz), xyz / (3 * (6 / 29) ** 2) + 4 / 29)
     L = 116 * f[..., 1] - 16
     a = 500 * (f[..., 0] - f[..., 1])
@@ -133,6 +137,7 @@ _LAB_WEIGHT = np.array([0.5, 1.0, 1.0])
 #: but not on the ring, a highlight) and the cost of each in Lab units per unit of |ln s|.
 _SHADING = np.exp(np.linspace(np.log(0.4), np.log(1.25), 13))
 _SHADING_COST = 10.0
+_SHADING_COST_S = _SHADING_COST * np.abs(np.log(_SHADING))  # the cost of each factor
 
 
 def name_by_reflectance(pixel_rgb: ArrayLike, light_rgb: ArrayLike) -> tuple[str, float]:
@@ -142,8 +147,11 @@ def name_by_reflectance(pixel_rgb: ArrayLike, light_rgb: ArrayLike) -> tuple[str
     a yellow peg in a shadow the table ring does not share stays yellow, not olive or orange."""
     light = np.maximum(np.asarray(light_rgb, dtype=np.float64), 1e-3)
     predicted = np.clip(_PALETTE_LIN[:, None, :] * light * _SHADING[None, :, None], 0, 255)  # (names, s, 3)
-    lab = srgb_to_lab(np.asarray(pixel_rgb, dtype=np.float64))
-    dist = np.linalg.norm((srgb_to_lab(predicted) - lab) * _LAB_WEIGHT, axis=2) + _SHADING_COST * np.abs(np.log(_SHADING))
+    n, k = predicted.shape[:2]
+    # One conversion for the palette's predictions and the pixel.
+    labs = srgb_to_lab(np.concatenate([predicted.reshape(-1, 3), np.asarray(pixel_rgb, dtype=np.float64).reshape(1, 3)]))
+    diff = (labs[:-1] - labs[-1]) * _LAB_WEIGHT
+    dist = np.sqrt((diff * diff).sum(axis=1)).reshape(n, k) + _SHADING_COST_S
     d = dist.min(axis=1)
     order = np.argsort(d)
     d1, d2 = float(d[order[0]]), float(d[order[1]])

@@ -149,15 +149,17 @@ class RGBDSegmenter:
         smooth = np.asarray(cv2.medianBlur(np.ascontiguousarray(observation.rgb[r0:r1, c0:c1]), 3), dtype=np.uint8)
         # Colour classes of the foreground pixels only (about a fifth of its box); the rest stays 0
         # and is never read (labels live on the foreground).
-        cls_fg = self.colors.classify(smooth[fg], gains)
-        cls = np.zeros(fg.shape, np.uint8)
-        cls[fg] = cls_fg
-        grp = np.zeros(fg.shape, np.uint8)
-        grp[fg] = self.colors.group[cls_fg]
-        labels, n, boxes = _split_by_group(fg, grp, geometry.height[r0:r1, c0:c1])
+        at = np.flatnonzero(fg)
+        cls_fg = self.colors.classify(smooth.reshape(-1, 3).take(at, axis=0), gains)
+        cls = np.zeros(fg.size, np.uint8)
+        cls[at] = cls_fg
+        grp = np.zeros(fg.size, np.uint8)
+        grp[at] = self.colors.group[cls_fg]
+        cls, grp = cls.reshape(fg.shape), grp.reshape(fg.shape)
+        labels, n, boxes, area = _split_by_group(fg, grp, geometry.height[r0:r1, c0:c1])
         if n == 0:
             return []
-        labels, n, boxes = _merge_fragments(labels, n, cfg.fragment_px, boxes)
+        labels, n, boxes = _merge_fragments(labels, n, cfg.fragment_px, boxes, area)
         regions = _regions(labels, n, cls, cfg.min_object_px, (r0, c0), fg_full.shape, boxes)
         regions = _join_buttons(regions, geometry, self.colors.is_neutral, cfg.plate_max_height_m)
         regions = split_by_footprint(regions, geometry, cfg.min_object_px)
@@ -184,10 +186,10 @@ def table_gains(rgb: NDArray[np.uint8], geometry: SceneGeometry, colors: ColorMo
 
 
 def _split_by_group(fg: NDArray[np.bool_], grp: NDArray[np.uint8], height: NDArray[np.float32],
-                    rounds: int = 3) -> tuple[NDArray[np.int32], int, NDArray[np.int64]]:
-    """Connected components of ``fg`` that never cross a change of colour group, and a box
-    (row0, col0, row1, col1) per label 0..n holding all its pixels: the component's own, grown by
-    the ``rounds`` pixels its seams may add."""
+                    rounds: int = 3) -> tuple[NDArray[np.int32], int, NDArray[np.int64], NDArray[np.int64]]:
+    """Connected components of ``fg`` that never cross a change of colour group, a box (row0,
+    col0, row1, col1) per label 0..n holding all its pixels: the component's own, grown by the
+    ``rounds`` pixels its seams may add, and the pixel count of each label 1..n (index 0: 0)."""
     g = np.where(fg, grp.astype(np.int16), -1)
     seam = np.zeros_like(fg)
     dh = (g[:, 1:] != g[:, :-1]) & (g[:, 1:] >= 0) & (g[:, :-1] >= 0)
@@ -197,23 +199,30 @@ def _split_by_group(fg: NDArray[np.bool_], grp: NDArray[np.uint8], height: NDArr
     seam[1:, :] |= dv
     seam[:-1, :] |= dv
     core = fg & ~seam
-    n, lab_any, st, _ = cv2.connectedComponentsWithStats(core.astype(np.uint8), connectivity=4)
+    # 16-bit labels where they cannot overflow (fewer core pixels than labels): OpenCV's statistics
+    # pass is a fifth cheaper on them.
+    ltype = cv2.CV_16U if np.count_nonzero(core) < 65535 else cv2.CV_32S
+    n, lab_any, st, _ = cv2.connectedComponentsWithStatsWithAlgorithm(core.view(np.uint8), 4, ltype, cv2.CCL_SAUF)
     lab: NDArray[np.int32] = np.asarray(lab_any, dtype=np.int32)
-    _assign_seams(lab, seam & fg, height, rounds)
+    seam_labels = _assign_seams(lab, seam & fg, height, rounds)
+    area = st[:, cv2.CC_STAT_AREA].astype(np.int64) + np.bincount(seam_labels, minlength=n)[:n]
+    area[0] = 0
     H, W = fg.shape
     x, y = st[:, cv2.CC_STAT_LEFT].astype(np.int64), st[:, cv2.CC_STAT_TOP].astype(np.int64)
     boxes = np.column_stack([np.maximum(y - rounds, 0), np.maximum(x - rounds, 0),
                              np.minimum(y + st[:, cv2.CC_STAT_HEIGHT] + rounds, H),
                              np.minimum(x + st[:, cv2.CC_STAT_WIDTH] + rounds, W)])
-    return lab, int(n) - 1, boxes
+    return lab, int(n) - 1, boxes, area
 
 
 _OFFSETS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))
 
 
-def _assign_seams(lab: NDArray[np.int32], seam: NDArray[np.bool_], height: NDArray[np.float32], rounds: int = 3) -> None:
+def _assign_seams(lab: NDArray[np.int32], seam: NDArray[np.bool_], height: NDArray[np.float32], rounds: int = 3
+                  ) -> NDArray[np.int32]:
     """Give each seam pixel the label of the labelled neighbour closest to it in height, so a seam
-    pixel on a hole's wall joins the board, not the peg standing in the hole (in place).
+    pixel on a hole's wall joins the board, not the peg standing in the hole (in place). Returns
+    the labels the seam pixels got (0: none within ``rounds`` pixels).
 
     Works on flat indices into copies padded by one pixel (label 0, height NaN): a neighbour is
     the pixel's index plus a constant, with no clipping at the border."""
@@ -223,7 +232,8 @@ def _assign_seams(lab: NDArray[np.int32], seam: NDArray[np.bool_], height: NDArr
     sp[1:-1, 1:-1] = seam
     idx = np.flatnonzero(sp)  # flat indices into the padded copies (one pass, no (row, col) pair)
     if len(idx) == 0:
-        return
+        return np.zeros(0, np.int32)
+    all_idx = idx
     lp = np.zeros((H + 2, Wp), np.int32)
     lp[1:-1, 1:-1] = lab
     hp = np.full((H + 2, Wp), np.nan, np.float32)
@@ -250,6 +260,7 @@ def _assign_seams(lab: NDArray[np.int32], seam: NDArray[np.bool_], height: NDArr
         if len(idx) == 0:
             break
     lab[:] = lp[1:-1, 1:-1]
+    return lflat.take(all_idx)
 
 
 def _adjacency(labels: NDArray[np.int32], n: int) -> dict[tuple[int, int], int]:
@@ -268,11 +279,13 @@ def _adjacency(labels: NDArray[np.int32], n: int) -> dict[tuple[int, int], int]:
     return out
 
 
-def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int, boxes: NDArray[np.int64]
-                     ) -> tuple[NDArray[np.int32], int, NDArray[np.int64]]:
+def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int, boxes: NDArray[np.int64],
+                     area: NDArray[np.int64] | None = None) -> tuple[NDArray[np.int32], int, NDArray[np.int64]]:
     """Merge regions smaller than ``fragment_px`` into the neighbour sharing the most border;
-    ``boxes`` (one per label, see ``_split_by_group``) are merged alike."""
-    area = np.bincount(labels.ravel(), minlength=n + 1)
+    ``boxes`` (one per label, see ``_split_by_group``) are merged alike. ``area``: each label's
+    pixel count if known (index 0 is not read)."""
+    if area is None:
+        area = np.bincount(labels.ravel(), minlength=n + 1)
     small = [i for i in np.flatnonzero((area > 0) & (area < fragment_px)).tolist() if i > 0]
     if not small:
         return labels, n, boxes
