@@ -68,3 +68,32 @@ def test_filled_board_every_hole(render, name):
     pegs = [m for m in scene.marks if m.shape == "peg"]
     assert len(pegs) == len(filled) + len(loose)
     assert {m.shape for m in scene.marks} == {"board", "hole", "peg"}
+
+
+#: A black board, 10 of its 11 circle holes filled (the bench's pegboard_any_103_29): under the
+#: realistic sensor the gaps round the pegs give no depth (dark), so only one pit is seen; the
+#: pegs, some seen as two half-pieces of two colour classes, pin the circle down.
+DARK_CIRCLE = yaml.safe_dump({
+    "name": "dark_circle", "sensor": {"preset": "realistic", "seed": 103084},
+    "objects": [{"id": "board", "kind": "pegboard", "color": "black", "hole_size": 0.0172,
+                 "layout": {"type": "circle", "holes": 11, "radius": 0.0763},
+                 "filled": [0, 1, 2, 4, 5, 6, 7, 8, 9, 10], "peg": {"color": "brown", "size": [0.014, 0.014, 0.0481]},
+                 "pose": [0.4712, 0.0539, 0.0, 1.3779]},
+                {"id": "obj_1", "kind": "rod", "color": "green", "size": [0.1106, 0.0189, 0.0189],
+                 "pose": [0.4603, -0.1884, 0.0, 1.5618]}]})
+
+
+def test_dark_board_with_one_empty_hole_is_a_board_with_one_mark_per_peg(render):
+    obs, spec = render(DARK_CIRCLE)
+    scene = perceive(obs)
+    boards = [m for m in scene.marks if m.shape == "board"]
+    assert len(boards) == 1 and boards[0].layout["type"] == "circle" and boards[0].layout["holes"] == 11
+    holes = [m for m in scene.marks if m.shape == "hole"]
+    truth = hole_world_xy(spec.object("board"))
+    filled = set(spec.filled_holes(spec.object("board")))
+    for idx, xy in truth.items():
+        m = min(holes, key=lambda h: np.linalg.norm(h.position[:2] - np.array(xy)))
+        assert np.linalg.norm(m.position[:2] - np.array(xy)) < 0.5 * 0.0172  # the bench's match (hand-eye error)
+        assert m.filled == (idx in filled), idx
+    # one mark per seated peg, none of them a box (a half-piece of a peg)
+    assert sorted(m.shape for m in scene.marks if m.shape not in ("board", "hole", "rod")) == ["peg"] * len(filled)

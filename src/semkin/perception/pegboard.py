@@ -68,6 +68,9 @@ class Board:
     #: Seated pegs: region index -> (axis centre (x, y) in the table frame, diameter), from the part
     #: of the peg above the board.
     seated: dict[int, tuple[F64, float]] = field(default_factory=dict)
+    #: Seated pegs seen as several regions (a lit and a shaded side of another colour class): the
+    #: region in ``seated`` -> the other pieces of that peg.
+    pieces: dict[int, list[int]] = field(default_factory=dict)
 
 
 def find_boards(regions: list[Region], meas: list[Measurement | None],
@@ -87,6 +90,7 @@ def find_boards(regions: list[Region], meas: list[Measurement | None],
             taken.add(i)
             taken.update(b.absorbed)
             taken.update(h.peg for h in b.holes if h.peg is not None)
+            taken.update(j for js in b.pieces.values() for j in js)
     return boards
 
 
@@ -222,6 +226,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     # board is round in the footprint; a peg (or anything) lying on the board is long and thin,
     # stands in no hole, and the pits beside it are empty holes, not pieces of a filled one.
     peg_cand: list[tuple[int, F64, float, F64, float]] = []  # region, uv, long side, centre, diameter
+    risers: list[tuple[int, F64, float]] = []  # region, uv, long side: all that rise in the outline
     for j in range(len(regions)):
         mj = meas[j]
         if j == i or j in taken or j in absorbed_set or mj is None or mj.height < top + 0.005 \
@@ -232,9 +237,10 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
             continue
         peg_c, _, peg_l, peg_s = footprint(above_pts[:, :2])
         uv = to_board(peg_c)
-        if peg_l < 0.08 and peg_l < SEATED_MAX_ELONGATION * peg_s and abs(uv[0]) < half_u - 0.003 \
-                and abs(uv[1]) < half_v - 0.003:
-            peg_cand.append((j, uv, peg_l, peg_c, (peg_l + peg_s) / 2))
+        if abs(uv[0]) < half_u - 0.003 and abs(uv[1]) < half_v - 0.003:
+            risers.append((j, uv, peg_l))
+            if peg_l < 0.08 and peg_l < SEATED_MAX_ELONGATION * peg_s:
+                peg_cand.append((j, uv, peg_l, peg_c, (peg_l + peg_s) / 2))
     # A filled hole shows only pieces of the gap between its peg and its walls: pits touching a
     # peg (centre within the peg's radius plus the piece's half size) are those pieces. The hole
     # size comes from the other pits, the empty holes (their median would otherwise be a piece's
@@ -271,7 +277,11 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     # Hole evidence: empty holes and pegs seen seated in a hole (pieces of pit around them); pegs
     # standing on a plain top are no evidence of holes.
     ringed = {peg_cand[qi][0] for qi in ring_of.values()}
-    if len(ok) + len([j for j, _ in peg_uv if j in ringed]) < 2:
+    # On a dark board the gaps round seated pegs give no depth (no pit pieces to ring them): with
+    # an empty hole of the size seen, pegs count too when, all together, they are enough to pin a
+    # layout down (four or more), which must then explain every one of them.
+    pinned = len(ok) >= 1 and len(ok) + len(peg_uv) >= 4
+    if len(ok) + len([j for j, _ in peg_uv if j in ringed]) < 2 and not pinned:
         log.debug("region %d: no board (%d pits of the hole size %.4f, sizes %s)", i, len(ok), size,
                   [round(sizes[k], 4) for k in free_k])
         return None
@@ -308,13 +318,32 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
         return None
     if layout["type"] == "circle":
         holes = _circle_from_image_up(holes, yaw)
-    # Filled: a peg within half a hole of the site.
-    peg_sites = {}
-    for j, uv in peg_uv:
-        d = [math.hypot(*(uv - site)) for _, site in holes]
+    # Filled: a peg within half a hole of the site. A peg may be seen as pieces (a lit and a
+    # shaded side of two colour classes, each too long for its width to be a peg): anything
+    # rising there no wider than the hole is a piece of it; the largest piece stands for the peg.
+    site_xy = np.array([site for _, site in holes])
+    at_site: dict[int, list[int]] = {}
+    as_peg = {j for j, _ in peg_uv}
+    for j, uv, peg_l in risers:
+        if j not in as_peg and peg_l > size:
+            continue
+        d = np.hypot(*(site_xy - uv).T)
         k = int(np.argmin(d))
         if d[k] < size / 2:
-            peg_sites[k] = j
+            at_site.setdefault(k, []).append(j)
+    peg_sites: dict[int, int] = {}
+    pieces: dict[int, list[int]] = {}
+    for k, js in at_site.items():
+        js = sorted(js, key=lambda j: -regions[j].area)
+        peg_sites[k] = js[0]
+        if len(js) > 1:
+            pieces[js[0]] = js[1:]
+        if len(js) > 1 or js[0] not in pegs:
+            # The peg's axis and diameter from all its pieces' part above the board.
+            up_pts = np.concatenate([meas_j.points[meas_j.points[:, 2] > top + 0.002]
+                                     for meas_j in (meas[j] for j in js) if meas_j is not None])
+            peg_c, _, peg_l, peg_s = footprint(up_pts[:, :2])
+            pegs[js[0]] = (peg_c, (peg_l + peg_s) / 2)
     hole_list = []
     for k, (idx, site) in enumerate(holes):
         hole_list.append(Hole(idx, centre + Rb @ site, k in peg_sites, peg_sites.get(k)))
@@ -325,7 +354,7 @@ def _board(i: int, regions: list[Region], meas: list[Measurement | None],
     for j in absorbed:
         full[regions[j].slices] |= regions[j].crop
     seated = {j: pegs[j] for j in peg_sites.values()}
-    return Board(i, absorbed, centre, yaw, long, short, top, size, hole_depth, layout, hole_list, full, seated)
+    return Board(i, absorbed, centre, yaw, long, short, top, size, hole_depth, layout, hole_list, full, seated, pieces)
 
 
 def plate_level(h_up: NDArray[np.floating], min_share: float = 0.25, bin_m: float = 0.0015,

@@ -127,6 +127,14 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
         in_board.update(b.absorbed)
         for j in b.seated:
             seated[j] = b
+        for j, rest in b.pieces.items():
+            # One seated peg seen as several regions: one region, one mark.
+            regions = list(regions)
+            for k in rest:
+                regions[j] = regions[j].union(regions[k], color_class=regions[j].color_class)
+                meas[k] = None
+            meas[j] = measure(regions[j], geom, table_T_world)
+            in_board.update(rest)
     # Objects resting on other objects (on a plate, in a bowl, lying on a board's top): measured
     # from their support's top. A board carries, but its pits and seated pegs are its own.
     board_regions = {b.region for b in boards}
