@@ -151,11 +151,10 @@ class RGBDSegmenter:
         # and is never read (labels live on the foreground).
         at = np.flatnonzero(fg)
         cls_fg = self.colors.classify(smooth.reshape(-1, 3).take(at, axis=0), gains)
-        cls = np.zeros(fg.size, np.uint8)
-        cls[at] = cls_fg
-        grp = np.zeros(fg.size, np.uint8)
-        grp[at] = self.colors.group[cls_fg]
-        cls, grp = cls.reshape(fg.shape), grp.reshape(fg.shape)
+        cls = np.zeros(fg.shape, np.uint8)
+        cls.reshape(-1)[at] = cls_fg
+        grp = np.zeros(fg.shape, np.uint8)
+        grp.reshape(-1)[at] = self.colors.group[cls_fg]
         labels, n, boxes, area = _split_by_group(fg, grp, geometry.height[r0:r1, c0:c1])
         if n == 0:
             return []
