@@ -45,3 +45,34 @@ def test_fill_gaps_fills_closed_gaps_only():
     s2[8:10, 5:15] = False
     flat[~s2] = 0
     assert (_fill_gaps(flat, s2, 3) == 90).all()  # a gap in a uniform colour gets that colour
+
+
+def _sighting(view: int, mid: int, r0: int, c0: int, crop: np.ndarray, cut: bool, top: float, color: str = "red"):
+    from semkin.core.se3 import SE3
+    from semkin.perception.fusion import _Sighting
+    from semkin.perception.types import Mark
+
+    m = Mark(mid, np.zeros((4, 4), bool), (0, 0, 1, 1), (0, 0), SE3.from_xyz_yaw(0.5, 0.0, top, 0.0), (0.05, 0.05, top),
+             color, "box")
+    return _Sighting(view, m, _Foot(r0, c0, crop.astype(bool)), cut, top)
+
+
+def test_cut_pieces_join_the_object_they_lie_on_the_edge_of():
+    """A side wall seen cut at a view's border projects onto the edge of the object's footprint, half
+    of it just outside: it is a piece of that object (within ``piece_reach_px``), not a partial
+    object; a cut floor inside a larger cut rim (one object split at the border) joins the rim;
+    a cut object apart from the others stays itself."""
+    from semkin.perception.fusion import FusionConfig, _cluster
+
+    cfg = FusionConfig()
+    whole = _sighting(0, 1, 10, 10, np.ones((20, 20)), cut=False, top=0.07)
+    wall = _sighting(1, 1, 12, 29, np.ones((8, 3)), cut=True, top=0.04)  # columns 29-31: one in, two out
+    rim = _sighting(2, 1, 50, 10, np.ones((30, 30)), cut=True, top=0.03)
+    floor = _sighting(3, 2, 55, 15, np.ones((10, 10)), cut=True, top=0.007)
+    other = _sighting(3, 3, 100, 100, np.ones((10, 10)), cut=True, top=0.02)
+    groups = _cluster([whole, wall, rim, floor, other], None, cfg)  # type: ignore[arg-type]
+    assert sorted(sorted(s.mark.id + 10 * s.view for s in g) for g in groups) == [[1, 11], [21, 32], [33]]
+    # a cut piece higher than the cut group it lies on is not part of it (a cube in a tray)
+    cube = _sighting(3, 4, 55, 15, np.ones((10, 10)), cut=True, top=0.045)
+    groups = _cluster([rim, cube], None, cfg)  # type: ignore[arg-type]
+    assert len(groups) == 2

@@ -90,6 +90,8 @@ class FusionConfig(BaseModel):
     same_place_overlap: float = Field(default=0.7, gt=0, le=1, description="two whole sightings overlapping this "
                                       "much at the same height are one object even if their colour names differ")
     fill_px: int = Field(default=3, ge=0, description="top-down gaps up to this wide are inpainted, px")
+    piece_reach_px: int = Field(default=2, ge=0, description="a piece seen cut at a view's border (a side wall, "
+                                "a rim) may reach this far past the footprint of the object it belongs to, px")
 
     def grid(self) -> OrthoGrid:
         m = self.margin_m
@@ -133,6 +135,13 @@ class _Foot:
             return 0
         return int(np.count_nonzero(self.crop[r0 - a[0]:r1 - a[0], c0 - a[1]:c1 - a[1]]
                                     & other.crop[r0 - b[0]:r1 - b[0], c0 - b[1]:c1 - b[1]]))
+
+    def grown(self, px: int) -> _Foot:
+        """Grown by ``px`` pixels every way (a square neighbourhood)."""
+        if px <= 0 or not self.crop.size:
+            return self
+        k = np.ones((2 * px + 1, 2 * px + 1), np.uint8)
+        return _Foot(self.r0 - px, self.c0 - px, cv2.dilate(np.pad(self.crop, px).view(np.uint8), k).view(bool))
 
     def union(self, other: _Foot) -> _Foot:
         if not self.crop.size:
@@ -374,14 +383,25 @@ def _cluster(sightings: list[_Sighting], grid: OrthoGrid, cfg: FusionConfig) -> 
             owner[k] = oa
         members[oa] += members.pop(ob)
     # A group seen only cut that lies mostly (>= overlap_min of it) on the footprint of an object
-    # seen whole is a piece of that object (its colour or height misread at the border), not
-    # another, partial object.
+    # seen whole (grown by ``piece_reach_px``: a side wall seen at the border projects onto the
+    # footprint's edge) is a piece of that object (its colour or height misread at the border), not
+    # another, partial object. So is one that lies mostly on a larger group seen only cut and is
+    # no higher (a tray's floor and its rim, split at the border).
     foot = {g: _union(sightings[k].foot for k in ks) for g, ks in members.items()}
-    whole = [g for g, ks in members.items() if any(not sightings[k].cut for k in ks)]
-    for g in [g for g, ks in members.items() if all(sightings[k].cut for k in ks)]:
+
+    def top(g: int) -> float:
+        return max(sightings[k].top_m for k in members[g])
+
+    def cut_only(g: int) -> bool:
+        return all(sightings[k].cut for k in members[g])
+
+    whole = [g for g in members if not cut_only(g)]
+    for g in sorted((g for g in members if cut_only(g)), key=lambda g: foot[g].area):
+        hosts = whole + [c for c in members if c != g and cut_only(c) and foot[c].area > foot[g].area
+                         and top(g) <= top(c) + max(cfg.height_tol_m, cfg.height_tol_frac * top(c))]
         best, share = None, 0.0
-        for w in whole:
-            inter = foot[g].inter(foot[w])
+        for w in hosts:
+            inter = foot[g].inter(foot[w].grown(cfg.piece_reach_px))
             if inter / max(foot[g].area, 1) > share:
                 best, share = w, inter / max(foot[g].area, 1)
         if best is not None and share >= cfg.overlap_min:
