@@ -199,22 +199,32 @@ def evaluate_scene(spec: SceneSpec, config: PerceptionConfig | None = None, pin_
     # inter[k, j]: pixels of mark k on object j
     inter = np.stack([np.bincount(seg[m.mask], minlength=n_ids) for m in objects]) if objects else np.zeros((0, n_ids))
     mark_area = np.array([int(m.mask.sum()) for m in objects])
+    # Objects cut by the image border (truth): the view cannot see all of them.
+    b = 3
+    cut = np.zeros(n_ids, bool)
+    cut[np.unique(np.concatenate([seg[:b].ravel(), seg[-b:].ravel(), seg[:, :b].ravel(), seg[:, -b:].ravel()]))] = True
     rows = []
     matched_marks: dict[int, str] = {}
     for j, oid in enumerate(ids, start=1):
         if gt_area[j] < MIN_VISIBLE_PX or oid not in truth:
             continue
         t = truth[oid]
-        row: dict[str, Any] = {"scene": spec.name, "object": oid, "kind": t["kind"], "iou": 0.0, "found": False}
+        row: dict[str, Any] = {"scene": spec.name, "object": oid, "kind": t["kind"], "iou": 0.0, "found": False,
+                               "cut": bool(cut[j])}
         if t["placement"]:
             row["placement"] = t["placement"]
         if len(objects):
             iou = inter[:, j] / (mark_area + gt_area[j] - inter[:, j])
             k = int(np.argmax(iou))
             row["iou"] = float(iou[k])
-            if iou[k] >= 0.5:
+            if iou[k] >= 0.5 and objects[k].partial:
+                # Marked partial (cut by the border, no shape claimed): found, not measured.
+                matched_marks[objects[k].id] = oid
+                row.update(found=True, mark=objects[k].id, shape=objects[k].shape, partial_mark=True)
+            elif iou[k] >= 0.5:
                 m = objects[k]
                 matched_marks[m.id] = oid
+                row["partial_wrong_shape"] = bool(cut[j]) and m.shape != _shape_of(t["kind"])
                 ext_err = np.abs(np.array(m.extents_m) - np.array(t["extents"]))
                 row.update(found=True, mark=m.id, position_error_m=float(np.linalg.norm(m.world_T_mark.t - t["top"])),
                            size_error_m=float(ext_err.max()), shape=m.shape, shape_ok=m.shape == _shape_of(t["kind"]),
@@ -598,9 +608,8 @@ def run_perception_bench(seed: int = 0, n_random: int = 50, config: PerceptionCo
                                  if r.get("partial_mark") and not r.get("cut")],
         },
     }
-    gates = {}
-    if plan is not None:
-        gates["partial_wrong_shape"] = out["partial_wrong_shape"] == 0  # no partial mark given a wrong shape
+    # No object cut by the border (in every view) given a shape it was not seen to have.
+    gates = {"partial_wrong_shape": out["partial_wrong_shape"] == 0}
     for k, (op, lim) in (GATES_REALISTIC if sensor == "realistic" else GATES).items():
         v = out.get(k)
         gates[k] = v is not None and (v >= lim if op == ">=" else v <= lim)

@@ -70,6 +70,9 @@ class PerceptionConfig(_Strict):
     # --- regions ---
     min_object_px: int = Field(default=60, ge=1, description="smallest region kept as an object, px")
     min_object_width_m: float = Field(default=0.004, ge=0, description="narrowest footprint kept as an object, m")
+    cut_border_px: int = Field(default=1, ge=-1, description="an object whose mask comes this close to the image "
+                               "border may go on beyond it: it is marked partial (shape 'partial', no class claimed "
+                               "for what was not seen); -1: never")
     fragment_px: int = Field(default=40, ge=1, description="colour fragments smaller than this merge into a neighbour, px")
     support_min_m: float = Field(default=0.003, gt=0,
                                  description="a surface this high above the table can carry objects (plate, box, bowl floor), m")

@@ -8,7 +8,8 @@ returns one :class:`~semkin.perception.types.PerceivedScene`:
    workspace rectangle plus a margin (``FusionConfig``: image-up = world +x, image-right = world -y,
    ``pixel_m`` per pixel); a cell keeps the highest point a view saw there (a top-down z-buffer),
    and of the views that saw a cell, the one whose camera is nearest to it horizontally (the least
-   oblique look). Gaps of up to ``fill_px`` pixels (a side hidden from every camera) are inpainted;
+   oblique look). Gaps of up to ``fill_px`` pixels (a side hidden from every camera) take the mean
+   colour of their seen neighbours;
    a cell no view saw stays dark gray. The image is stored as the ``observation`` of a virtual
    camera ``ORTHO_CAMERA_HEIGHT_M`` above the table looking straight down: a pinhole that far is
    orthographic to 0.2 mm over the workspace, so code that reads an observation (pixel pointing on
@@ -18,7 +19,9 @@ returns one :class:`~semkin.perception.types.PerceivedScene`:
 2. **Sightings.** Each view's object and board marks (holes go with their board) are projected
    into the grid (their mask pixels' world points; pixels without depth meet the plane of the
    mark's top), giving a footprint. A sighting is **cut** when its mask comes within ``border_px``
-   of the image border: the rest of the object may lie outside that view.
+   of the image border (or perception marked it partial): the rest of the object may lie outside
+   that view. Each view's points are those of the geometry ``perceive`` measured from
+   (``PerceivedScene.geometry``), recomputed only when a scene lacks it.
 3. **Dedup.** Two sightings from different views are one object when their footprints overlap
    (intersection over the smaller footprint >= ``overlap_min``), their tops are at the same height
    (within ``height_tol_m`` or ``height_tol_frac`` of the taller) and, when both are whole and
@@ -29,7 +32,8 @@ returns one :class:`~semkin.perception.types.PerceivedScene`:
    apart). A cut sighting may be lower than a whole one (its top may be cut off), never higher.
    The shape class is not a condition: the sightings of one object from two sides may be classed
    differently, and the measured one decides. Then a group seen only cut whose footprint lies
-   mostly (``overlap_min``) on an object seen whole joins that object: it is a piece of it; and two
+   mostly (``overlap_min``) on an object seen whole (grown by ``piece_reach_px``) joins that object:
+   it is a piece of it; so does one lying mostly on a larger group seen only cut, no higher; and two
    groups on one footprint (``same_place_overlap``) at one height are one object (a view may split
    one object into two marks).
 4. **Measurement.** An object with a whole sighting is measured from it (frame, extents, colour,
@@ -89,7 +93,7 @@ class FusionConfig(BaseModel):
     height_tol_frac: float = Field(default=0.15, ge=0)
     same_place_overlap: float = Field(default=0.7, gt=0, le=1, description="two whole sightings overlapping this "
                                       "much at the same height are one object even if their colour names differ")
-    fill_px: int = Field(default=3, ge=0, description="top-down gaps up to this wide are inpainted, px")
+    fill_px: int = Field(default=3, ge=0, description="top-down gaps up to this wide are filled, px")
     piece_reach_px: int = Field(default=2, ge=0, description="a piece seen cut at a view's border (a side wall, "
                                 "a rim) may reach this far past the footprint of the object it belongs to, px")
 
@@ -304,7 +308,8 @@ def fuse(views: Sequence[tuple[Observation, PerceivedScene]], config: FusionConf
                 continue
             lx, ly = m.label_xy
             cd = float(np.hypot((lx - iw / 2) / (iw / 2), (ly - ih / 2) / (ih / 2)) / np.sqrt(2))
-            s = _Sighting(v, m, foot, _is_cut(m, cfg.border_px), float(m.world_T_mark.t[2]), centre_dist=cd)
+            cut = m.partial or _is_cut(m, cfg.border_px)  # perception may have found it cut already
+            s = _Sighting(v, m, foot, cut, float(m.world_T_mark.t[2]), centre_dist=cd)
             if m.shape == "board":
                 s.holes = [h for h in scene.marks if h.shape == "hole" and h.board == m.id]
             sightings.append(s)

@@ -81,6 +81,7 @@ class _Draft:
     holes: list[int] = field(default_factory=list)  # draft indices (boards)
     label_crop: NDArray[np.bool_] | None = None  # where the label may go, if not the whole mask
     deepest: tuple[int, int] | None = None  # the mask's deepest point (row, col in the crop), if known
+    partial: bool = False  # cut by the image border (shape "partial")
 
     def centroid(self) -> tuple[float, float]:
         mo = cv2.moments(self.crop.astype(np.uint8), binaryImage=True)
@@ -171,10 +172,21 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
             pose = world_T_table @ SE3.from_xyz_yaw(float(cx), float(cy), m.height, 0.0)
         part = button_cap(r, geom, m) if shape == "button" and r.cap is None else None
         color, conf = region_color(r, geom, colors, obs.rgb, part, cfg.color_naming)
-        drafts.append(_Draft(r.crop, (r.box[0], r.box[1]), pose, ext, color, shape, conf))
+        cut = i not in seated and _is_cut(r.box, r.shape, cfg.cut_border_px)
+        drafts.append(_Draft(r.crop, (r.box[0], r.box[1]), pose, ext, color, "partial" if cut else shape, conf,
+                             partial=cut))
     for b in boards:
         drafts.extend(_board_drafts(b, regions, meas, geom, world_T_table, obs, len(drafts), cfg))
     return drafts
+
+
+def _is_cut(box: tuple[int, int, int, int], shape: tuple[int, int], border_px: int) -> bool:
+    """Whether a region's box (row0, col0, row1, col1) comes within ``border_px`` of the image border
+    (-1: never): the object may go on beyond the image, its shape is not seen."""
+    if border_px < 0:
+        return False
+    H, W = shape
+    return box[0] <= border_px or box[1] <= border_px or box[2] >= H - border_px or box[3] >= W - border_px
 
 
 def _board_drafts(b: Board, regions: list[Region], meas: list[Measurement | None], geom: SceneGeometry,
@@ -270,7 +282,7 @@ def _number_and_place(drafts: list[_Draft], obs: Observation, cfg: PerceptionCon
             id=mid, mask=full, box_xyxy=box, label_xy=pl.point, world_T_mark=d.world_T_mark,
             extents_m=tuple(float(v) for v in d.extents_m),  # type: ignore[arg-type]
             color=d.color, color_confidence=round(float(d.color_confidence), 3), shape=d.shape, board=ids[d.board] if d.board is not None else None,
-            index=d.index, filled=d.filled, layout=d.layout,
+            index=d.index, filled=d.filled, layout=d.layout, partial=d.partial,
         ))
         boxes[mid] = pl.box
     return marks, boxes
