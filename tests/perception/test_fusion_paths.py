@@ -76,3 +76,17 @@ def test_cut_pieces_join_the_object_they_lie_on_the_edge_of():
     cube = _sighting(3, 4, 55, 15, np.ones((10, 10)), cut=True, top=0.045)
     groups = _cluster([rim, cube], None, cfg)  # type: ignore[arg-type]
     assert len(groups) == 2
+
+
+def test_a_cut_piece_of_a_seated_peg_joins_the_peg_not_the_board():
+    """A piece of a peg seated in a board, cut at one view's border, lies on the board's footprint as
+    well as on the peg's: the board's two sightings pair first (best intersection over union), the
+    piece, higher than the board's top, goes with the peg."""
+    from semkin.perception.fusion import FusionConfig, _cluster
+
+    piece = _sighting(1, 7, 41, 41, np.ones((6, 6)), cut=True, top=0.032)
+    board_cut = _sighting(1, 1, 0, 0, np.ones((100, 100)), cut=True, top=0.025)
+    board = _sighting(0, 1, 0, 0, np.ones((100, 100)), cut=False, top=0.025)
+    peg = _sighting(0, 2, 40, 40, np.ones((8, 8)), cut=False, top=0.05)
+    groups = _cluster([piece, board_cut, board, peg], None, FusionConfig())  # type: ignore[arg-type]
+    assert sorted(sorted((s.view, s.mark.id) for s in g) for g in groups) == [[(0, 1), (1, 1)], [(0, 2), (1, 7)]]

@@ -9,6 +9,9 @@ that observation. Ground truth (``SimWorld.segmentation()``, ``world_state()``, 
 Metrics (gates in ``GATES``):
 - detection: a visible object (>= ``MIN_VISIBLE_PX`` pixels) is found when some non-hole mark has
   mask IoU >= 0.5 with it; ``mean_iou`` is the mean over visible objects of the best IoU (0 if none);
+  an object is *cut* when its true mask comes within 3 px of the image border (with a scan: in
+  every view that sees it); a mark flagged ``partial`` counts as found, not in the measurement
+  figures, and ``partial_wrong_shape`` (a gate: 0) counts cut objects whose mark claims a wrong shape;
 - for found objects: position error = distance from the mark origin to the true centre of the
   object's top surface (bottom centre + height; a button's top is its cap); size error = the largest
   of |long - L|, |short - W|, |height - H| with the true extents sorted the same way; colour and

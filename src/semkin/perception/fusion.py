@@ -28,8 +28,10 @@ returns one :class:`~semkin.perception.types.PerceivedScene`:
    overlap less than ``same_place_overlap``, they have the same colour name and board-ness (a cut
    sighting's colour and shape class are not trusted; two whole sightings of one footprint at one
    height are one object even when the light of two views names its colour differently). Pairs join
-   greedily, best overlap first; two sightings of one view never join (perception there told them
-   apart). A cut sighting may be lower than a whole one (its top may be cut off), never higher.
+   greedily, best match first; two sightings of one view never join (perception there told them
+   apart); pairs are taken by intersection over union. A cut sighting may be lower than a whole
+   one (its top may be cut off), never higher (``cut_rise_m``); one higher than every whole sighting
+   of its group leaves it.
    The shape class is not a condition: the sightings of one object from two sides may be classed
    differently, and the measured one decides. Then a group seen only cut whose footprint lies
    mostly (``overlap_min``) on an object seen whole (grown by ``piece_reach_px``) joins that object:
@@ -91,6 +93,8 @@ class FusionConfig(BaseModel):
     height_tol_m: float = Field(default=0.008, ge=0, description="tops of one object's sightings differ by at most "
                                 "this, m (or height_tol_frac of the taller)")
     height_tol_frac: float = Field(default=0.15, ge=0)
+    cut_rise_m: float = Field(default=0.004, ge=0, description="a sighting cut at the border may have lost the "
+                              "object's top, never gained height: it is at most this much higher, m (depth noise)")
     same_place_overlap: float = Field(default=0.7, gt=0, le=1, description="two whole sightings overlapping this "
                                       "much at the same height are one object even if their colour names differ")
     fill_px: int = Field(default=3, ge=0, description="top-down gaps up to this wide are filled, px")
@@ -255,7 +259,9 @@ def _same_object(a: _Sighting, b: _Sighting, overlap: float, cfg: FusionConfig) 
         # A cut sighting may have lost the object's top (a tall object seen from the side at the
         # image border), never gained height.
         cut, whole = (a, b) if a.cut else (b, a)
-        return cut.top_m <= whole.top_m + tol
+        # (A piece of a peg seated in a board, cut at the border, stands above the board's top: it is
+        # the peg's, not the board's.)
+        return cut.top_m <= whole.top_m + cfg.cut_rise_m
     if abs(a.top_m - b.top_m) > tol:
         return False
     if not a.cut and not b.cut and overlap < cfg.same_place_overlap:
@@ -372,9 +378,12 @@ def _cluster(sightings: list[_Sighting], grid: OrthoGrid, cfg: FusionConfig) -> 
             a, b = sightings[i], sightings[j]
             if a.view == b.view:
                 continue
-            ov = a.foot.inter(b.foot) / max(min(a.area, b.area), 1)
+            inter = a.foot.inter(b.foot)
+            ov = inter / max(min(a.area, b.area), 1)
             if _same_object(a, b, ov, cfg):
-                pairs.append((ov, i, j))
+                # Best match first by intersection over union: two sightings of one object's whole
+                # footprint pair before a small piece lying on it takes one of them.
+                pairs.append((inter / max(a.area + b.area - inter, 1), i, j))
     pairs.sort(key=lambda p: (-p[0], p[1], p[2]))
     owner = list(range(len(sightings)))
     members: dict[int, list[int]] = {i: [i] for i in range(len(sightings))}
@@ -387,6 +396,17 @@ def _cluster(sightings: list[_Sighting], grid: OrthoGrid, cfg: FusionConfig) -> 
         for k in members[ob]:
             owner[k] = oa
         members[oa] += members.pop(ob)
+    # A cut sighting higher than every whole sighting of its group is no piece of that object (a
+    # piece of a peg seated in a board, cut at the border, joined the board's cut sightings): it
+    # goes back on its own, to be placed below.
+    regrouped: dict[int, list[int]] = {}
+    for ks in members.values():
+        tops_whole = [sightings[k].top_m for k in ks if not sightings[k].cut]
+        off = [k for k in ks if tops_whole and sightings[k].cut and sightings[k].top_m > max(tops_whole) + cfg.cut_rise_m]
+        rest = [k for k in ks if k not in off]
+        regrouped[min(rest)] = rest
+        regrouped.update({k: [k] for k in off})
+    members = regrouped
     # A group seen only cut that lies mostly (>= overlap_min of it) on the footprint of an object
     # seen whole (grown by ``piece_reach_px``: a side wall seen at the border projects onto the
     # footprint's edge) is a piece of that object (its colour or height misread at the border), not
@@ -402,8 +422,9 @@ def _cluster(sightings: list[_Sighting], grid: OrthoGrid, cfg: FusionConfig) -> 
 
     whole = [g for g in members if not cut_only(g)]
     for g in sorted((g for g in members if cut_only(g)), key=lambda g: foot[g].area):
-        hosts = whole + [c for c in members if c != g and cut_only(c) and foot[c].area > foot[g].area
-                         and top(g) <= top(c) + max(cfg.height_tol_m, cfg.height_tol_frac * top(c))]
+        hosts = [w for w in whole if top(g) <= top(w) + cfg.cut_rise_m]
+        hosts += [c for c in members if c != g and cut_only(c) and foot[c].area > foot[g].area
+                  and top(g) <= top(c) + max(cfg.height_tol_m, cfg.height_tol_frac * top(c))]
         best, share = None, 0.0
         for w in hosts:
             inter = foot[g].inter(foot[w].grown(cfg.piece_reach_px))
