@@ -131,7 +131,7 @@ def compute_geometry(obs: Observation, config: PerceptionConfig) -> SceneGeometr
     else:
         n = plane.normal.astype(np.float32)
         height = (n[0] * xyz[0] + n[1] * xyz[1] + n[2] * xyz[2] - np.float32(plane.offset)).astype(np.float32)
-    roi = _roi_mask(xyz, height, valid, config)
+    roi = _roi_mask(xyz, height, config)
     return SceneGeometry(cam, xyz, valid, plane, height, roi, reliable)  # type: ignore[arg-type]
 
 
@@ -242,12 +242,12 @@ def fit_table_plane(xyz: tuple[NDArray[np.float32], ...], valid: NDArray[np.bool
     return Plane(normal=normal, offset=float(normal @ centroid))
 
 
-def _roi_mask(xyz: tuple[NDArray[np.float32], ...], height: NDArray[np.float32], valid: NDArray[np.bool_],
-              config: PerceptionConfig) -> NDArray[np.bool_]:
+def _roi_mask(xyz: tuple[NDArray[np.float32], ...], height: NDArray[np.float32], config: PerceptionConfig) -> NDArray[np.bool_]:
     r = config.roi
     x, y = xyz[0], xyz[1]
     with np.errstate(invalid="ignore"):
-        m = valid & (x >= r.x_m[0]) & (x <= r.x_m[1]) & (y >= r.y_m[0]) & (y <= r.y_m[1])
+        # (x and y are NaN where depth is invalid, and NaN fails every comparison: ``valid`` is implied.)
+        m = (x >= r.x_m[0]) & (x <= r.x_m[1]) & (y >= r.y_m[0]) & (y <= r.y_m[1])
         m &= (x * x + y * y) <= r.reach_m**2
         m &= height <= r.max_height_m
     if r.image_box_xyxy is not None:

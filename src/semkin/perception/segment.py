@@ -189,10 +189,11 @@ def _split_by_group(fg: NDArray[np.bool_], grp: NDArray[np.uint8], height: NDArr
     """Connected components of ``fg`` that never cross a change of colour group, a box (row0,
     col0, row1, col1) per label 0..n holding all its pixels: the component's own, grown by the
     ``rounds`` pixels its seams may add, and the pixel count of each label 1..n (index 0: 0)."""
-    g = np.where(fg, grp.astype(np.int16), -1)
+    # Group + 1 on the foreground, 0 off it (one byte a pixel: groups are few).
+    g = np.where(fg, grp + np.uint8(1), np.uint8(0)).astype(np.uint8)
     seam = np.zeros_like(fg)
-    dh = (g[:, 1:] != g[:, :-1]) & (g[:, 1:] >= 0) & (g[:, :-1] >= 0)
-    dv = (g[1:, :] != g[:-1, :]) & (g[1:, :] >= 0) & (g[:-1, :] >= 0)
+    dh = (g[:, 1:] != g[:, :-1]) & (np.minimum(g[:, 1:], g[:, :-1]) > 0)
+    dv = (g[1:, :] != g[:-1, :]) & (np.minimum(g[1:, :], g[:-1, :]) > 0)
     seam[:, 1:] |= dh
     seam[:, :-1] |= dh
     seam[1:, :] |= dv
@@ -266,7 +267,7 @@ def _adjacency(labels: NDArray[np.int32], n: int) -> dict[tuple[int, int], int]:
     """Shared border length (pixel pairs) between every two touching labels."""
     out: dict[tuple[int, int], int] = {}
     for a, b in ((labels[:, 1:], labels[:, :-1]), (labels[1:, :], labels[:-1, :])):
-        m = (a != b) & (a > 0) & (b > 0)
+        m = (a != b) & (np.minimum(a, b) > 0)
         if not m.any():
             continue
         x, y = a[m].astype(np.int64), b[m].astype(np.int64)
