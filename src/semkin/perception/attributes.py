@@ -119,7 +119,8 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
     n_ok = int(np.count_nonzero(ok))
     if n_ok < 8:
         return None
-    pts = table_T_world.apply(world[ok])
+    # (Levelled, the table frame is the world's shifted: no rotation to multiply by.)
+    pts = world[ok] + table_T_world.t if _is_identity(table_T_world.R) else table_T_world.apply(world[ok])
     if base:
         pts[:, 2] = np.maximum(pts[:, 2] - base, 0.0)
     # The footprint and height from pixels off depth edges only: mixed depths there land far
@@ -132,22 +133,25 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
         n_keep = int(np.count_nonzero(keep))
         if n_keep >= max(8, len(keep) // 4) and n_keep < len(keep):
             sel, trimmed = pts[keep], True
-    sel_mm = _mm(sel[:, :2])
-    centre, yaw, long, short = footprint_mm(sel_mm)
+    # A rectangle depends on its points' convex hull only: the hull once, for both rectangles.
+    hull = cv2.convexHull(_mm(sel[:, :2])).reshape(-1, 2)
+    centre, yaw, long, short = footprint_mm(hull)
     height = quantile(sel[:, 2], 0.99)
     if trimmed:
         # The edge pixels left out are about one pixel on every side: give them back, but never
-        # beyond the footprint of all the points (which flying pixels can only make larger). A
-        # rectangle depends on its points' convex hull only: that of the kept points plus the
-        # edge points is the hull of all.
+        # beyond the footprint of all the points (which flying pixels can only make larger): the
+        # kept points' hull plus the edge points have the hull of all.
         assert keep is not None
         cam_h = float(table_T_world.apply(geometry.camera.world_T_camera.t[None])[0, 2])
         gsd = max(cam_h - base - height, 0.05) / geometry.camera.info.fx
-        hull = cv2.convexHull(sel_mm).reshape(-1, 2)
         _, _, long_all, short_all = footprint_mm(np.concatenate([hull, _mm(pts[~keep, :2])]))
         long, short = min(long + 2 * gsd, long_all), min(short + 2 * gsd, short_all)
     return Measurement(centre, yaw, long, short, height, n_ok, pts, base,
                        reliable=keep if trimmed else None)
+
+
+def _is_identity(R: F64) -> bool:
+    return bool(R[0, 0] == 1.0 and R[1, 1] == 1.0 and R[2, 2] == 1.0 and not np.count_nonzero(R - np.diag(np.diag(R))))
 
 
 def footprint(xy: F64) -> tuple[F64, float, float, float]:
