@@ -62,6 +62,14 @@ class Region:
         r0, r1, c0, c1 = int(rows.min()), int(rows.max()) + 1, int(cols.min()), int(cols.max()) + 1
         return Region((r0, c0, r1, c1), mask[r0:r1, c0:c1].copy(), mask.shape, **kw)  # type: ignore[arg-type]
 
+    @staticmethod
+    def from_pixels(rows: NDArray[np.intp], cols: NDArray[np.intp], shape: tuple[int, int], **kw) -> Region:  # noqa: ANN003
+        """The region of the given (non-empty) pixels of a ``shape`` image, its crop cut to their box."""
+        r0, c0 = int(rows.min()), int(cols.min())
+        crop = np.zeros((int(rows.max()) + 1 - r0, int(cols.max()) + 1 - c0), dtype=bool)
+        crop[rows - r0, cols - c0] = True
+        return Region((r0, c0, r0 + crop.shape[0], c0 + crop.shape[1]), crop, shape, **kw)
+
     @property
     def area(self) -> int:
         """Pixel count (computed once: a region's crop is never changed after it is made)."""
@@ -139,12 +147,18 @@ class RGBDSegmenter:
         # A 3x3 median first: sensor noise would otherwise flip pixels near a colour-class boundary
         # into specks (each a fragment to merge); edges between objects stay where they are.
         smooth = np.asarray(cv2.medianBlur(np.ascontiguousarray(observation.rgb[r0:r1, c0:c1]), 3), dtype=np.uint8)
-        cls = self.colors.classify(smooth, gains)
-        grp = self.colors.group[cls]
-        labels, n, boxes = _split_by_group(fg, grp, geometry.height[r0:r1, c0:c1])
+        # Colour classes of the foreground pixels only (about a fifth of its box); the rest stays 0
+        # and is never read (labels live on the foreground).
+        at = np.flatnonzero(fg)
+        cls_fg = self.colors.classify(smooth.reshape(-1, 3).take(at, axis=0), gains)
+        cls = np.zeros(fg.shape, np.uint8)
+        cls.reshape(-1)[at] = cls_fg
+        grp = np.zeros(fg.shape, np.uint8)
+        grp.reshape(-1)[at] = self.colors.group[cls_fg]
+        labels, n, boxes, area = _split_by_group(fg, grp, geometry.height[r0:r1, c0:c1])
         if n == 0:
             return []
-        labels, n, boxes = _merge_fragments(labels, n, cfg.fragment_px, boxes)
+        labels, n, boxes = _merge_fragments(labels, n, cfg.fragment_px, boxes, area)
         regions = _regions(labels, n, cls, cfg.min_object_px, (r0, c0), fg_full.shape, boxes)
         regions = _join_buttons(regions, geometry, self.colors.is_neutral, cfg.plate_max_height_m)
         regions = split_by_footprint(regions, geometry, cfg.min_object_px)
@@ -171,50 +185,60 @@ def table_gains(rgb: NDArray[np.uint8], geometry: SceneGeometry, colors: ColorMo
 
 
 def _split_by_group(fg: NDArray[np.bool_], grp: NDArray[np.uint8], height: NDArray[np.float32],
-                    rounds: int = 3) -> tuple[NDArray[np.int32], int, NDArray[np.int64]]:
-    """Connected components of ``fg`` that never cross a change of colour group, and a box
-    (row0, col0, row1, col1) per label 0..n holding all its pixels: the component's own, grown by
-    the ``rounds`` pixels its seams may add."""
-    g = np.where(fg, grp.astype(np.int16), -1)
+                    rounds: int = 3) -> tuple[NDArray[np.int32], int, NDArray[np.int64], NDArray[np.int64]]:
+    """Connected components of ``fg`` that never cross a change of colour group, a box (row0,
+    col0, row1, col1) per label 0..n holding all its pixels: the component's own, grown by the
+    ``rounds`` pixels its seams may add, and the pixel count of each label 1..n (index 0: 0)."""
+    # Group + 1 on the foreground, 0 off it (one byte a pixel: groups are few).
+    g = np.where(fg, grp + np.uint8(1), np.uint8(0)).astype(np.uint8)
     seam = np.zeros_like(fg)
-    dh = (g[:, 1:] != g[:, :-1]) & (g[:, 1:] >= 0) & (g[:, :-1] >= 0)
-    dv = (g[1:, :] != g[:-1, :]) & (g[1:, :] >= 0) & (g[:-1, :] >= 0)
+    dh = (g[:, 1:] != g[:, :-1]) & (np.minimum(g[:, 1:], g[:, :-1]) > 0)
+    dv = (g[1:, :] != g[:-1, :]) & (np.minimum(g[1:, :], g[:-1, :]) > 0)
     seam[:, 1:] |= dh
     seam[:, :-1] |= dh
     seam[1:, :] |= dv
     seam[:-1, :] |= dv
     core = fg & ~seam
-    n, lab_any, st, _ = cv2.connectedComponentsWithStats(core.astype(np.uint8), connectivity=4)
+    # 16-bit labels where they cannot overflow (fewer core pixels than labels): OpenCV's statistics
+    # pass is a fifth cheaper on them.
+    ltype = cv2.CV_16U if np.count_nonzero(core) < 65535 else cv2.CV_32S
+    n, lab_any, st, _ = cv2.connectedComponentsWithStatsWithAlgorithm(core.view(np.uint8), 4, ltype, cv2.CCL_SAUF)
     lab: NDArray[np.int32] = np.asarray(lab_any, dtype=np.int32)
-    _assign_seams(lab, seam & fg, height, rounds)
+    seam_labels = _assign_seams(lab, seam & fg, height, rounds)
+    area = st[:, cv2.CC_STAT_AREA].astype(np.int64) + np.bincount(seam_labels, minlength=n)[:n]
+    area[0] = 0
     H, W = fg.shape
     x, y = st[:, cv2.CC_STAT_LEFT].astype(np.int64), st[:, cv2.CC_STAT_TOP].astype(np.int64)
     boxes = np.column_stack([np.maximum(y - rounds, 0), np.maximum(x - rounds, 0),
                              np.minimum(y + st[:, cv2.CC_STAT_HEIGHT] + rounds, H),
                              np.minimum(x + st[:, cv2.CC_STAT_WIDTH] + rounds, W)])
-    return lab, int(n) - 1, boxes
+    return lab, int(n) - 1, boxes, area
 
 
 _OFFSETS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))
 
 
-def _assign_seams(lab: NDArray[np.int32], seam: NDArray[np.bool_], height: NDArray[np.float32], rounds: int = 3) -> None:
+def _assign_seams(lab: NDArray[np.int32], seam: NDArray[np.bool_], height: NDArray[np.float32], rounds: int = 3
+                  ) -> NDArray[np.int32]:
     """Give each seam pixel the label of the labelled neighbour closest to it in height, so a seam
-    pixel on a hole's wall joins the board, not the peg standing in the hole (in place).
+    pixel on a hole's wall joins the board, not the peg standing in the hole (in place). Returns
+    the labels the seam pixels got (0: none within ``rounds`` pixels).
 
     Works on flat indices into copies padded by one pixel (label 0, height NaN): a neighbour is
     the pixel's index plus a constant, with no clipping at the border."""
     H, W = lab.shape
-    rows, cols = np.nonzero(seam)
-    if len(rows) == 0:
-        return
     Wp = W + 2
+    sp = np.zeros((H + 2, Wp), bool)
+    sp[1:-1, 1:-1] = seam
+    idx = np.flatnonzero(sp)  # flat indices into the padded copies (one pass, no (row, col) pair)
+    if len(idx) == 0:
+        return np.zeros(0, np.int32)
+    all_idx = idx
     lp = np.zeros((H + 2, Wp), np.int32)
     lp[1:-1, 1:-1] = lab
     hp = np.full((H + 2, Wp), np.nan, np.float32)
     hp[1:-1, 1:-1] = height
     lflat, hflat = lp.reshape(-1), hp.reshape(-1)
-    idx = (rows + 1) * Wp + (cols + 1)
     steps = [dr * Wp + dc for dr, dc in _OFFSETS]
     hs = hflat[idx]
     for _ in range(rounds):
@@ -236,13 +260,14 @@ def _assign_seams(lab: NDArray[np.int32], seam: NDArray[np.bool_], height: NDArr
         if len(idx) == 0:
             break
     lab[:] = lp[1:-1, 1:-1]
+    return lflat.take(all_idx)
 
 
 def _adjacency(labels: NDArray[np.int32], n: int) -> dict[tuple[int, int], int]:
     """Shared border length (pixel pairs) between every two touching labels."""
     out: dict[tuple[int, int], int] = {}
     for a, b in ((labels[:, 1:], labels[:, :-1]), (labels[1:, :], labels[:-1, :])):
-        m = (a != b) & (a > 0) & (b > 0)
+        m = (a != b) & (np.minimum(a, b) > 0)
         if not m.any():
             continue
         x, y = a[m].astype(np.int64), b[m].astype(np.int64)
@@ -254,11 +279,13 @@ def _adjacency(labels: NDArray[np.int32], n: int) -> dict[tuple[int, int], int]:
     return out
 
 
-def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int, boxes: NDArray[np.int64]
-                     ) -> tuple[NDArray[np.int32], int, NDArray[np.int64]]:
+def _merge_fragments(labels: NDArray[np.int32], n: int, fragment_px: int, boxes: NDArray[np.int64],
+                     area: NDArray[np.int64] | None = None) -> tuple[NDArray[np.int32], int, NDArray[np.int64]]:
     """Merge regions smaller than ``fragment_px`` into the neighbour sharing the most border;
-    ``boxes`` (one per label, see ``_split_by_group``) are merged alike."""
-    area = np.bincount(labels.ravel(), minlength=n + 1)
+    ``boxes`` (one per label, see ``_split_by_group``) are merged alike. ``area``: each label's
+    pixel count if known (index 0 is not read)."""
+    if area is None:
+        area = np.bincount(labels.ravel(), minlength=n + 1)
     small = [i for i in np.flatnonzero((area > 0) & (area < fragment_px)).tolist() if i > 0]
     if not small:
         return labels, n, boxes
@@ -451,11 +478,10 @@ def split_by_footprint(regions: list[Region], geometry: SceneGeometry, min_px: i
             crop |= reg.crop & ~_ok_crop(reg, rows, cols, ok)
             out.append(Region(reg.box, crop, reg.shape, reg.hint, reg.color_class, reg.cap))
             continue
+        r_ok, c_ok = rows[ok], cols[ok]
         for k in big:
             sel = piece == k
-            m = np.zeros(reg.shape, dtype=bool)
-            m[rows[ok][sel], cols[ok][sel]] = True
-            out.append(Region.from_mask(m, hint=reg.hint, color_class=reg.color_class))
+            out.append(Region.from_pixels(r_ok[sel], c_ok[sel], reg.shape, hint=reg.hint, color_class=reg.color_class))
     return out
 
 
