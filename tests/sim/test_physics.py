@@ -69,3 +69,16 @@ def test_cube_squeezed_between_fingers_lifts_10cm_and_holds_2s() -> None:
     types = [e["type"] for e in world.events]
     assert types == ["grasp", "release"]
     assert world.events[-1]["on"] == "table"
+
+
+def test_rod_dropped_into_a_bowl_comes_to_rest_on_its_floor() -> None:
+    # The scene of towers trial 0, seed 500: a lying rod (a cylinder) dropped 5 cm into a bowl sank
+    # through a cylinder base and sent both flying; the base is a convex prism now.
+    bowl = {"id": "bowl", "kind": "bowl", "color": "white", "size": [0.0986, 0.0986, 0.0562], "pose": [0.4616, 0.1264, 0.0, 0.8447]}
+    rod = {"id": "rod", "kind": "rod", "color": "orange", "size": [0.0483, 0.018, 0.018], "pose": [0.4572, 0.1222, 0.0592, 0.7702]}
+    world = SimWorld(parse_scene({"objects": [bowl, rod]}))
+    world.run_for(1.0)
+    assert np.allclose(world.object_pose("bowl").t, [0.4616, 0.1264, 0.0], atol=0.003)
+    rod_t = world.object_pose("rod").t
+    assert np.allclose(rod_t[:2], [0.4572, 0.1222], atol=0.01) and rod_t[2] < 0.012, rod_t
+    assert world.resting_on("rod") == "bowl"

@@ -151,6 +151,8 @@ def build_mjcf(spec: SceneSpec, robot: RobotDescription = DEFAULT_ROBOT, timeste
             emission = SCREEN_EMISSION if o.kind == "screen" else 0.0
             assets.append(f'<material name="{o.id}/text" texture="{o.id}/text" emission="{emission}" specular="0" '
                           f'shininess="0"/>')
+        if o.kind == "bowl":
+            assets.append(_bowl_base_mesh(f"{o.id}/base", o.extents[0] / 2 - WALL_M * 0.5))
         if o.kind == "mesh":
             assert o.shape is not None
             v, f = visual_mesh(o.shape, o.extents)
@@ -189,6 +191,21 @@ def build_mjcf(spec: SceneSpec, robot: RobotDescription = DEFAULT_ROBOT, timeste
     {"".join(excludes)}
   </contact>
 </mujoco>"""
+
+
+#: Sides of a bowl's base prism.
+BOWL_BASE_SIDES = 32
+
+
+def _bowl_base_mesh(name: str, radius_m: float) -> str:
+    """A bowl's base: a convex prism of ``BOWL_BASE_SIDES`` sides, ``WALL_M`` thick, centred on its
+    origin. Not a cylinder: MuJoCo's cylinder-cylinder contact let a rod lying on a cylinder base sink
+    through it and the pair blow apart (a rod dropped into a bowl sent both flying); a convex mesh
+    gives the rod a proper face to rest on."""
+    h = WALL_M / 2
+    v = [(radius_m * math.cos(2 * math.pi * k / BOWL_BASE_SIDES), radius_m * math.sin(2 * math.pi * k / BOWL_BASE_SIDES), z)
+         for z in (-h, h) for k in range(BOWL_BASE_SIDES)]
+    return f'<mesh name="{name}" vertex="{_f(np.ravel(v))}"/>'
 
 
 def _object_xml(o: SceneObject, spec: SceneSpec) -> tuple[str, list[str]]:
@@ -231,7 +248,8 @@ def _object_xml(o: SceneObject, spec: SceneSpec) -> tuple[str, list[str]]:
             geom(part, "box", pos, size)
     elif o.kind == "bowl":
         r = ex / 2
-        geom("base", "cylinder", (0, 0, WALL_M / 2), (r - WALL_M * 0.5, WALL_M / 2))
+        g.append(f'<geom name="{name}/base" type="mesh" mesh="{name}/base" pos="0 0 {WALL_M / 2:.5f}" rgba="{rgba}" '
+                 f'density="{dens}"/>')
         n = 16
         h = (ez - WALL_M) / 2
         seg = 2 * r * math.tan(math.pi / n) * 1.02
