@@ -849,6 +849,9 @@ def bench_paper(
                                                 "two), or a comma-separated list of family names.")] = "paper",
     commands: Annotated[str, typer.Option(help="Wording: 'template' (the generators') or 'corpus' (the dev corpus's, "
                                                 "where an entry matches the family).")] = "template",
+    views: Annotated[str, typer.Option("--views", help="'family' (the workspace scan for the families whose objects or "
+                                       "targets lie outside the observe view: corners, positions, offsets, spread; "
+                                       "the observe view for the others), or 1, auto, 2-9 for every trial.")] = "family",
 ) -> None:
     """The paper's study: open-world and pegboard scenarios (and the wider families) with
     perception, translation, execution and pipeline gates; prints the per-family table."""
@@ -861,7 +864,8 @@ def bench_paper(
     with _progress("bench paper", progress_bar) as progress:
         res = run_paper(seed=seed, trials=trials, workers=workers, router=router, router_config=cfg, marks=marks,
                         out=out, progress=progress, sensor=_sensor_name(sensor), record=record, executor=ex,
-                        resume=resume, families=parse_families(families), commands=commands)
+                        resume=resume, families=parse_families(families), commands=commands,
+                        views=views)
     if json_out:
         emit_json(res)
         return

@@ -6,7 +6,7 @@ import math
 import pytest
 
 from semkin.bench import goals as G
-from semkin.bench.paper import GroundTruthWorld, _finish, make_trials, run_paper, run_trial, wilson
+from semkin.bench.paper import GroundTruthWorld, _finish, make_trials, run_paper, run_trial, views_for, wilson
 from semkin.bench.scenarios import FAMILIES, SimView, Trial, all_objects, corpus_trial, generate
 from semkin.sim import SimWorld
 
@@ -165,6 +165,24 @@ def test_perception_gate_fails_for_an_object_out_of_view() -> None:
                          [G.PushedBy("far_cube", "left", 0.1)]), RULES)
     assert r["category"] == "perception" and not r["end_to_end"]
     assert "far_cube" in r["perception_why"] and "IoU" in r["perception_why"]
+
+
+def test_the_workspace_scan_sees_and_scores_an_object_outside_the_observe_view() -> None:
+    # The cube the observe view misses (above) is seen by the scan; the gate scores the fused mark
+    # by its sightings on each view's own frame, and the place target outside the view is verified.
+    far = {"id": "far_cube", "kind": "box", "color": "green", "size": [0.03, 0.03, 0.03], "pose": [0.70, 0.32, 0.0, 0.0]}
+    r = run_trial(_trial([RED, far], "move the green cube to the bottom right corner", ["far_cube"],
+                         [G.AtLocation("far_cube", "bottom_right")]), RULES, views="auto")
+    assert r["views"] == "auto" and r["perception"], r["perception_why"]
+    assert r["category"] == "passed", r
+
+
+def test_workspace_families_observe_with_the_scan() -> None:
+    assert views_for("corners") == "auto" and views_for("spread") == "auto"
+    assert views_for("open_world") == 1 and views_for("pegboard") == 1
+    assert views_for("pegboard", "auto") == "auto" and views_for("corners", "1") == 1
+    with pytest.raises(Exception, match="--views '7'"):
+        views_for("corners", "7")
 
 
 def test_translation_gate_fails_when_the_plan_misses_the_goal(tmp_path) -> None:  # noqa: ANN001

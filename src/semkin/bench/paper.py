@@ -35,6 +35,7 @@ from semkin.bench.executor import Executor, LocalExecutor, run_jobs
 from semkin.bench.scenarios import (
     FAMILIES,
     PAPER_FAMILIES,
+    WORKSPACE_FAMILIES,
     SimView,
     Trial,
     generate,
@@ -102,16 +103,51 @@ class _Trace:
             self.changed = bool(self.moved) or any(b.presses != self.presses.get(b.id, 0) for b in w.buttons.values())
 
 
+#: ``--views``: ``family`` (the workspace scan for :data:`WORKSPACE_FAMILIES`, the observe view for
+#: the others), or one setting for every trial (``1``, ``auto``, a grid size: ``semkin.app.scan``).
+VIEWS_DEFAULT = "family"
+
+
+def views_for(family: str, views: int | str = VIEWS_DEFAULT) -> int | str:
+    """The scan setting a trial of ``family`` observes with (see :data:`VIEWS_DEFAULT`)."""
+    if views == VIEWS_DEFAULT:
+        return "auto" if family in WORKSPACE_FAMILIES else 1
+    from semkin.app.scan import parse_views
+
+    return parse_views(views)
+
+
+class _TruthCamera:
+    """Ground truth of the frames the pipeline sees (evaluation only; the pipeline never reads it):
+    wraps the wrist camera's ``_observe`` and keeps each frame's segmentation, by frame time, for
+    the first ``frames`` frames (the first scan, which the perception gate scores)."""
+
+    def __init__(self, camera: Any, frames: int) -> None:
+        self.frames = frames
+        self.segmentation: dict[float, tuple[np.ndarray, list[str]]] = {}
+        inner = camera._observe
+
+        def observe() -> Any:
+            obs = inner()
+            if len(self.segmentation) < self.frames:
+                self.segmentation[float(obs.time_s)] = camera.world.segmentation(camera.camera)
+            return obs
+
+        camera._observe = observe
+
+
 def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str | dict[str, Any] = "ideal",
-              record_dir: Path | None = None, pictures_dir: Path | None = None) -> dict[str, Any]:
-    """Run one trial end to end (the wrist camera through ``sensor``, seeded per trial); return its
-    JSON record (gates, failure category, timings). A pure function of its arguments: it runs the
-    same in any executor. With ``record_dir``, a trial that does not pass end to end also leaves its
-    ROS 2 record there (``<family>_<index>.mcap``); with ``pictures_dir``, its pictures
+              record_dir: Path | None = None, pictures_dir: Path | None = None,
+              views: int | str = 1) -> dict[str, Any]:
+    """Run one trial end to end (the wrist camera through ``sensor``, seeded per trial, observing
+    with ``views``: 1, the observe view, or a workspace scan); return its JSON record (gates,
+    failure category, timings). A pure function of its arguments: it runs the same in any
+    executor. With ``record_dir``, a trial that does not pass end to end also leaves its ROS 2
+    record there (``<family>_<index>.mcap``); with ``pictures_dir``, its pictures
     (``<family>_<index>/``: ``som.png``, ``after.png``, ``stage_tree.txt``, ``plan.yaml``)."""
     os.environ.setdefault("MUJOCO_GL", "egl")
     from semkin.app.orchestrator import Orchestrator, RunOptions
-    from semkin.app.scan import ScanConfig
+    from semkin.app.scan import ScanConfig, ScanPlan
     from semkin.execution.sim import SimBackend, SimCamera
     from semkin.motion import seed_ompl
     from semkin.sim.world import SimWorld
@@ -126,7 +162,7 @@ def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str | dict[str,
     after_rgb = None
     rec: dict[str, Any] = {"family": trial.family, "index": trial.index, "seed": trial.seed, "command": trial.command,
                            "source": trial.source, "tags": trial.tags, "referred": trial.referred,
-                           "goal": trial.goal_dicts()}
+                           "goal": trial.goal_dicts(), "views": views}
     try:
         world.reset(q=world.robot.named_pose("observe"))
         world.run_for(0.5)  # let objects settle before the robot looks
@@ -142,8 +178,10 @@ def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str | dict[str,
             log_ = joints = JointLog()
             world.add_step_hook(lambda w: log_.add(w.time, w.arm_q(), w.arm_qd(), w.gripper_opening()), JOINT_LOG_DT_S)
         backend, camera = SimBackend(world), SimCamera(world)
-        # The study's scenes lie in the observe view and its perception gate scores that frame: one view.
-        orch = Orchestrator(backend, camera, _router(router_spec), options=RunOptions(scan=ScanConfig(views=1)))
+        scan = ScanConfig(views=views)  # type: ignore[arg-type]
+        plan = ScanPlan.build(scan)
+        truth = _TruthCamera(camera, frames=len(plan.views)) if not plan.single else None
+        orch = Orchestrator(backend, camera, _router(router_spec), options=RunOptions(scan=scan))
         with backend, camera:
             report = orch.run(trial.command)
         world.flush_events()
@@ -155,7 +193,7 @@ def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str | dict[str,
         rec["plan"] = report.plan
         rec["timings_ms"] = report.timings_ms
         # Gate 1: perception.
-        mapping, why = _perception_gate(trial, spec, before, scene, seg, ids)
+        mapping, why = _perception_gate(trial, spec, before, scene, _sightings(scene, seg, ids, truth))
         rec["perception"] = why is None
         rec["perception_why"] = why
         # Gate 2: translation (symbolic, on ground truth).
@@ -252,10 +290,34 @@ def _category(rec: dict[str, Any]) -> str:
     return "passed"
 
 
-def _perception_gate(trial: Trial, spec: Any, before: dict[str, Any], scene: Any, seg: np.ndarray,
-                     ids: list[str]) -> tuple[dict[int, str], str | None]:
+Sighting = tuple[int, np.ndarray, np.ndarray, list[str]]
+
+
+def _sightings(scene: Any, seg: np.ndarray, ids: list[str], truth: _TruthCamera | None) -> list[Sighting]:
+    """Each object mark's masks with the ground truth of the frame each was seen in, as (mark id,
+    mask, segmentation, segmentation ids): one view: the marks on the observed frame (``seg``); a
+    fused scan: every sighting of each fused mark (``scene.sources``) on its view's frame."""
+    if scene is None:
+        return []
+    if truth is None or not scene.views:
+        return [(m.id, m.mask, seg, ids) for m in scene.marks if m.shape != "hole"]
+    out: list[Sighting] = []
+    for m in scene.marks:
+        if m.shape == "hole":
+            continue
+        for v, vid in scene.sources.get(m.id, ()):
+            view = scene.views[v]
+            gt = truth.segmentation.get(float(view.observation.time_s))
+            if gt is not None:
+                out.append((m.id, view.mark(vid).mask, *gt))
+    return out
+
+
+def _perception_gate(trial: Trial, spec: Any, before: dict[str, Any], scene: Any,
+                     sightings: list[Sighting]) -> tuple[dict[int, str], str | None]:
     """Marks matched to ground truth (mark id -> object id, or '<board>#<index>' for holes), from the
-    state the pipeline observed (``before``)."""
+    state the pipeline observed (``before``): an object's mark is the one with the best IoU over
+    its sightings (:func:`_sightings`), at least ``IOU_MIN``."""
     from semkin.core.se3 import SE3
 
     before_pose = {k: SE3.from_quat(v["position"], v["quaternion"]) for k, v in before["objects"].items()}
@@ -263,19 +325,17 @@ def _perception_gate(trial: Trial, spec: Any, before: dict[str, Any], scene: Any
         return {}, "no perception result"
     mapping: dict[int, str] = {}
     best_iou: dict[str, tuple[float, int]] = {}
-    for m in scene.marks:
-        if m.shape == "hole":
-            continue
-        labels, counts = np.unique(seg[m.mask], return_counts=True)
+    for mid, mask, seg, ids in sightings:
+        labels, counts = np.unique(seg[mask], return_counts=True)
         for k, c in zip(labels, counts, strict=True):
             if k == 0:
                 continue
             oid = ids[k - 1]
             inter = int(c)
-            union = int(m.mask.sum() + (seg == k).sum() - inter)
+            union = int(mask.sum() + (seg == k).sum() - inter)
             iou = inter / max(union, 1)
             if iou > best_iou.get(oid, (0.0, -1))[0]:
-                best_iou[oid] = (iou, m.id)
+                best_iou[oid] = (iou, mid)
     for oid, (iou, mid) in best_iou.items():
         if iou >= IOU_MIN:
             mapping[mid] = oid
@@ -519,13 +579,14 @@ def make_trials(seed: int, trials: int, families: tuple[str, ...], commands: str
 def run_paper(seed: int = 0, trials: int = 30, workers: int = 2, router: str = "rules", router_config: dict[str, Any] | None = None,
               marks: bool = True, out: Path | None = None, families: tuple[str, ...] = PAPER_FAMILIES,
               progress: Any = None, sensor: str = "ideal", record: bool = False, executor: Executor | None = None,
-              resume: bool = False, commands: str = "template") -> dict[str, Any]:
+              resume: bool = False, commands: str = "template", views: int | str = VIEWS_DEFAULT) -> dict[str, Any]:
     """Generate ``trials`` per family, run them on ``executor`` (default: ``workers`` local processes),
     score, and write the outputs (trials.jsonl streamed as trials finish; ``resume``: skip the trials
-    already in it). ``record``: failed trials also write a ROS 2 record (MCAP) under ``out/records/``;
+    already in it). ``views``: how each trial observes (:func:`views_for`). ``record``: failed trials also write a ROS 2 record (MCAP) under ``out/records/``;
     with ``out``, failed trials keep their pictures under ``out/failed/``."""
     t0 = time.perf_counter()
     all_trials = make_trials(seed, trials, families, commands)
+    trial_views = {f: views_for(f, views) for f in families}  # a bad --views fails before any trial runs
     spec = {"name": router, "config": router_config or {}, "marks": marks}
     if not marks and router != "openai":
         raise ConfigError("--no-marks is an ablation of the VLM router: use it with --router openai")
@@ -542,8 +603,8 @@ def run_paper(seed: int = 0, trials: int = 30, workers: int = 2, router: str = "
     executor = executor or LocalExecutor(max(1, workers))
     # The options that change a record: resuming with others is refused (see semkin.bench.stream).
     options = {"bench": "paper", "seed": seed, "router": spec, "sensor": sensor, "record": record,
-               "commands": commands, "families": list(families), "trials_per_family": trials}
-    jobs = [(trial_id(t), (t, spec, sensor, record_dir, pictures_dir)) for t in all_trials]
+               "commands": commands, "families": list(families), "trials_per_family": trials, "views": str(views)}
+    jobs = [(trial_id(t), (t, spec, sensor, record_dir, pictures_dir, trial_views[t.family])) for t in all_trials]
     stream = TrialStream(out, options, resume=resume, default=_default) if out is not None else None
     try:
         by_id = run_jobs(run_trial, jobs, executor, stream, progress)
@@ -553,7 +614,8 @@ def run_paper(seed: int = 0, trials: int = 30, workers: int = 2, router: str = "
     records = [by_id[k] for k, _ in jobs]
     summary = summarize(records, families)
     result = {"bench": "paper", "seed": seed, "trials_per_family": trials, "workers": executor.workers, "router": router,
-              "marks": marks, "sensor": sensor, "commands": commands, "families": list(families), **executor.info(),
+              "marks": marks, "sensor": sensor, "commands": commands, "families": list(families), "views": str(views),
+              **executor.info(),
               "resumed": stream.resumed if stream else 0, "wall_s": round(time.perf_counter() - t0, 1), **summary}
     if out is not None and stream is not None:
         stream.finish([k for k, _ in jobs])

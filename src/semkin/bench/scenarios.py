@@ -50,6 +50,10 @@ PAPER_FAMILIES = ("open_world", "pegboard")
 FAMILIES = (*PAPER_FAMILIES, "quantified", "colour_match", "towers", "rows", "corners", "positions", "offsets", "return",
             "repetition", "conditionals", "containers", "spread", "boards_any", "mesh")
 FAMILY_SEED = {f: k for k, f in enumerate(FAMILIES, start=1)}
+#: Families whose objects or targets lie anywhere in the workspace, outside the observe view too
+#: (named cells, offsets, scenes spread over the table): the bench observes them with the
+#: workspace scan (``--views auto``), the others with the observe view alone (see ``semkin.bench.paper``).
+WORKSPACE_FAMILIES = ("corners", "positions", "offsets", "spread")
 GRIPPER_FIT_M = 0.042
 VIEW_X = (0.29, 0.67)
 VIEW_Y = (-0.26, 0.26)
