@@ -44,6 +44,16 @@ def test_every_family_generates_typed_goals_false_at_the_start(family: str) -> N
                 assert len(pegs) >= len(g.holes) and g.holes, t.command
 
 
+def test_colour_matching_leaves_no_block_without_a_plate_of_its_colour() -> None:
+    # Seed 500, trial 0 kept a green box with no green plate: "every cube on the plate that matches
+    # its colour" was impossible (the router rightly answered infeasible).
+    for seed in (0, 500, 501):
+        for i in range(3):
+            spec = generate("colour_match", i, seed).spec()
+            plates = {o.color for o in spec.objects if o.kind == "plate"}
+            assert all(o.color in plates for o in spec.objects if o.kind == "box"), (seed, i)
+
+
 def test_corpus_commands_come_from_the_dev_part_only() -> None:
     t = corpus_trial("quantified", 0, 0)
     assert t is not None and t.source.startswith("corpus:") and t.family == "quantified"

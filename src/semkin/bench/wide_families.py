@@ -171,7 +171,9 @@ def colour_match(rng: np.random.Generator, index: int, seed: int) -> Trial | Non
     # Two or three blocks in distinct colours, and a plate of each colour.
     colours = [str(c) for c in rng.choice(["red", "green", "blue", "yellow", "orange", "purple"], size=int(rng.integers(2, 4)),
                                           replace=False)]
-    data["objects"] = [o for o in data["objects"] if o.get("color") not in colours]
+    # "Each block" / "every cube" means every box: a box of another colour (no plate matches it)
+    # would make the command impossible, so the scene keeps no other boxes.
+    data["objects"] = [o for o in data["objects"] if o.get("color") not in colours and o.get("kind") != "box"]
     try:
         parse_scene(data)
     except Exception:  # removing a support can leave a floating object: draw again
