@@ -26,6 +26,8 @@ EMPTY_GRASP_M = 0.002
 SAME_PLACE_M = 0.015
 #: How far above a hole's top a seated peg's top stands (m), symbolically.
 SEATED_PEG_TOP_M = 0.02
+#: How much lower (m) than a seated peg's top a peg seen at a hole may stand and count as seated.
+SEATED_TOP_TOLERANCE_M = 0.01
 
 OBSERVE = True
 ROUTER = RouterHook(
@@ -73,6 +75,15 @@ def verify(check: StepCheck) -> Verdict:
     if target.shape == "hole":
         h = hole_after(target, after)
         if h is None:
+            # The board seen again without this hole's mark (with every hole filled a board shows no
+            # hole and is seen as a box): the peg itself, its top where a seated peg's stands (its
+            # height less the hole's depth above the hole's top, not a peg lying there), at the
+            # hole's place, shows that it went in.
+            top = target.position[2] + obj.extents_m[2] - target.extents_m[2] - SEATED_TOP_TOLERANCE_M
+            seated = [m for m in cands if np.linalg.norm(xy(m) - xy(target)) <= SAME_PLACE_M and m.position[2] >= top]
+            if seated:
+                return Verdict(True, f"hole {list(target.index or ())} is not seen again, but the {obj.color} "
+                                     f"{obj.shape} stands in its place (mark {seated[0].id})")
             return Verdict(False, f"hole {target.index} of board {target.board} is no longer seen")
         return Verdict(bool(h.filled), f"hole {list(target.index or ())} is {'filled' if h.filled else 'still empty'}")
     # An object like it that was on the target before (a second red cube into a bowl holding one) is not it.

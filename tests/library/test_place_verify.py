@@ -1,0 +1,41 @@
+"""pick_and_place's verification into a hole when the re-observation no longer shows the hole."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from semkin.core.observation import RobotState
+from semkin.library import StepCheck, default_library
+from semkin.robot import DEFAULT_ROBOT
+from semkin.semantics.synthetic import ObjectSpec, build_scene
+
+LAYOUT = {"type": "grid", "rows": 3, "cols": 3, "pitch": 0.045}
+FILLED = tuple((r, c) for r in range(3) for c in range(3) if (r, c) != (1, 0))
+BEFORE = build_scene([ObjectSpec("peg", "green", (0.45, 0.20), (0.02, 0.02, 0.05)),
+                      ObjectSpec("board", "gray", (0.45, 0.0), (), layout=LAYOUT, filled=FILLED)])
+PEG = BEFORE.marks[0]
+HOLE = next(m for m in BEFORE.marks if m.shape == "hole" and m.index == (1, 0))
+BOARD = next(m for m in BEFORE.marks if m.shape == "board")
+
+
+def _verdict(peg_xy: tuple[float, float], peg_size: tuple[float, float, float], peg_z: float):  # noqa: ANN202
+    # The last peg in, every hole filled: the board shows no hole and is seen as a white box.
+    after = build_scene([ObjectSpec("box", "white", (0.45, 0.0), BOARD.extents_m),
+                         ObjectSpec("box", "green", peg_xy, peg_size, z_m=peg_z)])
+    check = StepCheck(slots={"pick_frame": PEG.id, "place_frame": HOLE.id}, before=BEFORE, after=after,
+                      robot_state=RobotState(np.zeros(6), 0.0, 0.0), robot=DEFAULT_ROBOT, executed_ok=True)
+    return default_library()["pick_and_place"].verify(check)
+
+
+def test_a_peg_seen_upright_in_the_place_of_a_hole_no_longer_seen_is_seated() -> None:
+    hole_top = float(HOLE.position[2])
+    # Seated: its top its height less the hole's depth (the synthetic hole's is 0) less 5 mm above the
+    # hole's top, seen as a green box (part of its top).
+    v = _verdict((float(HOLE.position[0]) + 0.003, float(HOLE.position[1])), (0.018, 0.014, 0.045), hole_top)
+    assert v.ok and "stands in its place" in v.message, v.message
+
+
+def test_a_peg_lying_at_a_hole_no_longer_seen_is_not_seated() -> None:
+    hole_top = float(HOLE.position[2])
+    v = _verdict((float(HOLE.position[0]), float(HOLE.position[1])), (0.018, 0.014, 0.011), hole_top)
+    assert not v.ok and "no longer seen" in v.message, v.message
