@@ -54,6 +54,11 @@ def test_colour_matching_leaves_no_block_without_a_plate_of_its_colour() -> None
             assert all(o.color in plates for o in spec.objects if o.kind == "box"), (seed, i)
 
 
+def test_an_offset_from_a_pegboard_is_worded() -> None:
+    # Seed 501 drew a pegboard as the reference of an offset: the generator had no noun for it (KeyError).
+    assert "pegboard" in " ".join(generate("offsets", i, 501).command for i in range(2))
+
+
 def test_corpus_commands_come_from_the_dev_part_only() -> None:
     t = corpus_trial("quantified", 0, 0)
     assert t is not None and t.source.startswith("corpus:") and t.family == "quantified"

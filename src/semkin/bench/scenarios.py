@@ -61,6 +61,7 @@ VIEW_Y = (-0.26, 0.26)
 NOUNS = {
     "box": ("cube", "block"), "cylinder": ("cylinder", "can"), "sphere": ("ball",), "rod": ("pen", "stylus", "marker"),
     "peg": ("peg",), "plate": ("plate", "board", "pad"), "bowl": ("bowl",), "tray": ("tray", "bin"), "button": ("button",),
+    "pegboard": ("pegboard",),
 }
 PICK_KINDS = ("box", "cylinder", "rod", "peg")
 TARGET_KINDS = ("plate", "bowl", "tray")
