@@ -578,10 +578,14 @@ class Gripper(Stage):
 
 
 class ModifyPlanningScene(Stage):
-    """Attach or detach objects (to/from the tcp), allow or forbid collision pairs, add or remove objects.
+    """Attach or detach objects (to/from the tcp), allow or forbid collision pairs, add or remove objects,
+    drop objects.
 
     Pairs name object ids, robot bodies or the groups 'gripper', 'fingers', 'robot'. Attach and
     detach use the robot's pose, so they must come after the generator of their run of stages.
+    ``drop``: (object, container, bottom z m) triples, applied last: an object let go above a
+    container's rim falls in, so it moves straight down until its bottom is at z, and its contact with
+    the container (a solid in the planning scene) is allowed from then on.
     """
 
     kind = PROPAGATOR
@@ -590,8 +594,11 @@ class ModifyPlanningScene(Stage):
     def __init__(self, name: str | None = None, attach: Sequence[str] = (), detach: Sequence[str] = (),
                  allow: Sequence[Sequence[str]] = (), forbid: Sequence[Sequence[str]] = (),
                  add: Sequence[CollisionObject] = (), remove: Sequence[str] = (),
-                 properties: Mapping[str, Any] | None = None) -> None:
+                 drop: Sequence[Sequence[Any]] = (), properties: Mapping[str, Any] | None = None) -> None:
         super().__init__(name, properties)
+        self.drops = [(str(d[0]), str(d[1]), float(d[2])) for d in drop if len(d) == 3]
+        if len(self.drops) != len(drop):
+            raise ConfigError(f"{self.label}: a drop is (object, container, bottom z m), got {[list(d) for d in drop]}")
         self.attach_ids = list(attach)
         self.detach_ids = list(detach)
         self.allow_pairs = [tuple(p) for p in allow]
@@ -620,6 +627,13 @@ class ModifyPlanningScene(Stage):
             scene = scene.allow(a, b)
         for a, b in self.forbid_pairs:
             scene = scene.allow(a, b, allowed=False)
+        for oid, container, z in self.drops:
+            if oid not in scene.objects:
+                raise PlanningError(f"{self.label}: drop: {oid!r} is not a world object (detach it first)")
+            obj = scene.objects[oid]
+            T = obj.world_T_object
+            scene = scene.without_object(oid).with_object(obj.moved(SE3(T.R, np.array([T.t[0], T.t[1], z]))))
+            scene = scene.allow(oid, container)
         return scene
 
     def static(self, scene: PlanningScene, gripper_m: float) -> tuple[PlanningScene, float]:
@@ -645,6 +659,8 @@ class ModifyPlanningScene(Stage):
                 bits.append(f"{verb} {', '.join(items)}")
         if self.add_objects:
             bits.append(f"add {', '.join(o.id for o in self.add_objects)}")
+        if self.drops:
+            bits.append("drop " + ", ".join(f"{o} into {c}" for o, c, _ in self.drops))
         for verb, pairs in (("allow", self.allow_pairs), ("forbid", self.forbid_pairs)):
             if pairs:
                 bits.append(f"{verb} " + ", ".join(f"{a}–{b}" for a, b in pairs))
@@ -654,7 +670,8 @@ class ModifyPlanningScene(Stage):
         return {k: v for k, v in {"attach": self.attach_ids, "detach": self.detach_ids,
                                   "allow": [list(p) for p in self.allow_pairs],
                                   "forbid": [list(p) for p in self.forbid_pairs],
-                                  "add": [o.id for o in self.add_objects], "remove": self.remove_ids}.items() if v}
+                                  "add": [o.id for o in self.add_objects], "remove": self.remove_ids,
+                                  "drop": [[o, c, round(z, 4)] for o, c, z in self.drops]}.items() if v}
 
 
 # --- connectors ----------------------------------------------------------------------------------

@@ -26,6 +26,9 @@ the simulator. Expressions a template may use (each a one-key mapping):
 - ``{release_width: $slot}``: the opening that lets go of the held object without hitting neighbours (m)
 - ``{touching: $slot}``: collision pairs of the object with the table and everything it touches
 - ``{fingers_near: $slot, radius_m: r}``: collision pairs of the fingers with what stands within r of a mark
+- ``{drop_into: $target, object: $slot}``: ``[[object, container, floor z]]`` when the target is a
+  container (the object let go above its rim falls to its floor: ``ModifyPlanningScene``'s
+  ``drop``), else ``[]``
 """
 
 from __future__ import annotations
@@ -198,11 +201,39 @@ def _place_on(b: Binder, e: Mapping[str, Any]) -> SE3:
         xy = free_spot(b.scene, m, carried, planned=b.planned)
     except NoRoom as err:
         raise BindingError(f"{b.where}: {err}") from None
+    if m.shape in CONTAINERS:
+        z = max(T.t[2] + CONTAINER_DROP_M, _top_inside(b, m, carried) + ABOVE_CONTENTS_M)
+        if carried is not None:
+            floor = float(T.t[2] - m.extents_m[2] + CONTAINER_WALL_M)
+            b.planned[carried.id] = Placed(xy.copy(), float(max(carried.extents_m[:2])), m.id,
+                                           top_m=floor + float(carried.extents_m[2]))
+        return SE3(rot_z(yaw), np.array([xy[0], xy[1], z]))
     if carried is not None:
         b.planned[carried.id] = Placed(xy.copy(), float(max(carried.extents_m[:2])), m.id)
-    if m.shape in CONTAINERS:
-        return SE3(rot_z(yaw), np.array([xy[0], xy[1], T.t[2] + 0.010]))
     return SE3(rot_z(yaw), np.array([xy[0], xy[1], T.t[2] + 0.001]))
+
+
+#: How far above a container's rim (m) the carried object's bottom is let go ...
+CONTAINER_DROP_M = 0.010
+#: ... or above the highest top of what is already in it, when that stands higher (the planning
+#: scene's 5 mm padding and 3 mm to spare).
+ABOVE_CONTENTS_M = 0.008
+
+
+def _top_inside(b: Binder, container: Mark, carried: Mark | None) -> float:
+    """The highest top (world z, m) of what lies in ``container``: the marks seen inside it and what
+    earlier steps of the task put there (at its floor); -inf when it is empty."""
+    tops = [float(o.position[2]) for o in b.scene.marks
+            if o.id not in (container.id, getattr(carried, "id", None)) and o.id not in b.planned
+            and o.shape not in ("hole", "board") and _inside_footprint(o, container)]
+    tops += [p.top_m for mid, p in b.planned.items() if p.on == container.id and p.top_m is not None]
+    return max(tops, default=-math.inf)
+
+
+def _inside_footprint(o: Mark, container: Mark) -> bool:
+    T = container.world_T_mark
+    loc = T.R[:2, :2].T @ (np.asarray(o.position[:2], float) - T.t[:2])
+    return bool(abs(loc[0]) <= container.extents_m[0] / 2 and abs(loc[1]) <= container.extents_m[1] / 2)
 
 
 class NoRoom(BindingError):
@@ -218,6 +249,8 @@ class Placed:
     xy: np.ndarray
     side_m: float
     on: int
+    #: Its top (world z, m) where it comes to rest in a container (it falls to the floor); None elsewhere.
+    top_m: float | None = None
 
 
 #: ``Placed.on`` of an object an earlier step leaves on the table (pushed).
@@ -604,6 +637,17 @@ def _footprint(m: Mark, grow: float) -> np.ndarray:
     return rectangle(T.t[0], T.t[1], yaw_of(T), m.extents_m[0] + 2 * grow, m.extents_m[1] + 2 * grow)
 
 
+def _drop_into(b: Binder, e: Mapping[str, Any]) -> list[list[Any]]:
+    """Where an object let go above a container comes to rest: its floor (the rim's height less the
+    container's depth, plus a wall's thickness for the bottom); nothing for another target."""
+    t = b.mark(b._slot_name(e["drop_into"]))
+    if t.shape not in CONTAINERS:
+        return []
+    o = b.mark(b._slot_name(e["object"]))
+    floor = float(t.world_T_mark.t[2] - t.extents_m[2] + CONTAINER_WALL_M)
+    return [[object_id(o), object_id(t), floor]]
+
+
 def _sum(b: Binder, e: Mapping[str, Any]) -> float:
     return float(sum(float(b.resolve(v)) for v in e["sum"]))
 
@@ -625,5 +669,6 @@ _EXPRESSIONS = {
     "release_width": _release_width,
     "touching": _touching,
     "fingers_near": _fingers_near,
+    "drop_into": _drop_into,
 }
 EXPRESSIONS: tuple[str, ...] = tuple(_EXPRESSIONS)

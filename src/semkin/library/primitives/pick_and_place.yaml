@@ -41,6 +41,9 @@ stages:
       - {type: ModifyPlanningScene, name: detach object, detach: [$pick_frame]}
       - {type: MoveRelative, name: retreat, direction: [0, 0, 1], min_distance_m: 0.04, max_distance_m: 0.10}
       - {type: ModifyPlanningScene, name: forbid gripper-object, forbid: [[gripper, $pick_frame], [$pick_frame, $place_frame], [fingers, $place_frame]]}
+      # Let go above a container's rim, the object falls to its floor: a later object put in beside
+      # it is held above it, not beside it at the same height (a bowl or tray: no-op on a plate).
+      - {type: ModifyPlanningScene, name: drop into container, drop: {drop_into: $place_frame, object: $pick_frame}}
   - type: SerialContainer
     name: stack
     when: {slot: place_frame, shapes: [box, cylinder]}
