@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from semkin.core.observation import RobotState
-from semkin.perception.types import Mark, PerceivedScene
+from semkin.perception.types import CONTAINERS, Mark, PerceivedScene
 from semkin.robot.description import RobotDescription
 
 #: How far (m) an object must have moved to count as gone from its place, and how close (m) to
@@ -100,7 +100,8 @@ MIN_NEW_PIXELS = 80
 
 def interior_points(scene: PerceivedScene, container: Mark, obj: Mark) -> int:
     """Pixels seen inside ``container`` (its footprint less 1 cm of wall) on a surface at least half
-    the object's smallest extent above the container's floor."""
+    the object's smallest extent above the container's floor; for a target that is not a container
+    (a plate, a box top), above its top."""
     from semkin.perception.config import PerceptionConfig
     from semkin.perception.geometry import compute_geometry
 
@@ -117,7 +118,7 @@ def interior_points(scene: PerceivedScene, container: Mark, obj: Mark) -> int:
     dx, dy = X - T.t[0], Y - T.t[1]
     u = R2[0, 0] * dx + R2[1, 0] * dy
     v = R2[0, 1] * dx + R2[1, 1] * dy
-    floor = T.t[2] - container.extents_m[2] + 0.006
+    floor = T.t[2] - container.extents_m[2] + 0.006 if container.shape in CONTAINERS else T.t[2]
     with np.errstate(invalid="ignore"):
         inside = (np.abs(u) < container.extents_m[0] / 2 - 0.01) & (np.abs(v) < container.extents_m[1] / 2 - 0.01)
         raised = Z > floor + 0.5 * min(obj.extents_m)

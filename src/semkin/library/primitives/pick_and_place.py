@@ -97,13 +97,15 @@ def verify(check: StepCheck) -> Verdict:
     if not found and target.shape in CONTAINERS:
         # Inside a bowl or tray the object may be seen only in part: accept any new region of its colour there.
         found = [m for m in after.marks if m.color == obj.color and new(m) and inside(xy(m), target)]
-        if not found:
-            # A container and an object of similar colour may be one region: look at the depth
-            # instead, for new surface inside the container, above its floor.
-            grown = interior_points(after, target, obj) - interior_points(check.before, target, obj)
-            if grown >= MIN_NEW_PIXELS:
-                return Verdict(True, f"{grown} new pixels of surface inside mark {target.id} "
-                                     f"({target.color} {target.shape}) where the {obj.color} {obj.shape} went")
+    if not found:
+        # A target and an object of similar colour may be one region (a red block on a red plate, in
+        # a red bowl): look at the depth instead, for new surface on the target, above its top (a
+        # container's floor).
+        grown = interior_points(after, target, obj) - interior_points(check.before, target, obj)
+        if grown >= MIN_NEW_PIXELS:
+            where = "inside" if target.shape in CONTAINERS else "on"
+            return Verdict(True, f"{grown} new pixels of surface {where} mark {target.id} "
+                                 f"({target.color} {target.shape}) where the {obj.color} {obj.shape} went")
     if not found:
         return Verdict(False, f"no {obj.color} {obj.shape} found on mark {target.id} ({target.color} {target.shape})")
     return Verdict(True, f"{obj.color} {obj.shape} now on/in mark {target.id} (seen as mark {found[0].id})")
