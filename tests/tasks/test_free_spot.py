@@ -50,3 +50,28 @@ def test_the_table_spot_nearest_a_point_and_none_within_the_tolerance() -> None:
     assert np.allclose(table_spot(scene, np.array([0.45, -0.2]), red), [0.45, -0.2]), "a free point is taken as it is"
     with pytest.raises(NoRoom, match="within 2 cm"):
         table_spot(scene, np.array([0.5, 0.0]), red, tolerance_m=0.02)
+
+
+def test_a_target_that_takes_more_objects_is_packed_from_a_corner() -> None:
+    # containers, seed 500: the block put at the centre of a small tray left no room for the peg.
+    from semkin.library import load_library
+    from semkin.tasks.binding import BindingError
+    from semkin.tasks.interpreter import BoundStep, interpret
+
+    scene = build_scene([ObjectSpec("tray", "white", (0.45, -0.05), (0.104, 0.089, 0.0415), yaw=0.3),
+                         ObjectSpec("box", "red", (0.36, -0.20), (0.05, 0.027, 0.026)),
+                         ObjectSpec("peg", "pink", (0.38, 0.24), (0.017, 0.017, 0.037))])
+    tray, block, peg = scene.marks
+    with pytest.raises(NoRoom):  # one at a time, each nearest the centre: no room for the second
+        free_spot(scene, tray, peg, planned={block.id: Placed(free_spot(scene, tray, block), 0.05, tray.id)})
+    steps = [BoundStep(1, "pick_and_place", {"pick_frame": block.id, "place_frame": tray.id}),
+             BoundStep(2, "pick_and_place", {"pick_frame": peg.id, "place_frame": tray.id})]
+    planned: dict = {}
+    try:
+        interpret(steps, scene, load_library(), planned=planned)
+    except BindingError as e:
+        pytest.fail(f"both should fit when the first is put in a corner: {e}")
+    a, b = planned[block.id].xy, planned[peg.id].xy
+    assert np.hypot(*(a - b)) > (0.05 + 0.017) / 2, "side by side, not on top of each other"
+    # The last (or only) object still goes to the centre.
+    assert np.allclose(free_spot(scene, tray, block), tray.position[:2], atol=1e-6)

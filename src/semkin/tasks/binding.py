@@ -139,6 +139,9 @@ class Binder:
     #: Where each mark was when the command began (mark id -> world xyz, m): what ``start of MARK``
     #: resolves to. Empty: this scene is the command's first perception.
     start: Mapping[int, Any] = field(default_factory=dict)
+    #: How many later steps of the task put an object on or into each mark (mark id -> count): a
+    #: target that will take more is packed from a corner (``free_spot``'s ``pack``).
+    incoming: Mapping[int, int] = field(default_factory=dict)
 
     def mark(self, slot: str) -> Mark:
         v = self.slots.get(slot)
@@ -198,7 +201,7 @@ def _place_on(b: Binder, e: Mapping[str, Any]) -> SE3:
         return SE3(rot_z(yaw_of(board.world_T_mark)), np.array([T.t[0], T.t[1], top + 0.002]))
     carried = b.mark(b._slot_name(e["object"])) if "object" in e else None
     try:
-        xy = free_spot(b.scene, m, carried, planned=b.planned)
+        xy = free_spot(b.scene, m, carried, planned=b.planned, pack=b.incoming.get(m.id, 0) > 0)
     except NoRoom as err:
         raise BindingError(f"{b.where}: {err}") from None
     if m.shape in CONTAINERS:
@@ -274,9 +277,10 @@ SPOT_STEP_M = 0.0025
 
 
 def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m: float = SPOT_STEP_M,
-              planned: Mapping[int, Placed] | None = None) -> np.ndarray:
+              planned: Mapping[int, Placed] | None = None, pack: bool = False) -> np.ndarray:
     """Where on or in ``target`` to put ``carried`` (world xy): the candidate nearest the target's
-    centre where the carried object's footprint, in one of the two orientations its place rotations
+    centre (``pack``, when later steps put more on the target: nearest one corner of it, so that the
+    objects fill it from that corner and leave the rest free) where the carried object's footprint, in one of the two orientations its place rotations
     give it (its axes along the target's), keeps ``CONTAINER_GAP_M`` (inside a bowl or tray) or
     ``SURFACE_GAP_M`` (on a plate, board, box or cylinder) from every other object on the target.
 
@@ -312,7 +316,7 @@ def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m:
     for mid, pl in planned.items():
         if pl.on == target.id and mid != carried_id:
             others.append((rectangle(pl.xy[0], pl.xy[1], yaw, pl.side_m, pl.side_m), max(gap, PLANNED_GAP_M)))
-    if not others:
+    if not others and not pack:
         return centre
     shapes = [(size[0], size[1])] if round_ or abs(size[0] - size[1]) < 1e-3 else [(size[0], size[1]), (size[1], size[0])]
 
@@ -334,7 +338,7 @@ def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m:
         return False
 
     uu, vv = np.meshgrid(np.arange(-hx, hx + 1e-9, step_m), np.arange(-hy, hy + 1e-9, step_m), indexing="ij")
-    order = np.argsort(np.hypot(uu, vv), axis=None, kind="stable")
+    order = np.argsort(np.hypot(uu + hx, vv + hy) if pack else np.hypot(uu, vv), axis=None, kind="stable")
     for k in order:
         p = centre + R2 @ np.array([uu.flat[k], vv.flat[k]])
         if fits(p):

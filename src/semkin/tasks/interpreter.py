@@ -55,12 +55,13 @@ def interpret(steps: Sequence[BoundStep], scene: PerceivedScene, library: Mappin
     if planned is None:
         planned = {}  # what earlier steps put where, for the free spots of later ones
     stages: list[Stage] = [CurrentState("current state")]
-    for step in steps:
+    for k, step in enumerate(steps):
         if step.primitive not in library:
             raise ConfigError(f"step {step.index}: unknown primitive {step.primitive!r}; primitives: {choices(library)}")
         t = library[step.primitive]
         where = f"step {step.index} ({t.primitive}, {t.source})"
-        binder = Binder(scene, t, step.slots, tree, where, planned=planned, start=dict(start or {}))
+        binder = Binder(scene, t, step.slots, tree, where, planned=planned, start=dict(start or {}),
+                        incoming=_incoming(steps[k + 1:]))
         if events is not None:
             events[step.index] = declared_events(t.template, binder)
         stages += [c for c in (build_stage(s, binder, where) for s in t.stages) if c is not None]
@@ -68,6 +69,16 @@ def interpret(steps: Sequence[BoundStep], scene: PerceivedScene, library: Mappin
             stages.append(MoveTo("observe", goal="observe"))
         stages.append(ModifyPlanningScene(step_done_name(step.index)))
     return Task(name, stages)
+
+
+def _incoming(later: Sequence[BoundStep]) -> dict[int, int]:
+    """Per mark, how many of the ``later`` steps put an object on or into it (their ``place_frame``)."""
+    out: dict[int, int] = {}
+    for s in later:
+        v = s.slots.get("place_frame") if s.primitive == "pick_and_place" else None
+        if isinstance(v, int) or (isinstance(v, str) and v.isdigit()):
+            out[int(v)] = out.get(int(v), 0) + 1
+    return out
 
 
 def split_by_step(solution: Solution, n_steps: int, first: int = 1) -> list[list[SubSolution]]:
