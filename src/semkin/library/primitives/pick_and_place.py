@@ -34,7 +34,7 @@ ROUTER = RouterHook(
     verbs={
         "pick": ("pick", "grab", "grasp", "take", "lift", "get", "fetch", "collect", "seize"),
         "place": ("put", "place", "drop", "set", "lay", "position", "deposit", "stack", "insert", "bring", "carry",
-                  "transfer", "plug"),
+                  "transfer", "plug", "pack"),
         "fill": ("fill", "populate", "occupy", "complete"),
     },
     object_slot="pick_frame",
