@@ -95,9 +95,10 @@ def test_a_full_bowl_gives_no_room_and_nothing_moves(tmp_path: Path) -> None:
 
 
 def test_what_earlier_steps_put_in_a_bowl_counts_for_the_later_ones(tmp_path: Path) -> None:
-    # A 12 cm bowl holds one 3.5 cm cube at its centre and no second one beside it.
+    # A 9 cm bowl holds one 3.5 cm cube and no second one beside it (a 12 cm bowl holds two, packed
+    # side by side: ``free_spot``'s ``pack``).
     scene = _scene(tmp_path,
-                   "{id: bowl, kind: bowl, color: white, size: [0.12, 0.12, 0.05], pose: [0.52, -0.12, 0.0, 0.0]}",
+                   "{id: bowl, kind: bowl, color: white, size: [0.09, 0.09, 0.05], pose: [0.52, -0.12, 0.0, 0.0]}",
                    "{id: red, kind: box, color: red, size: [0.035, 0.035, 0.035], pose: [0.40, 0.10, 0.0, 0.2]}",
                    "{id: blue, kind: box, color: blue, size: [0.035, 0.035, 0.035], pose: [0.50, 0.15, 0.0, 0.0]}")
     r = run_in_sim(scene, "put the red box in the white bowl, then put the blue box in the white bowl", RulesRouter())
