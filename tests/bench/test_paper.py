@@ -54,6 +54,38 @@ def test_colour_matching_leaves_no_block_without_a_plate_of_its_colour() -> None
             assert all(o.color in plates for o in spec.objects if o.kind == "box"), (seed, i)
 
 
+def test_quantified_offsets_and_corners_commands_are_possible_and_unambiguous() -> None:
+    # Generator defects found on seeds 501/502: "both pegs" with red pegs seated in a board too; "the top
+    # left corner" with a pegboard in view (a bare corner is the board's); an offset point taken by
+    # another object (the goal's 2 cm cannot be met without moving it).
+    import numpy as np
+
+    from semkin.bench.scenarios import DIRECTION_XY
+    from semkin.bench.wide_families import _free_at
+
+    for seed in (0, 501, 502, 503):
+        for i in range(3):
+            q = generate("quantified", i, seed)
+            spec = q.spec()
+            named = {g.object for g in q.goal}
+            target = q.goal[0].target
+            kinds = {spec.object(n).kind for n in named}
+            if " objects " in q.command:  # all the <colour> objects
+                colour = spec.object(next(iter(named))).color
+                every = {o.id for o in all_objects(spec) if o.color == colour and o.id != target
+                         and o.kind not in ("plate", "bowl", "tray", "pegboard")}
+            else:  # both / all the / every <kind>
+                every = {o.id for o in all_objects(spec) if o.kind in kinds}
+            assert every == named, (seed, i, q.command)
+            c = generate("corners", i, seed)
+            if any(o.kind == "pegboard" for o in c.spec().objects):
+                assert c.command.endswith("of the table"), (seed, i, c.command)
+            o = generate("offsets", i, seed)
+            g, spec = o.goal[0], o.spec()
+            point = np.asarray(spec.object(g.ref).pose[:2]) + np.asarray(DIRECTION_XY[g.direction]) * g.distance_m
+            assert _free_at(spec, point, spec.object(g.object)), (seed, i, o.command)
+
+
 def test_an_offset_from_a_pegboard_is_worded() -> None:
     # Seed 501 drew a pegboard as the reference of an offset: the generator had no noun for it (KeyError).
     assert "pegboard" in " ".join(generate("offsets", i, 501).command for i in range(2))

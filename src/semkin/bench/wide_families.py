@@ -48,10 +48,12 @@ from semkin.bench.scenarios import (
     _push_clear,
     _refer,
     _try_add,
+    all_objects,
     fits_on,
     graspable,
 )
-from semkin.sim.scene_file import SceneObject, SceneSpec, parse_scene
+from semkin.core.polygons import penetration, rectangle
+from semkin.sim.scene_file import SceneObject, SceneSpec, footprint, parse_scene
 
 WIDE_FAMILIES = ("quantified", "colour_match", "towers", "rows", "corners", "positions", "offsets", "return",
                  "repetition", "conditionals", "containers", "spread", "boards_any", "mesh")
@@ -107,12 +109,15 @@ def quantified(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
     t = _pick(rng, targets)
     picks = _picks(spec)
     groups: list[tuple[str, list[SceneObject]]] = []
+    # "All the red objects", "both pegs" name every one in the scene: pegs seated in a board too (a
+    # group with one that cannot be picked is not offered).
+    every = all_objects(spec)
     for c in sorted(_colors(spec)):
-        members = [o for o in spec.objects if o.color == c and o.id != t.id and o.kind not in ("plate", "bowl", "tray", "pegboard")]
+        members = [o for o in every if o.color == c and o.id != t.id and o.kind not in ("plate", "bowl", "tray", "pegboard")]
         if len(members) >= 2 and all(o in picks for o in members):
             groups.append((f"all the {c} objects", members))
     for kind in PICK_KINDS:
-        members = [o for o in spec.objects if o.kind == kind and o.pose[2] == 0]
+        members = [o for o in every if o.kind == kind]
         if len(members) >= 2 and all(o in picks for o in members):
             noun = NOUNS[kind][0]
             word = "both" if len(members) == 2 else str(rng.choice(["all the", "every"]))
@@ -137,7 +142,7 @@ def quantified_from(rng: np.random.Generator, index: int, seed: int, data: dict[
     t = spec.object(tid)
     picks = _picks(spec)
     for kind in PICK_KINDS:
-        members = [o for o in spec.objects if o.kind == kind and o.pose[2] == 0]
+        members = [o for o in all_objects(spec) if o.kind == kind]
         if len(members) >= 2 and all(o in picks for o in members):
             noun = NOUNS[kind][0]
             phrase = f"all the {noun}s".replace("boxs", "boxes") if len(members) > 2 else f"both {noun}s"
@@ -299,7 +304,10 @@ def _place_target(rng: np.random.Generator, family: str, index: int, seed: int,
         return None
     words = loc.replace("_", " ")
     if family == "corners":
-        cmd = str(rng.choice([f"put {ro} in the {words} corner of the table", f"move {ro} to the {words} corner"]))
+        # With a pegboard in the scene a bare "corner" is the board's (the router's rule, README): say
+        # "of the table" then, or the command means another place.
+        bare = [] if any(x.kind == "pegboard" for x in spec.objects) else [f"move {ro} to the {words} corner"]
+        cmd = str(rng.choice([f"put {ro} in the {words} corner of the table", *bare]))
     else:
         words = {"centre": "the centre", "left_middle": "the middle of the left side",
                  "right_middle": "the middle of the right side"}.get(loc, f"the {words}")
@@ -316,6 +324,25 @@ def positions(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
                          ("centre", "top_middle", "bottom_middle", "left_middle", "right_middle"))
 
 
+#: Room (m) an object put down at a point needs around its footprint: the fingers beside it.
+PUT_DOWN_GAP_M = 0.015
+
+
+def _free_at(spec: SceneSpec, point: np.ndarray, o: SceneObject) -> bool:
+    """Whether ``o`` can stand at ``point`` (world xy) within ``goals.PLACE_TOL_M``: some spot that
+    near keeps ``PUT_DOWN_GAP_M`` from every other object's footprint, in one of its two
+    orientations. Where none does the goal cannot be met without moving a bystander."""
+    others = [footprint(x) for x in all_objects(spec) if x.id != o.id and x.pose[2] == 0]
+    ex, ey = o.extents[0] + 2 * PUT_DOWN_GAP_M, o.extents[1] + 2 * PUT_DOWN_GAP_M
+    for dx, dy in [(0.0, 0.0)] + [(G.PLACE_TOL_M * 0.9 * math.cos(a), G.PLACE_TOL_M * 0.9 * math.sin(a))
+                                  for a in np.linspace(0, 2 * math.pi, 8, endpoint=False)]:
+        for sx, sy in ((ex, ey), (ey, ex)):
+            mine = rectangle(point[0] + dx, point[1] + dy, 0.0, sx, sy)
+            if all(penetration(mine, f) <= 0 for f in others):
+                return True
+    return False
+
+
 def offsets(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
     data = _world(rng, f"offsets_{seed}_{index}")
     spec = parse_scene(data)
@@ -329,6 +356,8 @@ def offsets(rng: np.random.Generator, index: int, seed: int) -> Trial | None:
     dist = float(rng.choice([0.08, 0.1, 0.12, 0.15]))
     point = np.asarray(r.pose[:2]) + np.asarray(DIRECTION_XY[dname]) * dist
     if not (0.3 <= math.hypot(*point) <= 0.72) or float(np.linalg.norm(point - np.asarray(o.pose[:2]))) <= G.PLACE_TOL_M:
+        return None
+    if not _free_at(spec, point, o):
         return None
     ro, rr = _refer(o, spec, rng), _refer(r, spec, rng)
     if ro is None or rr is None:
