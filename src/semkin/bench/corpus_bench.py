@@ -287,13 +287,14 @@ class SceneTruth:
     def frame_why(self, referred: Sequence[str]) -> str | None:
         """The paper study's stricter gate: also every referred mark's frame within 1 cm of the true
         top centre (reported beside the score, not part of it: the symbolic check reads ground truth)."""
-        from semkin.bench.paper import _perception_gate
+        from semkin.bench.paper import _perception_gate, _sightings
         from semkin.bench.scenarios import Trial
 
         key = tuple(referred)
         if key not in self._gates:
             trial = Trial("corpus", 0, 0, {}, "", list(referred), [])
-            self._gates[key] = _perception_gate(trial, self.spec, self.before, self.scene, self.seg, self.ids)[1]
+            self._gates[key] = _perception_gate(trial, self.spec, self.before, self.scene,
+                                                    _sightings(self.scene, self.seg, self.ids, None))[1]
         return self._gates[key]
 
 
@@ -301,7 +302,7 @@ def observe_scene(path: Path) -> SceneTruth:
     """Build ``path`` in the simulator, settle at the observe pose, perceive the wrist frame, and
     match marks to ground truth (as ``semkin.bench.paper.run_trial`` does)."""
     os.environ.setdefault("MUJOCO_GL", "egl")
-    from semkin.bench.paper import _perception_gate
+    from semkin.bench.paper import _perception_gate, _sightings
     from semkin.bench.scenarios import Trial
     from semkin.perception import perceive
     from semkin.semantics import InstanceSchema
@@ -320,7 +321,8 @@ def observe_scene(path: Path) -> SceneTruth:
     t0 = time.perf_counter()
     scene = perceive(obs)
     ms = (time.perf_counter() - t0) * 1000
-    mapping, _ = _perception_gate(Trial("corpus", 0, 0, {}, "", [], []), spec, before, scene, seg, ids)
+    mapping, _ = _perception_gate(Trial("corpus", 0, 0, {}, "", [], []), spec, before, scene,
+                                   _sightings(scene, seg, ids, None))
     return SceneTruth(spec, before, scene, seg, ids, mapping, ms, InstanceSchema(scene))
 
 

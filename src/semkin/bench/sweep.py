@@ -53,9 +53,9 @@ def sensor_at(level: float) -> str | dict[str, Any]:
 
 def sweep_trial(trial: Trial, router_spec: dict[str, Any], level: float) -> dict[str, Any]:
     """One paper trial at a noise level; its record with ``noise_level``."""
-    from semkin.bench.paper import run_trial
+    from semkin.bench.paper import run_trial, views_for
 
-    return {"noise_level": level, **run_trial(trial, router_spec, sensor_at(level))}
+    return {"noise_level": level, **run_trial(trial, router_spec, sensor_at(level), views=views_for(trial.family))}
 
 
 def _rates(rs: list[dict[str, Any]]) -> dict[str, Any]:
