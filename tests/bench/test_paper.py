@@ -88,7 +88,14 @@ def test_quantified_offsets_and_corners_commands_are_possible_and_unambiguous() 
 
 def test_an_offset_from_a_pegboard_is_worded() -> None:
     # Seed 501 drew a pegboard as the reference of an offset: the generator had no noun for it (KeyError).
-    assert "pegboard" in " ".join(generate("offsets", i, 501).command for i in range(2))
+    import numpy as np
+
+    from semkin.bench.scenarios import _refer
+    from semkin.sim import parse_scene
+
+    spec = parse_scene({"objects": [{"id": "b", "kind": "pegboard", "pose": [0.5, 0.0, 0.0, 0.0],
+                                     "layout": {"type": "grid", "rows": 3, "cols": 3, "pitch": 0.045}}]})
+    assert "pegboard" in str(_refer(spec.object("b"), spec, np.random.default_rng(0)))
 
 
 def test_corpus_commands_come_from_the_dev_part_only() -> None:
