@@ -44,3 +44,19 @@ def test_the_next_object_is_let_go_above_what_already_fills_the_container() -> N
     place = next(c for c in task.stages() if c.name == "place")
     gen = next(c for c in place.children() if c.type_name == "ComputeIK").children()[0]
     assert float(gen.pose.t[2]) >= float(cyl.position[2]) + 0.008 - 1e-9, gen.pose.t
+
+
+def test_an_object_put_on_a_plate_by_an_earlier_step_is_lifted_off_it_again() -> None:
+    # return, seed 500: "put the blue cube on the white board, then put it back": the second pick's
+    # lift started in collision with the plate (the contacts it may have were those at its first place).
+
+    sc = build_scene([ObjectSpec("plate", "white", (0.50, -0.12), (0.16, 0.12, 0.006)),
+                      ObjectSpec("box", "blue", (0.42, 0.15), (0.03, 0.03, 0.03))])
+    plate, cube = sc.marks
+    steps = [BoundStep(1, "pick_and_place", {"pick_frame": cube.id, "place_frame": plate.id}),
+             BoundStep(2, "place_at", {"object": cube.id, "position": f"start of {cube.id}"})]
+    task = interpret(steps, sc, load_library(), start={cube.id: cube.position})
+    q = DEFAULT_ROBOT.named_pose("observe")
+    sol = task.plan(State(q, 0.0, planning_scene(sc)), max_solutions=1, timeout_s=30.0)[0]
+    end = sol.end.scene.objects[f"mark_{cube.id}"].world_T_object.t
+    assert abs(end[0] - 0.42) < 0.01 and abs(end[1] - 0.15) < 0.01, end

@@ -614,11 +614,17 @@ def _fingers_near(b: Binder, e: Mapping[str, Any]) -> list[list[str]]:
 
 def _touching(b: Binder, e: Mapping[str, Any]) -> list[list[str]]:
     """Collision pairs of the mark's object with every object it touches (what it rests on or leans
-    against), so that it may be lifted off them."""
+    against), so that it may be lifted off them; for an object an earlier step of the task put
+    somewhere, the table and what that step put it on."""
     m = b.mark(b._slot_name(e["touching"]))
     o = collision_object(m)
     assert o is not None
     pairs = [[o.id, "table"]]
+    placed = b.planned.get(m.id)
+    if placed is not None:  # an earlier step of the task moved it: it rests where that step put it
+        if placed.on != TABLE_ON:
+            pairs.append([o.id, object_id(b.scene.mark(placed.on))])
+        return pairs
     for other in b.scene.marks:
         if other.id == m.id or other.shape == "hole":
             continue
