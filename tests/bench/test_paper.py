@@ -6,7 +6,7 @@ import math
 import pytest
 
 from semkin.bench import goals as G
-from semkin.bench.paper import GroundTruthWorld, _finish, make_trials, run_paper, run_trial, wilson
+from semkin.bench.paper import GroundTruthWorld, _finish, make_trials, run_paper, run_trial, views_for, wilson
 from semkin.bench.scenarios import FAMILIES, SimView, Trial, all_objects, corpus_trial, generate
 from semkin.sim import SimWorld
 
@@ -42,6 +42,60 @@ def test_every_family_generates_typed_goals_false_at_the_start(family: str) -> N
             if isinstance(g, G.Filled):
                 pegs = [o for o in spec.objects if o.kind == "peg"]
                 assert len(pegs) >= len(g.holes) and g.holes, t.command
+
+
+def test_colour_matching_leaves_no_block_without_a_plate_of_its_colour() -> None:
+    # Seed 500, trial 0 kept a green box with no green plate: "every cube on the plate that matches
+    # its colour" was impossible (the router rightly answered infeasible).
+    for seed in (0, 500, 501):
+        for i in range(3):
+            spec = generate("colour_match", i, seed).spec()
+            plates = {o.color for o in spec.objects if o.kind == "plate"}
+            assert all(o.color in plates for o in spec.objects if o.kind == "box"), (seed, i)
+
+
+def test_quantified_offsets_and_corners_commands_are_possible_and_unambiguous() -> None:
+    # Generator defects found on seeds 501/502: "both pegs" with red pegs seated in a board too; "the top
+    # left corner" with a pegboard in view (a bare corner is the board's); an offset point taken by
+    # another object (the goal's 2 cm cannot be met without moving it).
+    import numpy as np
+
+    from semkin.bench.scenarios import DIRECTION_XY
+    from semkin.bench.wide_families import _free_at
+
+    for seed in (0, 501, 502, 503):
+        for i in range(3):
+            q = generate("quantified", i, seed)
+            spec = q.spec()
+            named = {g.object for g in q.goal}
+            target = q.goal[0].target
+            kinds = {spec.object(n).kind for n in named}
+            if " objects " in q.command:  # all the <colour> objects
+                colour = spec.object(next(iter(named))).color
+                every = {o.id for o in all_objects(spec) if o.color == colour and o.id != target
+                         and o.kind not in ("plate", "bowl", "tray", "pegboard")}
+            else:  # both / all the / every <kind>
+                every = {o.id for o in all_objects(spec) if o.kind in kinds}
+            assert every == named, (seed, i, q.command)
+            c = generate("corners", i, seed)
+            if any(o.kind == "pegboard" for o in c.spec().objects):
+                assert c.command.endswith("of the table"), (seed, i, c.command)
+            o = generate("offsets", i, seed)
+            g, spec = o.goal[0], o.spec()
+            point = np.asarray(spec.object(g.ref).pose[:2]) + np.asarray(DIRECTION_XY[g.direction]) * g.distance_m
+            assert _free_at(spec, point, spec.object(g.object)), (seed, i, o.command)
+
+
+def test_an_offset_from_a_pegboard_is_worded() -> None:
+    # Seed 501 drew a pegboard as the reference of an offset: the generator had no noun for it (KeyError).
+    import numpy as np
+
+    from semkin.bench.scenarios import _refer
+    from semkin.sim import parse_scene
+
+    spec = parse_scene({"objects": [{"id": "b", "kind": "pegboard", "pose": [0.5, 0.0, 0.0, 0.0],
+                                     "layout": {"type": "grid", "rows": 3, "cols": 3, "pitch": 0.045}}]})
+    assert "pegboard" in str(_refer(spec.object("b"), spec, np.random.default_rng(0)))
 
 
 def test_corpus_commands_come_from_the_dev_part_only() -> None:
@@ -165,6 +219,24 @@ def test_perception_gate_fails_for_an_object_out_of_view() -> None:
                          [G.PushedBy("far_cube", "left", 0.1)]), RULES)
     assert r["category"] == "perception" and not r["end_to_end"]
     assert "far_cube" in r["perception_why"] and "IoU" in r["perception_why"]
+
+
+def test_the_workspace_scan_sees_and_scores_an_object_outside_the_observe_view() -> None:
+    # The cube the observe view misses (above) is seen by the scan; the gate scores the fused mark
+    # by its sightings on each view's own frame, and the place target outside the view is verified.
+    far = {"id": "far_cube", "kind": "box", "color": "green", "size": [0.03, 0.03, 0.03], "pose": [0.70, 0.32, 0.0, 0.0]}
+    r = run_trial(_trial([RED, far], "move the green cube to the bottom right corner", ["far_cube"],
+                         [G.AtLocation("far_cube", "bottom_right")]), RULES, views="auto")
+    assert r["views"] == "auto" and r["perception"], r["perception_why"]
+    assert r["category"] == "passed", r
+
+
+def test_workspace_families_observe_with_the_scan() -> None:
+    assert views_for("corners") == "auto" and views_for("spread") == "auto"
+    assert views_for("open_world") == 1 and views_for("pegboard") == 1
+    assert views_for("pegboard", "auto") == "auto" and views_for("corners", "1") == 1
+    with pytest.raises(Exception, match="--views '7'"):
+        views_for("corners", "7")
 
 
 def test_translation_gate_fails_when_the_plan_misses_the_goal(tmp_path) -> None:  # noqa: ANN001

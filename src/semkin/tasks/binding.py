@@ -26,6 +26,9 @@ the simulator. Expressions a template may use (each a one-key mapping):
 - ``{release_width: $slot}``: the opening that lets go of the held object without hitting neighbours (m)
 - ``{touching: $slot}``: collision pairs of the object with the table and everything it touches
 - ``{fingers_near: $slot, radius_m: r}``: collision pairs of the fingers with what stands within r of a mark
+- ``{drop_into: $target, object: $slot}``: ``[[object, container, floor z]]`` when the target is a
+  container (the object let go above its rim falls to its floor: ``ModifyPlanningScene``'s
+  ``drop``), else ``[]``
 """
 
 from __future__ import annotations
@@ -136,6 +139,9 @@ class Binder:
     #: Where each mark was when the command began (mark id -> world xyz, m): what ``start of MARK``
     #: resolves to. Empty: this scene is the command's first perception.
     start: Mapping[int, Any] = field(default_factory=dict)
+    #: How many later steps of the task put an object on or into each mark (mark id -> count): a
+    #: target that will take more is packed from a corner (``free_spot``'s ``pack``).
+    incoming: Mapping[int, int] = field(default_factory=dict)
 
     def mark(self, slot: str) -> Mark:
         v = self.slots.get(slot)
@@ -195,14 +201,42 @@ def _place_on(b: Binder, e: Mapping[str, Any]) -> SE3:
         return SE3(rot_z(yaw_of(board.world_T_mark)), np.array([T.t[0], T.t[1], top + 0.002]))
     carried = b.mark(b._slot_name(e["object"])) if "object" in e else None
     try:
-        xy = free_spot(b.scene, m, carried, planned=b.planned)
+        xy = free_spot(b.scene, m, carried, planned=b.planned, pack=b.incoming.get(m.id, 0) > 0)
     except NoRoom as err:
         raise BindingError(f"{b.where}: {err}") from None
+    if m.shape in CONTAINERS:
+        z = max(T.t[2] + CONTAINER_DROP_M, _top_inside(b, m, carried) + ABOVE_CONTENTS_M)
+        if carried is not None:
+            floor = float(T.t[2] - m.extents_m[2] + CONTAINER_WALL_M)
+            b.planned[carried.id] = Placed(xy.copy(), float(max(carried.extents_m[:2])), m.id,
+                                           top_m=floor + float(carried.extents_m[2]))
+        return SE3(rot_z(yaw), np.array([xy[0], xy[1], z]))
     if carried is not None:
         b.planned[carried.id] = Placed(xy.copy(), float(max(carried.extents_m[:2])), m.id)
-    if m.shape in CONTAINERS:
-        return SE3(rot_z(yaw), np.array([xy[0], xy[1], T.t[2] + 0.010]))
     return SE3(rot_z(yaw), np.array([xy[0], xy[1], T.t[2] + 0.001]))
+
+
+#: How far above a container's rim (m) the carried object's bottom is let go ...
+CONTAINER_DROP_M = 0.010
+#: ... or above the highest top of what is already in it, when that stands higher (the planning
+#: scene's 5 mm padding and 3 mm to spare).
+ABOVE_CONTENTS_M = 0.008
+
+
+def _top_inside(b: Binder, container: Mark, carried: Mark | None) -> float:
+    """The highest top (world z, m) of what lies in ``container``: the marks seen inside it and what
+    earlier steps of the task put there (at its floor); -inf when it is empty."""
+    tops = [float(o.position[2]) for o in b.scene.marks
+            if o.id not in (container.id, getattr(carried, "id", None)) and o.id not in b.planned
+            and o.shape not in ("hole", "board") and _inside_footprint(o, container)]
+    tops += [p.top_m for mid, p in b.planned.items() if p.on == container.id and p.top_m is not None]
+    return max(tops, default=-math.inf)
+
+
+def _inside_footprint(o: Mark, container: Mark) -> bool:
+    T = container.world_T_mark
+    loc = T.R[:2, :2].T @ (np.asarray(o.position[:2], float) - T.t[:2])
+    return bool(abs(loc[0]) <= container.extents_m[0] / 2 and abs(loc[1]) <= container.extents_m[1] / 2)
 
 
 class NoRoom(BindingError):
@@ -218,6 +252,8 @@ class Placed:
     xy: np.ndarray
     side_m: float
     on: int
+    #: Its top (world z, m) where it comes to rest in a container (it falls to the floor); None elsewhere.
+    top_m: float | None = None
 
 
 #: ``Placed.on`` of an object an earlier step leaves on the table (pushed).
@@ -241,9 +277,10 @@ SPOT_STEP_M = 0.0025
 
 
 def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m: float = SPOT_STEP_M,
-              planned: Mapping[int, Placed] | None = None) -> np.ndarray:
+              planned: Mapping[int, Placed] | None = None, pack: bool = False) -> np.ndarray:
     """Where on or in ``target`` to put ``carried`` (world xy): the candidate nearest the target's
-    centre where the carried object's footprint, in one of the two orientations its place rotations
+    centre (``pack``, when later steps put more on the target: nearest one corner of it, so that the
+    objects fill it from that corner and leave the rest free) where the carried object's footprint, in one of the two orientations its place rotations
     give it (its axes along the target's), keeps ``CONTAINER_GAP_M`` (inside a bowl or tray) or
     ``SURFACE_GAP_M`` (on a plate, board, box or cylinder) from every other object on the target.
 
@@ -279,7 +316,7 @@ def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m:
     for mid, pl in planned.items():
         if pl.on == target.id and mid != carried_id:
             others.append((rectangle(pl.xy[0], pl.xy[1], yaw, pl.side_m, pl.side_m), max(gap, PLANNED_GAP_M)))
-    if not others:
+    if not others and not pack:
         return centre
     shapes = [(size[0], size[1])] if round_ or abs(size[0] - size[1]) < 1e-3 else [(size[0], size[1]), (size[1], size[0])]
 
@@ -301,7 +338,7 @@ def free_spot(scene: PerceivedScene, target: Mark, carried: Mark | None, step_m:
         return False
 
     uu, vv = np.meshgrid(np.arange(-hx, hx + 1e-9, step_m), np.arange(-hy, hy + 1e-9, step_m), indexing="ij")
-    order = np.argsort(np.hypot(uu, vv), axis=None, kind="stable")
+    order = np.argsort(np.hypot(uu + hx, vv + hy) if pack else np.hypot(uu, vv), axis=None, kind="stable")
     for k in order:
         p = centre + R2 @ np.array([uu.flat[k], vv.flat[k]])
         if fits(p):
@@ -577,11 +614,17 @@ def _fingers_near(b: Binder, e: Mapping[str, Any]) -> list[list[str]]:
 
 def _touching(b: Binder, e: Mapping[str, Any]) -> list[list[str]]:
     """Collision pairs of the mark's object with every object it touches (what it rests on or leans
-    against), so that it may be lifted off them."""
+    against), so that it may be lifted off them; for an object an earlier step of the task put
+    somewhere, the table and what that step put it on."""
     m = b.mark(b._slot_name(e["touching"]))
     o = collision_object(m)
     assert o is not None
     pairs = [[o.id, "table"]]
+    placed = b.planned.get(m.id)
+    if placed is not None:  # an earlier step of the task moved it: it rests where that step put it
+        if placed.on != TABLE_ON:
+            pairs.append([o.id, object_id(b.scene.mark(placed.on))])
+        return pairs
     for other in b.scene.marks:
         if other.id == m.id or other.shape == "hole":
             continue
@@ -602,6 +645,17 @@ def _boxes_touch(a: Mark, c: Mark, gap_m: float) -> bool:
 def _footprint(m: Mark, grow: float) -> np.ndarray:
     T = m.world_T_mark
     return rectangle(T.t[0], T.t[1], yaw_of(T), m.extents_m[0] + 2 * grow, m.extents_m[1] + 2 * grow)
+
+
+def _drop_into(b: Binder, e: Mapping[str, Any]) -> list[list[Any]]:
+    """Where an object let go above a container comes to rest: its floor (the rim's height less the
+    container's depth, plus a wall's thickness for the bottom); nothing for another target."""
+    t = b.mark(b._slot_name(e["drop_into"]))
+    if t.shape not in CONTAINERS:
+        return []
+    o = b.mark(b._slot_name(e["object"]))
+    floor = float(t.world_T_mark.t[2] - t.extents_m[2] + CONTAINER_WALL_M)
+    return [[object_id(o), object_id(t), floor]]
 
 
 def _sum(b: Binder, e: Mapping[str, Any]) -> float:
@@ -625,5 +679,6 @@ _EXPRESSIONS = {
     "release_width": _release_width,
     "touching": _touching,
     "fingers_near": _fingers_near,
+    "drop_into": _drop_into,
 }
 EXPRESSIONS: tuple[str, ...] = tuple(_EXPRESSIONS)
