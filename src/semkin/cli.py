@@ -675,6 +675,9 @@ def bench_router(json_out: JsonOpt = False, seed: SeedOpt = 0,
                           "instead of generated commands")] = None,
                  failures: Annotated[int, typer.Option(
                      help="--corpus dev: how many failures to list (taken in turn from each class)")] = 30,
+                 views: Annotated[str, typer.Option(
+                     help="--corpus: how each scene is observed: auto (the workspace scan, as semkin run) | 1 (the "
+                          "observe view) | N")] = "auto",
                  ) -> None:
     """Routers on generated commands per family (or on the command corpus with --corpus): translation
     accuracy (symbolic goal reached), refusals, wrong ok, latency."""
@@ -684,7 +687,8 @@ def bench_router(json_out: JsonOpt = False, seed: SeedOpt = 0,
 
         if corpus not in SPLITS:
             raise SemkinError(f"--corpus {corpus!r}: splits are {', '.join(SPLITS)}")
-        res = run_corpus_bench(corpus, router=r, seed=seed, max_failures=failures)
+        res = run_corpus_bench(corpus, router=r, seed=seed, max_failures=failures,
+                               views=int(views) if views.isdigit() else views)
         if json_out:
             emit_json(res)
             return

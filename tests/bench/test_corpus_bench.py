@@ -382,3 +382,23 @@ def test_cli_corpus_option(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> N
     assert res["corpus"] == "held" and res["seed"] == 5 and res["entries"] == 3 and "secret" not in r.stdout
     r = CliRunner().invoke(app, ["bench", "router", "--corpus", "dev"])
     assert r.exit_code == 0 and "budgets" in r.stdout and "overall" in r.stdout
+
+
+def test_corpus_scenes_are_observed_with_the_workspace_scan(tmp_path: Any) -> None:
+    # A block near the workspace's left edge (y 0.37 m) is outside the observe view: the scan (the
+    # product's default, and the bench's) sees and matches it; one view does not.
+    import yaml
+
+    scene = {"objects": [
+        {"id": "edge_cube", "kind": "box", "color": "red", "size": [0.04, 0.04, 0.04], "pose": [0.5, 0.37, 0.0, 0.0]},
+        {"id": "plate", "kind": "plate", "color": "blue", "size": [0.12, 0.12, 0.01], "pose": [0.45, -0.05, 0.0, 0.0]},
+    ]}
+    path = tmp_path / "edge.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    scanned = observe_scene(path)
+    assert scanned.truth is not None and len(scanned.scene.views) > 1
+    assert set(scanned.mapping.values()) == {"edge_cube", "plate"}
+    assert scanned.perception_why(["edge_cube", "plate"]) is None
+    single = observe_scene(path, views=1)
+    assert "edge_cube" not in single.mapping.values()
+    assert single.perception_why(["edge_cube"]) is not None

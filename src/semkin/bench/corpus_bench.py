@@ -259,6 +259,8 @@ class SceneTruth:
     mapping: dict[int, str]
     perceive_ms: float
     schema: Any = None
+    #: The scan's per-view ground truth (``semkin.bench.paper._TruthCamera``); None for one view.
+    truth: Any = None
     _gates: dict[tuple[str, ...], str | None] = field(default_factory=dict)
 
     def perception_why(self, referred: Sequence[str]) -> str | None:
@@ -294,36 +296,48 @@ class SceneTruth:
         if key not in self._gates:
             trial = Trial("corpus", 0, 0, {}, "", list(referred), [])
             self._gates[key] = _perception_gate(trial, self.spec, self.before, self.scene,
-                                                    _sightings(self.scene, self.seg, self.ids, None))[1]
+                                                    _sightings(self.scene, self.seg, self.ids, self.truth))[1]
         return self._gates[key]
 
 
-def observe_scene(path: Path) -> SceneTruth:
-    """Build ``path`` in the simulator, settle at the observe pose, perceive the wrist frame, and
-    match marks to ground truth (as ``semkin.bench.paper.run_trial`` does)."""
+#: How the corpus bench observes a scene: the product's default, the workspace scan.
+CORPUS_VIEWS = "auto"
+
+
+def observe_scene(path: Path, views: int | str = CORPUS_VIEWS) -> SceneTruth:
+    """Build ``path`` in the simulator, settle at the observe pose, observe as ``semkin run`` does
+    (``views``: the workspace scan by default; 1: the observe view's one frame), and match marks to
+    ground truth (as ``semkin.bench.paper.run_trial`` does: a fused mark by its sightings on each
+    view's own frame). The corpus's scenes use the whole table, so one view would miss or cut
+    objects the commands name."""
     os.environ.setdefault("MUJOCO_GL", "egl")
-    from semkin.bench.paper import _perception_gate, _sightings
+    from semkin.app.scan import ScanConfig, Scanner, ScanPlan
+    from semkin.bench.paper import _perception_gate, _sightings, _TruthCamera
     from semkin.bench.scenarios import Trial
-    from semkin.perception import perceive
+    from semkin.execution.sim import SimBackend, SimCamera
     from semkin.semantics import InstanceSchema
     from semkin.sim import SimWorld, load_scene
 
     spec = load_scene(path)
     world = SimWorld(spec)
+    scan = ScanConfig(views=views)  # type: ignore[arg-type]
+    plan = ScanPlan.build(scan)
     try:
         world.reset(q=world.robot.named_pose("observe"))
         world.run_for(0.5)  # let objects settle before the robot looks
         seg, ids = world.segmentation()
         before = world.world_state()
-        obs = world.observation("wrist")
+        backend, camera = SimBackend(world), SimCamera(world)
+        truth = _TruthCamera(camera, frames=len(plan.views)) if not plan.single else None
+        with backend, camera:
+            t0 = time.perf_counter()
+            scene = Scanner(backend, camera, config=scan).scan()
+            ms = (time.perf_counter() - t0) * 1000
     finally:
         world.close()
-    t0 = time.perf_counter()
-    scene = perceive(obs)
-    ms = (time.perf_counter() - t0) * 1000
     mapping, _ = _perception_gate(Trial("corpus", 0, 0, {}, "", [], []), spec, before, scene,
-                                   _sightings(scene, seg, ids, None))
-    return SceneTruth(spec, before, scene, seg, ids, mapping, ms, InstanceSchema(scene))
+                                   _sightings(scene, seg, ids, truth))
+    return SceneTruth(spec, before, scene, seg, ids, mapping, ms, InstanceSchema(scene), truth=truth)
 
 
 # --- scoring a goal on the ground-truth symbolic world ----------------------------------------------------
@@ -473,9 +487,11 @@ def _answer(inst: Any) -> str:
 
 
 def run_corpus_bench(split: str = "dev", router: Any = None, seed: int = 0, root: Path | None = None,
-                     max_failures: int = 30, progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:
+                     max_failures: int = 30, progress: Callable[[int, int], None] | None = None,
+                     views: int | str = CORPUS_VIEWS) -> dict[str, Any]:
     """Route every entry of ``split`` and score it; return the summary (per class and overall).
-    ``seed`` shuffles the order entries are routed in (a router must not depend on it)."""
+    ``seed`` shuffles the order entries are routed in (a router must not depend on it); ``views``:
+    how each scene is observed (:func:`observe_scene`)."""
     from semkin.semantics import make_router
 
     root = CORPUS_DIR if root is None else root
@@ -484,7 +500,7 @@ def run_corpus_bench(split: str = "dev", router: Any = None, seed: int = 0, root
     entries = load_corpus(split, root)
     truths: dict[str, SceneTruth] = {}
     for stem in sorted({e.scene for e in entries}):
-        truths[stem] = observe_scene(scene_path(stem, root))
+        truths[stem] = observe_scene(scene_path(stem, root), views)
     perceive_s = time.perf_counter() - t0
     order = np.random.default_rng(seed).permutation(len(entries))
     outcomes: list[Outcome | None] = [None] * len(entries)
@@ -495,7 +511,7 @@ def run_corpus_bench(split: str = "dev", router: Any = None, seed: int = 0, root
             progress(n, len(entries))
     done = [o for o in outcomes if o is not None]
     res: dict[str, Any] = {"bench": "router_corpus", "corpus": split, "router": getattr(router, "name", str(router)),
-                           "seed": seed, "entries": len(done), "scenes": len(truths),
+                           "seed": seed, "views": views, "entries": len(done), "scenes": len(truths),
                            "perceive_s": round(perceive_s, 1), "wall_s": round(time.perf_counter() - t0, 1)}
     table = summarize(done)
     res["overall"] = table.pop("overall")

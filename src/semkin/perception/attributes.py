@@ -134,7 +134,7 @@ def measure(region: Region, geometry: SceneGeometry, table_T_world: SE3, base: f
         if n_keep >= max(8, len(keep) // 4) and n_keep < len(keep):
             sel, trimmed = pts[keep], True
     # A rectangle depends on its points' convex hull only: the hull once, for both rectangles.
-    hull = cv2.convexHull(_mm(sel[:, :2])).reshape(-1, 2)
+    hull = np.asarray(cv2.convexHull(_mm(sel[:, :2])).reshape(-1, 2), dtype=np.float32)
     centre, yaw, long, short = footprint_mm(hull)
     height = quantile(sel[:, 2], 0.99)
     if trimmed:
