@@ -197,6 +197,18 @@ def test_picking_a_seated_peg_empties_its_hole_symbolically() -> None:
     assert "emptied [(0, 0)]" in G.check([G.Filled("board", ((1, 1),))], gt, strict=False)
 
 
+def test_a_mesh_object_is_a_pickable_object_in_the_ground_truth_world() -> None:
+    # Perception calls a mesh object `object`; the translation gate's world did call it `mesh`, which
+    # no primitive accepts, so every plan that picked one failed translation (fresh seeds 5001, 5003).
+    mug = {"id": "mug", "kind": "mesh", "shape": "mug", "color": "white", "size": [0.08, 0.06, 0.08],
+           "pose": [0.5, 0.1, 0.0, 0.0]}
+    plate = {"id": "plate", "kind": "plate", "color": "blue", "size": [0.14, 0.14, 0.006], "pose": [0.45, -0.12, 0.0, 0.0]}
+    spec, before, _ = _states([mug, plate], {})
+    gt = GroundTruthWorld(spec, before, {1: "mug", 2: "plate"})
+    assert gt.apply([{"primitive": "pick_and_place", "pick_frame": 1, "place_frame": 2}]) is None
+    assert G.check([G.OnTop("mug", "plate")], gt, strict=False) is None
+
+
 def test_wilson_intervals() -> None:
     assert wilson(0, 0) is None
     lo, hi = wilson(37, 60)

@@ -373,8 +373,9 @@ def _perception_gate(trial: Trial, spec: Any, before: dict[str, Any], scene: Any
     return mapping, None
 
 
-#: Scene kinds -> the shape names the symbolic world (and the primitives' effects) use.
-KIND_SHAPE = {"pegboard": "board"}
+#: Scene kinds -> the shape names the symbolic world (and the primitives' effects) use: the shape
+#: class perception is to give them (a mesh object is the generic ``object``).
+KIND_SHAPE = {"pegboard": "board", "mesh": "object"}
 
 
 class GroundTruthWorld:
