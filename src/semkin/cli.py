@@ -683,12 +683,12 @@ def bench_router(json_out: JsonOpt = False, seed: SeedOpt = 0,
     accuracy (symbolic goal reached), refusals, wrong ok, latency."""
     r = _make_router(router, base_url, model, api=api, marks=marks)
     if corpus is not None:
+        from semkin.app.scan import parse_views
         from semkin.bench.corpus_bench import SPLITS, run_corpus_bench, table_rows
 
         if corpus not in SPLITS:
             raise SemkinError(f"--corpus {corpus!r}: splits are {', '.join(SPLITS)}")
-        res = run_corpus_bench(corpus, router=r, seed=seed, max_failures=failures,
-                               views=int(views) if views.isdigit() else views)
+        res = run_corpus_bench(corpus, router=r, seed=seed, max_failures=failures, views=parse_views(views))
         if json_out:
             emit_json(res)
             return

@@ -70,11 +70,11 @@ def test_cut_pieces_join_the_object_they_lie_on_the_edge_of():
     rim = _sighting(2, 1, 50, 10, np.ones((30, 30)), cut=True, top=0.03)
     floor = _sighting(3, 2, 55, 15, np.ones((10, 10)), cut=True, top=0.007)
     other = _sighting(3, 3, 100, 100, np.ones((10, 10)), cut=True, top=0.02)
-    groups = _cluster([whole, wall, rim, floor, other], None, cfg)  # type: ignore[arg-type]
+    groups = _cluster([whole, wall, rim, floor, other], cfg)
     assert sorted(sorted(s.mark.id + 10 * s.view for s in g) for g in groups) == [[1, 11], [21, 32], [33]]
     # a cut piece higher than the cut group it lies on is not part of it (a cube in a tray)
     cube = _sighting(3, 4, 55, 15, np.ones((10, 10)), cut=True, top=0.045)
-    groups = _cluster([rim, cube], None, cfg)  # type: ignore[arg-type]
+    groups = _cluster([rim, cube], cfg)
     assert len(groups) == 2
 
 
@@ -88,5 +88,5 @@ def test_a_cut_piece_of_a_seated_peg_joins_the_peg_not_the_board():
     board_cut = _sighting(1, 1, 0, 0, np.ones((100, 100)), cut=True, top=0.025)
     board = _sighting(0, 1, 0, 0, np.ones((100, 100)), cut=False, top=0.025)
     peg = _sighting(0, 2, 40, 40, np.ones((8, 8)), cut=False, top=0.05)
-    groups = _cluster([piece, board_cut, board, peg], None, FusionConfig())  # type: ignore[arg-type]
+    groups = _cluster([piece, board_cut, board, peg], FusionConfig())
     assert sorted(sorted((s.view, s.mark.id) for s in g) for g in groups) == [[(0, 1), (1, 1)], [(0, 2), (1, 7)]]

@@ -311,7 +311,7 @@ def observe_scene(path: Path, views: int | str = CORPUS_VIEWS) -> SceneTruth:
     view's own frame). The corpus's scenes use the whole table, so one view would miss or cut
     objects the commands name."""
     os.environ.setdefault("MUJOCO_GL", "egl")
-    from semkin.app.scan import ScanConfig, Scanner, ScanPlan
+    from semkin.app.scan import ScanConfig, Scanner
     from semkin.bench.paper import _perception_gate, _sightings, _TruthCamera
     from semkin.bench.scenarios import Trial
     from semkin.execution.sim import SimBackend, SimCamera
@@ -320,18 +320,17 @@ def observe_scene(path: Path, views: int | str = CORPUS_VIEWS) -> SceneTruth:
 
     spec = load_scene(path)
     world = SimWorld(spec)
-    scan = ScanConfig(views=views)  # type: ignore[arg-type]
-    plan = ScanPlan.build(scan)
     try:
         world.reset(q=world.robot.named_pose("observe"))
         world.run_for(0.5)  # let objects settle before the robot looks
         seg, ids = world.segmentation()
         before = world.world_state()
         backend, camera = SimBackend(world), SimCamera(world)
-        truth = _TruthCamera(camera, frames=len(plan.views)) if not plan.single else None
+        scanner = Scanner(backend, camera, config=ScanConfig(views=views))  # type: ignore[arg-type]
+        truth = _TruthCamera(camera, frames=len(scanner.plan.views)) if not scanner.plan.single else None
         with backend, camera:
             t0 = time.perf_counter()
-            scene = Scanner(backend, camera, config=scan).scan()
+            scene = scanner.scan()
             ms = (time.perf_counter() - t0) * 1000
     finally:
         world.close()

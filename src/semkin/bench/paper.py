@@ -147,7 +147,7 @@ def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str | dict[str,
     (``<family>_<index>/``: ``som.png``, ``after.png``, ``stage_tree.txt``, ``plan.yaml``)."""
     os.environ.setdefault("MUJOCO_GL", "egl")
     from semkin.app.orchestrator import Orchestrator, RunOptions
-    from semkin.app.scan import ScanConfig, ScanPlan
+    from semkin.app.scan import ScanConfig
     from semkin.execution.sim import SimBackend, SimCamera
     from semkin.motion import seed_ompl
     from semkin.sim.world import SimWorld
@@ -178,10 +178,10 @@ def run_trial(trial: Trial, router_spec: dict[str, Any], sensor: str | dict[str,
             log_ = joints = JointLog()
             world.add_step_hook(lambda w: log_.add(w.time, w.arm_q(), w.arm_qd(), w.gripper_opening()), JOINT_LOG_DT_S)
         backend, camera = SimBackend(world), SimCamera(world)
-        scan = ScanConfig(views=views)  # type: ignore[arg-type]
-        plan = ScanPlan.build(scan)
+        orch = Orchestrator(backend, camera, _router(router_spec),
+                            options=RunOptions(scan=ScanConfig(views=views)))  # type: ignore[arg-type]
+        plan = orch.scanner.plan
         truth = _TruthCamera(camera, frames=len(plan.views)) if not plan.single else None
-        orch = Orchestrator(backend, camera, _router(router_spec), options=RunOptions(scan=scan))
         with backend, camera:
             report = orch.run(trial.command)
         world.flush_events()

@@ -66,7 +66,7 @@ from semkin.core.observation import CameraInfo, Observation
 from semkin.core.se3 import SE3
 from semkin.perception.config import PerceptionConfig
 from semkin.perception.geometry import SceneGeometry, compute_geometry
-from semkin.perception.pipeline import ROW_BAND_PX
+from semkin.perception.pipeline import ROW_BAND_PX, near_border
 from semkin.perception.som import Placement, draw_som, label_size, label_text, mark_color, place_labels
 from semkin.perception.types import Mark, OrthoGrid, PerceivedScene
 
@@ -245,12 +245,6 @@ def _footprint(grid: OrthoGrid, geom: SceneGeometry, m: Mark) -> _Foot:
     return _Foot(r0 + a0, c0 + b0, closed[a0:a1, b0:b1])
 
 
-def _is_cut(m: Mark, border_px: int) -> bool:
-    H, W = m.mask.shape
-    x0, y0, x1, y1 = m.box_xyxy
-    return x0 <= border_px or y0 <= border_px or x1 >= W - border_px or y1 >= H - border_px
-
-
 def _same_object(a: _Sighting, b: _Sighting, overlap: float, cfg: FusionConfig) -> bool:
     if overlap < cfg.overlap_min:
         return False
@@ -314,7 +308,9 @@ def fuse(views: Sequence[tuple[Observation, PerceivedScene]], config: FusionConf
                 continue
             lx, ly = m.label_xy
             cd = float(np.hypot((lx - iw / 2) / (iw / 2), (ly - ih / 2) / (ih / 2)) / np.sqrt(2))
-            cut = m.partial or _is_cut(m, cfg.border_px)  # perception may have found it cut already
+            x0, y0, x1, y1 = m.box_xyxy
+            # Perception may have found it cut already.
+            cut = m.partial or near_border((y0, x0, y1, x1), m.mask.shape, cfg.border_px)
             s = _Sighting(v, m, foot, cut, float(m.world_T_mark.t[2]), centre_dist=cd)
             if m.shape == "board":
                 s.holes = [h for h in scene.marks if h.shape == "hole" and h.board == m.id]
@@ -325,7 +321,7 @@ def fuse(views: Sequence[tuple[Observation, PerceivedScene]], config: FusionConf
     height_img = height.reshape(H, W)
     if cfg.fill_px > 0:
         image = _fill_gaps(image, np.isfinite(height_img), cfg.fill_px)
-    clusters = _cluster(sightings, grid, cfg)
+    clusters = _cluster(sightings, cfg)
     last_obs = views[-1][0]
     obs = ortho_observation(grid, np.ascontiguousarray(image), height_img, last_obs.joint_positions,
                             last_obs.gripper_opening_m, last_obs.time_s)
@@ -370,7 +366,7 @@ def _fill_gaps(image: NDArray[np.uint8], seen: NDArray[np.bool_], fill_px: int) 
     return out
 
 
-def _cluster(sightings: list[_Sighting], grid: OrthoGrid, cfg: FusionConfig) -> list[list[_Sighting]]:
+def _cluster(sightings: list[_Sighting], cfg: FusionConfig) -> list[list[_Sighting]]:
     """Sightings grouped into objects: greedy, best overlap first, never two of one view."""
     pairs: list[tuple[float, int, int]] = []
     for i in range(len(sightings)):

@@ -172,7 +172,7 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
             pose = world_T_table @ SE3.from_xyz_yaw(float(cx), float(cy), m.height, 0.0)
         part = button_cap(r, geom, m) if shape == "button" and r.cap is None else None
         color, conf = region_color(r, geom, colors, obs.rgb, part, cfg.color_naming)
-        cut = i not in seated and _is_cut(r.box, r.shape, cfg.cut_border_px)
+        cut = i not in seated and near_border(r.box, r.shape, cfg.cut_border_px)
         drafts.append(_Draft(r.crop, (r.box[0], r.box[1]), pose, ext, color, "partial" if cut else shape, conf,
                              partial=cut))
     for b in boards:
@@ -180,9 +180,9 @@ def _drafts(regions: list[Region], obs: Observation, geom: SceneGeometry, cfg: P
     return drafts
 
 
-def _is_cut(box: tuple[int, int, int, int], shape: tuple[int, int], border_px: int) -> bool:
-    """Whether a region's box (row0, col0, row1, col1) comes within ``border_px`` of the image border
-    (-1: never): the object may go on beyond the image, its shape is not seen."""
+def near_border(box: tuple[int, int, int, int], shape: tuple[int, int], border_px: int) -> bool:
+    """Whether a box (row0, col0, row1, col1; end-exclusive) comes within ``border_px`` of the border
+    of an image of ``shape`` (-1: never): the object may go on beyond the image, its shape is not seen."""
     if border_px < 0:
         return False
     H, W = shape

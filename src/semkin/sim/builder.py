@@ -35,6 +35,8 @@ BUTTON_STROKE_M = 0.008
 BUTTON_CAP_H_M = 0.012
 BUTTON_SPRING_NPM = 600.0
 WALL_M = 0.006
+#: Contact of what can roll (a ball, a lying rod): torsional and rolling friction, so it comes to rest.
+ROLLING_CONTACT = 'condim="6" friction="0.9 0.01 0.002"'
 #: A screen: a dark bezel around a bright display that shows the object's ``text`` (an emissive texture:
 #: lit from inside, as bright under any light). A box's or plate's ``text`` is printed on its top face.
 SCREEN_BEZEL_RGB = (0.03, 0.03, 0.035)
@@ -230,7 +232,7 @@ def _object_xml(o: SceneObject, spec: SceneSpec) -> tuple[str, list[str]]:
     elif o.kind in ("cylinder", "peg"):
         geom("body", "cylinder", (0, 0, ez / 2), (ex / 2, ez / 2))
     elif o.kind == "sphere":
-        geom("body", "sphere", (0, 0, ez / 2), (ex / 2,), extra='condim="6" friction="0.9 0.01 0.002"')
+        geom("body", "sphere", (0, 0, ez / 2), (ex / 2,), extra=ROLLING_CONTACT)
     elif o.kind == "rod":
         # Drawn as a cylinder, colliding as a capsule of the same length: MuJoCo's convex collision of a
         # lying cylinder on a box (the table, a tray) or a cylinder is a degenerate line contact that
@@ -244,7 +246,7 @@ def _object_xml(o: SceneObject, spec: SceneSpec) -> tuple[str, list[str]]:
         vol_ratio = (math.pi * r * r * 2 * half) / (math.pi * r * r * 2 * max(half - r, 0.0) + 4 / 3 * math.pi * r ** 3)
         g.append(
             f'<geom name="{name}/collision" type="capsule" pos="0 0 {r:.5f}" size="{r:.5f} {max(half - r, 1e-4):.5f}" '
-            f'quat="0.7071068 0 0.7071068 0" rgba="{_rgba(o.rgb, 0.0)}" density="{dens * vol_ratio:.1f}" group="3" condim="6" friction="0.9 0.01 0.002"/>'
+            f'quat="0.7071068 0 0.7071068 0" rgba="{_rgba(o.rgb, 0.0)}" density="{dens * vol_ratio:.1f}" group="3" {ROLLING_CONTACT}/>'
         )
     elif o.kind == "tray":
         geom("base", "box", (0, 0, WALL_M / 2), (ex / 2, ey / 2, WALL_M / 2))

@@ -47,6 +47,7 @@ from semkin.core.polygons import penetration, rectangle
 from semkin.core.se3 import SE3, rot_z
 from semkin.library import Primitive
 from semkin.library.positions import REACH_M, check_position, parse_position, resolve_xy
+from semkin.library.verification import inside
 from semkin.motion.scene import CollisionObject, PlanningScene
 from semkin.perception.types import CONTAINERS, Mark, PerceivedScene
 from semkin.robot.description import DEFAULT_ROBOT, RobotDescription
@@ -207,9 +208,8 @@ def _place_on(b: Binder, e: Mapping[str, Any]) -> SE3:
     if m.shape in CONTAINERS:
         z = max(T.t[2] + CONTAINER_DROP_M, _top_inside(b, m, carried) + ABOVE_CONTENTS_M)
         if carried is not None:
-            floor = float(T.t[2] - m.extents_m[2] + CONTAINER_WALL_M)
             b.planned[carried.id] = Placed(xy.copy(), float(max(carried.extents_m[:2])), m.id,
-                                           top_m=floor + float(carried.extents_m[2]))
+                                           top_m=_floor_z(m) + float(carried.extents_m[2]))
         return SE3(rot_z(yaw), np.array([xy[0], xy[1], z]))
     if carried is not None:
         b.planned[carried.id] = Placed(xy.copy(), float(max(carried.extents_m[:2])), m.id)
@@ -228,15 +228,14 @@ def _top_inside(b: Binder, container: Mark, carried: Mark | None) -> float:
     earlier steps of the task put there (at its floor); -inf when it is empty."""
     tops = [float(o.position[2]) for o in b.scene.marks
             if o.id not in (container.id, getattr(carried, "id", None)) and o.id not in b.planned
-            and o.shape not in ("hole", "board") and _inside_footprint(o, container)]
+            and o.shape not in ("hole", "board") and inside(np.asarray(o.position[:2], float), container, margin=0.0)]
     tops += [p.top_m for mid, p in b.planned.items() if p.on == container.id and p.top_m is not None]
     return max(tops, default=-math.inf)
 
 
-def _inside_footprint(o: Mark, container: Mark) -> bool:
-    T = container.world_T_mark
-    loc = T.R[:2, :2].T @ (np.asarray(o.position[:2], float) - T.t[:2])
-    return bool(abs(loc[0]) <= container.extents_m[0] / 2 and abs(loc[1]) <= container.extents_m[1] / 2)
+def _floor_z(container: Mark) -> float:
+    """World z (m) of a container's floor: its rim's height less its depth, plus a wall's thickness."""
+    return float(container.world_T_mark.t[2] - container.extents_m[2] + CONTAINER_WALL_M)
 
 
 class NoRoom(BindingError):
@@ -654,8 +653,7 @@ def _drop_into(b: Binder, e: Mapping[str, Any]) -> list[list[Any]]:
     if t.shape not in CONTAINERS:
         return []
     o = b.mark(b._slot_name(e["object"]))
-    floor = float(t.world_T_mark.t[2] - t.extents_m[2] + CONTAINER_WALL_M)
-    return [[object_id(o), object_id(t), floor]]
+    return [[object_id(o), object_id(t), _floor_z(t)]]
 
 
 def _sum(b: Binder, e: Mapping[str, Any]) -> float:
