@@ -18,6 +18,17 @@ SMALL = TopDownCamera(width=320, height=240, f_px=260.0)  # masks still exact en
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(seed=st.integers(0, 2**31 - 1), family=st.sampled_from(FAMILIES))
 def test_generated_commands_reach_their_goal(seed, family):
+    _check_generated(seed, family)
+
+
+def test_start_from_home_before_a_later_place_is_not_a_pegboard_start():
+    # Found by the property above (seed 323): "start from home and then push ... and then take the pink
+    # cube and place it on ..." was read as the pegboard form "begin at X and place ...", X spanning
+    # the clauses between.
+    _check_generated(323, "sequence")
+
+
+def _check_generated(seed: int, family: str) -> None:
     rng = np.random.default_rng(seed)
     gen, kind = GENERATORS[family]
     scene = random_scene(rng, "board" if kind == "board" or (kind == "any" and rng.random() < 0.5) else "table", SMALL)

@@ -122,7 +122,8 @@ _SURFACE: list[tuple[str, str]] = [
     # "Begin at the top hole and fill ...") goes after the clause it qualifies.
     (r"^\s*((?:(?:starting|beginning|going|moving|counting)\s+(?:(?:counter)?clockwise\s+)?(?:at|from|with)|"
      r"(?:counter)?clockwise\s+from)\s+[^,:;.]+?)\s*[,:]\s*(fill|put|insert|place|peg)\b([^;.]*)", r"\2\3 \1"),
-    (r"^\s*(?:begin|start)\s+(at|from|with)\s+([^,:;.]+?)\s*,?\s+and\s+(fill|put|insert|place)\b([^;.]*)",
+    # (The start is a place on the board: never "home", never across "then" into the next clause.)
+    (r"^\s*(?:begin|start)\s+(at|from|with)\s+(?!home\b)((?:(?!\bthen\b)[^,:;.])+?)\s*,?\s+and\s+(fill|put|insert|place)\b([^;.]*)",
      r"\3\4 starting \1 \2"),
     (r"^\s*(?:on|for|with|using|in) (the [\w\s-]*?(?:pegboard|board|grid|ring|circle)),\s*([^;]+?)\s*[.!]?\s*$", r" \2 of \1 "),
     (r"\b(?:the )?(column|row) (?:on|at) the (left|right|top|bottom)(?: side| edge)?\b", r"the \2 \1"),
